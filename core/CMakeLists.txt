@@ -1,0 +1,14 @@
+# octamp::core — everything symbolic and mathematical. Never MuJoCo or GL (checked in CI).
+add_library(octamp_core)
+add_library(octamp::core ALIAS octamp_core)
+target_compile_features(octamp_core PUBLIC cxx_std_20)
+target_include_directories(octamp_core PUBLIC $<BUILD_INTERFACE:${OCTAMP_SOURCE_ROOT}>)
+target_link_libraries(octamp_core PUBLIC Eigen3::Eigen SQLite::SQLite3 PRIVATE octamp_warnings)
+
+# One folder per module; each folder's CMakeLists.txt adds its sources with target_sources().
+file(GLOB _core_modules LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(_dir IN LISTS _core_modules)
+  if(IS_DIRECTORY ${_dir} AND EXISTS ${_dir}/CMakeLists.txt)
+    add_subdirectory(${_dir})
+  endif()
+endforeach()

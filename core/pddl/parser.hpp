@@ -1,0 +1,25 @@
+#pragma once
+// Reads PDDL domain and problem files into the checked lifted model (ast.hpp).
+// Syntax errors and semantic errors (unknown predicate/object/type, arity, duplicates,
+// undeclared requirements) throw PddlError naming file, line and column.
+
+#include <string>
+#include <string_view>
+
+#include "core/pddl/ast.hpp"
+
+namespace octamp::pddl {
+
+/// Parses and checks a domain. `file` is only used in messages.
+[[nodiscard]] Domain parse_domain(std::string_view text, const std::string& file);
+
+/// Parses a problem and checks it against `domain`.
+[[nodiscard]] Problem parse_problem(std::string_view text, const std::string& file, const Domain& domain);
+
+/// Reads a whole file. @throws PddlError (line 0) when it cannot be read.
+[[nodiscard]] std::string read_text_file(const std::string& path);
+
+[[nodiscard]] Domain load_domain(const std::string& path);
+[[nodiscard]] Problem load_problem(const std::string& path, const Domain& domain);
+
+}  // namespace octamp::pddl

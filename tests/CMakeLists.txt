@@ -1,0 +1,22 @@
+# GoogleTest suites, one file per unit under test, registered with ctest.
+include(GoogleTest)
+
+# octamp_add_test(NAME source.cpp LIBS ...) — one CMake line per test file.
+function(octamp_add_test name source)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main octamp_warnings)
+  target_compile_definitions(${name} PRIVATE OCTAMP_SOURCE_DIR="${OCTAMP_SOURCE_ROOT}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 )
+endfunction()
+
+# Each area keeps its own list so modules can be added independently.
+file(GLOB _test_areas LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(_dir IN LISTS _test_areas)
+  if(IS_DIRECTORY ${_dir} AND EXISTS ${_dir}/CMakeLists.txt)
+    if(NOT OCTAMP_BUILD_SIM AND NOT _dir MATCHES "/core$")
+      continue()
+    endif()
+    add_subdirectory(${_dir})
+  endif()
+endforeach()
