@@ -1,0 +1,13 @@
+# The `octamp` command line: thin, parses arguments and calls the libraries.
+find_package(CLI11 REQUIRED)
+file(GLOB _app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(_app_sources)
+  add_executable(octamp ${_app_sources})
+  target_link_libraries(octamp PRIVATE octamp::core CLI11::CLI11 octamp_warnings)
+  target_include_directories(octamp PRIVATE ${OCTAMP_SOURCE_ROOT})
+  target_compile_definitions(octamp PRIVATE OCTAMP_DATA_DIR="${OCTAMP_DATA_DIR}")
+  if(TARGET octamp_sim)
+    target_link_libraries(octamp PRIVATE octamp::sim)
+    target_compile_definitions(octamp PRIVATE OCTAMP_WITH_SIM=1)
+  endif()
+endif()

@@ -1,0 +1,26 @@
+#pragma once
+// Subcommand registration for the octamp CLI. Each group adds its subcommands to the app and
+// returns the exit code through the shared ExitCode convention below.
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+namespace octamp::app {
+
+/// Process exit codes, in Fast Downward's style of fixed ranges.
+enum ExitCode : int {
+  kSuccess = 0,
+  kInternalError = 1,
+  kUsageError = 2,
+  kNoPlan = 12,        ///< the problem is proved unsolvable
+  kLimitReached = 23,  ///< a node or time limit ended the search
+  kBadInput = 31,      ///< malformed or inconsistent input file
+};
+
+/// Folder holding models/ and scenarios/: $OCTAMP_DATA_DIR, else the source tree it was built from.
+[[nodiscard]] std::string data_dir();
+
+/// Adds plan, validate, states and examples. `exit_code` receives the command's result.
+void add_planning_commands(CLI::App& app, int& exit_code);
+
+}  // namespace octamp::app

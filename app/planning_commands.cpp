@@ -1,0 +1,237 @@
+// plan, validate, states, examples: the planner side of the CLI (core only).
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "app/commands.hpp"
+#include "core/pddl/parser.hpp"
+#include "core/pddl/pddl_error.hpp"
+#include "core/planning/planner.hpp"
+#include "core/statespace/initial_states.hpp"
+
+namespace octamp::app {
+
+namespace {
+
+using planning::SearchStatus;
+
+std::string json_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '"': o += "\\\""; break;
+      case '\\': o += "\\\\"; break;
+      case '\n': o += "\\n"; break;
+      case '\t': o += "\\t"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          std::ostringstream u;
+          u << "\\u" << std::hex << std::setw(4) << std::setfill('0') << static_cast<int>(c);
+          o += u.str();
+        } else {
+          o += c;
+        }
+    }
+  }
+  return o;
+}
+
+int exit_code_of(SearchStatus s) {
+  switch (s) {
+    case SearchStatus::Solved: return kSuccess;
+    case SearchStatus::Unsolvable: return kNoPlan;
+    case SearchStatus::LimitReached: return kLimitReached;
+  }
+  return kInternalError;
+}
+
+std::string outcome_json(const planning::PlanningOutcome& o, const planning::SearchConfig& c) {
+  std::ostringstream j;
+  j << std::setprecision(9);
+  j << "{\"status\": \"" << to_string(o.status) << "\", \"search\": \"" << to_string(c.algorithm)
+    << "\", \"heuristic\": \"" << (c.algorithm == planning::SearchAlgorithm::BreadthFirst ? "none" : to_string(c.heuristic))
+    << "\", \"plan\": [";
+  for (std::size_t i = 0; i < o.plan.size(); ++i) j << (i ? ", " : "") << "\"" << json_escape(o.plan[i].str()) << "\"";
+  j << "], \"length\": " << o.plan.size() << ", \"cost\": " << o.plan.size() << ", \"expanded\": " << o.stats.expanded
+    << ", \"generated\": " << o.stats.generated << ", \"evaluated\": " << o.stats.evaluated
+    << ", \"initial_h\": " << o.stats.initial_h << ", \"facts\": " << o.num_facts << ", \"actions\": " << o.num_actions
+    << ", \"time_s\": {\"parse\": " << o.times.parse << ", \"ground\": " << o.times.ground
+    << ", \"search\": " << o.times.search << ", \"total\": " << o.times.total() << "}";
+  if (!o.limit_hit.empty()) j << ", \"limit\": \"" << o.limit_hit << "\"";
+  j << "}\n";
+  return j.str();
+}
+
+/// Options shared by plan and examples.
+struct SearchOptions {
+  std::string search = "astar";
+  std::string heuristic;  // default depends on the search
+  std::uint64_t max_expansions = 0;
+  double time_limit = 0.0;
+
+  void add_to(CLI::App* cmd) {
+    cmd->add_option("--search", search, "astar (optimal, default), gbfs (greedy best-first, satisficing) or bfs (breadth-first, optimal for unit cost)")
+        ->check(CLI::IsMember({"astar", "gbfs", "bfs"}));
+    cmd->add_option("--heuristic", heuristic, "lmcut (default for astar), hmax, ff (default for gbfs) or blind")
+        ->check(CLI::IsMember({"lmcut", "hmax", "ff", "blind"}));
+    cmd->add_option("--max-expansions", max_expansions, "stop with 'limit reached' after N expansions (0: no limit)");
+    cmd->add_option("--time-limit", time_limit, "stop with 'limit reached' after S seconds of search (0: no limit)");
+  }
+  [[nodiscard]] planning::SearchConfig config() const {
+    planning::SearchConfig c;
+    c.algorithm = planning::algorithm_from_string(search);
+    c.heuristic = heuristic.empty() ? (c.algorithm == planning::SearchAlgorithm::Gbfs ? planning::HeuristicKind::FF
+                                                                                       : planning::HeuristicKind::LmCut)
+                                    : planning::heuristic_from_string(heuristic);
+    if (max_expansions > 0) c.limits.max_expansions = max_expansions;
+    if (time_limit > 0) c.limits.max_seconds = time_limit;
+    return c;
+  }
+};
+
+void print_outcome(std::ostream& out, const planning::PlanningOutcome& o, bool json, const planning::SearchConfig& c) {
+  if (json) {
+    out << outcome_json(o, c);
+  } else if (o.status == SearchStatus::Solved) {
+    out << planning::format_plan(o.plan);
+  }
+}
+
+void report_status(const planning::PlanningOutcome& o, const std::string& problem) {
+  if (o.status == SearchStatus::Unsolvable) std::cerr << "octamp: no plan exists for " << problem << " (proved unsolvable)\n";
+  if (o.status == SearchStatus::LimitReached)
+    std::cerr << "octamp: search limit reached (" << o.limit_hit << ") for " << problem << " before a plan was found\n";
+}
+
+}  // namespace
+
+void add_planning_commands(CLI::App& app, int& exit_code) {
+  // plan
+  {
+    auto* cmd = app.add_subcommand("plan", "Plan a PDDL problem and print the plan (VAL / Fast Downward format)");
+    auto domain = std::make_shared<std::string>();
+    auto problem = std::make_shared<std::string>();
+    auto output = std::make_shared<std::string>();
+    auto json = std::make_shared<bool>(false);
+    auto opts = std::make_shared<SearchOptions>();
+    cmd->add_option("--domain,-d", *domain, "PDDL domain file")->required();
+    cmd->add_option("--problem,-p", *problem, "PDDL problem file")->required();
+    cmd->add_option("-o,--output", *output, "write the plan (or the JSON) to FILE instead of standard output");
+    cmd->add_flag("--json", *json, "print a JSON object: status, plan, length, expanded nodes, time per phase");
+    opts->add_to(cmd);
+    cmd->callback([=, &exit_code] {
+      try {
+        const auto config = opts->config();
+        const auto o = planning::plan_texts(pddl::read_text_file(*domain), *domain, pddl::read_text_file(*problem),
+                                            *problem, config);
+        report_status(o, *problem);
+        if (output->empty()) {
+          print_outcome(std::cout, o, *json, config);
+        } else {
+          std::ofstream f(*output);
+          if (!f) {
+            std::cerr << "octamp: cannot write " << *output << "\n";
+            exit_code = kBadInput;
+            return;
+          }
+          print_outcome(f, o, *json, config);
+        }
+        exit_code = exit_code_of(o.status);
+      } catch (const pddl::PddlError& e) {
+        std::cerr << e.what() << "\n";
+        exit_code = kBadInput;
+      } catch (const std::invalid_argument& e) {
+        std::cerr << "octamp: " << e.what() << "\n";
+        exit_code = kBadInput;
+      }
+    });
+  }
+  // validate
+  {
+    auto* cmd = app.add_subcommand("validate", "Check a plan file against a domain and problem (exit 0 when valid)");
+    auto domain = std::make_shared<std::string>();
+    auto problem = std::make_shared<std::string>();
+    auto plan = std::make_shared<std::string>();
+    cmd->add_option("--domain,-d", *domain, "PDDL domain file")->required();
+    cmd->add_option("--problem,-p", *problem, "PDDL problem file")->required();
+    cmd->add_option("--plan", *plan, "plan file, one (action arg ...) per line")->required();
+    cmd->callback([=, &exit_code] {
+      try {
+        const auto d = pddl::load_domain(*domain);
+        const auto p = pddl::load_problem(*problem, d);
+        const auto steps = planning::parse_plan(pddl::read_text_file(*plan), *plan);
+        const auto v = planning::validate_plan(d, p, steps);
+        std::cout << (v.valid ? "valid: " : "invalid: ") << v.message << "\n";
+        exit_code = v.valid ? kSuccess : kBadInput;
+      } catch (const pddl::PddlError& e) {
+        std::cerr << e.what() << "\n";
+        exit_code = kBadInput;
+      }
+    });
+  }
+  // states
+  {
+    auto* cmd = app.add_subcommand("states", "Write symbolic initial states of a task as PDDL problems (all, or one drawn from a seed)");
+    auto task = std::make_shared<std::string>();
+    auto seed = std::make_shared<std::uint64_t>(0);
+    auto all = std::make_shared<bool>(false);
+    auto count = std::make_shared<bool>(false);
+    cmd->add_option("--task", *task, "stacking or pouring")->required()->check(CLI::IsMember({"stacking", "pouring"}));
+    cmd->add_option("--seed", *seed, "draw the state for this seed (default 0)");
+    cmd->add_flag("--all", *all, "print every valid initial state, separated by blank lines");
+    cmd->add_flag("--count", *count, "print only the number of valid initial states");
+    cmd->callback([=, &exit_code] {
+      try {
+        const auto states = statespace::enumerate_states(*task);
+        const auto& objects = statespace::task_objects(*task);
+        const std::string goal_file = data_dir() + "/scenarios/" + *task + "/goal.pddl";
+        const std::string goal = pddl::read_text_file(goal_file);
+        if (*count) {
+          std::cout << states.size() << "\n";
+        } else if (*all) {
+          for (std::size_t i = 0; i < states.size(); ++i)
+            std::cout << statespace::problem_text(objects, states[i], goal, *task + "-" + std::to_string(i)) << "\n";
+        } else {
+          std::cout << statespace::problem_text(objects, statespace::draw_state(states, *seed), goal,
+                                                *task + "-seed" + std::to_string(*seed));
+        }
+        exit_code = kSuccess;
+      } catch (const pddl::PddlError& e) {
+        std::cerr << e.what() << "\n";
+        exit_code = kBadInput;
+      }
+    });
+  }
+  // examples: the current main job
+  {
+    auto* cmd = app.add_subcommand("examples", "Plan the paper's Table II stacking and pouring problems and print the plans");
+    auto opts = std::make_shared<SearchOptions>();
+    opts->add_to(cmd);
+    cmd->callback([=, &exit_code] {
+      exit_code = kSuccess;
+      for (const std::string task : {"stacking", "pouring"}) {
+        const std::string dir = data_dir() + "/scenarios/" + task;
+        try {
+          const auto config = opts->config();
+          const auto o = planning::plan_texts(pddl::read_text_file(dir + "/domain.pddl"), dir + "/domain.pddl",
+                                              pddl::read_text_file(dir + "/problems/table2.pddl"),
+                                              dir + "/problems/table2.pddl", config);
+          std::cout << "; " << task << " (paper Table II initial state): " << to_string(o.status) << ", "
+                    << o.plan.size() << " steps, " << o.stats.expanded << " expanded, "
+                    << std::fixed << std::setprecision(3) << o.times.total() * 1e3 << " ms\n"
+                    << std::defaultfloat;
+          print_outcome(std::cout, o, false, config);
+          report_status(o, dir + "/problems/table2.pddl");
+          if (o.status != SearchStatus::Solved) exit_code = exit_code_of(o.status);
+        } catch (const pddl::PddlError& e) {
+          std::cerr << e.what() << "\n";
+          exit_code = kBadInput;
+        }
+      }
+    });
+  }
+}
+
+}  // namespace octamp::app

@@ -1,0 +1,61 @@
+#pragma once
+// The grounded STRIPS task the search runs on: facts are dense indices, actions are
+// index lists, states are bitsets. Immutable once built; search never sees names.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace octamp::planning {
+
+/// A grounded action (operator instance) over fact indices. Unit cost unless stated.
+struct GroundAction {
+  std::string name;               ///< operator name, lower-case
+  std::vector<std::string> args;  ///< object names
+  std::vector<int> pre;           ///< facts that must be true
+  std::vector<int> pre_neg;       ///< facts that must be false
+  std::vector<int> add;
+  std::vector<int> del;
+  int cost = 1;
+
+  /// "(name arg ...)": the plan-file form VAL and Fast Downward read.
+  [[nodiscard]] std::string str() const;
+};
+
+/// A grounded task. `unreachable_goal` is set when a positive goal atom can never become true
+/// (the grounder proved the task unsolvable by relaxed reachability).
+struct GroundTask {
+  std::vector<std::string> facts;  ///< "(pred arg ...)" per fact index
+  std::vector<GroundAction> actions;
+  std::vector<int> init;  ///< facts true initially
+  std::vector<int> goal_pos;
+  std::vector<int> goal_neg;
+  bool unreachable_goal = false;
+
+  [[nodiscard]] int num_facts() const { return static_cast<int>(facts.size()); }
+  [[nodiscard]] int num_actions() const { return static_cast<int>(actions.size()); }
+  /// Index of the fact named "(pred a b)", or -1.
+  [[nodiscard]] int find_fact(const std::string& name) const;
+};
+
+/// A state as a packed bitset over the task's facts; `words` 64-bit words per state.
+class StateLayout {
+ public:
+  explicit StateLayout(int num_facts) : words_(std::max(1, (num_facts + 63) / 64)) {}
+  [[nodiscard]] int words() const { return words_; }
+  [[nodiscard]] static bool test(const std::uint64_t* s, int f) { return (s[f >> 6] >> (f & 63)) & 1U; }
+  static void set(std::uint64_t* s, int f) { s[f >> 6] |= std::uint64_t{1} << (f & 63); }
+  static void reset(std::uint64_t* s, int f) { s[f >> 6] &= ~(std::uint64_t{1} << (f & 63)); }
+
+ private:
+  int words_;
+};
+
+/// True when every precondition of `a` holds in packed state `s`.
+[[nodiscard]] bool is_applicable(const GroundAction& a, const std::uint64_t* s);
+/// Applies `a` to `s` in place (delete, then add: PDDL's add-after-delete semantics).
+void apply(const GroundAction& a, std::uint64_t* s);
+/// True when the goal holds in `s`.
+[[nodiscard]] bool is_goal(const GroundTask& t, const std::uint64_t* s);
+
+}  // namespace octamp::planning

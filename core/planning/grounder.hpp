@@ -1,0 +1,15 @@
+#pragma once
+// Lifted PDDL -> GroundTask. Prunes with static predicates (never changed by any action:
+// their truth is fixed by the initial state) and with relaxed reachability (an action is
+// kept only if its positive preconditions can all become true ignoring deletes).
+
+#include "core/pddl/ast.hpp"
+#include "core/planning/ground_task.hpp"
+
+namespace octamp::planning {
+
+/// Grounds `problem` over `domain`. @throws std::invalid_argument when the task is too large
+/// to encode (an atom with more arguments than 64 bits can index).
+[[nodiscard]] GroundTask ground(const pddl::Domain& domain, const pddl::Problem& problem);
+
+}  // namespace octamp::planning

@@ -1,0 +1,40 @@
+#pragma once
+// Delete-relaxation heuristics. All ignore negative preconditions and delete effects, which
+// only relaxes the task, so "infinite" (relaxed goal unreachable) is a proof of a dead end.
+//   blind  — 0 for non-goal states; admissible.
+//   h^max  — cost of the most expensive goal atom in the relaxation; admissible, consistent.
+//   LM-cut — sum of disjunctive action landmarks (Helmert & Domshlak 2009); admissible,
+//            dominates h^max; the default for optimal A*.
+//   h^FF   — cost of a relaxed plan from h^add best supporters; inadmissible, for GBFS.
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/planning/ground_task.hpp"
+
+namespace octamp::planning {
+
+/// Heuristic families offered to the search.
+enum class HeuristicKind { Blind, HMax, LmCut, FF };
+
+[[nodiscard]] std::string to_string(HeuristicKind k);
+/// Parses "blind", "hmax", "lmcut", "ff". @throws std::invalid_argument otherwise.
+[[nodiscard]] HeuristicKind heuristic_from_string(const std::string& s);
+
+/// A state evaluator. Not thread-safe: it owns scratch buffers reused across calls.
+class Heuristic {
+ public:
+  static constexpr int kInfinity = std::numeric_limits<int>::max();
+  virtual ~Heuristic() = default;
+  /// Estimated cost to the goal from packed state `s`, or kInfinity for a proven dead end.
+  [[nodiscard]] virtual int compute(const std::uint64_t* s) = 0;
+  [[nodiscard]] virtual bool admissible() const = 0;
+};
+
+/// Makes the heuristic of `kind` for `task` (which must outlive it).
+[[nodiscard]] std::unique_ptr<Heuristic> make_heuristic(HeuristicKind kind, const GroundTask& task);
+
+}  // namespace octamp::planning

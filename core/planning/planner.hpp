@@ -1,0 +1,42 @@
+#pragma once
+// The planner as one call: parse -> ground -> search, timed per phase. This is what the
+// `octamp plan` command and the experiments call.
+
+#include <string>
+#include <vector>
+
+#include "core/pddl/ast.hpp"
+#include "core/planning/plan_validator.hpp"
+#include "core/planning/search.hpp"
+
+namespace octamp::planning {
+
+/// Wall-clock seconds per phase.
+struct PhaseTimes {
+  double parse = 0.0;
+  double ground = 0.0;
+  double search = 0.0;
+  [[nodiscard]] double total() const { return parse + ground + search; }
+};
+
+/// Result of planning one problem.
+struct PlanningOutcome {
+  SearchStatus status = SearchStatus::LimitReached;
+  std::vector<PlanStep> plan;
+  SearchStatistics stats;
+  PhaseTimes times;
+  int num_facts = 0;
+  int num_actions = 0;
+  std::string limit_hit;
+};
+
+/// Plans an already parsed problem (times.parse stays 0).
+[[nodiscard]] PlanningOutcome plan_problem(const pddl::Domain& domain, const pddl::Problem& problem,
+                                           const SearchConfig& config);
+
+/// Parses the texts (file names for messages) and plans. @throws pddl::PddlError on bad input.
+[[nodiscard]] PlanningOutcome plan_texts(const std::string& domain_text, const std::string& domain_file,
+                                         const std::string& problem_text, const std::string& problem_file,
+                                         const SearchConfig& config);
+
+}  // namespace octamp::planning

@@ -1,0 +1,234 @@
+#include "core/planning/search.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <deque>
+#include <queue>
+#include <stdexcept>
+#include <tuple>
+
+#include "core/planning/state_registry.hpp"
+#include "core/planning/successor_generator.hpp"
+
+namespace octamp::planning {
+
+std::string to_string(SearchAlgorithm a) {
+  switch (a) {
+    case SearchAlgorithm::AStar: return "astar";
+    case SearchAlgorithm::Gbfs: return "gbfs";
+    case SearchAlgorithm::BreadthFirst: return "bfs";
+  }
+  return "?";
+}
+
+SearchAlgorithm algorithm_from_string(const std::string& s) {
+  if (s == "astar") return SearchAlgorithm::AStar;
+  if (s == "gbfs") return SearchAlgorithm::Gbfs;
+  if (s == "bfs") return SearchAlgorithm::BreadthFirst;
+  throw std::invalid_argument("unknown search '" + s + "' (expected astar, gbfs or bfs)");
+}
+
+std::string to_string(SearchStatus s) {
+  switch (s) {
+    case SearchStatus::Solved: return "solved";
+    case SearchStatus::Unsolvable: return "unsolvable";
+    case SearchStatus::LimitReached: return "limit-reached";
+  }
+  return "?";
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// Per-state search bookkeeping, indexed by registry id.
+struct Node {
+  int g = 0;
+  int h = 0;
+  int parent = -1;
+  int action = -1;
+  bool closed = false;
+};
+
+class Search {
+ public:
+  Search(const GroundTask& t, const SearchConfig& c)
+      : t_(t), c_(c), layout_(t.num_facts()), registry_(layout_.words()), succ_(t),
+        scratch_(static_cast<std::size_t>(layout_.words())), start_(Clock::now()) {
+    if (c.algorithm != SearchAlgorithm::BreadthFirst) h_ = make_heuristic(c.heuristic, t);
+  }
+
+  SearchResult run() {
+    SearchResult r;
+    if (t_.unreachable_goal) {
+      r.status = SearchStatus::Unsolvable;
+      return finish(r);
+    }
+    std::vector<std::uint64_t> init(static_cast<std::size_t>(layout_.words()), 0);
+    for (int f : t_.init) StateLayout::set(init.data(), f);
+    const int root = registry_.insert(init.data()).first;
+    nodes_.push_back({});
+    if (is_goal(t_, init.data())) return solved(r, root);
+    if (!evaluate(root)) {
+      r.status = SearchStatus::Unsolvable;
+      return finish(r);
+    }
+    r.stats = stats_;
+    r.stats.initial_h = nodes_[0].h;
+    initial_h_ = nodes_[0].h;
+    switch (c_.algorithm) {
+      case SearchAlgorithm::BreadthFirst: return breadth_first(r, root);
+      case SearchAlgorithm::AStar: return best_first(r, root, true);
+      case SearchAlgorithm::Gbfs: return best_first(r, root, false);
+    }
+    throw std::logic_error("unknown search algorithm");
+  }
+
+ private:
+  bool evaluate(int id) {
+    if (!h_) return true;
+    ++stats_.evaluated;
+    const int h = h_->compute(registry_.get(id));
+    nodes_[static_cast<std::size_t>(id)].h = h;
+    if (h == Heuristic::kInfinity) {
+      ++stats_.dead_ends;
+      return false;
+    }
+    return true;
+  }
+
+  bool out_of_limits(SearchResult& r) {
+    if (stats_.expanded >= c_.limits.max_expansions) {
+      r.limit_hit = "expansions";
+      return true;
+    }
+    if ((stats_.expanded & 255U) == 0 && c_.limits.max_seconds < std::numeric_limits<double>::infinity()) {
+      if (std::chrono::duration<double>(Clock::now() - start_).count() > c_.limits.max_seconds) {
+        r.limit_hit = "time";
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // Generates the successor of `parent` by `action`; returns (id, is_new).
+  std::pair<int, bool> generate(int parent, int action) {
+    ++stats_.generated;
+    const std::uint64_t* s = registry_.get(parent);
+    std::copy(s, s + layout_.words(), scratch_.begin());
+    apply(t_.actions[static_cast<std::size_t>(action)], scratch_.data());
+    const auto [id, is_new] = registry_.insert(scratch_.data());
+    if (is_new) nodes_.push_back({});
+    return {id, is_new};
+  }
+
+  SearchResult breadth_first(SearchResult& r, int root) {
+    std::deque<int> open{root};
+    nodes_[static_cast<std::size_t>(root)].closed = true;  // "seen"
+    while (!open.empty()) {
+      if (out_of_limits(r)) return limit(r);
+      const int id = open.front();
+      open.pop_front();
+      ++stats_.expanded;
+      succ_.applicable(registry_.get(id), ops_);
+      for (int a : ops_) {
+        const auto [child, is_new] = generate(id, a);
+        if (!is_new) continue;
+        Node& n = nodes_[static_cast<std::size_t>(child)];
+        n = {nodes_[static_cast<std::size_t>(id)].g + t_.actions[static_cast<std::size_t>(a)].cost, 0, id, a, true};
+        if (is_goal(t_, registry_.get(child))) return solved(r, child);
+        open.push_back(child);
+      }
+    }
+    r.status = SearchStatus::Unsolvable;
+    return finish(r);
+  }
+
+  // A* (f = g + h, ties to lower h) or greedy best-first (h only). Insertion order breaks
+  // remaining ties, so the search is deterministic.
+  SearchResult best_first(SearchResult& r, int root, bool astar) {
+    using Entry = std::tuple<int, int, std::uint64_t, int>;  // key, h, order, id
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+    std::uint64_t order = 0;
+    auto key = [&](const Node& n) { return astar ? n.g + n.h : n.h; };
+    open.emplace(key(nodes_[0]), nodes_[0].h, order++, root);
+    while (!open.empty()) {
+      const auto [k, h, o, id] = open.top();
+      open.pop();
+      Node& n = nodes_[static_cast<std::size_t>(id)];
+      if (n.closed || k != key(n)) continue;  // stale entry
+      if (astar && is_goal(t_, registry_.get(id))) return solved(r, id);
+      if (out_of_limits(r)) return limit(r);
+      n.closed = true;
+      ++stats_.expanded;
+      succ_.applicable(registry_.get(id), ops_);
+      const int g = n.g;
+      for (int a : ops_) {
+        const int g_new = g + t_.actions[static_cast<std::size_t>(a)].cost;
+        const auto [child, is_new] = generate(id, a);
+        Node& c = nodes_[static_cast<std::size_t>(child)];
+        if (is_new) {
+          c.g = g_new;
+          c.parent = id;
+          c.action = a;
+          if (!evaluate(child)) {
+            c.closed = true;  // dead end: never expanded
+            continue;
+          }
+          if (!astar && is_goal(t_, registry_.get(child))) return solved(r, child);
+        } else {
+          if (c.h == Heuristic::kInfinity || g_new >= c.g || !astar) continue;
+          // A better path: reopen, which keeps A* optimal under inconsistent admissible h.
+          c.g = g_new;
+          c.parent = id;
+          c.action = a;
+          c.closed = false;
+        }
+        open.emplace(key(c), c.h, order++, child);
+      }
+    }
+    r.status = SearchStatus::Unsolvable;
+    return finish(r);
+  }
+
+  SearchResult solved(SearchResult& r, int goal) {
+    r.status = SearchStatus::Solved;
+    for (int id = goal; nodes_[static_cast<std::size_t>(id)].parent >= 0; id = nodes_[static_cast<std::size_t>(id)].parent)
+      r.plan.push_back(nodes_[static_cast<std::size_t>(id)].action);
+    std::reverse(r.plan.begin(), r.plan.end());
+    r.cost = 0;
+    for (int a : r.plan) r.cost += t_.actions[static_cast<std::size_t>(a)].cost;
+    return finish(r);
+  }
+
+  SearchResult limit(SearchResult& r) {
+    r.status = SearchStatus::LimitReached;
+    return finish(r);
+  }
+
+  SearchResult finish(SearchResult& r) {
+    r.stats = stats_;
+    r.stats.initial_h = initial_h_;
+    r.seconds = std::chrono::duration<double>(Clock::now() - start_).count();
+    return r;
+  }
+
+  const GroundTask& t_;
+  const SearchConfig& c_;
+  StateLayout layout_;
+  StateRegistry registry_;
+  SuccessorGenerator succ_;
+  std::unique_ptr<Heuristic> h_;
+  std::vector<Node> nodes_;
+  std::vector<std::uint64_t> scratch_;
+  std::vector<int> ops_;
+  SearchStatistics stats_;
+  int initial_h_ = 0;
+  Clock::time_point start_;
+};
+
+}  // namespace
+
+SearchResult search(const GroundTask& task, const SearchConfig& config) { return Search(task, config).run(); }
+
+}  // namespace octamp::planning

@@ -1,0 +1,62 @@
+#pragma once
+// Forward state-space search over a GroundTask: A* (optimal with an admissible heuristic),
+// greedy best-first (satisficing) and breadth-first (optimal for unit costs, used as the
+// reference in tests). Runs under node and time limits and reports a typed outcome.
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "core/planning/ground_task.hpp"
+#include "core/planning/heuristics.hpp"
+
+namespace octamp::planning {
+
+/// Search algorithms.
+enum class SearchAlgorithm { AStar, Gbfs, BreadthFirst };
+[[nodiscard]] std::string to_string(SearchAlgorithm a);
+/// Parses "astar", "gbfs", "bfs". @throws std::invalid_argument otherwise.
+[[nodiscard]] SearchAlgorithm algorithm_from_string(const std::string& s);
+
+/// Outcome of a search. Unsolvable means proved: the reachable space (pruned only by
+/// dead-end-safe heuristic values) was exhausted, or the goal is relaxed-unreachable.
+enum class SearchStatus { Solved, Unsolvable, LimitReached };
+[[nodiscard]] std::string to_string(SearchStatus s);
+
+/// Resource limits; the first one hit ends the search with LimitReached.
+struct SearchLimits {
+  std::uint64_t max_expansions = std::numeric_limits<std::uint64_t>::max();
+  double max_seconds = std::numeric_limits<double>::infinity();
+};
+
+/// What to run.
+struct SearchConfig {
+  SearchAlgorithm algorithm = SearchAlgorithm::AStar;
+  HeuristicKind heuristic = HeuristicKind::LmCut;
+  SearchLimits limits;
+};
+
+/// Counters of one search.
+struct SearchStatistics {
+  std::uint64_t expanded = 0;
+  std::uint64_t generated = 0;
+  std::uint64_t evaluated = 0;
+  std::uint64_t dead_ends = 0;
+  int initial_h = 0;
+};
+
+/// Result of one search: the plan as action indices into the task.
+struct SearchResult {
+  SearchStatus status = SearchStatus::LimitReached;
+  std::vector<int> plan;
+  int cost = 0;
+  SearchStatistics stats;
+  double seconds = 0.0;
+  std::string limit_hit;  ///< "expansions" or "time" when LimitReached
+};
+
+/// Searches `task` from its initial state.
+[[nodiscard]] SearchResult search(const GroundTask& task, const SearchConfig& config);
+
+}  // namespace octamp::planning

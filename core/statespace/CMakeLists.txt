@@ -1,0 +1,1 @@
+target_sources(octamp_core PRIVATE initial_states.cpp)
