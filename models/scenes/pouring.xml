@@ -1,0 +1,31 @@
+<!-- octamp pouring scene: KUKA LWR IV with parallel gripper, the three-part table, the hollow
+     bottle with 30 water beads on tablel and the red cup upside down on it, covering its mouth,
+     and the white cup upright on tabler. Scenarios move the objects before a run. -->
+<mujoco model="octamp_pouring">
+  <compiler angle="radian" autolimits="true"/>
+  <option timestep="0.004" integrator="Euler" solver="Newton" iterations="30" tolerance="1e-8"
+          cone="elliptic" impratio="5"/>
+  <size nconmax="400" njmax="1600"/>
+  <visual><global offwidth="1280" offheight="960"/><quality shadowsize="4096"/></visual>
+  <include file="../common/defaults.xml"/>
+  <include file="../common/assets.xml"/>
+  <worldbody>
+    <include file="../common/world.xml"/>
+    <include file="../common/table.xml"/>
+    <include file="../robot/lwr4_arm.xml"/>
+    <body name="bottle" pos="0.55 0.18 0.7">
+      <freejoint name="bottle"/>
+      <include file="../objects/bottle_geoms.xml"/>
+    </body>
+    <body name="redC" pos="0.55 0.18 0.9905" quat="0 1 0 0">
+      <freejoint name="redC"/>
+      <include file="../objects/redC_geoms.xml"/>
+    </body>
+    <body name="whiteC" pos="0.55 -0.18 0.7">
+      <freejoint name="whiteC"/>
+      <include file="../objects/whiteC_geoms.xml"/>
+    </body>
+    <include file="../objects/water.xml"/>
+  </worldbody>
+  <include file="../robot/lwr4_actuators.xml"/>
+</mujoco>
