@@ -1,0 +1,247 @@
+#include "sim/control/cartesian_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Cholesky>
+
+#include "sim/world/error.hpp"
+
+namespace octamp::sim {
+
+namespace {
+
+// rotation vector (axis * angle) that turns `from` into `to`, world coordinates
+Eigen::Vector3d rotationError(const Eigen::Quaterniond& to, const Eigen::Quaterniond& from) {
+  Eigen::Quaterniond delta = to * from.conjugate();
+  if (delta.w() < 0.0) {
+    delta.coeffs() = -delta.coeffs();  // shortest way round
+  }
+  const Eigen::AngleAxisd aa(delta);
+  return aa.axis() * aa.angle();
+}
+
+}  // namespace
+
+const char* toString(MotionStatus status) {
+  switch (status) {
+    case MotionStatus::Moving: return "moving";
+    case MotionStatus::Reached: return "reached";
+    case MotionStatus::NotReachable: return "not reachable";
+    case MotionStatus::Blocked: return "blocked";
+  }
+  return "?";
+}
+
+CartesianController::CartesianController(const Model& model, ControllerConfig config)
+    : model_(&model),
+      config_(config),
+      layout_(ArmLayout::find(model)),
+      scratch_(mj_makeData(model.raw())),
+      jacp_(3, model.raw()->nv),
+      jacr_(3, model.raw()->nv) {
+  if (!scratch_) {
+    throw SimError(model.source() + ": mj_makeData failed for the IK scratch data");
+  }
+}
+
+Pose CartesianController::kinematics(const JointVector& q,
+                                     Eigen::Matrix<double, 6, kArmJoints>* jacobian) {
+  const mjModel* m = model_->raw();
+  mjData* d = scratch_.get();
+  for (int i = 0; i < kArmJoints; ++i) {
+    d->qpos[layout_.qpos[i]] = q[i];
+  }
+  mj_kinematics(m, d);
+  const int s = layout_.tcp_site;
+  Eigen::Matrix3d r;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      r(i, j) = d->site_xmat[9 * s + 3 * i + j];
+    }
+  }
+  const Pose pose{Eigen::Vector3d(d->site_xpos[3 * s], d->site_xpos[3 * s + 1], d->site_xpos[3 * s + 2]),
+                  Eigen::Quaterniond(r).normalized()};
+  if (jacobian != nullptr) {
+    mj_comPos(m, d);
+    mj_jacSite(m, d, jacp_.data(), jacr_.data(), s);
+    for (int i = 0; i < kArmJoints; ++i) {
+      jacobian->block<3, 1>(0, i) = jacp_.col(layout_.dof[i]);
+      jacobian->block<3, 1>(3, i) = jacr_.col(layout_.dof[i]);
+    }
+  }
+  return pose;
+}
+
+Pose CartesianController::forwardKinematics(const JointVector& q) { return kinematics(q, nullptr); }
+
+void CartesianController::holdCurrent(const World& world) {
+  const mjData* d = world.raw();
+  for (int i = 0; i < kArmJoints; ++i) {
+    q_ref_[i] = d->qpos[layout_.qpos[i]];
+    qd_ref_[i] = 0.0;
+  }
+  reference_tcp_ = kinematics(q_ref_, nullptr);
+  commanded_ = reference_tcp_;
+  target_ = reference_tcp_;
+  speed_ = 0.0;
+  command_at_target_ = true;
+  status_ = MotionStatus::Reached;
+  blocked_for_ = 0.0;
+  stalled_for_ = 0.0;
+  initialised_ = true;
+}
+
+void CartesianController::setTarget(const Pose& world_T_tcp) {
+  target_ = world_T_tcp;
+  target_.orientation.normalize();
+  if (status_ == MotionStatus::Blocked) {
+    // the arm is stuck away from its reference: start the new motion from where the reference is,
+    // which the arm will be pulled back onto, and do not carry the old speed
+    speed_ = 0.0;
+  }
+  commanded_ = reference_tcp_;
+  command_at_target_ = false;
+  status_ = MotionStatus::Moving;
+  blocked_for_ = 0.0;
+  stalled_for_ = 0.0;
+  best_residual_ = 1e9;
+}
+
+void CartesianController::setTarget(const Pose& world_T_frame, const Pose& frame_T_tcp) {
+  setTarget(Pose::fromIsometry(world_T_frame.isometry() * frame_T_tcp.isometry()));
+}
+
+void CartesianController::advanceCommand(double dt) {
+  if (command_at_target_) {
+    return;
+  }
+  const Eigen::Vector3d dp = target_.position - commanded_.position;
+  const double angle = commanded_.orientation.angularDistance(target_.orientation);
+  // one path length in metres: rotation counts at the ratio of the two speed limits
+  const double ratio = config_.max_linear_speed / config_.max_angular_speed;
+  const double remaining = std::max(dp.norm(), angle * ratio);
+  // trapezoidal speed profile: accelerate, cruise, brake to stop at the target
+  const double brake = std::sqrt(2.0 * config_.acceleration * remaining);
+  speed_ = std::min({speed_ + config_.acceleration * dt, config_.max_linear_speed, brake});
+  const double advance = std::max(speed_ * dt, 1e-6);
+  if (remaining <= advance) {
+    commanded_ = target_;
+    command_at_target_ = true;
+    speed_ = 0.0;
+    return;
+  }
+  const double f = advance / remaining;
+  commanded_.position += f * dp;
+  commanded_.orientation = commanded_.orientation.slerp(f, target_.orientation).normalized();
+}
+
+void CartesianController::solveIkStep(double dt) {
+  Eigen::Matrix<double, 6, kArmJoints> j;
+  reference_tcp_ = kinematics(q_ref_, &j);
+  Eigen::Matrix<double, 6, 1> e;
+  e.head<3>() = commanded_.position - reference_tcp_.position;
+  e.tail<3>() = rotationError(commanded_.orientation, reference_tcp_.orientation);
+  // the residual towards the final target decides reachability
+  Eigen::Matrix<double, 6, 1> to_target;
+  to_target.head<3>() = target_.position - reference_tcp_.position;
+  to_target.tail<3>() = rotationError(target_.orientation, reference_tcp_.orientation);
+  residual_ = to_target.head<3>().norm() + 0.1 * to_target.tail<3>().norm();
+
+  const double lambda2 = config_.ik_damping * config_.ik_damping;
+  const Eigen::Matrix<double, 6, 6> jjt = j * j.transpose() + lambda2 * Eigen::Matrix<double, 6, 6>::Identity();
+  const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> solver(jjt);
+  const Eigen::Matrix<double, kArmJoints, 6> pinv = j.transpose() * solver.solve(Eigen::Matrix<double, 6, 6>::Identity());
+  Eigen::Matrix<double, kArmJoints, 1> dq = pinv * e;
+  // posture in the null space, so the redundant elbow stays where the task does not care
+  Eigen::Matrix<double, kArmJoints, 1> pull;
+  for (int i = 0; i < kArmJoints; ++i) {
+    pull[i] = config_.nullspace_gain * dt * (config_.posture[i] - q_ref_[i]);
+  }
+  const Eigen::Matrix<double, kArmJoints, kArmJoints> null =
+      Eigen::Matrix<double, kArmJoints, kArmJoints>::Identity() - pinv * j;
+  dq += null * pull;
+  // joint speed limits scale the whole step, so the TCP keeps its straight path
+  double scale = 1.0;
+  for (int i = 0; i < kArmJoints; ++i) {
+    const double limit = config_.max_joint_speed[i] * dt;
+    if (std::abs(dq[i]) > limit) {
+      scale = std::min(scale, limit / std::abs(dq[i]));
+    }
+  }
+  for (int i = 0; i < kArmJoints; ++i) {
+    const double lo = layout_.lower[i] + config_.limit_margin;
+    const double hi = layout_.upper[i] - config_.limit_margin;
+    const double next = std::clamp(q_ref_[i] + scale * dq[i], lo, hi);
+    qd_ref_[i] = (next - q_ref_[i]) / dt;
+    q_ref_[i] = next;
+  }
+}
+
+void CartesianController::updateStatus(const World& world, double dt) {
+  const Pose actual = tcpPose(world);
+  const mjData* d = world.raw();
+  // blocked: the arm stays away from its own reference, pushed by contact
+  const double deviation = (actual.position - reference_tcp_.position).norm();
+  blocked_for_ = deviation > config_.blocked_distance ? blocked_for_ + dt : 0.0;
+  if (blocked_for_ > config_.blocked_time) {
+    status_ = MotionStatus::Blocked;
+    return;
+  }
+  if (!command_at_target_) {
+    status_ = MotionStatus::Moving;
+    return;
+  }
+  const double position_error = (actual.position - target_.position).norm();
+  const double angle_error = actual.orientation.angularDistance(target_.orientation);
+  double speed = 0.0;
+  for (int i = 0; i < kArmJoints; ++i) {
+    speed = std::max(speed, std::abs(d->qvel[layout_.dof[i]]));
+  }
+  if (position_error < config_.position_tolerance && angle_error < config_.orientation_tolerance &&
+      speed < config_.settle_speed) {
+    status_ = MotionStatus::Reached;
+    return;
+  }
+  // not reachable: at the target the IK residual stops shrinking while still large
+  const double ik_tolerance = 0.2 * config_.position_tolerance;
+  if (residual_ < best_residual_ - 1e-6) {
+    best_residual_ = residual_;
+    stalled_for_ = 0.0;
+  } else {
+    stalled_for_ += dt;
+  }
+  if (residual_ > ik_tolerance && stalled_for_ > config_.unreachable_time) {
+    status_ = MotionStatus::NotReachable;
+    return;
+  }
+  status_ = MotionStatus::Moving;
+}
+
+void CartesianController::update(World& world) {
+  if (!initialised_) {
+    holdCurrent(world);
+  }
+  const double dt = world.model().timestep();
+  if (status_ != MotionStatus::Blocked) {
+    advanceCommand(dt);
+    solveIkStep(dt);
+  } else {
+    qd_ref_.fill(0.0);
+  }
+  updateStatus(world, dt);
+
+  mjData* d = world.rawMutable();
+  const mjModel* m = world.rawModel();
+  for (int i = 0; i < kArmJoints; ++i) {
+    const int dof = layout_.dof[i];
+    // impedance around the reference; bias forces (gravity, Coriolis) of the arm and gripper are
+    // cancelled, and the joint's own damping is fed forward along the reference speed
+    const double tau = config_.stiffness[i] * (q_ref_[i] - d->qpos[layout_.qpos[i]]) +
+                       config_.damping[i] * (qd_ref_[i] - d->qvel[dof]) + d->qfrc_bias[dof] +
+                       m->dof_damping[dof] * qd_ref_[i];
+    d->ctrl[layout_.actuator[i]] = tau;
+  }
+}
+
+}  // namespace octamp::sim

@@ -1,0 +1,103 @@
+#pragma once
+// Cartesian motion of the arm: a pose target for the tool centre point (TCP), reached by
+// damped-least-squares IK on MuJoCo's Jacobians feeding a joint impedance with gravity
+// compensation that writes the arm's torque actuators.
+
+#include <Eigen/Core>
+
+#include "sim/control/arm_layout.hpp"
+#include "sim/world/geometry.hpp"
+#include "sim/world/world.hpp"
+
+namespace octamp::sim {
+
+/// Outcome of a Cartesian motion so far.
+enum class MotionStatus {
+  Moving,        ///< on its way
+  Reached,       ///< TCP within tolerance of the target and at rest
+  NotReachable,  ///< IK converged as far as joint limits allow, still away from the target
+  Blocked,       ///< the arm cannot follow its reference: something is in the way
+};
+
+[[nodiscard]] const char* toString(MotionStatus status);
+
+/// Gains and limits of the controller; units SI, angles in radians.
+struct ControllerConfig {
+  JointVector stiffness{900.0, 900.0, 600.0, 600.0, 250.0, 150.0, 80.0};  // N m / rad
+  JointVector damping{60.0, 60.0, 35.0, 35.0, 12.0, 7.0, 3.5};            // N m s / rad
+  JointVector max_joint_speed{1.5, 1.5, 1.8, 1.8, 2.2, 2.5, 2.5};         // rad / s
+  double max_linear_speed = 0.25;        // m / s of the TCP reference
+  double max_angular_speed = 1.2;        // rad / s of the TCP reference
+  double acceleration = 1.0;             // m / s^2 of the reference's speed profile
+  double ik_damping = 0.03;              // lambda of damped least squares
+  double nullspace_gain = 2.0;           // 1 / s, pull towards the posture
+  double limit_margin = 0.03;            // rad kept from each joint limit
+  // null-space rest posture: elbow up, tool pointing down over the table centre
+  JointVector posture{0.0, 0.6, 0.0, -1.5, 0.0, 1.0, 0.0};
+  double position_tolerance = 0.002;     // m, for Reached
+  double orientation_tolerance = 0.015;  // rad, for Reached
+  double settle_speed = 0.03;            // rad / s, all arm joints below it for Reached
+  double blocked_distance = 0.02;        // m between reference and actual TCP
+  double blocked_time = 0.3;             // s the deviation must last
+  double unreachable_time = 0.5;         // s without IK progress at the target
+};
+
+/// Cartesian controller of the LWR IV. One per World; it owns a scratch mjData for IK, so the
+/// reference trajectory never depends on how well the arm tracks it (impedance behaviour).
+class CartesianController {
+ public:
+  CartesianController(const Model& model, ControllerConfig config = {});
+
+  /// Makes the current measured posture the reference and holds it.
+  void holdCurrent(const World& world);
+  /// New TCP target in world coordinates; the reference moves there in a straight line.
+  void setTarget(const Pose& world_T_tcp);
+  /// New TCP target given in a frame (e.g. an object's pose): world_T_frame * frame_T_tcp.
+  void setTarget(const Pose& world_T_frame, const Pose& frame_T_tcp);
+  /// Computes and writes the arm torques; call between World::stepBegin() and stepEnd().
+  void update(World& world);
+
+  [[nodiscard]] MotionStatus status() const noexcept { return status_; }
+  [[nodiscard]] const Pose& target() const noexcept { return target_; }
+  /// The reference pose the TCP is being pulled to at this instant.
+  [[nodiscard]] const Pose& commanded() const noexcept { return commanded_; }
+  [[nodiscard]] const JointVector& referenceJoints() const noexcept { return q_ref_; }
+  [[nodiscard]] const ArmLayout& layout() const noexcept { return layout_; }
+  [[nodiscard]] const ControllerConfig& config() const noexcept { return config_; }
+  /// Measured TCP pose.
+  [[nodiscard]] Pose tcpPose(const World& world) const { return world.sitePose(layout_.tcp_site); }
+
+  /// TCP pose of a joint configuration (forward kinematics on the scratch data).
+  [[nodiscard]] Pose forwardKinematics(const JointVector& q);
+
+ private:
+  // TCP pose and 6 x 7 Jacobian (linear rows first) at q, on the scratch data
+  Pose kinematics(const JointVector& q, Eigen::Matrix<double, 6, kArmJoints>* jacobian);
+  void advanceCommand(double dt);
+  void solveIkStep(double dt);
+  void updateStatus(const World& world, double dt);
+
+  const Model* model_;
+  ControllerConfig config_;
+  ArmLayout layout_;
+  MjDataPtr scratch_;
+  // MuJoCo writes Jacobians row-major, 3 x nv; allocated once so the loop does not allocate
+  Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> jacp_;
+  Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> jacr_;
+
+  JointVector q_ref_{};
+  JointVector qd_ref_{};
+  Pose target_;
+  Pose commanded_;
+  Pose reference_tcp_;     // forward kinematics of q_ref_
+  double speed_ = 0.0;     // current speed of the reference along its path
+  bool command_at_target_ = true;
+  bool initialised_ = false;
+  MotionStatus status_ = MotionStatus::Reached;
+  double blocked_for_ = 0.0;
+  double stalled_for_ = 0.0;
+  double best_residual_ = 0.0;
+  double residual_ = 0.0;
+};
+
+}  // namespace octamp::sim

@@ -1,0 +1,78 @@
+#include "sim/control/robot.hpp"
+
+#include <cmath>
+
+namespace octamp::sim {
+
+Robot::Robot(const Model& model, ControllerConfig arm, GripperConfig gripper)
+    : arm_(model, arm), gripper_(model, gripper) {}
+
+void Robot::step(World& world) {
+  world.stepBegin();
+  arm_.update(world);
+  gripper_.update(world);
+  world.stepEnd();
+  if (observer_) {
+    observer_(world);
+  }
+}
+
+void Robot::wait(World& world, double seconds) {
+  const int steps = static_cast<int>(std::lround(seconds / world.model().timestep()));
+  for (int i = 0; i < steps; ++i) {
+    step(world);
+  }
+}
+
+MotionResult Robot::moveTo(World& world, const Pose& world_T_tcp, double timeout) {
+  arm_.setTarget(world_T_tcp);
+  const double start = world.time();
+  while (world.time() - start < timeout) {
+    step(world);
+    const MotionStatus s = arm_.status();
+    if (s != MotionStatus::Moving) {
+      return {s, world.time() - start};
+    }
+  }
+  return {MotionStatus::Moving, world.time() - start};
+}
+
+int Robot::grasp(World& world, double timeout) {
+  gripper_.close();
+  const double start = world.time();
+  while (world.time() - start < timeout && !gripper_.settled(world)) {
+    step(world);
+  }
+  // the fingers stop on the object before the set point runs out; let the force build up
+  wait(world, 0.1);
+  return gripper_.graspedBody(world);
+}
+
+void Robot::release(World& world, double width, double timeout) {
+  if (width < 0.0) {
+    gripper_.open();
+  } else {
+    gripper_.openTo(width);
+  }
+  const double start = world.time();
+  while (world.time() - start < timeout && !gripper_.settled(world)) {
+    step(world);
+  }
+}
+
+void setArmConfiguration(World& world, const ArmLayout& layout, const JointVector& q,
+                         double finger_opening) {
+  mjData* d = world.rawMutable();
+  for (int i = 0; i < kArmJoints; ++i) {
+    d->qpos[layout.qpos[i]] = q[i];
+    d->qvel[layout.dof[i]] = 0.0;
+  }
+  for (int f = 0; f < 2; ++f) {
+    d->qpos[layout.finger_qpos[f]] = finger_opening;
+    d->qvel[layout.finger_dof[f]] = 0.0;
+    d->ctrl[layout.finger_actuator[f]] = finger_opening;
+  }
+  world.forward();
+}
+
+}  // namespace octamp::sim

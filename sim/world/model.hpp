@@ -1,0 +1,68 @@
+#pragma once
+// The immutable half of a simulation: a compiled MuJoCo model, shared read-only by every World.
+
+#include <memory>
+#include <string>
+#include <string_view>
+#include <filesystem>
+
+#include <mujoco/mujoco.h>
+
+namespace octamp::sim {
+
+/// Deleters so MuJoCo's C objects live in unique_ptr.
+struct MjModelDeleter {
+  void operator()(mjModel* m) const noexcept { mj_deleteModel(m); }
+};
+struct MjDataDeleter {
+  void operator()(mjData* d) const noexcept { mj_deleteData(d); }
+};
+using MjModelPtr = std::unique_ptr<mjModel, MjModelDeleter>;
+using MjDataPtr = std::unique_ptr<mjData, MjDataDeleter>;
+
+/// A compiled MJCF model. Move-only; const after loading, so one Model serves many Worlds.
+class Model {
+ public:
+  /// Compiles an MJCF (or URDF) file. @throws ModelLoadError with file, line and MuJoCo's message.
+  [[nodiscard]] static Model fromFile(const std::filesystem::path& path);
+  /// Compiles MJCF text; `name` labels it in error messages. Includes are not resolved.
+  [[nodiscard]] static Model fromXmlString(std::string_view xml, const std::string& name = "inline.xml");
+  /// Loads a scene by name from OCTAMP_DATA_DIR/models/scenes/<name>.xml (e.g. "stacking").
+  [[nodiscard]] static Model scene(const std::string& name);
+
+  Model(Model&&) noexcept = default;
+  Model& operator=(Model&&) noexcept = default;
+  Model(const Model&) = delete;
+  Model& operator=(const Model&) = delete;
+  ~Model() = default;
+
+  [[nodiscard]] const mjModel* raw() const noexcept { return model_.get(); }
+  /// Where the model came from, for messages.
+  [[nodiscard]] const std::string& source() const noexcept { return source_; }
+  [[nodiscard]] double timestep() const noexcept { return model_->opt.timestep; }
+
+  /// Id of a named element. @throws NameError naming the element and the model.
+  [[nodiscard]] int bodyId(std::string_view name) const;
+  [[nodiscard]] int jointId(std::string_view name) const;
+  [[nodiscard]] int geomId(std::string_view name) const;
+  [[nodiscard]] int siteId(std::string_view name) const;
+  [[nodiscard]] int actuatorId(std::string_view name) const;
+  /// Id or -1 when the model has no such element.
+  [[nodiscard]] int findId(mjtObj type, std::string_view name) const noexcept;
+  /// Name of an element, or "" when it has none.
+  [[nodiscard]] std::string name(mjtObj type, int id) const;
+  [[nodiscard]] std::string bodyName(int id) const { return name(mjOBJ_BODY, id); }
+
+ private:
+  Model(MjModelPtr model, std::string source) : model_(std::move(model)), source_(std::move(source)) {}
+  [[nodiscard]] int requireId(mjtObj type, std::string_view name, const char* kind) const;
+
+  MjModelPtr model_;
+  std::string source_;
+};
+
+/// Root holding models/ and scenarios/ (OCTAMP_DATA_DIR at build time, overridable by the
+/// environment variable of the same name).
+[[nodiscard]] std::filesystem::path dataDir();
+
+}  // namespace octamp::sim
