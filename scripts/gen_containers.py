@@ -2,8 +2,8 @@
 """Writes the collision geoms of octamp's hollow containers into models/objects/<name>_geoms.xml.
 
 MuJoCo collides a mesh by its convex hull, which would fill a cup, so each container is a ring of
-box walls (a regular 12-gon), a square bottom plate and, for the bottle, a ring of shoulder plates
-leaving a round mouth. Walls stop 3 mm above the body origin so an upright container stands on
+box walls (a regular 12-gon), a square bottom plate and, for the bottle, a ring of tilted plates
+forming a conical neck around a round mouth. Walls stop 3 mm above the body origin so an upright container stands on
 its bottom plate alone (4 contacts, not 50). The body frame is the centre of the bottom, +z out of
 the opening. MuJoCo refuses to include one file twice, so each named object gets its own file;
 a scene wraps it as <body name=..><freejoint/><include file=../objects/NAME_geoms.xml/></body>.
@@ -15,13 +15,14 @@ import os
 N_WALLS = 12
 FLOOR = 0.006   # bottom plate thickness
 LIFT = 0.003    # walls start this far above the body origin
+NECK = 0.030    # height of the bottle's conical neck
 
 
 def geoms(name, outer_r, wall, height, mouth_r, density, rgba):
     half_t = wall / 2.0
     r_mid = outer_r - half_t
     half_len = outer_r * math.tan(math.pi / N_WALLS)
-    top = height - (wall if mouth_r is not None else 0.0)
+    top = height - (NECK if mouth_r is not None else 0.0)
     hz = (top - LIFT) / 2.0
     # the plate's corners stay inside the outer wall; the gaps it leaves at the wall are
     # narrower than a water bead
@@ -40,22 +41,36 @@ def geoms(name, outer_r, wall, height, mouth_r, density, rgba):
                    f'pos="{r_mid * math.cos(a):.6f} {r_mid * math.sin(a):.6f} {LIFT + hz:.5f}" '
                    f'quat="{qw:.8f} 0 0 {qz:.8f}" density="{density}" rgba="{rgba}"/>')
     if mouth_r is not None:
-        r_c = (mouth_r + outer_r) / 2.0
-        half_r = (outer_r - mouth_r) / 2.0
+        # a short conical neck from the wall (inner radius at NECK below the top) to the mouth:
+        # tilted beyond about 100 degrees the neck slopes down to the lip and the water runs out
+        r0, z0n = outer_r - wall, height - NECK
+        r1, z1n = mouth_r, height
+        length = math.hypot(r1 - r0, z1n - z0n)
+        nr, nz = (z1n - z0n) / length, (r0 - r1) / length   # outward normal of the neck surface
+        psi = math.atan2(r1 - r0, z1n - z0n)                 # tilt of the plate about its tangent
+        rc = (r0 + r1) / 2.0 + half_t * nr
+        zc = (z0n + z1n) / 2.0 + half_t * nz
+        neck_len = rc * math.tan(math.pi / N_WALLS) + 0.001
         for i in range(N_WALLS):
             a = 2.0 * math.pi * i / N_WALLS
-            qw, qz = math.cos(a / 2.0), math.sin(a / 2.0)
-            out.append(f'<geom name="{name}_shoulder{i}" class="container_wall" type="box" size="{half_r:.5f} {half_len * r_c / outer_r + 0.001:.5f} {half_t:.5f}" '
-                       f'pos="{r_c * math.cos(a):.6f} {r_c * math.sin(a):.6f} {height - half_t:.5f}" '
-                       f'quat="{qw:.8f} 0 0 {qz:.8f}" density="{density}" rgba="{rgba}"/>')
+            qyaw = (math.cos(a / 2.0), 0.0, 0.0, math.sin(a / 2.0))
+            qtilt = (math.cos(psi / 2.0), 0.0, math.sin(psi / 2.0), 0.0)
+            w1, x1, y1, z1 = qyaw
+            w2, x2, y2, z2 = qtilt
+            q = (w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2, w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+                 w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2, w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2)
+            out.append(f'<geom name="{name}_neck{i}" class="container_wall" type="box" '
+                       f'size="{half_t:.5f} {neck_len:.5f} {length / 2.0:.5f}" '
+                       f'pos="{rc * math.cos(a):.6f} {rc * math.sin(a):.6f} {zc:.5f}" '
+                       f'quat="{q[0]:.8f} {q[1]:.8f} {q[2]:.8f} {q[3]:.8f}" density="{density}" rgba="{rgba}"/>')
     return out
 
 
 OBJECTS = [
     # name, outer radius, wall, height, mouth radius (None: open top), density, colour
-    ("bottle", 0.040, 0.005, 0.200, 0.020, 450, "0.55 0.8 0.6 0.6"),
-    ("whiteC", 0.035, 0.005, 0.090, None, 600, "0.95 0.95 0.92 1"),
-    ("redC", 0.035, 0.005, 0.090, None, 600, "0.85 0.12 0.1 1"),
+    ("bottle", 0.040, 0.005, 0.200, 0.030, 450, "0.55 0.8 0.6 0.6"),
+    ("whiteC", 0.037, 0.005, 0.090, None, 600, "0.95 0.95 0.92 1"),
+    ("redC", 0.037, 0.005, 0.090, None, 600, "0.85 0.12 0.1 1"),
 ]
 
 

@@ -1,5 +1,6 @@
 #include "sim/control/scripted.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -106,7 +107,10 @@ ScriptResult pickFromSide(World& world, Robot& robot, std::string_view object, d
   const Eigen::Vector3d grasp = pose.position + pose.orientation * Eigen::Vector3d(0.0, 0.0, height);
   robot.release(world);
   const Eigen::Vector3d pre = grasp - config.side_retreat * dir;
-  if (auto r = move(world, robot, {pre + Eigen::Vector3d(0, 0, 0.05), side}, "approach", config); !r.ok) return r;
+  // turn the hand sideways high above everything on the way, then come down beside the object
+  const double clear = std::max(world.worldBoundingBox(body).max().z(), robot.arm().tcpPose(world).position.z()) +
+                       config.approach_height;
+  if (auto r = move(world, robot, {Eigen::Vector3d(pre.x(), pre.y(), clear), side}, "approach", config); !r.ok) return r;
   if (auto r = move(world, robot, {pre, side}, "align", config); !r.ok) return r;
   if (auto r = move(world, robot, {grasp, side}, "enter", config); !r.ok) return r;
   if (robot.grasp(world) != body) {
