@@ -1,0 +1,45 @@
+#include "core/schema/schema_builder.hpp"
+
+#include <stdexcept>
+
+#include "core/schema/knowledge_base.hpp"
+
+namespace octamp::schema {
+
+Schema make_abstract_schema(const std::string& label, const std::string& target_object,
+                            const std::vector<Condition>& post_conditions) {
+  Schema s;
+  s.root.label = label;
+  s.root.object = target_object;
+  for (const auto& c : post_conditions) s.root.post_conditions.push_back(canonical_condition(c));
+  // printing validates the label and object against the notation, so bad names fail here
+  (void)print_schema(s);
+  return s;
+}
+
+Schema ground_schema(const Schema& abstract, const std::vector<demonstration::Segment>& segments,
+                     const GroundingOptions& options) {
+  if (!abstract.root.children.empty())
+    throw std::invalid_argument("ground_schema: '" + abstract.label() + "' is already grounded");
+  if (segments.empty()) throw std::invalid_argument("ground_schema: no segments for '" + abstract.label() + "'");
+  Schema s = abstract;
+  s.root.children.reserve(segments.size());
+  for (std::size_t j = 0; j < segments.size(); ++j) {
+    const auto& seg = segments[j];
+    Behaviour leaf;
+    leaf.label = abstract.label() + "_s" + std::to_string(j + 1);
+    leaf.object = abstract.root.object;
+    // s1 is released by TRUE, sj by s(j-1).done: the demonstrated order becomes the executed one
+    if (j > 0) leaf.releasers.push_back(s.root.children.back().done_condition());
+    leaf.post_conditions.push_back(leaf.done_condition());
+    if (j + 1 == segments.size())
+      leaf.post_conditions.insert(leaf.post_conditions.end(), abstract.root.post_conditions.begin(),
+                                  abstract.root.post_conditions.end());
+    leaf.primitive = motion::MotionPrimitive::fit(seg.times, seg.poses, options.fit);
+    leaf.gripper_at_end = seg.gripper_at_end;
+    s.root.children.push_back(std::move(leaf));
+  }
+  return s;
+}
+
+}  // namespace octamp::schema

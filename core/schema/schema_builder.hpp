@@ -1,0 +1,36 @@
+#pragma once
+// From an action context to a schema (paper Sec. III-B, Fig. 2): first an abstract schema whose
+// root has a TRUE pre-condition and the planner's post-condition; after a demonstration, one
+// leaf per segment s1(Obj)…sJ(Obj) chained by sj.done, sJ also setting the schema's
+// post-condition, each leaf owning the primitive fitted to its segment.
+
+#include <string>
+#include <vector>
+
+#include "core/demonstration/segmenter.hpp"
+#include "core/motion/primitive.hpp"
+#include "core/schema/behaviour.hpp"
+
+namespace octamp::schema {
+
+/// @param label the schema's label m (e.g. schema_label(key)); a knowledge-base name.
+/// @param target_object the object the planner names as the action's target.
+/// @param post_conditions what the planner expects to hold afterwards (canonicalised here).
+/// @throws std::invalid_argument on names or conditions the notation cannot hold.
+[[nodiscard]] Schema make_abstract_schema(const std::string& label, const std::string& target_object,
+                                          const std::vector<Condition>& post_conditions);
+
+/// Options of ground_schema().
+struct GroundingOptions {
+  motion::PrimitiveFitOptions fit;
+};
+
+/// Attaches the demonstrated segments as the leaves of `abstract`'s root. The abstract schema
+/// has a single behaviour for its single target object, so every segment goes to that node —
+/// the most emphasised one for Obj = target — and the schema stays one level deep.
+/// Leaf j is labelled "<root>_s<j>" so that labels stay unique across a knowledge base.
+/// @throws std::invalid_argument if `abstract` already has children or `segments` is empty.
+[[nodiscard]] Schema ground_schema(const Schema& abstract, const std::vector<demonstration::Segment>& segments,
+                                   const GroundingOptions& options = {});
+
+}  // namespace octamp::schema
