@@ -53,7 +53,6 @@ Image compose_contact_sheet(const std::vector<SheetFrame>& frames, const Contact
     const int band_width = std::min(g.width, renderer.max_width());
     CaptionStyle title_style = layout.caption_style;
     title_style.background = layout.background;
-    title_style.big_font = true;
     const int band_height = std::min(g.title_height, renderer.max_height());
     sheet.paste(renderer.render_caption(layout.title, band_width, band_height, title_style), (g.width - band_width) / 2,
                 0);

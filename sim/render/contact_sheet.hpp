@@ -22,7 +22,7 @@ struct ContactSheetLayout {
   int spacing = 8;               ///< gap between tiles and around the sheet
   int caption_height = 0;        ///< band under each tile; 0 fits one line of text
   bool number_captions = true;   ///< prefix "1  ", "2  ", ... so the order reads without arrows
-  std::string title{};           ///< band across the top when not empty
+  std::string title{};           ///< band across the top when not empty, in the caption font
   Rgb background{255, 255, 255};
   CaptionStyle caption_style{};
 };

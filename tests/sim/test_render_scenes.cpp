@@ -1,0 +1,101 @@
+// The project's scenes (models/scenes) render headless from their front, side and top cameras,
+// and what each camera shows is where the objects are.
+
+#include <gtest/gtest.h>
+
+#include "render_test_util.hpp"
+#include "sim/render/offscreen_renderer.hpp"
+
+namespace octamp::sim {
+namespace {
+
+using namespace octamp::sim::testing;
+
+class RenderScenesTest : public ::testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override {
+    model = load_model_file(std::string(OCTAMP_SOURCE_DIR) + "/models/scenes/" + GetParam() + ".xml");
+    ASSERT_NE(model, nullptr);
+    data = make_forward_data(*model);
+    for (int i = 0; i < 50; ++i) mj_step(model.get(), data.get());  // let objects settle
+    renderer = std::make_unique<OffscreenRenderer>(*model);
+  }
+
+  // Body whose geom is seen where the point projects in `camera`, or -1.
+  int body_seen(const GeomIdImage& ids, const char* camera, std::array<double, 3> point) const {
+    const int cam = mj_name2id(model.get(), mjOBJ_CAMERA, camera);
+    const Pixel p = project(*model, *data, cam, point, ids.width, ids.height);
+    EXPECT_TRUE(p.in_front);
+    if (p.x < 0 || p.y < 0 || p.x >= ids.width || p.y >= ids.height) return -1;
+    const int geom = ids.at(static_cast<int>(p.x), static_cast<int>(p.y));
+    return geom < 0 ? -1 : model->geom_bodyid[geom];
+  }
+
+  std::array<double, 3> centre_of_mass(const char* body) const {
+    const int id = mj_name2id(model.get(), mjOBJ_BODY, body);
+    EXPECT_GE(id, 0) << body;
+    return {data->xipos[3 * id], data->xipos[3 * id + 1], data->xipos[3 * id + 2]};
+  }
+
+  std::vector<std::string> objects() const {
+    return GetParam() == "stacking" ? std::vector<std::string>{"whiteB", "blueB", "greenB"}
+                                    : std::vector<std::string>{"bottle", "redC", "whiteC"};
+  }
+
+  ModelPtr model;
+  DataPtr data;
+  std::unique_ptr<OffscreenRenderer> renderer;
+};
+
+TEST_P(RenderScenesTest, EveryCameraShowsEveryObjectWhereItIs) {
+  for (const char* camera : {"front", "side", "top"}) {
+    const GeomIdImage ids = renderer->render_geom_ids(*data, NamedCamera{camera}, 640, 480);
+    for (const std::string& object : objects()) {
+      // by design the red cup stands upside down on the bottle and hides it from above
+      if (object == "bottle" && std::string(camera) == "top") continue;
+      EXPECT_EQ(body_seen(ids, camera, centre_of_mass(object.c_str())), mj_name2id(model.get(), mjOBJ_BODY, object.c_str()))
+          << object << " from " << camera;
+    }
+  }
+}
+
+TEST_P(RenderScenesTest, TopViewShowsTheThreeTableParts) {
+  const GeomIdImage ids = renderer->render_geom_ids(*data, NamedCamera{"top"}, 640, 480);
+  for (const char* part : {"tablel", "tablem", "tabler"}) {
+    auto p = centre_of_mass(part);
+    p[0] -= 0.11;  // beside the object standing in the middle of the part, still on the part
+    p[2] += 0.02;  // the top surface
+    EXPECT_EQ(body_seen(ids, "top", p), mj_name2id(model.get(), mjOBJ_BODY, part)) << part;
+  }
+}
+
+TEST_P(RenderScenesTest, ColourFramesAreLitAndShowTheObjects) {
+  for (const char* camera : {"front", "side", "top"}) {
+    // looking straight down, the scene's two lights already light the table fully; the
+    // camera-mounted headlight on top of them blows it out to white (docs/rendering.md)
+    const float headlight = std::string(camera) == "top" ? 0.0F : 1.0F;
+    const Image image = renderer->render(*data, NamedCamera{camera}, {.headlight_scale = headlight});
+    // neither black nor blown out: the table region has mid-range brightness
+    const int cam = mj_name2id(model.get(), mjOBJ_CAMERA, camera);
+    const Pixel p = project(*model, *data, cam, centre_of_mass("tablem"), 640, 480);
+    const Rgb table = image.at(static_cast<int>(p.x), static_cast<int>(p.y) + 10);
+    const int brightness = table.r + table.g + table.b;
+    EXPECT_GT(brightness, 150) << camera;
+    EXPECT_LT(brightness, 3 * 254) << camera << " table is saturated white";
+  }
+  if (GetParam() == "stacking") {
+    const Image front = renderer->render(*data, NamedCamera{"front"});
+    const int cam = mj_name2id(model.get(), mjOBJ_CAMERA, "front");
+    const Pixel blue = project(*model, *data, cam, centre_of_mass("blueB"), 640, 480);
+    const Pixel green = project(*model, *data, cam, centre_of_mass("greenB"), 640, 480);
+    EXPECT_EQ(hue_of(front.at(static_cast<int>(blue.x), static_cast<int>(blue.y))), Hue::blue);
+    const Rgb g = front.at(static_cast<int>(green.x), static_cast<int>(green.y));
+    EXPECT_GT(g.g, g.r + 30) << "greenB must look green";
+    EXPECT_GT(g.g, g.b + 30) << "greenB must look green";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, RenderScenesTest, ::testing::Values("stacking", "pouring"));
+
+}  // namespace
+}  // namespace octamp::sim
