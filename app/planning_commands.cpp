@@ -74,7 +74,7 @@ struct SearchOptions {
   void add_to(CLI::App* cmd) {
     cmd->add_option("--search", search, "astar (optimal, default), gbfs (greedy best-first, satisficing) or bfs (breadth-first, optimal for unit cost)")
         ->check(CLI::IsMember({"astar", "gbfs", "bfs"}));
-    cmd->add_option("--heuristic", heuristic, "lmcut (default for astar), hmax, ff (default for gbfs) or blind")
+    cmd->add_option("--heuristic", heuristic, "hmax (default for astar), lmcut, ff (default for gbfs) or blind")
         ->check(CLI::IsMember({"lmcut", "hmax", "ff", "blind"}));
     cmd->add_option("--max-expansions", max_expansions, "stop with 'limit reached' after N expansions (0: no limit)");
     cmd->add_option("--time-limit", time_limit, "stop with 'limit reached' after S seconds of search (0: no limit)");
@@ -83,7 +83,7 @@ struct SearchOptions {
     planning::SearchConfig c;
     c.algorithm = planning::algorithm_from_string(search);
     c.heuristic = heuristic.empty() ? (c.algorithm == planning::SearchAlgorithm::Gbfs ? planning::HeuristicKind::FF
-                                                                                       : planning::HeuristicKind::LmCut)
+                                                                                       : planning::HeuristicKind::HMax)
                                     : planning::heuristic_from_string(heuristic);
     if (max_expansions > 0) c.limits.max_expansions = max_expansions;
     if (time_limit > 0) c.limits.max_seconds = time_limit;

@@ -1,60 +1,72 @@
 #include "core/pddl/lexer.hpp"
 
-#include <cctype>
+#include <array>
 
 #include "core/pddl/pddl_error.hpp"
 
 namespace octamp::pddl {
 
 namespace {
-bool is_symbol_char(char c) {
-  const auto u = static_cast<unsigned char>(c);
-  return std::isalnum(u) || c == '-' || c == '_' || c == '?' || c == ':' || c == '=' || c == '.';
+
+// ASCII class table: PDDL is ASCII, and a table avoids locale-aware <cctype> calls per byte.
+enum CharClass : unsigned char { kOther, kSpace, kSymbol };
+constexpr std::array<unsigned char, 256> make_classes() {
+  std::array<unsigned char, 256> t{};
+  for (int c = 'a'; c <= 'z'; ++c) t[static_cast<std::size_t>(c)] = kSymbol;
+  for (int c = 'A'; c <= 'Z'; ++c) t[static_cast<std::size_t>(c)] = kSymbol;
+  for (int c = '0'; c <= '9'; ++c) t[static_cast<std::size_t>(c)] = kSymbol;
+  for (char c : {'-', '_', '?', ':', '=', '.'}) t[static_cast<unsigned char>(c)] = kSymbol;
+  for (char c : {' ', '\t', '\r', '\f', '\v'}) t[static_cast<unsigned char>(c)] = kSpace;
+  return t;
 }
+constexpr auto kClasses = make_classes();
+
+CharClass class_of(char c) { return static_cast<CharClass>(kClasses[static_cast<unsigned char>(c)]); }
+
 }  // namespace
 
 std::vector<Token> tokenize(std::string_view text, const std::string& file) {
   std::vector<Token> out;
+  out.reserve(text.size() / 4);
   int line = 1;
-  int column = 1;
+  std::size_t line_start = 0;  // offset of the current line, for columns
   std::size_t i = 0;
-  auto advance = [&](std::size_t n) {
-    for (std::size_t k = 0; k < n; ++k, ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        column = 1;
-      } else {
-        ++column;
-      }
-    }
-  };
-  while (i < text.size()) {
+  const std::size_t n = text.size();
+  auto column = [&](std::size_t at) { return static_cast<int>(at - line_start) + 1; };
+  while (i < n) {
     const char c = text[i];
-    if (c == ';') {
-      while (i < text.size() && text[i] != '\n') advance(1);
+    if (c == '\n') {
+      ++line;
+      line_start = ++i;
       continue;
     }
-    if (std::isspace(static_cast<unsigned char>(c))) {
-      advance(1);
+    if (c == ';') {
+      while (i < n && text[i] != '\n') ++i;
+      continue;
+    }
+    const CharClass k = class_of(c);
+    if (k == kSpace) {
+      ++i;
       continue;
     }
     if (c == '(' || c == ')') {
-      out.push_back({c == '(' ? Token::Kind::LParen : Token::Kind::RParen, std::string(1, c), line, column});
-      advance(1);
+      out.push_back({c == '(' ? Token::Kind::LParen : Token::Kind::RParen, {}, line, column(i)});
+      ++i;
       continue;
     }
-    if (is_symbol_char(c)) {
-      Token t{Token::Kind::Symbol, {}, line, column};
-      while (i < text.size() && is_symbol_char(text[i])) {
-        t.text.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(text[i]))));
-        advance(1);
-      }
+    if (k == kSymbol) {
+      std::size_t j = i;
+      while (j < n && class_of(text[j]) == kSymbol) ++j;
+      Token t{Token::Kind::Symbol, std::string(text.substr(i, j - i)), line, column(i)};
+      for (char& ch : t.text)
+        if (ch >= 'A' && ch <= 'Z') ch = static_cast<char>(ch - 'A' + 'a');
       out.push_back(std::move(t));
+      i = j;
       continue;
     }
-    throw PddlError({file, line, column}, std::string("unexpected character '") + c + "'");
+    throw PddlError({file, line, column(i)}, std::string("unexpected character '") + c + "'");
   }
-  out.push_back({Token::Kind::End, "end of file", line, column});
+  out.push_back({Token::Kind::End, "end of file", line, column(i)});
   return out;
 }
 

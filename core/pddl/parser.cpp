@@ -18,7 +18,8 @@ const std::set<std::string> kSupportedRequirements = {":strips", ":typing", ":ne
 /// Token cursor with the expectations that produce located messages.
 class Cursor {
  public:
-  Cursor(std::vector<Token> tokens, std::string file) : tokens_(std::move(tokens)), file_(std::move(file)) {}
+  Cursor(std::vector<Token> tokens, const std::string& file)
+      : tokens_(std::move(tokens)), file_(std::make_shared<const std::string>(file)) {}
 
   [[nodiscard]] const Token& peek(std::size_t ahead = 0) const {
     return tokens_[std::min(pos_ + ahead, tokens_.size() - 1)];
@@ -30,21 +31,24 @@ class Cursor {
   }
   [[nodiscard]] SourceLocation here() const { return at(peek()); }
   [[nodiscard]] SourceLocation at(const Token& t) const { return {file_, t.line, t.column}; }
-  [[nodiscard]] const std::string& file() const { return file_; }
+  [[nodiscard]] const std::string& file() const { return *file_; }
 
   [[noreturn]] void fail(const Token& t, const std::string& expected) const {
     throw PddlError(at(t), "expected " + expected + ", found " + describe(t));
   }
-  void expect_lparen(const std::string& what) {
-    if (peek().kind != Token::Kind::LParen) fail(peek(), "'(' to open " + what);
+  void expect_lparen(const char* what) { expect_lparen(std::string_view(what)); }
+  void expect_lparen(std::string_view what) {
+    if (peek().kind != Token::Kind::LParen) fail(peek(), "'(' to open " + std::string(what));
     next();
   }
-  void expect_rparen(const std::string& what) {
-    if (peek().kind != Token::Kind::RParen) fail(peek(), "')' to close " + what);
+  void expect_rparen(const char* what) { expect_rparen(std::string_view(what)); }
+  void expect_rparen(std::string_view what) {
+    if (peek().kind != Token::Kind::RParen) fail(peek(), "')' to close " + std::string(what));
     next();
   }
-  const Token& expect_symbol(const std::string& what) {
-    if (peek().kind != Token::Kind::Symbol) fail(peek(), what);
+  /// `expected` + `context` is only assembled when the expectation fails.
+  const Token& expect_symbol(const char* expected, const std::string& context = {}) {
+    if (peek().kind != Token::Kind::Symbol) fail(peek(), expected + context);
     return next();
   }
   void expect_keyword(const std::string& kw) {
@@ -55,7 +59,6 @@ class Cursor {
   [[nodiscard]] bool at_symbol(const std::string& s) const {
     return peek().kind == Token::Kind::Symbol && peek().text == s;
   }
-  /// Skips a balanced expression (used nowhere for semantics, only to report the next error).
   static std::string describe(const Token& t) {
     switch (t.kind) {
       case Token::Kind::LParen: return "'('";
@@ -68,7 +71,7 @@ class Cursor {
 
  private:
   std::vector<Token> tokens_;
-  std::string file_;
+  std::shared_ptr<const std::string> file_;
   std::size_t pos_ = 0;
 };
 
@@ -102,7 +105,7 @@ std::vector<TypedName> parse_typed_list(Cursor& c, bool variables, const std::st
 /// Parses "(pred arg...)" (after '(' was consumed? no: from '(') into an Atom; no checks.
 Atom parse_atom(Cursor& c, const std::string& what) {
   c.expect_lparen(what);
-  const Token& head = c.expect_symbol("a predicate name in " + what);
+  const Token& head = c.expect_symbol("a predicate name in ", what);
   if (is_variable(head.text) || is_keyword(head.text)) c.fail(head, "a predicate name in " + what);
   Atom a{head.text, {}, c.at(head)};
   while (!c.at_rparen()) {
@@ -309,14 +312,16 @@ ActionSchema parse_action(Cursor& c, const Domain& d, const SourceLocation& wher
     return it == table.end() ? nullptr : &it->second;
   };
   Checker check(d, c.file());
+  const std::string in_pre = "the precondition of '" + a.name + "'";
+  const std::string in_eff = "the effect of '" + a.name + "'";
   for (const auto& l : a.precondition) {
     if (l.negated && !l.atom.is_equality() && !has_requirement(d.requirements, ":negative-preconditions"))
       throw PddlError(l.atom.where, "negative precondition in '" + a.name +
                                         "' but the domain does not declare :negative-preconditions");
-    check.check_atom(l.atom, type_of, "the precondition of '" + a.name + "'");
+    check.check_atom(l.atom, type_of, in_pre);
   }
-  for (const auto& e : a.add) check.check_atom(e, type_of, "the effect of '" + a.name + "'");
-  for (const auto& e : a.del) check.check_atom(e, type_of, "the effect of '" + a.name + "'");
+  for (const auto& e : a.add) check.check_atom(e, type_of, in_eff);
+  for (const auto& e : a.del) check.check_atom(e, type_of, in_eff);
   return a;
 }
 

@@ -52,17 +52,24 @@ class Grounder {
         throw std::invalid_argument("predicate '" + pr.name + "' has too many arguments to ground over " +
                                     std::to_string(p.objects.size()) + " objects");
     }
+    for (const auto& a : d.actions) {
+      long double range = static_cast<long double>(std::max<std::size_t>(1, d.actions.size()));
+      for (std::size_t k = 0; k < a.params.size(); ++k) range *= static_cast<long double>(num_objects_);
+      if (range > 1.8e19L)
+        throw std::invalid_argument("action '" + a.name + "' has too many parameters to ground over " +
+                                    std::to_string(p.objects.size()) + " objects");
+    }
     for (const auto& a : p.init) init_.insert(key_of_ground(a));
   }
 
   GroundTask run() {
     compile_actions();
-    std::unordered_set<AtomKey> reached;
+    std::unordered_set<AtomKey> reached(4 * init_.size() + 64);
     for (AtomKey k : init_)
       if (fluent_[predicate_of(k)]) reached.insert(k);
 
     // Relaxed reachability fixpoint; each round enumerates bindings against the facts reached so far.
-    std::set<std::pair<std::size_t, std::vector<int>>> found;
+    std::unordered_set<AtomKey> found(256);
     std::vector<std::pair<std::size_t, std::vector<int>>> order;  // deterministic action order
     bool changed = true;
     while (changed) {
@@ -70,7 +77,7 @@ class Grounder {
       for (std::size_t ai = 0; ai < actions_.size(); ++ai) {
         std::vector<int> binding(actions_[ai].schema->params.size(), -1);
         enumerate(actions_[ai], 0, binding, reached, [&](const std::vector<int>& b) {
-          if (!found.emplace(ai, b).second) return;
+          if (!found.insert(binding_key(ai, b)).second) return;
           order.emplace_back(ai, b);
           for (const auto& e : actions_[ai].add)
             if (reached.insert(key_of(e, b)).second) changed = true;
@@ -195,10 +202,17 @@ class Grounder {
   }
 
   [[nodiscard]] AtomKey key_of(const CompiledLiteral& l, const std::vector<int>& binding) const {
-    std::vector<int> objs;
-    objs.reserve(l.args.size());
-    for (Arg a : l.args) objs.push_back(a >= 0 ? binding[static_cast<std::size_t>(a)] : -1 - a);
-    return encode(l.predicate, objs);
+    AtomKey k = 0;
+    for (Arg a : l.args)
+      k = k * num_objects_ + static_cast<AtomKey>(a >= 0 ? binding[static_cast<std::size_t>(a)] : -1 - a);
+    return k * d_.predicates.size() + static_cast<AtomKey>(l.predicate);
+  }
+
+  /// A binding of action `ai` as one number (parameters in base N, action as lowest digit).
+  [[nodiscard]] AtomKey binding_key(std::size_t ai, const std::vector<int>& b) const {
+    AtomKey k = 0;
+    for (int o : b) k = k * num_objects_ + static_cast<AtomKey>(o);
+    return k * actions_.size() + ai;
   }
 
   CompiledLiteral compile(const pddl::Atom& atom, bool negated, const pddl::ActionSchema& a) const {
@@ -214,14 +228,17 @@ class Grounder {
   }
 
   void compile_actions() {
+    std::unordered_map<std::string, std::vector<int>> objects_of_type;  // each type resolved once
     for (const auto& a : d_.actions) {
       CompiledAction ca;
       ca.schema = &a;
       for (const auto& prm : a.params) {
-        std::vector<int> objs;
-        for (std::size_t o = 0; o < p_.objects.size(); ++o)
-          if (d_.is_subtype(p_.objects[o].type, prm.type)) objs.push_back(static_cast<int>(o));
-        ca.candidates.push_back(std::move(objs));
+        auto [it, fresh] = objects_of_type.try_emplace(prm.type);
+        if (fresh) {
+          for (std::size_t o = 0; o < p_.objects.size(); ++o)
+            if (d_.is_subtype(p_.objects[o].type, prm.type)) it->second.push_back(static_cast<int>(o));
+        }
+        ca.candidates.push_back(it->second);
       }
       ca.checks.resize(a.params.size() + 1);
       for (const auto& lit : a.precondition) {

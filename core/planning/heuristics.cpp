@@ -1,7 +1,7 @@
 #include "core/planning/heuristics.hpp"
 
 #include <algorithm>
-#include <queue>
+#include <bit>
 #include <stdexcept>
 
 namespace octamp::planning {
@@ -69,52 +69,56 @@ struct RelaxedTask {
 
 /// Shared Dijkstra-style exploration of the relaxation: fact costs under max or sum
 /// aggregation, with per-op bookkeeping reused by LM-cut (precondition choice) and FF
-/// (best supporters).
+/// (best supporters). Costs are small non-negative integers, so a bucket queue replaces the
+/// binary heap; all buffers are reused across calls, so an evaluation does not allocate.
 class RelaxedExploration {
  public:
   enum class Aggregation { Max, Sum };
 
   explicit RelaxedExploration(const RelaxedTask& rt)
       : rt_(rt), fact_cost_(static_cast<std::size_t>(rt.num_facts)), supporter_(fact_cost_.size()),
-        unsat_(rt.ops.size()), op_value_(rt.ops.size()), op_pcf_(rt.ops.size()) {}
+        unsat_(rt.ops.size()), op_value_(rt.ops.size()), op_pcf_(rt.ops.size()) {
+    for (const auto& op : rt.ops) pre_count_.push_back(static_cast<int>(op.pre.size()));
+  }
 
   /// Runs the exploration from packed state `s` under the given op costs.
   void run(const std::uint64_t* s, int num_task_facts, const std::vector<int>& op_cost, Aggregation agg) {
     std::fill(fact_cost_.begin(), fact_cost_.end(), kInf);
     std::fill(supporter_.begin(), supporter_.end(), -1);
-    for (std::size_t i = 0; i < rt_.ops.size(); ++i) {
-      unsat_[i] = static_cast<int>(rt_.ops[i].pre.size());
-      op_value_[i] = 0;
-      op_pcf_[i] = -1;
-    }
-    queue_ = {};
+    std::copy(pre_count_.begin(), pre_count_.end(), unsat_.begin());
+    std::fill(op_value_.begin(), op_value_.end(), 0);
+    std::fill(op_pcf_.begin(), op_pcf_.end(), -1);
+    for (auto& b : buckets_) b.clear();
     auto reach = [&](int f, int c, int by) {
       if (c < fact_cost_[static_cast<std::size_t>(f)]) {
         fact_cost_[static_cast<std::size_t>(f)] = c;
         supporter_[static_cast<std::size_t>(f)] = by;
-        queue_.emplace(c, f);
+        if (static_cast<std::size_t>(c) >= buckets_.size()) buckets_.resize(static_cast<std::size_t>(c) + 1);
+        buckets_[static_cast<std::size_t>(c)].push_back(f);
       }
     };
-    for (int f = 0; f < num_task_facts; ++f)
-      if (StateLayout::test(s, f)) reach(f, 0, -1);
+    for (int w = 0; w * 64 < num_task_facts; ++w) {
+      for (std::uint64_t bits = s[w]; bits; bits &= bits - 1) reach(w * 64 + std::countr_zero(bits), 0, -1);
+    }
     reach(rt_.true_fact, 0, -1);
-    while (!queue_.empty()) {
-      const auto [c, f] = queue_.top();
-      queue_.pop();
-      if (c > fact_cost_[static_cast<std::size_t>(f)]) continue;
-      for (int o : rt_.pre_of[static_cast<std::size_t>(f)]) {
-        auto& v = op_value_[static_cast<std::size_t>(o)];
-        if (agg == Aggregation::Max) {
-          if (op_pcf_[static_cast<std::size_t>(o)] < 0 || c >= v) {
-            v = c;
+    for (std::size_t c = 0; c < buckets_.size(); ++c) {
+      // buckets_ may grow while bucket c is processed; index, do not iterate
+      for (std::size_t k = 0; k < buckets_[c].size(); ++k) {
+        const int f = buckets_[c][k];
+        if (static_cast<int>(c) > fact_cost_[static_cast<std::size_t>(f)]) continue;
+        const int cost = static_cast<int>(c);
+        for (int o : rt_.pre_of[static_cast<std::size_t>(f)]) {
+          auto& v = op_value_[static_cast<std::size_t>(o)];
+          if (agg == Aggregation::Max) {
+            v = cost;  // facts arrive in cost order: the last precondition reached is the max
             op_pcf_[static_cast<std::size_t>(o)] = f;
+          } else {
+            v += cost;
           }
-        } else {
-          v += c;
-        }
-        if (--unsat_[static_cast<std::size_t>(o)] == 0) {
-          const int total = v + op_cost[static_cast<std::size_t>(o)];
-          for (int e : rt_.ops[static_cast<std::size_t>(o)].add) reach(e, total, o);
+          if (--unsat_[static_cast<std::size_t>(o)] == 0) {
+            const int total = v + op_cost[static_cast<std::size_t>(o)];
+            for (int e : rt_.ops[static_cast<std::size_t>(o)].add) reach(e, total, o);
+          }
         }
       }
     }
@@ -131,10 +135,10 @@ class RelaxedExploration {
   std::vector<int> fact_cost_;
   std::vector<int> supporter_;
   std::vector<int> unsat_;
+  std::vector<int> pre_count_;
   std::vector<int> op_value_;
   std::vector<int> op_pcf_;
-  using Entry = std::pair<int, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue_;
+  std::vector<std::vector<int>> buckets_;
 };
 
 class BlindHeuristic final : public Heuristic {
@@ -165,11 +169,15 @@ class HMaxHeuristic final : public Heuristic {
   std::vector<int> cost_;
 };
 
+/// LM-cut with incremental h^max: after each cut only costs decrease, so h^max values are
+/// lowered by propagating from the cut's effects instead of being recomputed from scratch
+/// (the same idea as Fast Downward's implementation, written for octamp's relaxed task).
 class LmCutHeuristic final : public Heuristic {
  public:
   explicit LmCutHeuristic(const GroundTask& t)
-      : t_(t), rt_(t), ex_(rt_), in_zone_(static_cast<std::size_t>(rt_.num_facts)),
-        in_v0_(static_cast<std::size_t>(rt_.num_facts)) {
+      : t_(t), rt_(t), ex_(rt_), h_(static_cast<std::size_t>(rt_.num_facts)), maxpre_(rt_.ops.size()),
+        pcf_(rt_.ops.size()), in_zone_(static_cast<std::size_t>(rt_.num_facts)),
+        in_v0_(static_cast<std::size_t>(rt_.num_facts)), in_cut_(rt_.ops.size()) {
     for (const auto& op : rt_.ops) base_cost_.push_back(op.cost);
   }
 
@@ -177,20 +185,33 @@ class LmCutHeuristic final : public Heuristic {
     cost_ = base_cost_;
     ex_.run(s, t_.num_facts(), cost_, RelaxedExploration::Aggregation::Max);
     if (ex_.cost(rt_.goal_fact) == kInf) return kInf;
+    for (int f = 0; f < rt_.num_facts; ++f) h_[static_cast<std::size_t>(f)] = ex_.cost(f);
+    for (int o = 0; o < static_cast<int>(rt_.ops.size()); ++o) {
+      reached_op(o) = ex_.op_reached(o);
+      if (reached_op(o)) {
+        pcf_[static_cast<std::size_t>(o)] = ex_.pcf(o);
+        maxpre_[static_cast<std::size_t>(o)] = h_[static_cast<std::size_t>(ex_.pcf(o))];
+      }
+    }
     int h = 0;
-    while (ex_.cost(rt_.goal_fact) != 0) {
+    while (h_[static_cast<std::size_t>(rt_.goal_fact)] != 0) {
       mark_goal_zone();
       const int m = find_cut(s);
       if (m <= 0 || cut_.empty()) break;  // cannot happen for a consistent justification graph
       h += m;
       for (int o : cut_) cost_[static_cast<std::size_t>(o)] -= m;
-      ex_.run(s, t_.num_facts(), cost_, RelaxedExploration::Aggregation::Max);
+      lower_hmax();
     }
     return h;
   }
   [[nodiscard]] bool admissible() const override { return true; }
 
  private:
+  std::vector<char>::reference reached_op(int o) {
+    if (reached_.size() != rt_.ops.size()) reached_.assign(rt_.ops.size(), 0);
+    return reached_[static_cast<std::size_t>(o)];
+  }
+
   // Facts from which the goal is reached over zero-cost justification-graph edges.
   void mark_goal_zone() {
     std::fill(in_zone_.begin(), in_zone_.end(), false);
@@ -200,8 +221,8 @@ class LmCutHeuristic final : public Heuristic {
       const int f = stack_.back();
       stack_.pop_back();
       for (int o : rt_.achievers[static_cast<std::size_t>(f)]) {
-        if (!ex_.op_reached(o) || cost_[static_cast<std::size_t>(o)] != 0) continue;
-        const int p = ex_.pcf(o);
+        if (!reached_[static_cast<std::size_t>(o)] || cost_[static_cast<std::size_t>(o)] != 0) continue;
+        const int p = pcf_[static_cast<std::size_t>(o)];
         if (!in_zone_[static_cast<std::size_t>(p)]) {
           in_zone_[static_cast<std::size_t>(p)] = true;
           stack_.push_back(p);
@@ -214,6 +235,7 @@ class LmCutHeuristic final : public Heuristic {
   // the ops that cross into it form the cut. Returns the cut's minimum cost.
   int find_cut(const std::uint64_t* s) {
     std::fill(in_v0_.begin(), in_v0_.end(), false);
+    for (int o : cut_) in_cut_[static_cast<std::size_t>(o)] = false;
     cut_.clear();
     stack_.clear();
     auto visit = [&](int f) {
@@ -222,21 +244,22 @@ class LmCutHeuristic final : public Heuristic {
         stack_.push_back(f);
       }
     };
-    for (int f = 0; f < t_.num_facts(); ++f)
-      if (StateLayout::test(s, f)) visit(f);
+    for (int w = 0; w * 64 < t_.num_facts(); ++w)
+      for (std::uint64_t bits = s[w]; bits; bits &= bits - 1) visit(w * 64 + std::countr_zero(bits));
     visit(rt_.true_fact);
     int m = kInf;
     while (!stack_.empty()) {
       const int f = stack_.back();
       stack_.pop_back();
       for (int o : rt_.pre_of[static_cast<std::size_t>(f)]) {
-        if (!ex_.op_reached(o) || ex_.pcf(o) != f) continue;
+        if (!reached_[static_cast<std::size_t>(o)] || pcf_[static_cast<std::size_t>(o)] != f) continue;
         bool crosses = false;
         for (int e : rt_.ops[static_cast<std::size_t>(o)].add) {
           if (in_zone_[static_cast<std::size_t>(e)]) crosses = true;
           else visit(e);
         }
-        if (crosses && std::find(cut_.begin(), cut_.end(), o) == cut_.end()) {
+        if (crosses && !in_cut_[static_cast<std::size_t>(o)]) {
+          in_cut_[static_cast<std::size_t>(o)] = true;
           cut_.push_back(o);
           m = std::min(m, cost_[static_cast<std::size_t>(o)]);
         }
@@ -245,13 +268,57 @@ class LmCutHeuristic final : public Heuristic {
     return m == kInf ? 0 : m;
   }
 
+  // Costs only went down, so h^max only goes down: propagate decreases from the cut.
+  void lower_hmax() {
+    stack_.clear();
+    auto offer = [&](int o) {
+      const int v = maxpre_[static_cast<std::size_t>(o)] + cost_[static_cast<std::size_t>(o)];
+      for (int e : rt_.ops[static_cast<std::size_t>(o)].add) {
+        if (v < h_[static_cast<std::size_t>(e)]) {
+          h_[static_cast<std::size_t>(e)] = v;
+          stack_.push_back(e);
+        }
+      }
+    };
+    for (int o : cut_) offer(o);
+    while (!stack_.empty()) {
+      const int f = stack_.back();
+      stack_.pop_back();
+      for (int o : rt_.pre_of[static_cast<std::size_t>(f)]) {
+        if (!reached_[static_cast<std::size_t>(o)]) continue;
+        if (pcf_[static_cast<std::size_t>(o)] != f && h_[static_cast<std::size_t>(f)] >= maxpre_[static_cast<std::size_t>(o)])
+          continue;  // f was not the maximum and still is not above it: nothing changes
+        int best = -1, value = -1;
+        for (int p : rt_.ops[static_cast<std::size_t>(o)].pre) {
+          if (h_[static_cast<std::size_t>(p)] > value) {
+            value = h_[static_cast<std::size_t>(p)];
+            best = p;
+          }
+        }
+        if (value == maxpre_[static_cast<std::size_t>(o)] && best != pcf_[static_cast<std::size_t>(o)] &&
+            h_[static_cast<std::size_t>(pcf_[static_cast<std::size_t>(o)])] == value)
+          best = pcf_[static_cast<std::size_t>(o)];  // keep the old choice on ties: fewer changes
+        pcf_[static_cast<std::size_t>(o)] = best;
+        if (value < maxpre_[static_cast<std::size_t>(o)]) {
+          maxpre_[static_cast<std::size_t>(o)] = value;
+          offer(o);
+        }
+      }
+    }
+  }
+
   const GroundTask& t_;
   RelaxedTask rt_;
   RelaxedExploration ex_;
   std::vector<int> base_cost_;
   std::vector<int> cost_;
+  std::vector<int> h_;
+  std::vector<int> maxpre_;
+  std::vector<int> pcf_;
+  std::vector<char> reached_;
   std::vector<char> in_zone_;
   std::vector<char> in_v0_;
+  std::vector<char> in_cut_;
   std::vector<int> stack_;
   std::vector<int> cut_;
 };

@@ -4,7 +4,7 @@
 //   blind  — 0 for non-goal states; admissible.
 //   h^max  — cost of the most expensive goal atom in the relaxation; admissible, consistent.
 //   LM-cut — sum of disjunctive action landmarks (Helmert & Domshlak 2009); admissible,
-//            dominates h^max; the default for optimal A*.
+//            dominates h^max; fewer expansions, dearer evaluations.
 //   h^FF   — cost of a relaxed plan from h^add best supporters; inadmissible, for GBFS.
 
 #include <cstdint>

@@ -30,10 +30,12 @@ struct SearchLimits {
   double max_seconds = std::numeric_limits<double>::infinity();
 };
 
-/// What to run.
+/// What to run. The default, A* with h^max, is optimal; h^max is the default rather than
+/// LM-cut because on the paper's domains its cheaper evaluations win over LM-cut's fewer
+/// expansions (docs/planner.md has the measurements); LM-cut wins on larger tasks.
 struct SearchConfig {
   SearchAlgorithm algorithm = SearchAlgorithm::AStar;
-  HeuristicKind heuristic = HeuristicKind::LmCut;
+  HeuristicKind heuristic = HeuristicKind::HMax;
   SearchLimits limits;
 };
 

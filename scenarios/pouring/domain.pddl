@@ -10,10 +10,12 @@
 ; one way followed by a side placement the other way (pick-side-inverted then place-side, or
 ; pick-side then place-side-inverted). Which wrist motion that needs is exactly what the
 ; action context (previous and next action) decides at execution.
+; Nesting: with three parts and three objects the table can be full, so an upside-down cup
+; may be put on the bottom of another upside-down cup: (under d c) (on c d).
 ; Covering: a cup upside down over the bottle, its opening on the bottle's top with the
 ; bottle's neck inside it: (on c b) (on b c) (in c b).
 (define (domain pouring)
-  (:requirements :strips :typing :negative-preconditions)
+  (:requirements :strips :typing :negative-preconditions :equality)
   (:types physical abstract - object
           tablepart vessel liquid - physical
           bottle cup - vessel
@@ -81,6 +83,21 @@
     :precondition (and (side ?c hand) (on ?c air) (on ?s air) (in hand ?c) (not (in ?c water)))
     :effect (and (side ?c air) (on ?c ?s) (on ?s ?c) (in hand air)
                  (not (side ?c hand)) (not (on ?c air)) (not (on ?s air)) (not (in hand ?c))))
+
+  ; Put a cup held from its bottom, upside down, onto the up-facing bottom of another
+  ; upside-down cup that stands on a table part.
+  (:action stack-cup
+    :parameters (?c - cup ?d - cup ?s - tablepart)
+    :precondition (and (under ?c hand) (on ?c air) (in hand ?c) (under ?d air) (on ?d ?s) (not (= ?c ?d)))
+    :effect (and (under ?c air) (on ?c ?d) (under ?d ?c) (in hand air)
+                 (not (under ?c hand)) (not (on ?c air)) (not (under ?d air)) (not (in hand ?c))))
+
+  ; Lift an upside-down cup off the cup it is nested on, grasping its bottom.
+  (:action unstack-cup
+    :parameters (?c - cup ?d - cup)
+    :precondition (and (under ?c air) (on ?c ?d) (under ?d ?c) (in hand air))
+    :effect (and (under ?c hand) (on ?c air) (under ?d air) (in hand ?c)
+                 (not (under ?c air)) (not (on ?c ?d)) (not (under ?d ?c)) (not (in hand air))))
 
   ; Lift an upside-down cup off the bottle it covers, grasping the cup's bottom.
   (:action uncover

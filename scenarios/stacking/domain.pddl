@@ -3,8 +3,10 @@
 ; (under X Y) = Y touches X's bottom side, (in X Y) = Y is inside X.
 ; The abstract object `air` stands for "nothing touches that side"; `hand` is the gripper.
 ; Types keep table parts, air and hand from ever being moved: only boxes are picked.
+; Table I's preconditions are kept verbatim; the one added inequality only stops the
+; grounder from building box-on-itself actions that no reachable state enables.
 (define (domain stacking)
-  (:requirements :strips :typing)
+  (:requirements :strips :typing :equality)
   (:types physical abstract - object
           support - physical
           box tablepart - support
@@ -21,7 +23,8 @@
     :precondition (and (on ?obj1 air)
                        (under ?obj1 ?obj2)
                        (on ?obj2 ?obj1)
-                       (in hand air))
+                       (in hand air)
+                       (not (= ?obj1 ?obj2)))
     :effect (and (on ?obj1 hand)
                  (under ?obj1 air)
                  (on ?obj2 air)
@@ -37,7 +40,8 @@
     :precondition (and (on ?obj1 hand)
                        (under ?obj1 air)
                        (on ?obj2 air)
-                       (in hand ?obj1))
+                       (in hand ?obj1)
+                       (not (= ?obj1 ?obj2)))
     :effect (and (on ?obj1 air)
                  (under ?obj1 ?obj2)
                  (on ?obj2 ?obj1)

@@ -1,0 +1,145 @@
+// Planner benchmark: parse, ground and search time for the hardest stacking and pouring
+// problems (longest optimal plans over all enumerated initial states) and a blocks-world
+// series. Target: parse + ground + optimal search of the longest pouring problem < 1 ms.
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "core/pddl/parser.hpp"
+#include "core/planning/grounder.hpp"
+#include "core/planning/planner.hpp"
+#include "core/statespace/initial_states.hpp"
+
+using namespace octamp;
+
+namespace {
+
+const std::string kData = OCTAMP_DATA_DIR;
+
+struct Problem {
+  std::string domain_text;
+  std::string problem_text;
+  std::size_t optimal_length = 0;
+};
+
+/// The initial state with the longest optimal plan of a task (ties: the first).
+Problem hardest(const std::string& task) {
+  Problem best;
+  best.domain_text = pddl::read_text_file(kData + "/scenarios/" + task + "/domain.pddl");
+  const std::string goal = pddl::read_text_file(kData + "/scenarios/" + task + "/goal.pddl");
+  const auto d = pddl::parse_domain(best.domain_text, task);
+  for (const auto& s : statespace::enumerate_states(task)) {
+    const std::string text = statespace::problem_text(statespace::task_objects(task), s, goal, task);
+    const auto o = planning::plan_problem(d, pddl::parse_problem(text, task, d), {});
+    if (o.plan.size() > best.optimal_length) {
+      best.optimal_length = o.plan.size();
+      best.problem_text = text;
+    }
+  }
+  return best;
+}
+
+const Problem& hardest_cached(const std::string& task) {
+  static const Problem stacking = hardest("stacking");
+  static const Problem pouring = hardest("pouring");
+  return task == "stacking" ? stacking : pouring;
+}
+
+std::string blocks_domain() { return pddl::read_text_file(kData + "/tests/core/data/blocksworld-domain.pddl"); }
+
+/// n blocks in one tower b1..bn (b1 at the bottom), goal: the reversed tower.
+std::string reverse_tower(int n) {
+  std::string objs, init = "(handempty) (ontable b1) (clear b" + std::to_string(n) + ")", goal;
+  for (int i = 1; i <= n; ++i) objs += " b" + std::to_string(i);
+  for (int i = 2; i <= n; ++i) init += " (on b" + std::to_string(i) + " b" + std::to_string(i - 1) + ")";
+  for (int i = 1; i < n; ++i) goal += " (on b" + std::to_string(i) + " b" + std::to_string(i + 1) + ")";
+  return "(define (problem rev) (:domain blocksworld) (:objects" + objs + " - block) (:init " + init +
+         ") (:goal (and" + goal + ")))";
+}
+
+void report(benchmark::State& state, const planning::PlanningOutcome& o) {
+  state.counters["plan_length"] = static_cast<double>(o.plan.size());
+  state.counters["expanded"] = static_cast<double>(o.stats.expanded);
+  state.counters["actions"] = o.num_actions;
+}
+
+void BM_Whole(benchmark::State& state, const std::string& task, planning::SearchConfig config) {
+  const Problem& p = hardest_cached(task);
+  planning::PlanningOutcome o;
+  for (auto _ : state) {
+    o = planning::plan_texts(p.domain_text, "domain", p.problem_text, "problem", config);
+    benchmark::DoNotOptimize(o);
+  }
+  report(state, o);
+}
+
+void BM_Parse(benchmark::State& state, const std::string& task) {
+  const Problem& p = hardest_cached(task);
+  for (auto _ : state) {
+    const auto d = pddl::parse_domain(p.domain_text, "domain");
+    auto pr = pddl::parse_problem(p.problem_text, "problem", d);
+    benchmark::DoNotOptimize(pr);
+  }
+}
+
+void BM_Ground(benchmark::State& state, const std::string& task) {
+  const Problem& p = hardest_cached(task);
+  const auto d = pddl::parse_domain(p.domain_text, "domain");
+  const auto pr = pddl::parse_problem(p.problem_text, "problem", d);
+  for (auto _ : state) {
+    auto t = planning::ground(d, pr);
+    benchmark::DoNotOptimize(t);
+  }
+}
+
+void BM_Search(benchmark::State& state, const std::string& task, planning::SearchConfig config) {
+  const Problem& p = hardest_cached(task);
+  const auto d = pddl::parse_domain(p.domain_text, "domain");
+  const auto t = planning::ground(d, pddl::parse_problem(p.problem_text, "problem", d));
+  planning::SearchResult r;
+  for (auto _ : state) {
+    r = planning::search(t, config);
+    benchmark::DoNotOptimize(r);
+  }
+  state.counters["plan_length"] = static_cast<double>(r.plan.size());
+  state.counters["expanded"] = static_cast<double>(r.stats.expanded);
+}
+
+void BM_BlocksWorld(benchmark::State& state, planning::SearchConfig config) {
+  const std::string dom = blocks_domain();
+  const std::string prob = reverse_tower(static_cast<int>(state.range(0)));
+  planning::PlanningOutcome o;
+  for (auto _ : state) {
+    o = planning::plan_texts(dom, "bw", prob, "rev", config);
+    benchmark::DoNotOptimize(o);
+  }
+  report(state, o);
+}
+
+const planning::SearchConfig kAStarLmCut{planning::SearchAlgorithm::AStar, planning::HeuristicKind::LmCut, {}};
+const planning::SearchConfig kAStarHMax{planning::SearchAlgorithm::AStar, planning::HeuristicKind::HMax, {}};
+const planning::SearchConfig kAStarBlind{planning::SearchAlgorithm::AStar, planning::HeuristicKind::Blind, {}};
+const planning::SearchConfig kGbfsFF{planning::SearchAlgorithm::Gbfs, planning::HeuristicKind::FF, {}};
+
+}  // namespace
+
+BENCHMARK_CAPTURE(BM_Whole, pouring_astar_lmcut, "pouring", kAStarLmCut)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Whole, pouring_astar_hmax, "pouring", kAStarHMax)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Whole, pouring_astar_blind, "pouring", kAStarBlind)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Whole, pouring_gbfs_ff, "pouring", kGbfsFF)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Whole, stacking_astar_lmcut, "stacking", kAStarLmCut)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Whole, stacking_astar_hmax, "stacking", kAStarHMax)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Whole, stacking_gbfs_ff, "stacking", kGbfsFF)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Parse, pouring, "pouring")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Parse, stacking, "stacking")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Ground, pouring, "pouring")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Ground, stacking, "stacking")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Search, pouring_astar_lmcut, "pouring", kAStarLmCut)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Search, stacking_astar_lmcut, "stacking", kAStarLmCut)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Search, pouring_astar_hmax, "pouring", kAStarHMax)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Search, stacking_astar_hmax, "stacking", kAStarHMax)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_BlocksWorld, astar_hmax, kAStarHMax)->DenseRange(4, 10, 2)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_BlocksWorld, astar_lmcut, kAStarLmCut)->DenseRange(4, 10, 2)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_BlocksWorld, gbfs_ff, kGbfsFF)->DenseRange(4, 10, 2)->Unit(benchmark::kMicrosecond);
+
+BENCHMARK_MAIN();

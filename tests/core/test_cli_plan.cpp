@@ -1,0 +1,92 @@
+// End to end: the octamp process plans, writes VAL-style plans and JSON, and its exit code
+// tells "plan found", "no plan exists", "limit reached" and "bad input" apart.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+namespace {
+
+struct ProcessResult {
+  int code = -1;
+  std::string out;
+};
+
+ProcessResult octamp(const std::string& args) {
+  const std::string cmd = std::string(OCTAMP_BINARY) + " " + args + " 2>&1";
+  ProcessResult r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), pipe)) r.out += buf.data();
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+const std::string kSrc = OCTAMP_SOURCE_DIR;
+const std::string kStacking = "--domain " + kSrc + "/scenarios/stacking/domain.pddl --problem " + kSrc +
+                              "/scenarios/stacking/problems/table2.pddl";
+
+}  // namespace
+
+TEST(CliPlan, PrintsAValidPlanInValFormat) {
+  const ProcessResult r = octamp("plan " + kStacking);
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("(pick-top whiteb blueb)\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("; cost = 12 (unit cost)"), std::string::npos) << r.out;
+}
+
+TEST(CliPlan, WritesPlanFileThatValidates) {
+  const std::string plan = ::testing::TempDir() + "/octamp-stacking.plan";
+  ASSERT_EQ(octamp("plan " + kStacking + " -o " + plan).code, 0);
+  const ProcessResult v = octamp("validate " + kStacking + " --plan " + plan);
+  EXPECT_EQ(v.code, 0) << v.out;
+  EXPECT_NE(v.out.find("valid: plan valid"), std::string::npos);
+}
+
+TEST(CliPlan, JsonHasPlanLengthExpansionsAndPhaseTimes) {
+  const ProcessResult r = octamp("plan --json " + kStacking);
+  EXPECT_EQ(r.code, 0) << r.out;
+  for (const char* key : {"\"status\": \"solved\"", "\"length\": 12", "\"expanded\": ", "\"parse\": ", "\"ground\": ",
+                          "\"search\": "})
+    EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
+}
+
+TEST(CliPlan, ExitCodesSeparateNoPlanLimitAndBadInput) {
+  const std::string bw = kSrc + "/tests/core/data/blocksworld-domain.pddl";
+  EXPECT_EQ(octamp("plan --domain " + bw + " --problem " + kSrc + "/tests/core/data/blocksworld-unsolvable.pddl").code, 12);
+  EXPECT_EQ(octamp("plan --search bfs --max-expansions 2 --domain " + bw + " --problem " + kSrc +
+                   "/tests/core/data/blocksworld-4.pddl")
+                .code,
+            23);
+  const std::string broken = ::testing::TempDir() + "/octamp-broken.pddl";
+  std::ofstream(broken) << "(define (problem b) (:domain stacking)\n (:objects whiteb - box)\n (:init (on whiteb redb))\n (:goal (on whiteb air)))\n";
+  const ProcessResult bad = octamp("plan --domain " + kSrc + "/scenarios/stacking/domain.pddl --problem " + broken);
+  EXPECT_EQ(bad.code, 31);
+  EXPECT_NE(bad.out.find(broken + ":3:"), std::string::npos) << bad.out;
+  EXPECT_NE(bad.out.find("unknown object 'redb'"), std::string::npos) << bad.out;
+  EXPECT_EQ(octamp("plan --domain /nonexistent.pddl --problem x").code, 31);
+  EXPECT_EQ(octamp("plan --bogus-flag").code, 2);
+}
+
+TEST(CliPlan, HelpDescribesOptions) {
+  const ProcessResult r = octamp("plan --help");
+  EXPECT_EQ(r.code, 0);
+  for (const char* opt : {"--domain", "--problem", "--search", "--json", "--output", "--heuristic", "--max-expansions"})
+    EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
+}
+
+TEST(CliStates, EmitsProblemsThePlannerSolves) {
+  const ProcessResult count = octamp("states --task pouring --count");
+  EXPECT_EQ(count.out, "48\n");
+  const std::string prob = ::testing::TempDir() + "/octamp-pouring-seed3.pddl";
+  const ProcessResult s = octamp("states --task pouring --seed 3");
+  ASSERT_EQ(s.code, 0);
+  std::ofstream(prob) << s.out;
+  const ProcessResult r = octamp("plan --domain " + kSrc + "/scenarios/pouring/domain.pddl --problem " + prob);
+  EXPECT_EQ(r.code, 0) << r.out;
+}
