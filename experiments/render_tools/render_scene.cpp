@@ -98,7 +98,8 @@ int main(int argc, char** argv) {
 
     const auto start = std::chrono::steady_clock::now();
     octamp::sim::OffscreenRenderer renderer(
-        *model, {.max_width = std::max(width, 640), .max_height = std::max(height, 480)});
+        *model, {.max_width = std::max(width, model->vis.global.offwidth),
+                 .max_height = std::max(height, model->vis.global.offheight)});
     const auto ready = std::chrono::steady_clock::now();
     const octamp::sim::FrameSettings settings{.width = width, .height = height, .shadows = !no_shadows, .headlight_scale = headlight};
     std::vector<octamp::sim::SheetFrame> frames;

@@ -66,9 +66,12 @@ struct OffscreenRenderer::Impl {
   }
 
   void create() {
+    if (options.max_width == 0) options.max_width = model->vis.global.offwidth;
+    if (options.max_height == 0) options.max_height = model->vis.global.offheight;
+    if (options.samples < 0) options.samples = model->vis.quality.offsamples;
+    if (options.shadow_map_size == 0) options.shadow_map_size = model->vis.quality.shadowsize;
     check_option(options.max_width > 0 && options.max_height > 0,
                  "max_width and max_height must be positive, got " + size_text(options.max_width, options.max_height));
-    check_option(options.samples >= 0, "samples must be >= 0, got " + std::to_string(options.samples));
     check_option(options.shadow_map_size > 0, "shadow_map_size must be positive");
     check_option(options.font_scale >= mjFONTSCALE_50 && options.font_scale <= mjFONTSCALE_300 &&
                      options.font_scale % 50 == 0,
@@ -90,7 +93,7 @@ struct OffscreenRenderer::Impl {
     check_gl_limits();
 
     // mjr_makeContext sizes its buffers from the model's <visual> settings; the caller's model is
-    // const and shared, so it gets a shallow copy whose sizes are ours. Only the struct is copied:
+    // const and shared, so mjr_makeContext gets a shallow copy carrying the options' sizes. Only the struct is copied:
     // its arrays stay the caller's and mjr_makeContext only reads them.
     mjModel sized = *model;
     sized.vis.global.offwidth = options.max_width;

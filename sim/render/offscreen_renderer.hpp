@@ -59,11 +59,13 @@ struct CaptionStyle {
 };
 
 /// Fixed when a renderer is made: the GL buffers it allocates and where OSMesa comes from.
+/// Sizes left at 0 take the model's own <visual> settings (offwidth, offheight, offsamples,
+/// shadowsize), so a scene author's choices hold unless a caller overrides them.
 struct RendererOptions {
-  int max_width = 1280;         ///< offscreen buffer size: the largest frame it can render
-  int max_height = 960;
-  int samples = 4;              ///< multisample antialiasing of the offscreen buffer (0 = off)
-  int shadow_map_size = 2048;   ///< shadow map texture edge; MuJoCo's 4096 default costs more for little gain
+  int max_width = 0;            ///< offscreen buffer size: the largest frame it can render
+  int max_height = 0;
+  int samples = -1;             ///< multisample antialiasing (0 = off); -1: the model's offsamples
+  int shadow_map_size = 0;      ///< shadow map texture edge
   int font_scale = 150;         ///< mjtFontScale of captions and overlays (50 … 300)
   int max_geoms = 10000;        ///< capacity of the abstract scene (mjvScene)
   std::string osmesa_library = "libOSMesa.so.8";

@@ -30,7 +30,7 @@ TEST(RenderLoading, OsmesaIsNotLoadedUntilARendererIsMade) {
   { OffscreenRenderer renderer(*model); }
   EXPECT_TRUE(detail::shared_object_loaded("libOSMesa")) << "stays loaded after the renderer is gone";
   OffscreenRenderer again(*model);
-  EXPECT_EQ(again.max_width(), 1280);
+  EXPECT_EQ(again.max_width(), 640) << "buffer size defaults to the model's <visual> offwidth";
 }
 
 TEST(RenderLoading, MissingLibraryIsAClearError) {
@@ -61,7 +61,7 @@ TEST(RenderLoading, BuffersBeyondGlLimitsAreRefusedBeforeMuJoCoSeesThem) {
 TEST(RenderLoading, InvalidOptionsAreRefused) {
   const ModelPtr model = load_model_text(kSceneXml);
   EXPECT_NE(error_of(*model, {.font_scale = 120}).find("font_scale must be one of"), std::string::npos);
-  EXPECT_NE(error_of(*model, {.max_width = 0}).find("must be positive"), std::string::npos);
+  EXPECT_NE(error_of(*model, {.max_width = -4}).find("must be positive"), std::string::npos);
 }
 
 }  // namespace
