@@ -14,3 +14,7 @@ if(OCTAMP_BUILD_BENCHMARKS)
   add_executable(bench_render bench_render.cpp)
   target_link_libraries(bench_render PRIVATE octamp::sim benchmark::benchmark octamp_warnings)
 endif()
+
+# The hooks in a real run: scripted stacking motions snapshotted per action and per step.
+add_executable(render_pick_place render_pick_place.cpp)
+target_link_libraries(render_pick_place PRIVATE octamp::sim octamp_warnings)
