@@ -1,0 +1,388 @@
+#include "core/schemadb/schema_database.hpp"
+
+#include <sqlite3.h>
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <map>
+
+#include "core/motion/primitive.hpp"
+#include "core/schema/knowledge_base.hpp"
+
+namespace octamp::schemadb {
+
+using Kind = SchemaDatabaseError::Kind;
+using schema::ActionContextKey;
+using schema::KeyKind;
+using schema::SymbolicAction;
+
+namespace {
+
+// Layout 1: action contexts, schemata (knowledge-base text) and segment primitives.
+constexpr const char* kLayoutV1 = R"sql(
+CREATE TABLE schemata (
+  id INTEGER PRIMARY KEY,
+  label TEXT NOT NULL UNIQUE,
+  target_object TEXT NOT NULL,
+  knowledge_base TEXT NOT NULL
+);
+CREATE TABLE action_contexts (
+  id INTEGER PRIMARY KEY,
+  kind TEXT NOT NULL CHECK (kind IN ('context', 'single-action')),
+  key_pre TEXT NOT NULL, key_now TEXT NOT NULL, key_post TEXT NOT NULL,
+  seen_pre TEXT NOT NULL, seen_now TEXT NOT NULL, seen_post TEXT NOT NULL,
+  schema_id INTEGER NOT NULL UNIQUE REFERENCES schemata(id) ON DELETE CASCADE,
+  UNIQUE (kind, key_pre, key_now, key_post)
+);
+CREATE INDEX action_contexts_by_now ON action_contexts(key_now);
+CREATE TABLE segments (
+  schema_id INTEGER NOT NULL REFERENCES schemata(id) ON DELETE CASCADE,
+  leaf_label TEXT NOT NULL,
+  position INTEGER NOT NULL,
+  primitive_kind TEXT NOT NULL,
+  primitive TEXT NOT NULL,
+  gripper_at_end TEXT NOT NULL,
+  PRIMARY KEY (schema_id, leaf_label)
+);
+)sql";
+
+// Layout 2 adds provenance: when a schema was stored and which demonstration grounded it.
+constexpr const char* kMigrate1To2 = R"sql(
+ALTER TABLE schemata ADD COLUMN created_at TEXT NOT NULL DEFAULT '';
+CREATE TABLE demonstrations (
+  id INTEGER PRIMARY KEY,
+  schema_id INTEGER NOT NULL REFERENCES schemata(id) ON DELETE CASCADE,
+  source TEXT NOT NULL,
+  recorded_at TEXT NOT NULL,
+  sample_count INTEGER NOT NULL,
+  duration REAL NOT NULL,
+  stored_at TEXT NOT NULL
+);
+CREATE INDEX demonstrations_by_schema ON demonstrations(schema_id);
+)sql";
+
+// migrations[v - 1] upgrades layout v to v + 1; a new layout appends one entry
+constexpr const char* kMigrations[] = {kMigrate1To2};
+static_assert(std::size(kMigrations) == SchemaDatabase::kLayoutVersion - 1);
+
+constexpr const char* kSelectStored = R"sql(
+SELECT ac.id, ac.kind, ac.key_pre, ac.key_now, ac.key_post, ac.seen_pre, ac.seen_now, ac.seen_post,
+       s.id, s.knowledge_base, s.created_at,
+       d.source, d.recorded_at, d.sample_count, d.duration
+FROM action_contexts ac
+JOIN schemata s ON s.id = ac.schema_id
+LEFT JOIN demonstrations d ON d.id = (SELECT max(id) FROM demonstrations WHERE schema_id = s.id)
+)sql";
+
+std::string now_utc() {
+  const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+const char* kind_text(KeyKind k) { return k == KeyKind::SingleAction ? "single-action" : "context"; }
+
+std::string hex32(std::int64_t v) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "0x%08x", static_cast<unsigned>(v));
+  return buf;
+}
+
+}  // namespace
+
+const char* layout_v1_sql() { return kLayoutV1; }
+
+struct SchemaDatabase::Impl {
+  Connection db;
+  int version = 0;
+  bool read_only = false;
+  // prepared once, reused by every call: a query is then only binding and stepping
+  std::optional<Statement> by_key, by_label, segments_of, keys_by_now, count;
+
+  Impl(const std::string& path, int flags, int timeout) : db(path, flags, timeout) {}
+
+  [[noreturn]] void fail(Kind kind, const std::string& cause) const { throw SchemaDatabaseError(kind, db.path(), cause); }
+
+  std::int64_t single_integer(const char* sql) {
+    Statement s(db, sql);
+    if (!s.step()) fail(Kind::Other, std::string("no result from '") + sql + "'");
+    return s.integer(0);
+  }
+
+  void prepare() {
+    by_key.emplace(db, (std::string(kSelectStored) +
+                        "WHERE ac.kind = ?1 AND ac.key_pre = ?2 AND ac.key_now = ?3 AND ac.key_post = ?4")
+                           .c_str());
+    by_label.emplace(db, (std::string(kSelectStored) + "WHERE s.label = ?1").c_str());
+    segments_of.emplace(db, "SELECT leaf_label, primitive, gripper_at_end FROM segments WHERE schema_id = ?1 ORDER BY position");
+    keys_by_now.emplace(db, "SELECT kind, key_pre, key_now, key_post FROM action_contexts WHERE key_now = ?1 ORDER BY id");
+    count.emplace(db, "SELECT count(*) FROM action_contexts");
+  }
+
+  std::optional<StoredSchema> load(Statement& q) {
+    if (!q.step()) {
+      q.reset();
+      return std::nullopt;
+    }
+    StoredSchema out;
+    std::int64_t schema_id = 0;
+    std::string kb_text;
+    try {
+      out.id = q.integer(0);
+      const auto kind = q.text(1) == "single-action" ? KeyKind::SingleAction : KeyKind::Context;
+      out.key = ActionContextKey{SymbolicAction::parse(q.text(2)), SymbolicAction::parse(q.text(3)),
+                                 SymbolicAction::parse(q.text(4)), kind};
+      out.observed = ActionContextKey{SymbolicAction::parse(q.text(5)), SymbolicAction::parse(q.text(6)),
+                                      SymbolicAction::parse(q.text(7)), kind};
+    } catch (const std::invalid_argument& e) {
+      q.reset();
+      fail(Kind::Corrupt, std::string("stored action context is unreadable: ") + e.what());
+    }
+    schema_id = q.integer(8);
+    kb_text = q.text(9);
+    out.created_at = q.text(10);
+    if (!q.text(11).empty() || q.integer(13) != 0) {
+      out.provenance = Provenance{std::string(q.text(11)), std::string(q.text(12)), q.integer(13), q.real(14)};
+    }
+    q.reset();
+
+    try {
+      out.schema = schema::parse_schema(kb_text, db.path() + " (action context " + std::to_string(out.id) + ")");
+    } catch (const schema::KnowledgeBaseError& e) {
+      fail(Kind::Corrupt, std::string("stored schema text is malformed: ") + e.what());
+    }
+    // attach primitives to the leaves they belong to
+    std::map<std::string, schema::Behaviour*, std::less<>> leaves;
+    collect(out.schema.root, leaves);
+    Statement& s = *segments_of;
+    s.bind(1, schema_id);
+    while (s.step()) {
+      const auto label = s.text(0);
+      const auto it = leaves.find(label);
+      if (it == leaves.end()) {
+        const std::string l(label);
+        s.reset();
+        fail(Kind::Corrupt, "segment row for '" + l + "' matches no leaf of schema '" + out.schema.label() + "'");
+      }
+      try {
+        it->second->primitive = motion::deserialize_primitive(s.text(1));
+        it->second->gripper_at_end = motion::parse_gripper_command(s.text(2));
+      } catch (const std::invalid_argument& e) {
+        s.reset();
+        fail(Kind::Corrupt, "segment '" + it->first + "' is unreadable: " + e.what());
+      }
+    }
+    s.reset();
+    return out;
+  }
+
+  static void collect(schema::Behaviour& b, std::map<std::string, schema::Behaviour*, std::less<>>& out) {
+    if (b.is_leaf()) out.emplace(b.label, &b);
+    for (auto& c : b.children) collect(c, out);
+  }
+
+  void write_schema_body(std::int64_t schema_id, const schema::Schema& s, const std::optional<Provenance>& provenance) {
+    Statement seg(db,
+                  "INSERT INTO segments (schema_id, leaf_label, position, primitive_kind, primitive, gripper_at_end) "
+                  "VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
+    std::int64_t position = 0;
+    for (const schema::Behaviour* leaf : s.leaves()) {
+      if (!leaf->primitive) continue;
+      seg.bind(1, schema_id).bind(2, leaf->label).bind(3, position++);
+      seg.bind(4, motion::to_string(leaf->primitive->kind())).bind(5, motion::serialize(*leaf->primitive));
+      seg.bind(6, motion::to_string(leaf->gripper_at_end));
+      seg.run();
+    }
+    if (provenance) {
+      Statement d(db,
+                  "INSERT INTO demonstrations (schema_id, source, recorded_at, sample_count, duration, stored_at) "
+                  "VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
+      d.bind(1, schema_id).bind(2, provenance->source).bind(3, provenance->recorded_at);
+      d.bind(4, provenance->sample_count).bind(5, provenance->duration).bind(6, now_utc());
+      d.run();
+    }
+  }
+
+  void require_writable() const {
+    if (read_only) fail(Kind::ReadOnly, "opened read-only; writes are refused");
+  }
+};
+
+SchemaDatabase::SchemaDatabase(const std::string& path, OpenOptions options) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const bool exists = fs::exists(path, ec);
+  if (!exists && !options.create_if_missing)
+    throw SchemaDatabaseError(Kind::CannotOpen, path, "does not exist (and creating it was not requested)");
+  if (exists && fs::is_directory(path, ec)) throw SchemaDatabaseError(Kind::CannotOpen, path, "is a directory");
+  if (!exists && options.read_only)
+    throw SchemaDatabaseError(Kind::CannotOpen, path, "does not exist (cannot create a read-only database)");
+
+  const int flags = options.read_only ? SQLITE_OPEN_READONLY
+                                      : SQLITE_OPEN_READWRITE | (options.create_if_missing ? SQLITE_OPEN_CREATE : 0);
+  impl_ = std::make_unique<Impl>(path, flags, options.busy_timeout_ms);
+  impl_->read_only = options.read_only;
+  Impl& d = *impl_;
+
+  // identify the file before touching it: reading the header is where SQLite notices a
+  // non-database, a damaged header or a lock held by another writer
+  std::int64_t app_id = 0, version = 0, tables = 0;
+  try {
+    app_id = d.single_integer("PRAGMA application_id");
+    version = d.single_integer("PRAGMA user_version");
+    tables = d.single_integer("SELECT count(*) FROM sqlite_schema");
+  } catch (const SchemaDatabaseError& e) {
+    if (e.kind() == Kind::NotADatabase)
+      d.fail(Kind::NotADatabase, "is not an SQLite database, or its header is damaged; left untouched (" + e.cause() + ")");
+    if (e.kind() == Kind::Corrupt) d.fail(Kind::Corrupt, "is damaged; left untouched (" + e.cause() + ")");
+    throw;
+  }
+
+  const bool fresh = app_id == 0 && tables == 0;
+  if (!fresh && app_id != kApplicationId) {
+    if (app_id != 0)
+      d.fail(Kind::Foreign, "belongs to another application (application_id " + hex32(app_id) +
+                                ", octamp is " + hex32(kApplicationId) + "); left untouched");
+    d.fail(Kind::Foreign, "is an SQLite database that octamp did not create (" + std::to_string(tables) +
+                              " schema objects, no octamp application id); left untouched");
+  }
+  if (!fresh && options.verify_integrity) {
+    Statement check(d.db, "PRAGMA quick_check");
+    std::string problems;
+    while (check.step())
+      if (check.text(0) != "ok") problems += (problems.empty() ? "" : "; ") + std::string(check.text(0));
+    if (!problems.empty()) d.fail(Kind::Corrupt, "failed the integrity check; left untouched (" + problems + ")");
+  }
+
+  if (fresh) {
+    if (options.read_only) d.fail(Kind::ReadOnly, "is empty and was opened read-only, so it cannot be initialised");
+    Transaction t(d.db);
+    d.db.exec(kLayoutV1);
+    for (const char* m : kMigrations) d.db.exec(m);
+    d.db.exec(("PRAGMA application_id = " + std::to_string(kApplicationId)).c_str());
+    d.db.exec(("PRAGMA user_version = " + std::to_string(kLayoutVersion)).c_str());
+    t.commit();
+    version = kLayoutVersion;
+  } else if (version > kLayoutVersion) {
+    d.fail(Kind::NewerVersion, "has layout version " + std::to_string(version) + ", newer than this build's " +
+                                   std::to_string(kLayoutVersion) + "; left untouched");
+  } else if (version < 1) {
+    d.fail(Kind::Corrupt, "carries octamp's application id but no layout version; left untouched");
+  } else if (version < kLayoutVersion) {
+    if (options.read_only || !options.allow_migration)
+      d.fail(Kind::NeedsMigration, "has layout version " + std::to_string(version) + " and needs migration to " +
+                                       std::to_string(kLayoutVersion) + ", which was not allowed");
+    // all steps in one transaction: an interrupted upgrade leaves the old layout intact
+    Transaction t(d.db);
+    for (auto v = version; v < kLayoutVersion; ++v) d.db.exec(kMigrations[v - 1]);
+    d.db.exec(("PRAGMA user_version = " + std::to_string(kLayoutVersion)).c_str());
+    t.commit();
+    version = kLayoutVersion;
+  }
+  d.version = static_cast<int>(version);
+  d.db.exec("PRAGMA foreign_keys = ON");
+  d.prepare();
+}
+
+SchemaDatabase::~SchemaDatabase() = default;
+SchemaDatabase::SchemaDatabase(SchemaDatabase&&) noexcept = default;
+SchemaDatabase& SchemaDatabase::operator=(SchemaDatabase&&) noexcept = default;
+
+const std::string& SchemaDatabase::path() const { return impl_->db.path(); }
+int SchemaDatabase::layout_version() const { return impl_->version; }
+
+std::int64_t SchemaDatabase::insert(const ActionContextKey& key, const ActionContextKey& observed,
+                                    const schema::Schema& s, const std::optional<Provenance>& provenance) {
+  Impl& d = *impl_;
+  d.require_writable();
+  const std::string kb = schema::print_schema(s);  // validates names before any write
+  Transaction t(d.db);
+  {
+    Statement q(d.db, "SELECT id FROM action_contexts WHERE kind = ?1 AND key_pre = ?2 AND key_now = ?3 AND key_post = ?4");
+    q.bind(1, kind_text(key.kind)).bind(2, key.pre.str()).bind(3, key.now.str()).bind(4, key.post.str());
+    if (q.step())
+      d.fail(Kind::Duplicate, "an action context with key '" + key.str() + "' is already stored (id " +
+                                  std::to_string(q.integer(0)) + "); use replace() to overwrite it");
+  }
+  {
+    Statement q(d.db, "SELECT id FROM schemata WHERE label = ?1");
+    q.bind(1, s.label());
+    if (q.step()) d.fail(Kind::Duplicate, "a schema labelled '" + s.label() + "' is already stored");
+  }
+  Statement ins(d.db, "INSERT INTO schemata (label, target_object, knowledge_base, created_at) VALUES (?1, ?2, ?3, ?4)");
+  ins.bind(1, s.label()).bind(2, s.root.object).bind(3, kb).bind(4, now_utc());
+  ins.run();
+  const std::int64_t schema_id = sqlite3_last_insert_rowid(d.db.get());
+  Statement ac(d.db,
+               "INSERT INTO action_contexts (kind, key_pre, key_now, key_post, seen_pre, seen_now, seen_post, schema_id) "
+               "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)");
+  ac.bind(1, kind_text(key.kind)).bind(2, key.pre.str()).bind(3, key.now.str()).bind(4, key.post.str());
+  ac.bind(5, observed.pre.str()).bind(6, observed.now.str()).bind(7, observed.post.str()).bind(8, schema_id);
+  ac.run();
+  const std::int64_t id = sqlite3_last_insert_rowid(d.db.get());
+  d.write_schema_body(schema_id, s, provenance);
+  t.commit();
+  return id;
+}
+
+void SchemaDatabase::replace(const ActionContextKey& key, const schema::Schema& s,
+                             const std::optional<Provenance>& provenance) {
+  Impl& d = *impl_;
+  d.require_writable();
+  const std::string kb = schema::print_schema(s);
+  Transaction t(d.db);
+  Statement q(d.db, "SELECT schema_id FROM action_contexts WHERE kind = ?1 AND key_pre = ?2 AND key_now = ?3 AND key_post = ?4");
+  q.bind(1, kind_text(key.kind)).bind(2, key.pre.str()).bind(3, key.now.str()).bind(4, key.post.str());
+  if (!q.step()) d.fail(Kind::Other, "nothing is stored under '" + key.str() + "' to replace");
+  const std::int64_t schema_id = q.integer(0);
+  q.reset();
+  Statement other(d.db, "SELECT id FROM schemata WHERE label = ?1 AND id != ?2");
+  other.bind(1, s.label()).bind(2, schema_id);
+  if (other.step()) d.fail(Kind::Duplicate, "a different action context already uses schema label '" + s.label() + "'");
+  Statement up(d.db, "UPDATE schemata SET label = ?1, target_object = ?2, knowledge_base = ?3, created_at = ?4 WHERE id = ?5");
+  up.bind(1, s.label()).bind(2, s.root.object).bind(3, kb).bind(4, now_utc()).bind(5, schema_id);
+  up.run();
+  Statement del(d.db, "DELETE FROM segments WHERE schema_id = ?1");
+  del.bind(1, schema_id);
+  del.run();
+  d.write_schema_body(schema_id, s, provenance);
+  t.commit();
+}
+
+std::optional<StoredSchema> SchemaDatabase::find(const ActionContextKey& key) const {
+  Statement& q = *impl_->by_key;
+  q.bind(1, kind_text(key.kind)).bind(2, key.pre.str()).bind(3, key.now.str()).bind(4, key.post.str());
+  return impl_->load(q);
+}
+
+std::optional<StoredSchema> SchemaDatabase::find_by_label(const std::string& label) const {
+  Statement& q = *impl_->by_label;
+  q.bind(1, label);
+  return impl_->load(q);
+}
+
+std::vector<ActionContextKey> SchemaDatabase::keys_for_action(const SymbolicAction& now) const {
+  Statement& q = *impl_->keys_by_now;
+  q.bind(1, now.str());
+  std::vector<ActionContextKey> out;
+  while (q.step())
+    out.push_back(ActionContextKey{SymbolicAction::parse(q.text(1)), SymbolicAction::parse(q.text(2)),
+                                   SymbolicAction::parse(q.text(3)),
+                                   q.text(0) == "single-action" ? KeyKind::SingleAction : KeyKind::Context});
+  q.reset();
+  return out;
+}
+
+std::int64_t SchemaDatabase::size() const {
+  Statement& q = *impl_->count;
+  const std::int64_t n = q.step() ? q.integer(0) : 0;
+  q.reset();
+  return n;
+}
+
+}  // namespace octamp::schemadb
