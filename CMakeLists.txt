@@ -16,7 +16,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 # Warnings are a property of our own targets, never pushed onto consumers.
 add_library(octamp_warnings INTERFACE)
-target_compile_options(octamp_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+# -Wno-restrict: GCC 12 false positives inside <string> (GCC bug 105329).
+target_compile_options(octamp_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-restrict
                        $<$<BOOL:${OCTAMP_WERROR}>:-Werror>)
 
 # Source root: headers are included as "core/pddl/parser.hpp", "sim/world/model.hpp", ...

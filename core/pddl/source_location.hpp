@@ -11,10 +11,10 @@ namespace octamp::pddl {
 class SourceLocation {
  public:
   SourceLocation() : file_(empty()) {}
-  SourceLocation(std::string file, int line, int column)
-      : file_(std::make_shared<const std::string>(std::move(file))), line(line), column(column) {}
-  SourceLocation(std::shared_ptr<const std::string> file, int line, int column)
-      : file_(std::move(file)), line(line), column(column) {}
+  SourceLocation(std::string file, int at_line, int at_column)
+      : file_(std::make_shared<const std::string>(std::move(file))), line(at_line), column(at_column) {}
+  SourceLocation(std::shared_ptr<const std::string> file, int at_line, int at_column)
+      : file_(std::move(file)), line(at_line), column(at_column) {}
 
   [[nodiscard]] const std::string& file() const { return *file_; }
   [[nodiscard]] std::string str() const { return *file_ + ":" + std::to_string(line) + ":" + std::to_string(column); }

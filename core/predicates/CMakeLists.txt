@@ -1,0 +1,1 @@
+target_sources(octamp_core PRIVATE predicate_reader.cpp)
