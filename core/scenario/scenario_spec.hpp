@@ -1,0 +1,70 @@
+#pragma once
+// A task's scenario file (scenarios/<task>/scenario.yaml, documented in scenarios/README.md):
+// which scene, which objects with which PDDL types and scene bodies, the table parts, the
+// domain and goal, and how initial states are randomised. Plain data with documented units.
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/predicates/predicate_reader.hpp"
+
+namespace octamp::scenario {
+
+/// Bad scenario file: the message names the file, the line and column, and the cause.
+class ScenarioError : public std::runtime_error {
+ public:
+  explicit ScenarioError(const std::string& m) : std::runtime_error(m) {}
+};
+
+/// One manipulable object of the task.
+struct ScenarioObject {
+  std::string name;   ///< PDDL name, lower-case (e.g. "whiteb")
+  std::string type;   ///< PDDL type (e.g. "box", "cup")
+  std::string body;   ///< body name in the scene (e.g. "whiteB")
+  bool holds_objects = false;  ///< an open vessel another object can be inside (cups)
+};
+
+/// How a random initial configuration is drawn around the symbolic state.
+struct Randomisation {
+  double position_jitter = 0.01;  ///< m: uniform in [-j, j] on x and y around the part centre
+  double yaw_jitter_deg = 15.0;   ///< deg: uniform in [-a, a] about the vertical
+  double settle_time = 1.0;       ///< s of simulated time the scene settles before it is read
+  double drop_height = 0.002;     ///< m: objects are placed this far above their support
+};
+
+/// A whole scenario, paths resolved to absolute ones.
+struct ScenarioSpec {
+  std::string file;  ///< the scenario file itself, for messages
+  std::string task;
+  std::filesystem::path scene;
+  std::filesystem::path domain;
+  std::filesystem::path goal;
+  std::vector<std::string> table_parts;  ///< PDDL names = scene body names
+  std::vector<ScenarioObject> objects;
+  std::string water_container;  ///< body whose cavity the water starts in ("" when no water)
+  predicates::Vocabulary vocabulary;
+  predicates::Tolerances tolerances;
+  Randomisation randomisation;
+
+  /// The object of a PDDL name. @throws ScenarioError naming the file when unknown.
+  [[nodiscard]] const ScenarioObject& object(const std::string& name) const;
+  /// The goal section text, "(:goal ...)".
+  [[nodiscard]] std::string goal_text() const;
+};
+
+/// Loads and checks a scenario file; relative paths in it are resolved against `data_dir`.
+/// Checks that the goal parses against the domain with the scenario's objects, so a goal that
+/// mentions a missing object is reported here. @throws ScenarioError.
+[[nodiscard]] ScenarioSpec load_scenario(const std::filesystem::path& file, const std::filesystem::path& data_dir);
+
+/// scenarios/<task>/scenario.yaml under `data_dir`.
+[[nodiscard]] ScenarioSpec load_task_scenario(const std::string& task, const std::filesystem::path& data_dir);
+
+/// A PDDL problem text for the given true atoms (sorted or not), with the scenario's objects
+/// and goal.
+[[nodiscard]] std::string problem_text(const ScenarioSpec& spec, const std::vector<std::string>& atoms,
+                                       const std::string& name);
+
+}  // namespace octamp::scenario

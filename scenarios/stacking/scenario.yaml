@@ -1,0 +1,19 @@
+# The stacking task (paper Sec. IV): three boxes over the three table parts.
+# Format: scenarios/README.md. Paths are relative to the repository root.
+task: stacking
+scene: models/scenes/stacking.xml
+domain: scenarios/stacking/domain.pddl
+goal: scenarios/stacking/goal.pddl
+table_parts: [tablel, tablem, tabler]
+objects:
+  - {name: whiteb, type: box, body: whiteB}
+  - {name: blueb,  type: box, body: blueB}
+  - {name: greenb, type: box, body: greenB}
+relations:
+  lateral: false        # the stacking domain has no lateral relation
+randomisation:
+  position_jitter: 0.01 # m
+  yaw_jitter_deg: 15
+  settle_time: 1.0      # s
+tolerances:
+  max_contact_gap: 0.002
