@@ -115,13 +115,17 @@ void BM_ContactSheet6x320x240(benchmark::State& state) {
   }
 }
 
-void BM_WritePng640x480(benchmark::State& state) {
-  Scene* s = scene("bare");
+void write_png_of_stacking(benchmark::State& state, PngCompression compression) {
+  Scene* s = scene("stacking");
+  if (s == nullptr) s = scene("bare");
   const Image image = s->renderer->render(*s->data, NamedCamera{"front"}, {});
   const std::string path = (std::filesystem::temp_directory_path() / "octamp_bench_render.png").string();
-  for (auto _ : state) write_png(image, path);
+  for (auto _ : state) write_png(image, path, compression);
+  state.counters["KiB"] = static_cast<double>(std::filesystem::file_size(path)) / 1024.0;
   std::filesystem::remove(path);
 }
+void BM_WritePng640x480_Small(benchmark::State& st) { write_png_of_stacking(st, PngCompression::small); }
+void BM_WritePng640x480_Fast(benchmark::State& st) { write_png_of_stacking(st, PngCompression::fast); }
 
 constexpr int kFrames = 30;  // repetitions of one iteration each: the median is a median frame
 
@@ -133,7 +137,8 @@ BENCHMARK(BM_Frame1280x960_Stacking_Shadows)->Unit(benchmark::kMillisecond)->Ite
 BENCHMARK(BM_Frame320x240_Stacking_NoShadows)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(kFrames)->ReportAggregatesOnly(true);
 BENCHMARK(BM_RendererSetupAndFirstFrame)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
 BENCHMARK(BM_ContactSheet6x320x240)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_WritePng640x480)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WritePng640x480_Small)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WritePng640x480_Fast)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -59,7 +59,7 @@ bool FrameSequenceRecorder::observe(const mjData& data) {
   }
   const std::string path =
       (std::filesystem::path(options_.directory) / numbered(options_.file_prefix, frames_written())).string();
-  write_png(renderer_->render(data, options_.camera, settings), path);
+  write_png(renderer_->render(data, options_.camera, settings), path, options_.compression);
   files_.push_back(path);
   // skip frame times this step jumped over, so the sequence keeps its rate instead of bunching
   next_index_ = static_cast<long>(std::floor((data.time + kTimeSlack - *start_time_) / period)) + 1;

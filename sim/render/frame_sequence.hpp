@@ -18,6 +18,7 @@ struct FrameSequenceOptions {
   FrameSettings settings{};
   std::string file_prefix = "frame_";  ///< files are <prefix>000000.png, <prefix>000001.png, ...
   bool overlay_time = false;           ///< print "t = 1.234 s" in the top-left corner
+  PngCompression compression = PngCompression::fast;  ///< frames are many and mostly feed a video
 };
 
 /// Writes frames of a running simulation as numbered PNGs. Call observe() after each physics

@@ -64,7 +64,7 @@ Image Image::crop(int x, int y, int w, int h) const {
 
 // libpng's simplified API is used on purpose: it reports errors through png_image::message
 // instead of longjmp, which would skip C++ destructors.
-void write_png(const Image& image, const std::string& path) {
+void write_png(const Image& image, const std::string& path, PngCompression compression) {
   if (image.empty()) throw RenderError("cannot write an empty image to " + path);
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
   std::error_code ec;
@@ -76,6 +76,7 @@ void write_png(const Image& image, const std::string& path) {
   png.width = static_cast<png_uint_32>(image.width());
   png.height = static_cast<png_uint_32>(image.height());
   png.format = PNG_FORMAT_RGB;  // 8-bit non-linear data: libpng writes the sRGB chunk for it
+  if (compression == PngCompression::fast) png.flags |= PNG_IMAGE_FLAG_FAST;
   if (png_image_write_to_file(&png, path.c_str(), 0, image.bytes().data(), image.width() * 3, nullptr) == 0) {
     const std::string why = png.message;
     png_image_free(&png);

@@ -51,8 +51,12 @@ class Image {
   std::vector<std::uint8_t> bytes_;
 };
 
+/// How hard libpng compresses: `small` for files to keep and share (figures), `fast` for many
+/// intermediate frames (about 25 % larger, written several times faster).
+enum class PngCompression { small, fast };
+
 /// Writes an 8-bit RGB PNG tagged sRGB, creating parent folders. @throws RenderError naming the file.
-void write_png(const Image& image, const std::string& path);
+void write_png(const Image& image, const std::string& path, PngCompression compression = PngCompression::small);
 
 /// Reads a PNG of any bit depth/colour type as 8-bit RGB (alpha dropped, grey expanded).
 /// @throws RenderError naming the file when it is missing or not a PNG.
