@@ -1,7 +1,6 @@
 #include "core/motion/primitive.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
@@ -182,15 +181,18 @@ void append_found(std::string& out, std::string_view t) {
   out.push_back('\'');
 }
 
+// ASCII whitespace without std::isspace's locale lookup, which dominated parsing time
+constexpr bool blank(char c) { return c == ' ' || c == '\n' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+
 class Reader {
  public:
   explicit Reader(std::string_view text) : text_(text) {}
 
   // the next token, or an empty view at the end of the text
   std::string_view token() {
-    while (pos_ < text_.size() && std::isspace(static_cast<unsigned char>(text_[pos_]))) ++pos_;
+    while (pos_ < text_.size() && blank(text_[pos_])) ++pos_;
     const std::size_t begin = pos_;
-    while (pos_ < text_.size() && !std::isspace(static_cast<unsigned char>(text_[pos_]))) ++pos_;
+    while (pos_ < text_.size() && !blank(text_[pos_])) ++pos_;
     ++count_;
     return text_.substr(begin, pos_ - begin);
   }

@@ -67,13 +67,17 @@ CREATE INDEX demonstrations_by_schema ON demonstrations(schema_id);
 constexpr const char* kMigrations[] = {kMigrate1To2};
 static_assert(std::size(kMigrations) == SchemaDatabase::kLayoutVersion - 1);
 
+// One statement returns the context, its schema, the latest provenance and one row per segment,
+// so a lookup takes SQLite's file lock once rather than once per table.
 constexpr const char* kSelectStored = R"sql(
 SELECT ac.id, ac.kind, ac.key_pre, ac.key_now, ac.key_post, ac.seen_pre, ac.seen_now, ac.seen_post,
        s.id, s.knowledge_base, s.created_at,
-       d.source, d.recorded_at, d.sample_count, d.duration
+       d.source, d.recorded_at, d.sample_count, d.duration,
+       g.leaf_label, g.primitive, g.gripper_at_end
 FROM action_contexts ac
 JOIN schemata s ON s.id = ac.schema_id
 LEFT JOIN demonstrations d ON d.id = (SELECT max(id) FROM demonstrations WHERE schema_id = s.id)
+LEFT JOIN segments g ON g.schema_id = s.id
 )sql";
 
 std::string now_utc() {
@@ -102,7 +106,7 @@ struct SchemaDatabase::Impl {
   int version = 0;
   bool read_only = false;
   // prepared once, reused by every call: a query is then only binding and stepping
-  std::optional<Statement> by_key, by_label, segments_of, keys_by_now, count;
+  std::optional<Statement> by_key, by_label, keys_by_now, count;
 
   Impl(const std::string& path, int flags, int timeout) : db(path, flags, timeout) {}
 
@@ -116,10 +120,10 @@ struct SchemaDatabase::Impl {
 
   void prepare() {
     by_key.emplace(db, (std::string(kSelectStored) +
-                        "WHERE ac.kind = ?1 AND ac.key_pre = ?2 AND ac.key_now = ?3 AND ac.key_post = ?4")
+                        "WHERE ac.kind = ?1 AND ac.key_pre = ?2 AND ac.key_now = ?3 AND ac.key_post = ?4 "
+                        "ORDER BY g.position")
                            .c_str());
-    by_label.emplace(db, (std::string(kSelectStored) + "WHERE s.label = ?1").c_str());
-    segments_of.emplace(db, "SELECT leaf_label, primitive, gripper_at_end FROM segments WHERE schema_id = ?1 ORDER BY position");
+    by_label.emplace(db, (std::string(kSelectStored) + "WHERE s.label = ?1 ORDER BY g.position").c_str());
     keys_by_now.emplace(db, "SELECT kind, key_pre, key_now, key_post FROM action_contexts WHERE key_now = ?1 ORDER BY id");
     count.emplace(db, "SELECT count(*) FROM action_contexts");
   }
@@ -130,8 +134,11 @@ struct SchemaDatabase::Impl {
       return std::nullopt;
     }
     StoredSchema out;
-    std::int64_t schema_id = 0;
     std::string kb_text;
+    struct Row {
+      std::string leaf, primitive, gripper;
+    };
+    std::vector<Row> rows;
     try {
       out.id = q.integer(0);
       const auto kind = q.text(1) == "single-action" ? KeyKind::SingleAction : KeyKind::Context;
@@ -143,12 +150,14 @@ struct SchemaDatabase::Impl {
       q.reset();
       fail(Kind::Corrupt, std::string("stored action context is unreadable: ") + e.what());
     }
-    schema_id = q.integer(8);
     kb_text = q.text(9);
     out.created_at = q.text(10);
-    if (!q.text(11).empty() || q.integer(13) != 0) {
+    if (!q.text(11).empty() || q.integer(13) != 0)
       out.provenance = Provenance{std::string(q.text(11)), std::string(q.text(12)), q.integer(13), q.real(14)};
-    }
+    // one row per segment (a single row of NULLs for an abstract schema)
+    do {
+      if (!q.text(15).empty()) rows.push_back({std::string(q.text(15)), std::string(q.text(16)), std::string(q.text(17))});
+    } while (q.step());
     q.reset();
 
     try {
@@ -159,25 +168,17 @@ struct SchemaDatabase::Impl {
     // attach primitives to the leaves they belong to
     std::map<std::string, schema::Behaviour*, std::less<>> leaves;
     collect(out.schema.root, leaves);
-    Statement& s = *segments_of;
-    s.bind(1, schema_id);
-    while (s.step()) {
-      const auto label = s.text(0);
-      const auto it = leaves.find(label);
-      if (it == leaves.end()) {
-        const std::string l(label);
-        s.reset();
-        fail(Kind::Corrupt, "segment row for '" + l + "' matches no leaf of schema '" + out.schema.label() + "'");
-      }
+    for (const Row& row : rows) {
+      const auto it = leaves.find(row.leaf);
+      if (it == leaves.end())
+        fail(Kind::Corrupt, "segment row for '" + row.leaf + "' matches no leaf of schema '" + out.schema.label() + "'");
       try {
-        it->second->primitive = motion::deserialize_primitive(s.text(1));
-        it->second->gripper_at_end = motion::parse_gripper_command(s.text(2));
+        it->second->primitive = motion::deserialize_primitive(row.primitive);
+        it->second->gripper_at_end = motion::parse_gripper_command(row.gripper);
       } catch (const std::invalid_argument& e) {
-        s.reset();
-        fail(Kind::Corrupt, "segment '" + it->first + "' is unreadable: " + e.what());
+        fail(Kind::Corrupt, "segment '" + row.leaf + "' is unreadable: " + e.what());
       }
     }
-    s.reset();
     return out;
   }
 
@@ -286,6 +287,7 @@ SchemaDatabase::SchemaDatabase(const std::string& path, OpenOptions options) {
   }
   d.version = static_cast<int>(version);
   d.db.exec("PRAGMA foreign_keys = ON");
+  d.db.exec(options.sync_to_disk ? "PRAGMA synchronous = FULL" : "PRAGMA synchronous = OFF");
   d.prepare();
 }
 

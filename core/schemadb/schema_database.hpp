@@ -46,6 +46,10 @@ struct OpenOptions {
   bool allow_migration = true;   ///< false: an older file raises NeedsMigration instead
   bool verify_integrity = true;  ///< run PRAGMA quick_check on open (linear in file size)
   int busy_timeout_ms = 2000;    ///< how long to wait for another writer's lock
+  /// true: every commit reaches the disk (PRAGMA synchronous = FULL). false trades that for
+  /// speed (synchronous = OFF): a crash of the process still loses at most the write in
+  /// progress, a power loss may lose recent writes. For scratch files and benchmarks.
+  bool sync_to_disk = true;
 };
 
 /// The schema database. Move-only (it owns a connection and its prepared statements).
