@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <map>
 #include <optional>
 
@@ -360,6 +363,30 @@ Schema parse_schema(std::string_view text, const std::string& file) {
   if (all.size() != 1)
     throw KnowledgeBaseError(file, 1, 1, "expected exactly one schema, found " + std::to_string(all.size()));
   return std::move(all.front());
+}
+
+std::vector<Schema> load_knowledge_base(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw KnowledgeBaseError(path, 0, 0, "cannot open the file for reading");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw KnowledgeBaseError(path, 0, 0, "reading the file failed");
+  return parse_knowledge_base(text.str(), path);
+}
+
+void save_knowledge_base(const std::string& path, std::span<const Schema> schemata) {
+  const std::string text = print_knowledge_base(schemata);
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("knowledge base '" + path + "': cannot write '" + tmp + "'");
+    out << text;
+    out.flush();
+    if (!out) throw std::runtime_error("knowledge base '" + path + "': writing '" + tmp + "' failed");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw std::runtime_error("knowledge base '" + path + "': cannot move '" + tmp + "' into place: " + ec.message());
 }
 
 Condition canonical_condition(std::string_view text) {

@@ -58,6 +58,13 @@ class KnowledgeBaseError : public std::runtime_error {
 /// Exactly one tree. @throws KnowledgeBaseError otherwise.
 [[nodiscard]] Schema parse_schema(std::string_view text, const std::string& file = "<text>");
 
+/// Reads and parses a knowledge-base file; errors name `path`.
+/// @throws KnowledgeBaseError (line 0) if the file cannot be read, or as parse_knowledge_base().
+[[nodiscard]] std::vector<Schema> load_knowledge_base(const std::string& path);
+/// Writes print_knowledge_base(schemata) to `path` via a temporary file renamed into place, so
+/// a crash never leaves a half-written file. @throws std::runtime_error naming the path.
+void save_knowledge_base(const std::string& path, std::span<const Schema> schemata);
+
 /// Canonical spelling of one condition term ("on(a,b)" → "on(a, b)").
 /// @throws std::invalid_argument if `text` is not one term.
 [[nodiscard]] Condition canonical_condition(std::string_view text);

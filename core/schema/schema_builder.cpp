@@ -42,4 +42,12 @@ Schema ground_schema(const Schema& abstract, const std::vector<demonstration::Se
   return s;
 }
 
+Schema learn_from_demonstration(const Schema& abstract, const demonstration::DemonstrationRecord& record,
+                                const demonstration::Segmenter& segmenter, const GroundingOptions& options) {
+  if (record.target_object != abstract.root.object)
+    throw std::invalid_argument("learn_from_demonstration: the demonstration monitors '" + record.target_object +
+                                "' but schema '" + abstract.label() + "' targets '" + abstract.root.object + "'");
+  return ground_schema(abstract, segmenter.segment(record), options);
+}
+
 }  // namespace octamp::schema

@@ -33,4 +33,11 @@ struct GroundingOptions {
 [[nodiscard]] Schema ground_schema(const Schema& abstract, const std::vector<demonstration::Segment>& segments,
                                    const GroundingOptions& options = {});
 
+/// The whole learning step: segments `record` and grounds `abstract` with the segments.
+/// @throws std::invalid_argument if the record demonstrates another target than the schema's,
+/// or as Segmenter::segment() and ground_schema() do.
+[[nodiscard]] Schema learn_from_demonstration(const Schema& abstract, const demonstration::DemonstrationRecord& record,
+                                              const demonstration::Segmenter& segmenter = demonstration::Segmenter(),
+                                              const GroundingOptions& options = {});
+
 }  // namespace octamp::schema

@@ -101,6 +101,15 @@ std::string hex32(std::int64_t v) {
 
 const char* layout_v1_sql() { return kLayoutV1; }
 
+std::string default_database_path(const std::string& results_dir) {
+  return (std::filesystem::path(results_dir) / "schemata.sqlite").string();
+}
+
+Provenance provenance_of(const demonstration::DemonstrationRecord& record) {
+  return Provenance{record.source, record.recorded_at, static_cast<std::int64_t>(record.samples.size()),
+                    record.duration()};
+}
+
 struct SchemaDatabase::Impl {
   Connection db;
   int version = 0;
@@ -223,6 +232,11 @@ SchemaDatabase::SchemaDatabase(const std::string& path, OpenOptions options) {
   if (exists && fs::is_directory(path, ec)) throw SchemaDatabaseError(Kind::CannotOpen, path, "is a directory");
   if (!exists && options.read_only)
     throw SchemaDatabaseError(Kind::CannotOpen, path, "does not exist (cannot create a read-only database)");
+  if (!exists) {
+    const fs::path parent = fs::path(path).parent_path();
+    if (!parent.empty() && !fs::exists(parent, ec) && !fs::create_directories(parent, ec))
+      throw SchemaDatabaseError(Kind::CannotOpen, path, "cannot create folder '" + parent.string() + "': " + ec.message());
+  }
 
   const int flags = options.read_only ? SQLITE_OPEN_READONLY
                                       : SQLITE_OPEN_READWRITE | (options.create_if_missing ? SQLITE_OPEN_CREATE : 0);

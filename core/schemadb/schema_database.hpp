@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "core/demonstration/demonstration_record.hpp"
 #include "core/schema/behaviour.hpp"
 #include "core/schema/symbolic_action.hpp"
 #include "core/schemadb/sqlite_handle.hpp"
@@ -60,7 +61,8 @@ class SchemaDatabase {
   /// PRAGMA application_id marking octamp files ("OCTP").
   static constexpr std::int32_t kApplicationId = 0x4F435450;
 
-  /// Opens `path`, creating and initialising it if missing (or empty) and allowed.
+  /// Opens `path`, creating it (and its parent folders) and initialising it if missing or
+  /// empty and allowed.
   /// @throws SchemaDatabaseError naming the file and the cause.
   explicit SchemaDatabase(const std::string& path, OpenOptions options = {});
   ~SchemaDatabase();
@@ -97,6 +99,12 @@ class SchemaDatabase {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+/// "<results_dir>/schemata.sqlite", the default place of the database.
+[[nodiscard]] std::string default_database_path(const std::string& results_dir = "results");
+
+/// Provenance of a demonstration record: its source, time, sample count and duration.
+[[nodiscard]] Provenance provenance_of(const demonstration::DemonstrationRecord& record);
 
 /// The layout-1 DDL, kept so migrations can be tested against real old files.
 [[nodiscard]] const char* layout_v1_sql();

@@ -1,6 +1,9 @@
 // The knowledge-base notation: exact round trip both ways and located errors.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <fstream>
+
 #include "core/schema/knowledge_base.hpp"
 
 namespace octamp::schema {
@@ -107,6 +110,40 @@ TEST(Conditions, FromPlannerAtoms) {
   EXPECT_EQ(condition_from_atom("handempty", {}), "handempty");
   EXPECT_EQ(canonical_condition("s1(bottle) . done"), "s1(bottle).done");
   EXPECT_THROW((void)canonical_condition("a & b"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace octamp::schema
+
+namespace octamp::schema {
+namespace {
+
+TEST(KnowledgeBaseFile, SaveAndLoadRoundTrip) {
+  const std::string path = ::testing::TempDir() + "/octamp_kb_roundtrip.kb";
+  const std::vector<Schema> schemata = parse_knowledge_base(kFig2);
+  save_knowledge_base(path, schemata);
+  const auto loaded = load_knowledge_base(path);
+  ASSERT_EQ(loaded.size(), 1u);
+  EXPECT_EQ(loaded.front(), schemata.front());
+  std::remove(path.c_str());
+}
+
+TEST(KnowledgeBaseFile, ErrorsNameTheFile) {
+  const std::string path = ::testing::TempDir() + "/octamp_kb_bad.kb";
+  {
+    std::ofstream out(path);
+    out << "schema(a, [], TRUE)\nschema(b, [, TRUE)\n";
+  }
+  try {
+    (void)load_knowledge_base(path);
+    FAIL() << "expected an error";
+  } catch (const KnowledgeBaseError& e) {
+    EXPECT_EQ(e.file(), path);
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_EQ(e.column(), 12);
+  }
+  std::remove(path.c_str());
+  EXPECT_THROW((void)load_knowledge_base(path), KnowledgeBaseError);
 }
 
 }  // namespace

@@ -82,6 +82,15 @@ TEST(SchemaBuilder, SegmentsBecomeChainedLeaves) {
   EXPECT_EQ(parse_schema(print_schema(s)).leaves().size(), 4u);
 }
 
+TEST(SchemaBuilder, LearnFromDemonstrationChecksTheTarget) {
+  const Schema abstract = make_abstract_schema("m1", "bottle", {"holding(hand, bottle)"});
+  DemonstrationRecord record = pick_demo(Pose::identity());
+  EXPECT_EQ(learn_from_demonstration(abstract, record).leaves().size(), 4u);
+  record.target_object = "cup";
+  EXPECT_THROW((void)learn_from_demonstration(abstract, record), std::invalid_argument);
+  EXPECT_THROW((void)ground_schema(grounded_pick(), {}), std::invalid_argument);
+}
+
 TEST(SchemaTraversal, WalksTheSegmentsInOrder) {
   const Schema s = grounded_pick();
   const auto leaves = s.leaves();

@@ -293,6 +293,13 @@ TEST_F(SchemaDatabaseTest, WriterDyingMidTransactionLosesOnlyThatWrite) {
   EXPECT_EQ(db.find(key)->schema, grounded("kept"));
 }
 
+TEST_F(SchemaDatabaseTest, DefaultPathLivesUnderResultsAndFoldersAreCreated) {
+  const std::string p = default_database_path((dir / "results" / "run1").string());
+  EXPECT_EQ(fs::path(p).filename(), "schemata.sqlite");
+  SchemaDatabase db(p);
+  EXPECT_TRUE(fs::exists(p));
+}
+
 TEST_F(SchemaDatabaseTest, ReadOnlyAndMissingFiles) {
   OpenOptions no_create;
   no_create.create_if_missing = false;
