@@ -13,15 +13,15 @@
     <include file="../common/world.xml"/>
     <include file="../common/table.xml"/>
     <include file="../robot/lwr4_arm.xml"/>
-    <body name="bottle" pos="0.55 0.18 0.7">
+    <body name="bottle" pos="0.55 0.18 0.7001">
       <freejoint name="bottle"/>
       <include file="../objects/bottle_geoms.xml"/>
     </body>
-    <body name="redC" pos="0.55 0.18 0.9905" quat="0 1 0 0">
+    <body name="redC" pos="0.55 0.18 0.9906" quat="0 1 0 0">
       <freejoint name="redC"/>
       <include file="../objects/redC_geoms.xml"/>
     </body>
-    <body name="whiteC" pos="0.55 -0.18 0.7">
+    <body name="whiteC" pos="0.55 -0.18 0.7001">
       <freejoint name="whiteC"/>
       <include file="../objects/whiteC_geoms.xml"/>
     </body>

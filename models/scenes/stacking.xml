@@ -14,15 +14,15 @@
     <include file="../common/world.xml"/>
     <include file="../common/table.xml"/>
     <include file="../robot/lwr4_arm.xml"/>
-    <body name="whiteB" pos="0.55 0.18 0.725">
+    <body name="whiteB" pos="0.55 0.18 0.7251">
       <freejoint name="whiteB"/>
       <geom name="whiteB" class="object" type="box" size="0.025 0.025 0.025" mass="0.1" rgba="0.95 0.95 0.95 1"/>
     </body>
-    <body name="blueB" pos="0.55 0 0.725">
+    <body name="blueB" pos="0.55 0 0.7251">
       <freejoint name="blueB"/>
       <geom name="blueB" class="object" type="box" size="0.025 0.025 0.025" mass="0.1" rgba="0.15 0.3 0.9 1"/>
     </body>
-    <body name="greenB" pos="0.55 -0.18 0.725">
+    <body name="greenB" pos="0.55 -0.18 0.7251">
       <freejoint name="greenB"/>
       <geom name="greenB" class="object" type="box" size="0.025 0.025 0.025" mass="0.1" rgba="0.15 0.75 0.25 1"/>
     </body>

@@ -89,6 +89,7 @@ void CartesianController::holdCurrent(const World& world) {
   status_ = MotionStatus::Reached;
   blocked_for_ = 0.0;
   stalled_for_ = 0.0;
+  stuck_for_ = 0.0;
   initialised_ = true;
 }
 
@@ -105,6 +106,7 @@ void CartesianController::setTarget(const Pose& world_T_tcp) {
   status_ = MotionStatus::Moving;
   blocked_for_ = 0.0;
   stalled_for_ = 0.0;
+  stuck_for_ = 0.0;
   best_residual_ = 1e9;
 }
 
@@ -157,6 +159,16 @@ void CartesianController::solveIkStep(double dt) {
   Eigen::Matrix<double, kArmJoints, 1> pull;
   for (int i = 0; i < kArmJoints; ++i) {
     pull[i] = config_.nullspace_gain * dt * (config_.posture[i] - q_ref_[i]);
+    // near a limit the redundancy is spent on moving away from it, before the clamp would stall
+    // the task
+    const double to_lower = q_ref_[i] - layout_.lower[i];
+    const double to_upper = layout_.upper[i] - q_ref_[i];
+    if (to_lower < config_.limit_zone) {
+      pull[i] += 4.0 * config_.nullspace_gain * dt * (config_.limit_zone - to_lower);
+    }
+    if (to_upper < config_.limit_zone) {
+      pull[i] -= 4.0 * config_.nullspace_gain * dt * (config_.limit_zone - to_upper);
+    }
   }
   const Eigen::Matrix<double, kArmJoints, kArmJoints> null =
       Eigen::Matrix<double, kArmJoints, kArmJoints>::Identity() - pinv * j;
@@ -203,9 +215,18 @@ void CartesianController::updateStatus(const World& world, double dt) {
     status_ = MotionStatus::Reached;
     return;
   }
+  // at rest short of a reference that did reach the target: a contact holds the arm back by
+  // less than blocked_distance (pressing an object into the table, a wrist on the table edge)
+  const bool reference_there = residual_ < 0.2 * config_.position_tolerance;
+  stuck_for_ = (reference_there && speed < config_.settle_speed) ? stuck_for_ + dt : 0.0;
+  if (stuck_for_ > config_.stuck_time) {
+    status_ = MotionStatus::Blocked;
+    return;
+  }
   // not reachable: at the target the IK residual stops shrinking while still large
   const double ik_tolerance = 0.2 * config_.position_tolerance;
-  if (residual_ < best_residual_ - 1e-6) {
+  // progress means a real shrink, not the creep of a posture fighting a joint limit
+  if (residual_ < 0.98 * best_residual_ - 1e-7) {
     best_residual_ = residual_;
     stalled_for_ = 0.0;
   } else {

@@ -32,6 +32,7 @@ struct ControllerConfig {
   double ik_damping = 0.03;              // lambda of damped least squares
   double nullspace_gain = 2.0;           // 1 / s, pull towards the posture
   double limit_margin = 0.03;            // rad kept from each joint limit
+  double limit_zone = 0.35;              // rad from a limit where the null space pushes back
   // null-space rest posture: elbow up, tool pointing down over the table centre
   JointVector posture{0.0, 0.6, 0.0, -1.5, 0.0, 1.0, 0.0};
   double position_tolerance = 0.002;     // m, for Reached
@@ -40,6 +41,7 @@ struct ControllerConfig {
   double blocked_distance = 0.02;        // m between reference and actual TCP
   double blocked_time = 0.3;             // s the deviation must last
   double unreachable_time = 0.5;         // s without IK progress at the target
+  double stuck_time = 1.0;               // s at rest away from a reached reference: blocked too
 };
 
 /// Cartesian controller of the LWR IV. One per World; it owns a scratch mjData for IK, so the
@@ -54,6 +56,8 @@ class CartesianController {
   void setTarget(const Pose& world_T_tcp);
   /// New TCP target given in a frame (e.g. an object's pose): world_T_frame * frame_T_tcp.
   void setTarget(const Pose& world_T_frame, const Pose& frame_T_tcp);
+  /// Changes the null-space rest posture (e.g. one suited to side grasps).
+  void setPosture(const JointVector& posture) { config_.posture = posture; }
   /// Computes and writes the arm torques; call between World::stepBegin() and stepEnd().
   void update(World& world);
 
@@ -96,6 +100,7 @@ class CartesianController {
   MotionStatus status_ = MotionStatus::Reached;
   double blocked_for_ = 0.0;
   double stalled_for_ = 0.0;
+  double stuck_for_ = 0.0;
   double best_residual_ = 0.0;
   double residual_ = 0.0;
 };

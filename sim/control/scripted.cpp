@@ -108,8 +108,7 @@ ScriptResult pickFromSide(World& world, Robot& robot, std::string_view object, d
   robot.release(world);
   const Eigen::Vector3d pre = grasp - config.side_retreat * dir;
   // turn the hand sideways high above everything on the way, then come down beside the object
-  const double clear = std::max(world.worldBoundingBox(body).max().z(), robot.arm().tcpPose(world).position.z()) +
-                       config.approach_height;
+  const double clear = world.worldBoundingBox(body).max().z() + config.approach_height;
   if (auto r = move(world, robot, {Eigen::Vector3d(pre.x(), pre.y(), clear), side}, "approach", config); !r.ok) return r;
   if (auto r = move(world, robot, {pre, side}, "align", config); !r.ok) return r;
   if (auto r = move(world, robot, {grasp, side}, "enter", config); !r.ok) return r;

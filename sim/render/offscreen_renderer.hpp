@@ -88,8 +88,9 @@ struct GeomIdImage {
 /// state is copied into the renderer's own scratch mjData first, so a run with snapshots is
 /// bit-identical to one without.
 ///
-/// Move-only. Use it from one thread at a time (GL contexts are current per thread); each call
-/// makes its context current, so several renderers may be used in turn on one thread.
+/// Move-only; a moved-from renderer may only be assigned to or destroyed. Use it from one thread
+/// at a time (GL contexts are current per thread); each call makes its context current, so
+/// several renderers may be used in turn on one thread.
 class OffscreenRenderer {
  public:
   /// Loads libOSMesa if needed, creates the GL context and uploads the model's meshes/textures.

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <set>
 
 #include "render_test_util.hpp"
 
@@ -109,6 +110,16 @@ TEST_F(RenderTest, FreeCameraAzimuthTurnsTheView) {
   const Image down = renderer->render(*data, FreeCamera{{0.0, 0.15, 0.4}, 1.0, 90.0, -80.0});
   const Rgb c = down.at(320, 240);
   EXPECT_GT(c.r, c.b + 20) << "table (brown) expected at the centre";
+}
+
+TEST_F(RenderTest, DefaultFreeCameraFramesTheWholeModel) {
+  const FreeCamera camera = default_free_camera(*model);
+  EXPECT_GT(camera.distance, 0.5);
+  const GeomIdImage ids = renderer->render_geom_ids(*data, camera, 320, 240);
+  std::set<int> seen(ids.ids.begin(), ids.ids.end());
+  for (const char* geom : {"table", "red", "green", "yellow"}) {
+    EXPECT_TRUE(seen.count(mj_name2id(model.get(), mjOBJ_GEOM, geom)) == 1) << geom << " not in view";
+  }
 }
 
 TEST_F(RenderTest, GeomIdsAgreeWithProjection) {

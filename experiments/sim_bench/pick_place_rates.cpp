@@ -1,0 +1,48 @@
+// Success rates of the scripted pick-and-place trials over jittered starts (default 100 per
+// trial), judged from the final physical poses. Single-threaded and deterministic:
+//   pick_place_rates [starts] [first_seed]
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <string>
+
+#include "sim/control/trials.hpp"
+#include "sim/world/error.hpp"
+
+int main(int argc, char** argv) {
+  using namespace octamp::sim;
+  const int starts = argc > 1 ? std::atoi(argv[1]) : 100;
+  const std::uint64_t first = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 1;
+  try {
+    const Model stacking = Model::scene("stacking");
+    const Model pouring = Model::scene("pouring");
+    std::printf("%-36s %8s %8s %10s %10s\n", "trial", "success", "starts", "rate", "wall s");
+    for (const TrialSpec& spec : standardTrials()) {
+      const Model& model = spec.kind == TrialSpec::Kind::ContainerBySide ? pouring : stacking;
+      int ok = 0;
+      std::map<std::string, int> failures;
+      const auto t0 = std::chrono::steady_clock::now();
+      for (int i = 0; i < starts; ++i) {
+        const TrialOutcome o = runTrial(model, spec, first + static_cast<std::uint64_t>(i));
+        ok += o.success ? 1 : 0;
+        if (!o.success) {
+          ++failures[o.failure.substr(0, 60)];
+          if (std::getenv("OCTAMP_VERBOSE") != nullptr) {
+            std::printf("    seed %llu: %s\n", static_cast<unsigned long long>(first + static_cast<std::uint64_t>(i)),
+                        o.failure.c_str());
+          }
+        }
+      }
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::printf("%-36s %8d %8d %9.1f%% %10.1f\n", spec.label().c_str(), ok, starts, 100.0 * ok / starts, wall);
+      for (const auto& [why, n] : failures) std::printf("    %3d x %s\n", n, why.c_str());
+      std::fflush(stdout);
+    }
+  } catch (const SimError& e) {
+    std::fprintf(stderr, "pick_place_rates: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
