@@ -56,6 +56,11 @@ class CartesianController {
   void setTarget(const Pose& world_T_tcp);
   /// New TCP target given in a frame (e.g. an object's pose): world_T_frame * frame_T_tcp.
   void setTarget(const Pose& world_T_frame, const Pose& frame_T_tcp);
+  /// Changes the reference's speed limits (m/s, rad/s), e.g. for a slow pour.
+  void setSpeedLimits(double linear, double angular) {
+    config_.max_linear_speed = linear;
+    config_.max_angular_speed = angular;
+  }
   /// Changes the null-space rest posture (e.g. one suited to side grasps).
   void setPosture(const JointVector& posture) { config_.posture = posture; }
   /// Computes and writes the arm torques; call between World::stepBegin() and stepEnd().

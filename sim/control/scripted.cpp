@@ -144,4 +144,42 @@ ScriptResult placeFromSide(World& world, Robot& robot, const Eigen::Vector3d& ba
   return {};
 }
 
+ScriptResult pourInto(World& world, Robot& robot, std::string_view cup, const PourConfig& pour,
+                      const ScriptConfig& config) {
+  const int bottle = robot.gripper().graspedBody(world);
+  if (bottle < 0) {
+    return fail("pour", "nothing is held");
+  }
+  const Pose tcp = robot.arm().tcpPose(world);
+  const Eigen::Isometry3d tcp_T_world = tcp.isometry().inverse();
+  // the mouth as the hand holds it: wherever the grasp happened to land on the bottle
+  const Eigen::Vector3d mouth_world = world.bodyPose(bottle).isometry() * Eigen::Vector3d(0, 0, pour.bottle_height);
+  const Eigen::Vector3d mouth_in_tcp = tcp_T_world * mouth_world;
+  const Eigen::Vector3d approach = tcp.orientation * Eigen::Vector3d::UnitZ();
+  const Pose cup_pose = world.bodyPose(cup);
+  const Eigen::Vector3d rim = cup_pose.position + cup_pose.orientation * Eigen::Vector3d(0, 0, world.localBoundingBox(cup).max().z());
+  // turning about the tool's y (the pinch axis) by -angle swings the bottle's top towards +approach
+  const double towards = approach.dot(rim - world.bodyPose(bottle).position) >= 0.0 ? 1.0 : -1.0;
+  const Eigen::Quaterniond tilted =
+      tcp.orientation * Eigen::Quaterniond(Eigen::AngleAxisd(-towards * pour.tilt, Eigen::Vector3d::UnitY()));
+  Eigen::Vector3d ahead = towards * approach;
+  ahead.z() = 0.0;
+  ahead.normalize();
+  const Eigen::Vector3d mouth_goal = rim + Eigen::Vector3d(0, 0, pour.mouth_clearance) - pour.lead * ahead;
+  const Eigen::Vector3d hand = mouth_goal - tilted * mouth_in_tcp;
+  if (auto r = move(world, robot, {hand, tcp.orientation}, "pour transfer", config); !r.ok) return r;
+  const ControllerConfig normal = robot.arm().config();
+  robot.arm().setSpeedLimits(normal.max_linear_speed, pour.angular_speed);
+  ScriptResult result = move(world, robot, {hand, tilted}, "tilt", config);
+  if (result.ok) {
+    robot.wait(world, pour.pour_time);
+    result = move(world, robot, {hand, tcp.orientation}, "upright", config);
+  }
+  robot.arm().setSpeedLimits(normal.max_linear_speed, normal.max_angular_speed);
+  if (result.ok && robot.gripper().graspedBody(world) != bottle) {
+    return fail("pour", "the bottle slipped out of the grasp");
+  }
+  return result;
+}
+
 }  // namespace octamp::sim

@@ -46,4 +46,19 @@ ScriptResult pickFromSide(World& world, Robot& robot, std::string_view object, d
 ScriptResult placeFromSide(World& world, Robot& robot, const Eigen::Vector3d& base,
                            const ScriptConfig& config = {});
 
+/// How a held bottle is emptied into a cup.
+struct PourConfig {
+  double tilt = 2.0;              // rad the bottle turns from upright
+  double mouth_clearance = 0.03;  // m from the cup's rim up to the bottle's mouth at full tilt
+  double lead = 0.04;             // m the mouth stays short of the cup's axis: the stream carries on
+  double angular_speed = 0.5;     // rad / s while tilting
+  double pour_time = 2.0;         // s held at full tilt
+  double bottle_height = 0.20;    // m from the bottle's bottom to its mouth
+};
+
+/// Tilts the bottle held by a side grasp about the pinch axis so its mouth ends above the cup,
+/// waits, and turns it upright again. The tilt goes towards the cup along the hand's approach.
+ScriptResult pourInto(World& world, Robot& robot, std::string_view cup, const PourConfig& pour = {},
+                      const ScriptConfig& config = {});
+
 }  // namespace octamp::sim
