@@ -12,6 +12,8 @@ enum ExitCode : int {
   kSuccess = 0,
   kInternalError = 1,
   kUsageError = 2,
+  kSceneMismatch = 3,  ///< the settled scene is not the intended symbolic state
+  kSimulationFailure = 4,  ///< the physics diverged
   kNoPlan = 12,        ///< the problem is proved unsolvable
   kLimitReached = 23,  ///< a node or time limit ended the search
   kBadInput = 31,      ///< malformed or inconsistent input file
@@ -22,5 +24,10 @@ enum ExitCode : int {
 
 /// Adds plan, validate, states and examples. `exit_code` receives the command's result.
 void add_planning_commands(CLI::App& app, int& exit_code);
+
+#ifdef OCTAMP_WITH_SIM
+/// Adds scene (the MuJoCo side).
+void add_scene_commands(CLI::App& app, int& exit_code);
+#endif
 
 }  // namespace octamp::app

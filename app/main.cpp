@@ -16,11 +16,14 @@ int main(int argc, char** argv) {
   using namespace octamp::app;
   CLI::App app{"octamp — object-centered task and motion planning testbed (MuJoCo reproduction of\n"
                "\"Manipulation Planning Using Object-Centered Predicates and Hierarchical Decomposition\n"
-               "of Contextual Actions\"). Exit codes: 0 ok, 2 usage, 12 no plan exists, 23 limit reached,\n"
-               "31 bad input, 1 internal error."};
+               "of Contextual Actions\"). Exit codes: 0 ok, 2 usage, 3 scene differs from the intended state,\n"
+               "4 simulation diverged, 12 no plan exists, 23 limit reached, 31 bad input, 1 internal error."};
   app.require_subcommand(1);
   int exit_code = kSuccess;
   add_planning_commands(app, exit_code);
+#ifdef OCTAMP_WITH_SIM
+  add_scene_commands(app, exit_code);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -78,7 +78,9 @@ std::vector<std::string> read_facts(const Observation& o, const Vocabulary& v, c
     if (c.distance > t.max_contact_gap) continue;
     const bool a_hand = c.a == o.hand_name, b_hand = c.b == o.hand_name;
     if (a_hand || b_hand) continue;  // the hand relates only to what it holds (below)
-    const bool a_table = c.a == o.table_name, b_table = c.b == o.table_name;
+    // the table, or one of its parts when each part is its own body
+    const bool a_table = c.a == o.table_name || parts.count(c.a) > 0;
+    const bool b_table = c.b == o.table_name || parts.count(c.b) > 0;
     if (a_table && b_table) continue;
     if (a_table || b_table) {
       const std::string& obj = a_table ? c.b : c.a;

@@ -32,7 +32,8 @@ struct ObservedObject {
   bool holds_objects = false;    ///< an open vessel other objects can be `in` (a cup covering the bottle)
 };
 
-/// A contact between two named things: objects, the table (`table_name`) or the hand.
+/// A contact between two named things: objects, the table (`table_name`) or one of its parts,
+/// or the hand.
 struct ObservedContact {
   std::string a;
   std::string b;
@@ -56,8 +57,9 @@ struct Observation {
   std::vector<TablePartRegion> parts;
   /// The object both fingers grasp, if any (decided by the sim layer from finger contacts).
   std::optional<std::string> held;
-  /// Grasp centre between the fingers, world: the side of the held object facing it is the
-  /// side the hand holds (a top grasp pinches lateral faces but holds the object "from its top").
+  /// The wrist (flange) of the hand, world: the side of the held object facing it is the side
+  /// the hand holds (a top grasp pinches lateral faces but holds the object "from its top").
+  /// Not the pinch centre, which lies inside the object.
   Eigen::Vector3d hand_position = Eigen::Vector3d::Zero();
   /// Number of water particles inside each container.
   std::vector<std::pair<std::string, int>> particles_inside;

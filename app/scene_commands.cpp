@@ -1,0 +1,96 @@
+// scene: realise a seeded random initial state in MuJoCo and print the state read back.
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+#include "app/commands.hpp"
+#include "core/pddl/pddl_error.hpp"
+#include "core/predicates/predicate_reader.hpp"
+#include "core/scenario/scenario_spec.hpp"
+#include "core/statespace/initial_states.hpp"
+#include "sim/scenario/scenario_realiser.hpp"
+#include "sim/scenario/task_scene.hpp"
+#include "sim/world/error.hpp"
+
+namespace octamp::app {
+
+namespace {
+
+std::string json_list(const std::vector<std::string>& v) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", \"" : "\"") + v[i] + "\"";
+  return s + "]";
+}
+
+}  // namespace
+
+void add_scene_commands(CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand(
+      "scene", "Realise the seeded random initial state of a task in MuJoCo, let it settle, and print the state\n"
+               "read back from the physics as a PDDL problem (goal included) that `octamp plan` takes");
+  auto task = std::make_shared<std::string>();
+  auto scenario_file = std::make_shared<std::string>();
+  auto seed = std::make_shared<std::uint64_t>(0);
+  auto json = std::make_shared<bool>(false);
+  cmd->add_option("--task", *task, "stacking or pouring (reads scenarios/<task>/scenario.yaml)");
+  cmd->add_option("--scenario", *scenario_file, "a scenario file instead of the task's own");
+  cmd->add_option("--seed", *seed, "seed of the random initial state (default 0)");
+  cmd->add_flag("--json", *json, "print JSON: intended and observed facts, whether they match, timings");
+  cmd->callback([=, &exit_code] {
+    using Clock = std::chrono::steady_clock;
+    try {
+      if (task->empty() == scenario_file->empty()) {
+        std::cerr << "octamp scene: give exactly one of --task or --scenario\n";
+        exit_code = kUsageError;
+        return;
+      }
+      const auto t0 = Clock::now();
+      auto spec = scenario_file->empty() ? scenario::load_task_scenario(*task, data_dir())
+                                         : scenario::load_scenario(*scenario_file, data_dir());
+      const std::string name = spec.task;
+      const sim::TaskScene scene(std::move(spec));
+      sim::World world(scene.model());
+      const auto t1 = Clock::now();
+      const auto states = statespace::enumerate_states(name);
+      const auto& drawn = statespace::draw_state(states, *seed);
+      const auto r = sim::ScenarioRealiser(scene).realise(world, drawn, *seed);
+      const auto t2 = Clock::now();
+      const std::string problem = scenario::problem_text(scene.spec(), r.observed, name + "-seed" + std::to_string(*seed));
+      if (*json) {
+        std::cout << std::setprecision(6) << "{\"task\": \"" << name << "\", \"seed\": " << *seed
+                  << ", \"matches\": " << (r.matches() ? "true" : "false")
+                  << ", \"intended\": " << json_list(r.intended) << ", \"observed\": " << json_list(r.observed)
+                  << ", \"settled_sim_s\": " << r.settled_time
+                  << ", \"load_s\": " << std::chrono::duration<double>(t1 - t0).count()
+                  << ", \"realise_s\": " << std::chrono::duration<double>(t2 - t1).count() << "}\n";
+      } else {
+        std::cout << problem;
+      }
+      if (!r.matches()) {
+        std::cerr << "octamp scene: the settled scene differs from the intended state:\n";
+        for (const auto& f : r.intended)
+          if (!std::binary_search(r.observed.begin(), r.observed.end(), f)) std::cerr << "  missing " << f << "\n";
+        for (const auto& f : r.observed)
+          if (!std::binary_search(r.intended.begin(), r.intended.end(), f)) std::cerr << "  extra   " << f << "\n";
+        exit_code = kSceneMismatch;
+        return;
+      }
+      exit_code = kSuccess;
+    } catch (const scenario::ScenarioError& e) {
+      std::cerr << e.what() << "\n";
+      exit_code = kBadInput;
+    } catch (const pddl::PddlError& e) {
+      std::cerr << e.what() << "\n";
+      exit_code = kBadInput;
+    } catch (const predicates::PredicateError& e) {
+      std::cerr << "octamp scene: cannot read the settled state: " << e.what() << "\n";
+      exit_code = kSceneMismatch;
+    } catch (const sim::DivergenceError& e) {
+      std::cerr << "octamp scene: the simulation diverged: " << e.what() << "\n";
+      exit_code = kSimulationFailure;
+    }
+  });
+}
+
+}  // namespace octamp::app

@@ -1,0 +1,140 @@
+#include "sim/scenario/scenario_realiser.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <random>
+#include <set>
+
+#include "sim/control/robot.hpp"
+
+namespace octamp::sim {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+/// Uniform in [-a, a] from a 64-bit engine, the same on every platform.
+double symmetric(std::mt19937_64& rng, double a) {
+  const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;
+  return (2.0 * u - 1.0) * a;
+}
+
+/// How the atoms say an object stands.
+struct Placement {
+  std::string support;  ///< a table part or another object
+  bool inverted = false;
+  bool covering = false;  ///< upside down over the support with the support's top inside it
+};
+
+std::string arg(const std::string& atom, int k) {
+  // "(pred a b)": k = 0 -> pred, 1 -> a, 2 -> b
+  std::size_t start = 1;
+  for (int i = 0; i < k; ++i) start = atom.find(' ', start) + 1;
+  const std::size_t end = atom.find_first_of(" )", start);
+  return atom.substr(start, end - start);
+}
+
+}  // namespace
+
+RealisedState ScenarioRealiser::realise(World& world, const statespace::SymbolicState& state,
+                                        std::uint64_t seed) const {
+  const TaskScene& scene = *scene_;
+  const auto& spec = scene.spec();
+  const std::set<std::string> parts(spec.table_parts.begin(), spec.table_parts.end());
+  std::set<std::string> objects;
+  for (const auto& o : spec.objects) objects.insert(o.name);
+
+  // Read the support of every object off the atoms.
+  std::map<std::string, Placement> placement;
+  for (const auto& a : state.atoms) {
+    const std::string p = arg(a, 0), x = arg(a, 1), y = arg(a, 2);
+    if (!objects.count(x)) continue;
+    if (p == "under" && (parts.count(y) || objects.count(y))) placement[x] = {y, false, false};
+    if (p == "on" && (parts.count(y) || objects.count(y)) && !placement.count(x)) placement[x] = {y, true, false};
+  }
+  for (const auto& a : state.atoms) {
+    const std::string p = arg(a, 0), x = arg(a, 1), y = arg(a, 2);
+    if (p == "in" && objects.count(x) && objects.count(y)) placement[x] = {y, true, true};
+  }
+  for (const auto& o : spec.objects)
+    if (!placement.count(o.name))
+      throw scenario::ScenarioError(spec.file + ": error: the state gives object '" + o.name +
+                                    "' nothing to stand on (held objects cannot be realised at rest)");
+
+  world.reset();
+  const ArmLayout& arm = scene.arm();
+  setArmConfiguration(world, arm, ControllerConfig{}.posture);
+
+  std::mt19937_64 rng(seed);
+  std::map<std::string, Pose> placed;
+  std::map<std::string, double> top_of;  // world height of each placed object's upper surface
+  // Place supports before what stands on them; parts are always ready.
+  std::vector<std::string> order;
+  std::set<std::string> done(parts.begin(), parts.end());
+  while (order.size() < placement.size()) {
+    bool progressed = false;
+    for (const auto& [name, pl] : placement) {
+      if (done.count(name) || !done.count(pl.support)) continue;
+      order.push_back(name);
+      done.insert(name);
+      progressed = true;
+    }
+    if (!progressed)
+      throw scenario::ScenarioError(spec.file + ": error: the state's supports form a cycle");
+  }
+  const auto& rnd = spec.randomisation;
+  for (const auto& name : order) {
+    const Placement& pl = placement.at(name);
+    const int body = scene.objectBody(name);
+    const AlignedBox local = world.localBoundingBox(body);
+    Eigen::Vector2d xy;
+    double support_top;
+    if (parts.count(pl.support)) {
+      xy = scene.partRegion(pl.support).region.center();
+      xy += Eigen::Vector2d(symmetric(rng, rnd.position_jitter), symmetric(rng, rnd.position_jitter));
+      support_top = scene.partTop(pl.support);
+    } else {
+      xy = placed.at(pl.support).position.head<2>();
+      // stacked boxes get a little of the jitter; a covering cup is centred on the bottle's mouth
+      if (!pl.covering)
+        xy += Eigen::Vector2d(symmetric(rng, rnd.position_jitter / 2), symmetric(rng, rnd.position_jitter / 2));
+      support_top = top_of.at(pl.support);
+    }
+    const double yaw = symmetric(rng, rnd.yaw_jitter_deg * kPi / 180.0);
+    Eigen::Quaterniond q(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+    double z;
+    if (!pl.inverted) {
+      z = support_top - local.min().z() + rnd.drop_height;
+      top_of[name] = z + local.max().z();
+    } else {
+      q = q * Eigen::Quaterniond(Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitX()));
+      if (pl.covering) {
+        // the cup's inner floor rests on the support's top: it sits `floor` above the cup's origin
+        const Cavity cav = containerCavity(scene.model(), spec.object(name).body);
+        z = support_top + cav.floor + rnd.drop_height;
+      } else {
+        z = support_top + local.max().z() + rnd.drop_height;
+      }
+      top_of[name] = z - local.min().z();
+    }
+    const Pose pose{Eigen::Vector3d(xy.x(), xy.y(), z), q};
+    world.setBodyPose(spec.object(name).body, pose);
+    placed[name] = pose;
+  }
+  if (!spec.water_container.empty()) scene.water().fill(world, spec.water_container);
+
+  Robot robot(scene.model());
+  robot.arm().holdCurrent(world);
+  const double t0 = world.time();
+  robot.wait(world, rnd.settle_time);
+
+  RealisedState r;
+  r.intended = state.atoms;
+  std::sort(r.intended.begin(), r.intended.end());
+  r.observed = scene.readFacts(world);
+  r.settled_time = world.time() - t0;
+  return r;
+}
+
+}  // namespace octamp::sim

@@ -1,0 +1,39 @@
+#pragma once
+// Turns a symbolic initial state into a physical one: places every object as the atoms say
+// (stacks on parts, cups upright or upside down, a cup covering the bottle), jittered within
+// the part and in yaw from a seed, fills the water, lets the scene settle with the arm held at
+// its rest posture, and reads the state back.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/statespace/initial_states.hpp"
+#include "sim/scenario/task_scene.hpp"
+#include "sim/world/world.hpp"
+
+namespace octamp::sim {
+
+/// The outcome of realising one initial state.
+struct RealisedState {
+  std::vector<std::string> intended;  ///< the symbolic state asked for, sorted
+  std::vector<std::string> observed;  ///< the state read off the settled physics, sorted
+  double settled_time = 0.0;          ///< s of simulated time spent settling
+  [[nodiscard]] bool matches() const { return intended == observed; }
+};
+
+/// Physical realisation of symbolic states in a TaskScene. Deterministic in the seed.
+class ScenarioRealiser {
+ public:
+  explicit ScenarioRealiser(const TaskScene& scene) : scene_(&scene) {}
+
+  /// Resets `world`, places the objects for `state` with jitter drawn from `seed`, settles and
+  /// reads the state. @throws scenario::ScenarioError when the atoms do not describe a
+  /// placement (an object with no support); DivergenceError if the physics diverges.
+  RealisedState realise(World& world, const statespace::SymbolicState& state, std::uint64_t seed) const;
+
+ private:
+  const TaskScene* scene_;
+};
+
+}  // namespace octamp::sim

@@ -1,0 +1,163 @@
+// Scene -> predicates: random physical scenarios settle into the intended symbolic state and
+// the planner solves them; hand-built scenes show every relation; the reading is robust to
+// jitter; realisation is deterministic.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstring>
+
+#include "core/pddl/parser.hpp"
+#include "core/planning/planner.hpp"
+#include "core/statespace/initial_states.hpp"
+#include "sim/control/robot.hpp"
+#include "sim/control/scripted.hpp"
+#include "sim/scenario/scenario_realiser.hpp"
+#include "sim/scenario/task_scene.hpp"
+
+using namespace octamp;
+
+namespace {
+
+const std::filesystem::path kData = OCTAMP_SOURCE_DIR;
+
+bool has(const std::vector<std::string>& facts, const std::string& f) {
+  return std::find(facts.begin(), facts.end(), f) != facts.end();
+}
+
+std::string diff(const sim::RealisedState& r) {
+  std::string s;
+  for (const auto& f : r.intended)
+    if (!has(r.observed, f)) s += " missing " + f;
+  for (const auto& f : r.observed)
+    if (!has(r.intended, f)) s += " extra " + f;
+  return s;
+}
+
+class RandomScenarios : public ::testing::TestWithParam<std::string> {};
+
+}  // namespace
+
+TEST_P(RandomScenarios, TwoHundredSeedsSettleIntoTheIntendedStateAndArePlannable) {
+  const std::string task = GetParam();
+  const sim::TaskScene scene(scenario::load_task_scenario(task, kData));
+  sim::World world(scene.model());
+  const sim::ScenarioRealiser realiser(scene);
+  const auto states = statespace::enumerate_states(task);
+  const auto domain = pddl::load_domain(scene.spec().domain.string());
+  int matched = 0;
+  for (std::uint64_t seed = 0; seed < 200; ++seed) {
+    const auto r = realiser.realise(world, statespace::draw_state(states, seed), seed);
+    EXPECT_TRUE(r.matches()) << task << " seed " << seed << ":" << diff(r);
+    matched += r.matches();
+    const std::string name = task + "-" + std::to_string(seed);
+    const auto problem = pddl::parse_problem(scenario::problem_text(scene.spec(), r.observed, name), name, domain);
+    const auto o = planning::plan_problem(domain, problem, {});
+    EXPECT_EQ(o.status, planning::SearchStatus::Solved) << name;
+  }
+  RecordProperty("matched", matched);
+}
+
+INSTANTIATE_TEST_SUITE_P(Tasks, RandomScenarios, ::testing::Values("stacking", "pouring"));
+
+TEST(ScenarioRealiser, IsDeterministicAndJitterDoesNotChangeTheFacts) {
+  const sim::TaskScene scene(scenario::load_task_scenario("stacking", kData));
+  sim::World a(scene.model()), b(scene.model());
+  const sim::ScenarioRealiser realiser(scene);
+  const auto state = statespace::enumerate_stacking_states().front();
+  const auto ra = realiser.realise(a, state, 11);
+  const auto rb = realiser.realise(b, state, 11);
+  ASSERT_EQ(a.rawModel()->nq, b.rawModel()->nq);
+  EXPECT_EQ(std::memcmp(a.raw()->qpos, b.raw()->qpos, sizeof(double) * static_cast<std::size_t>(a.rawModel()->nq)), 0);
+  // other seeds jitter position by up to 1 cm and yaw by up to 15 degrees: same facts
+  for (std::uint64_t seed : {1U, 2U, 3U, 4U, 5U}) {
+    const auto r = realiser.realise(b, state, seed);
+    EXPECT_EQ(r.observed, ra.observed) << "seed " << seed;
+  }
+  const auto moved = b.bodyPose("whiteB").position - a.bodyPose("whiteB").position;
+  EXPECT_GT(moved.head<2>().norm(), 1e-4);  // the jitter really moved the boxes
+}
+
+TEST(ScenarioRealiser, WaterInACupAndCupsBothWaysUp) {
+  const sim::TaskScene scene(scenario::load_task_scenario("pouring", kData));
+  sim::World world(scene.model());
+  const sim::ScenarioRealiser realiser(scene);
+  // bottle on tablel uncovered, whitec upright on tablem, redc upside down on tabler
+  statespace::SymbolicState state;
+  for (const auto& s : statespace::enumerate_pouring_states())
+    if (s.contains("(under bottle tablel)") && s.contains("(under whitec tablem)") && s.contains("(on redc tabler)"))
+      state = s;
+  ASSERT_FALSE(state.atoms.empty());
+  const auto r = realiser.realise(world, state, 3);
+  EXPECT_TRUE(r.matches()) << diff(r);
+  EXPECT_TRUE(has(r.observed, "(in bottle water)"));
+  EXPECT_FALSE(has(r.observed, "(in whitec water)"));
+  // pour the beads into the upright cup by hand: the reader must see water in it
+  scene.water().fill(world, "whiteC");
+  sim::Robot robot(scene.model());
+  robot.arm().holdCurrent(world);
+  robot.wait(world, 1.0);
+  const auto f = scene.readFacts(world);
+  EXPECT_TRUE(has(f, "(in whitec water)"));
+  EXPECT_FALSE(has(f, "(in bottle water)"));
+  EXPECT_TRUE(has(f, "(under whitec tablem)"));
+  EXPECT_TRUE(has(f, "(on redc tabler)"));
+  EXPECT_TRUE(has(f, "(under redc air)"));
+}
+
+TEST(ScenarioRealiser, HeldBoxRelatesToTheHandFromItsTop) {
+  const sim::TaskScene scene(scenario::load_task_scenario("stacking", kData));
+  sim::World world(scene.model());
+  const auto states = statespace::enumerate_stacking_states();
+  // every box alone on a part
+  statespace::SymbolicState state;
+  for (const auto& s : states)
+    if (s.contains("(under whiteb tablel)") && s.contains("(under blueb tablem)") && s.contains("(under greenb tabler)"))
+      state = s;
+  ASSERT_FALSE(state.atoms.empty());
+  ASSERT_TRUE(sim::ScenarioRealiser(scene).realise(world, state, 0).matches());
+  sim::Robot robot(scene.model());
+  robot.arm().holdCurrent(world);
+  const auto picked = sim::pickFromTop(world, robot, "whiteB");
+  ASSERT_TRUE(picked.ok) << picked.failure;
+  const auto f = scene.readFacts(world);
+  EXPECT_TRUE(has(f, "(in hand whiteb)"));
+  EXPECT_TRUE(has(f, "(on whiteb hand)"));
+  EXPECT_TRUE(has(f, "(under whiteb air)"));
+  EXPECT_TRUE(has(f, "(on tablel air)"));
+  EXPECT_FALSE(has(f, "(in hand air)"));
+}
+
+TEST(TaskScene, ReportsScenarioBodiesMissingFromTheScene) {
+  auto spec = scenario::load_task_scenario("stacking", kData);
+  spec.objects[0].body = "purpleB";
+  try {
+    const sim::TaskScene scene(std::move(spec));
+    FAIL() << "expected a ScenarioError";
+  } catch (const scenario::ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("'purpleB' is not in the scene"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("scenario.yaml"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ScenarioRealiser, BottleHeldByItsSideRelatesToTheHandLaterally) {
+  const sim::TaskScene scene(scenario::load_task_scenario("pouring", kData));
+  sim::World world(scene.model());
+  statespace::SymbolicState state;
+  for (const auto& s : statespace::enumerate_pouring_states())
+    if (s.contains("(under bottle tablem)") && s.contains("(on bottle air)") && s.contains("(under whitec tablel)") &&
+        s.contains("(under redc tabler)"))
+      state = s;
+  ASSERT_FALSE(state.atoms.empty());
+  ASSERT_TRUE(sim::ScenarioRealiser(scene).realise(world, state, 0).matches());
+  sim::Robot robot(scene.model());
+  robot.arm().holdCurrent(world);
+  // approach from the front (robot side, -x), where neither neighbour blocks the corridor
+  const auto picked = sim::pickFromSide(world, robot, "bottle", 0.0, 0.08);
+  ASSERT_TRUE(picked.ok) << picked.failure;
+  const auto f = scene.readFacts(world);
+  EXPECT_TRUE(has(f, "(in hand bottle)"));
+  EXPECT_TRUE(has(f, "(side bottle hand)"));
+  EXPECT_TRUE(has(f, "(under bottle air)"));
+  EXPECT_TRUE(has(f, "(on tablem air)"));
+  EXPECT_TRUE(has(f, "(in bottle water)"));
+}
