@@ -34,6 +34,7 @@ SymbolicAction SymbolicAction::parse(std::string_view text) {
     return v;
   };
   t = trim(t);
+  if (t == "-") return {};  // the empty action as ActionContextKey::str() prints it
   if (!t.empty() && t.front() == '(') {
     if (t.back() != ')') throw std::invalid_argument("symbolic action '" + std::string(text) + "': missing ')'");
     t = trim(t.substr(1, t.size() - 2));

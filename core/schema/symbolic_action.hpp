@@ -21,8 +21,8 @@ struct SymbolicAction {
   [[nodiscard]] bool empty() const { return name.empty(); }
   /// "pick-top whiteb blueb"; "" for the empty action.
   [[nodiscard]] std::string str() const;
-  /// Reads "pick-top whiteB blueB" or "(pick-top whiteb blueb)", lower-casing; "" or "()" is
-  /// the empty action. @throws std::invalid_argument on unbalanced parentheses or bad characters.
+  /// Reads "pick-top whiteB blueB" or "(pick-top whiteb blueb)", lower-casing; "", "()" and
+  /// "-" are the empty action. @throws std::invalid_argument on unbalanced parentheses or bad characters.
   [[nodiscard]] static SymbolicAction parse(std::string_view text);
 
   friend auto operator<=>(const SymbolicAction&, const SymbolicAction&) = default;

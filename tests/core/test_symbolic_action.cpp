@@ -14,6 +14,7 @@ TEST(SymbolicAction, ParsesAndPrintsLowerCase) {
   EXPECT_EQ(SymbolicAction::parse("(pick-top whiteb blueb)"), a);
   EXPECT_TRUE(SymbolicAction::parse("").empty());
   EXPECT_TRUE(SymbolicAction::parse("()").empty());
+  EXPECT_TRUE(SymbolicAction::parse(" - ").empty());
 }
 
 TEST(SymbolicAction, RejectsBadText) {
