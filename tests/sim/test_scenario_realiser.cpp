@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <numbers>
 
 #include "core/pddl/parser.hpp"
 #include "core/planning/planner.hpp"
@@ -144,20 +145,21 @@ TEST(ScenarioRealiser, BottleHeldByItsSideRelatesToTheHandLaterally) {
   sim::World world(scene.model());
   statespace::SymbolicState state;
   for (const auto& s : statespace::enumerate_pouring_states())
-    if (s.contains("(under bottle tablem)") && s.contains("(on bottle air)") && s.contains("(under whitec tablel)") &&
+    if (s.contains("(under bottle tablel)") && s.contains("(on bottle air)") && s.contains("(under whitec tablem)") &&
         s.contains("(under redc tabler)"))
       state = s;
   ASSERT_FALSE(state.atoms.empty());
   ASSERT_TRUE(sim::ScenarioRealiser(scene).realise(world, state, 0).matches());
   sim::Robot robot(scene.model());
   robot.arm().holdCurrent(world);
-  // approach from the front (robot side, -x), where neither neighbour blocks the corridor
-  const auto picked = sim::pickFromSide(world, robot, "bottle", 0.0, 0.08);
+  // the bottle stands on the outer part: approach diagonally from outside the cell (+y), where
+  // no neighbour blocks the corridor
+  const auto picked = sim::pickFromSide(world, robot, "bottle", -std::numbers::pi / 3.0, 0.10);
   ASSERT_TRUE(picked.ok) << picked.failure;
   const auto f = scene.readFacts(world);
   EXPECT_TRUE(has(f, "(in hand bottle)"));
   EXPECT_TRUE(has(f, "(side bottle hand)"));
   EXPECT_TRUE(has(f, "(under bottle air)"));
-  EXPECT_TRUE(has(f, "(on tablem air)"));
+  EXPECT_TRUE(has(f, "(on tablel air)"));
   EXPECT_TRUE(has(f, "(in bottle water)"));
 }
