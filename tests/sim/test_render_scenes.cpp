@@ -1,10 +1,12 @@
 // The project's scenes (models/scenes) render headless from their front, side and top cameras,
-// and what each camera shows is where the objects are.
+// what each camera shows is where the objects are, and snapshots leave a scripted run unchanged.
 
 #include <gtest/gtest.h>
 
 #include "render_test_util.hpp"
+#include "sim/control/scripted.hpp"
 #include "sim/render/offscreen_renderer.hpp"
+#include "sim/render/snapshot_recorder.hpp"
 
 namespace octamp::sim {
 namespace {
@@ -96,6 +98,42 @@ TEST_P(RenderScenesTest, ColourFramesAreLitAndShowTheObjects) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, RenderScenesTest, ::testing::Values("stacking", "pouring"));
+
+
+// The same scripted pick in the stacking scene, once with a SnapshotRecorder observing every step
+// (frame sequence) and the action (snapshot), once without: the end states must match bit for bit.
+TEST(RenderScenesDeterminism, ScriptedPickIsBitIdenticalWithSnapshotsOn) {
+  const Model model = Model::scene("stacking");
+  const auto run = [&](SnapshotRecorder* recorder) {
+    World world(model);
+    Robot robot(model);
+    if (recorder != nullptr) robot.setObserver([&](const World& w) { recorder->after_step(*w.raw()); });
+    robot.wait(world, 0.2);
+    const ScriptResult result = pickFromTop(world, robot, "whiteB");
+    EXPECT_TRUE(result.ok) << result.failure;
+    if (recorder != nullptr) recorder->after_action(*world.raw(), "pick-top whiteB tablel");
+    return world.saveState();
+  };
+  OffscreenRenderer renderer(*model.raw());
+  SnapshotRecorder recorder(renderer);
+  FrameSequenceOptions sequence;
+  sequence.directory = temp_dir("determinism");
+  sequence.frames_per_second = 2.0;
+  sequence.settings.width = 160;
+  sequence.settings.height = 120;
+  recorder.record_sequence(sequence);
+
+  const WorldState with_snapshots = run(&recorder);
+  const WorldState without = run(nullptr);
+  EXPECT_GT(recorder.sequence()->frames_written(), 5);
+  ASSERT_EQ(recorder.snapshots().size(), 1U);
+  EXPECT_EQ(with_snapshots.time, without.time);
+  EXPECT_EQ(with_snapshots.qpos, without.qpos);  // vector<double> ==: exact, element by element
+  EXPECT_EQ(with_snapshots.qvel, without.qvel);
+  EXPECT_EQ(with_snapshots.act, without.act);
+  EXPECT_EQ(with_snapshots.ctrl, without.ctrl);
+  EXPECT_EQ(with_snapshots.qacc_warmstart, without.qacc_warmstart);
+}
 
 }  // namespace
 }  // namespace octamp::sim
