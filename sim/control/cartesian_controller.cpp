@@ -97,8 +97,9 @@ void CartesianController::setTarget(const Pose& world_T_tcp) {
   target_ = world_T_tcp;
   target_.orientation.normalize();
   if (status_ == MotionStatus::Blocked) {
-    // the arm is stuck away from its reference: start the new motion from where the reference is,
-    // which the arm will be pulled back onto, and do not carry the old speed
+    // the arm is held away from its reference: the new motion starts from where the arm really
+    // is (taken at the next update), so it does not first snap back into the obstacle
+    rebase_ = true;
     speed_ = 0.0;
   }
   commanded_ = reference_tcp_;
@@ -241,7 +242,19 @@ void CartesianController::updateStatus(const World& world, double dt) {
 
 void CartesianController::update(World& world) {
   if (!initialised_) {
+    // a target given before the first step survives: only the reference starts at the arm
+    const bool has_target = status_ == MotionStatus::Moving;
+    const Pose wanted = target_;
     holdCurrent(world);
+    if (has_target) {
+      setTarget(wanted);
+    }
+  }
+  if (rebase_) {
+    const Pose wanted = target_;
+    holdCurrent(world);
+    setTarget(wanted);
+    rebase_ = false;
   }
   const double dt = world.model().timestep();
   if (status_ != MotionStatus::Blocked) {

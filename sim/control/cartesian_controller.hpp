@@ -102,6 +102,7 @@ class CartesianController {
   double speed_ = 0.0;     // current speed of the reference along its path
   bool command_at_target_ = true;
   bool initialised_ = false;
+  bool rebase_ = false;  // restart the reference at the measured arm on the next update
   MotionStatus status_ = MotionStatus::Reached;
   double blocked_for_ = 0.0;
   double stalled_for_ = 0.0;

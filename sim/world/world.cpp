@@ -136,8 +136,10 @@ WorldState World::saveState() const {
 void World::restoreState(const WorldState& s) {
   const mjModel* m = rawModel();
   mjData* d = data_.get();
-  // warnings and solver statistics belong to the run being replaced
-  mj_resetData(m, d);
+  // warnings belong to the run being replaced
+  for (mjWarningStat& w : d->warning) {
+    w = mjWarningStat{};
+  }
   d->time = s.time;
   copyInto(s.qpos, d->qpos, m->nq, "qpos");
   copyInto(s.qvel, d->qvel, m->nv, "qvel");
@@ -147,6 +149,9 @@ void World::restoreState(const WorldState& s) {
   copyInto(s.mocap_pos, d->mocap_pos, 3 * m->nmocap, "mocap_pos");
   copyInto(s.mocap_quat, d->mocap_quat, 4 * m->nmocap, "mocap_quat");
   mj_forward(m, d);
+  // mj_forward's solve leaves its own result as the next warm start; the saved one continues the
+  // original run bit for bit
+  copyInto(s.qacc_warmstart, d->qacc_warmstart, m->nv, "qacc_warmstart");
 }
 
 Pose World::bodyPose(int body) const {

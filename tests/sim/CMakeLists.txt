@@ -1,5 +1,13 @@
 # MuJoCo world tests (sim/). Each file is one unit; the fixture in sim_test_support.hpp fails a
 # test on any MuJoCo warning.
+octamp_add_test(test_scene_load test_scene_load.cpp LIBS octamp::sim)
+octamp_add_test(test_rest test_rest.cpp LIBS octamp::sim)
+octamp_add_test(test_controller test_controller.cpp LIBS octamp::sim)
+octamp_add_test(test_gripper test_gripper.cpp LIBS octamp::sim)
+octamp_add_test(test_pick_place test_pick_place.cpp LIBS octamp::sim)
+octamp_add_test(test_water test_water.cpp LIBS octamp::sim)
+octamp_add_test(test_determinism test_determinism.cpp LIBS octamp::sim)
+octamp_add_test(test_divergence test_divergence.cpp LIBS octamp::sim)
 octamp_add_test(test_render test_render.cpp LIBS octamp::sim)
 octamp_add_test(test_render_loading test_render_loading.cpp LIBS octamp::sim)
 octamp_add_test(test_render_sheet test_render_sheet.cpp LIBS octamp::sim)

@@ -1,0 +1,72 @@
+// Same commands from the same state give bit-identical trajectories; save/restore and clone
+// continue a run exactly.
+
+#include "sim/control/scripted.hpp"
+#include "sim/world/error.hpp"
+#include "tests/sim/sim_test_support.hpp"
+
+namespace octamp::sim {
+namespace {
+
+using Determinism = testing::MujocoWarningsFail;
+
+std::vector<double> qpos(const World& world) {
+  return {world.raw()->qpos, world.raw()->qpos + world.rawModel()->nq};
+}
+
+std::vector<double> pickAndPlace(const Model& model) {
+  World world(model);
+  Robot robot(model);
+  setArmConfiguration(world, robot.arm().layout(), robot.arm().config().posture);
+  EXPECT_TRUE(pickFromTop(world, robot, "whiteB").ok);
+  EXPECT_TRUE(placeFromTop(world, robot, Eigen::Vector3d(0.55, 0.0, 0.7751)).ok);
+  return qpos(world);
+}
+
+TEST_F(Determinism, SameCommandsGiveBitIdenticalTrajectories) {
+  const Model model = Model::scene("stacking");
+  const std::vector<double> first = pickAndPlace(model);
+  const std::vector<double> second = pickAndPlace(model);
+  ASSERT_EQ(first.size(), second.size());
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    EXPECT_EQ(first[i], second[i]) << "qpos[" << i << "]";  // exact, not near
+  }
+}
+
+TEST_F(Determinism, RestoredStateReplaysBitIdentically) {
+  const Model model = Model::scene("pouring");
+  World world(model);
+  Robot robot(model);
+  setArmConfiguration(world, robot.arm().layout(), robot.arm().config().posture);
+  robot.arm().setTarget({Eigen::Vector3d(0.5, -0.1, 0.95), robot.arm().tcpPose(world).orientation});
+  robot.wait(world, 0.5);
+  const WorldState saved = world.saveState();
+  World copy = world.clone();
+  // record the controls the robot produces, then replay them on the restored state
+  std::vector<std::vector<double>> controls;
+  robot.setObserver([&](const World& w) { controls.emplace_back(w.raw()->ctrl, w.raw()->ctrl + w.rawModel()->nu); });
+  robot.wait(world, 0.5);
+  const std::vector<double> expected = qpos(world);
+
+  for (World* replay : {&world, &copy}) {
+    if (replay == &world) world.restoreState(saved);
+    // the same call sequence as Robot::step: controls are written between the two halves
+    for (const std::vector<double>& ctrl : controls) {
+      replay->stepBegin();
+      std::copy(ctrl.begin(), ctrl.end(), replay->rawMutable()->ctrl);
+      replay->stepEnd();
+    }
+    EXPECT_EQ(qpos(*replay), expected) << (replay == &world ? "restored" : "clone");
+  }
+}
+
+TEST_F(Determinism, RestoreRejectsAStateOfAnotherModel) {
+  const Model stacking = Model::scene("stacking");
+  const Model pouring = Model::scene("pouring");
+  World a(stacking);
+  World b(pouring);
+  EXPECT_THROW(b.restoreState(a.saveState()), SimError);
+}
+
+}  // namespace
+}  // namespace octamp::sim

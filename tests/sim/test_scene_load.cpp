@@ -1,0 +1,115 @@
+// Every scene compiles and holds what the experiments need; load errors name file and line.
+
+#include <algorithm>
+
+#include "sim/world/error.hpp"
+#include "sim/world/world.hpp"
+#include "tests/sim/sim_test_support.hpp"
+
+namespace octamp::sim {
+namespace {
+
+using SceneLoad = testing::MujocoWarningsFail;
+
+TEST_F(SceneLoad, EverySceneCompilesWithCamerasLightsAndTableParts) {
+  for (const char* scene : {"stacking", "pouring"}) {
+    SCOPED_TRACE(scene);
+    const Model model = Model::scene(scene);
+    for (const char* camera : {"front", "side", "top"}) {
+      EXPECT_GE(model.findId(mjOBJ_CAMERA, camera), 0) << camera;
+    }
+    EXPECT_GE(model.raw()->nlight, 1);
+    for (const char* part : {"tablel", "tablem", "tabler"}) {
+      EXPECT_GE(model.findId(mjOBJ_BODY, part), 0) << part;
+    }
+    World world(model);
+    world.step(10);
+  }
+}
+
+TEST_F(SceneLoad, ScenesHoldTheirObjects) {
+  const Model stacking = Model::scene("stacking");
+  const World boxes(stacking);
+  EXPECT_EQ(boxes.objectNames(), (std::vector<std::string>{"whiteB", "blueB", "greenB"}));
+  const Model pouring = Model::scene("pouring");
+  const World containers(pouring);
+  EXPECT_EQ(containers.objectNames(), (std::vector<std::string>{"bottle", "redC", "whiteC"}));
+}
+
+TEST_F(SceneLoad, TablePartsAreAdjacentAndALittleOverTwiceTheWidestObject) {
+  const Model model = Model::scene("pouring");
+  const World world(model);
+  double widest = 0.0;
+  for (const std::string& object : world.objectNames()) {
+    const AlignedBox box = world.localBoundingBox(object);
+    widest = std::max({widest, box.sizes().x(), box.sizes().y()});
+  }
+  EXPECT_NEAR(widest, 0.08, 1e-3);  // the bottle
+  double previous_right = 0.0;
+  bool first = true;
+  for (const char* part : {"tabler", "tablem", "tablel"}) {  // increasing y
+    const AlignedBox box = world.worldBoundingBox(model.bodyId(part));
+    const double width = box.sizes().y();
+    EXPECT_GT(width, 2.0 * widest) << part;
+    EXPECT_LT(width, 2.5 * widest) << part;
+    if (!first) {
+      EXPECT_NEAR(box.min().y(), previous_right, 1e-9) << part << " is not adjacent";
+    }
+    previous_right = box.max().y();
+    first = false;
+  }
+}
+
+TEST_F(SceneLoad, ContainersAreHollowWithAnOpeningAtTheirTop) {
+  const Model model = Model::scene("pouring");
+  const World world(model);
+  for (const char* container : {"bottle", "whiteC", "redC"}) {
+    const AlignedBox box = world.localBoundingBox(container);
+    // body frame at the centre of the bottom, +z out of the opening
+    EXPECT_NEAR(box.min().z(), 0.0, 1e-9) << container;
+    EXPECT_GT(box.max().z(), 0.08) << container;
+  }
+}
+
+TEST_F(SceneLoad, RedCupStandsUpsideDownOnTheBottleCoveringItsMouth) {
+  const Model model = Model::scene("pouring");
+  World world(model);
+  world.step(100);
+  const Pose cup = world.bodyPose("redC");
+  const Pose bottle = world.bodyPose("bottle");
+  EXPECT_LT((cup.orientation * Eigen::Vector3d::UnitZ()).z(), -0.999);
+  EXPECT_NEAR(cup.position.head<2>().norm(), bottle.position.head<2>().norm(), 1e-3);
+  EXPECT_TRUE(world.inContact(model.bodyId("redC"), model.bodyId("bottle")));
+}
+
+TEST_F(SceneLoad, MissingFileErrorNamesThePath) {
+  try {
+    (void)Model::fromFile("/nonexistent/scene.xml");
+    FAIL() << "no exception";
+  } catch (const ModelLoadError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/scene.xml"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(SceneLoad, BrokenModelErrorNamesFileLineAndMujocoMessage) {
+  const std::string xml = "<mujoco>\n<worldbody>\n<geom type=\"box\" sise=\"1 1 1\"/>\n</worldbody>\n</mujoco>\n";
+  try {
+    (void)Model::fromXmlString(xml, "broken.xml");
+    FAIL() << "no exception";
+  } catch (const ModelLoadError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("broken.xml"), std::string::npos) << what;
+    EXPECT_NE(what.find("line 3"), std::string::npos) << what;
+    EXPECT_NE(what.find("sise"), std::string::npos) << what;
+  }
+}
+
+TEST_F(SceneLoad, UnknownNameThrowsNameError) {
+  const Model model = Model::scene("stacking");
+  EXPECT_THROW((void)model.bodyId("purpleB"), NameError);
+  const World world(model);
+  EXPECT_THROW((void)world.bodyPose("purpleB"), NameError);
+}
+
+}  // namespace
+}  // namespace octamp::sim
