@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <Eigen/Cholesky>
+
 #include "core/motion/lds.hpp"
 
 namespace octamp::motion {
@@ -78,6 +80,45 @@ std::vector<Eigen::Vector3d> differentiate(std::span<const double> times, std::s
   return d;
 }
 
+Kinematics estimate_kinematics(std::span<const double> times, std::span<const Eigen::Vector3d> values,
+                               const DerivativeOptions& options) {
+  const std::size_t n = values.size();
+  Kinematics k;
+  k.value.assign(values.begin(), values.end());
+  k.velocity = differentiate(times, values);
+  k.acceleration = differentiate(times, k.velocity);
+  const double sigma = options.smoothing_sigma;
+  if (!(sigma > 0.0)) return k;
+  // a hair wider than 3σ so that samples exactly at ±3σ fall in on both sides alike; an
+  // asymmetric window would bias the acceleration of odd-order terms
+  const double reach = 3.0 * sigma * (1.0 + 1e-9);
+  std::size_t lo = 0;
+  std::size_t hi = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    // sliding window [lo, hi) of samples within ±3σ of t_i
+    while (times[lo] < times[i] - reach) ++lo;
+    while (hi < n && times[hi] <= times[i] + reach) ++hi;
+    if (hi - lo < 3) continue;
+    Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+    Eigen::Matrix3d rhs = Eigen::Matrix3d::Zero();  // column m = Σ w τ^m y
+    for (std::size_t j = lo; j < hi; ++j) {
+      const double tau = times[j] - times[i];
+      const double w = std::exp(-0.5 * tau * tau / (sigma * sigma));
+      const Eigen::Vector3d basis(1.0, tau, tau * tau);
+      normal += w * basis * basis.transpose();
+      rhs += w * values[j] * basis.transpose();
+    }
+    const Eigen::LDLT<Eigen::Matrix3d> ldlt(normal);
+    if (ldlt.info() != Eigen::Success || ldlt.rcond() < 1e-12) continue;
+    // y(t_i + τ) ≈ a + b τ + c τ²: value a, velocity b, acceleration 2c
+    const Eigen::Matrix3d coeffs = ldlt.solve(rhs.transpose());  // rows a, b, c
+    k.value[i] = coeffs.row(0).transpose();
+    k.velocity[i] = coeffs.row(1).transpose();
+    k.acceleration[i] = 2.0 * coeffs.row(2).transpose();
+  }
+  return k;
+}
+
 DmpWeights regress_forcing(const PhaseBasis& basis, const DmpConfig& config, std::span<const double> phases,
                            std::span<const Eigen::Vector3d> targets) {
   const int n = basis.size();
@@ -113,23 +154,23 @@ Dmp::Dmp(DmpConfig config, Eigen::Vector3d demo_start, Eigen::Vector3d demo_goal
                                 std::to_string(basis_.size()) + " basis functions");
 }
 
-Dmp Dmp::fit(std::span<const double> times, std::span<const Eigen::Vector3d> positions, const DmpConfig& config) {
+Dmp Dmp::fit(std::span<const double> times, std::span<const Eigen::Vector3d> positions, const DmpConfig& config,
+             const DerivativeOptions& derivatives) {
   check_times(times, positions.size(), 3, "Dmp::fit");
   const PhaseBasis basis(config);
   const double t0 = times.front();
   const double tau = times.back() - t0;
-  const Eigen::Vector3d& goal = positions.back();
-  const auto velocity = differentiate(times, positions);
-  const auto acceleration = differentiate(times, velocity);
+  const Kinematics kin = estimate_kinematics(times, positions, derivatives);
+  const Eigen::Vector3d& goal = kin.value.back();
   std::vector<double> phases(times.size());
   std::vector<Eigen::Vector3d> targets(times.size());
   for (std::size_t k = 0; k < times.size(); ++k) {
     phases[k] = basis.phase(times[k] - t0, tau);
     // invert the transformation system for the forcing the demonstration needed
-    targets[k] = tau * tau * acceleration[k] -
-                 config.alpha_z * (config.beta_z * (goal - positions[k]) - tau * velocity[k]);
+    targets[k] = tau * tau * kin.acceleration[k] -
+                 config.alpha_z * (config.beta_z * (goal - kin.value[k]) - tau * kin.velocity[k]);
   }
-  return Dmp(config, positions.front(), goal, tau, regress_forcing(basis, config, phases, targets));
+  return Dmp(config, kin.value.front(), goal, tau, regress_forcing(basis, config, phases, targets));
 }
 
 Eigen::Vector3d Dmp::amplitude_scale(const Eigen::Vector3d& start, const Eigen::Vector3d& goal) const {

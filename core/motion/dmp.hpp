@@ -30,6 +30,25 @@ struct DmpConfig {
   friend bool operator==(const DmpConfig&, const DmpConfig&) = default;
 };
 
+/// How a fit estimates velocity and acceleration from demonstrated samples. Second finite
+/// differences multiply sensor noise by 1/dt² (0.1 mm at 500 Hz becomes 50 m/s²), so fits use
+/// Gaussian-weighted local quadratic regression instead (Savitzky–Golay for any sampling).
+struct DerivativeOptions {
+  double smoothing_sigma = 0.02;  ///< s, kernel width; 0 = plain finite differences
+};
+
+/// Smoothed values and their first two time derivatives at every sample.
+struct Kinematics {
+  std::vector<Eigen::Vector3d> value;
+  std::vector<Eigen::Vector3d> velocity;
+  std::vector<Eigen::Vector3d> acceleration;
+};
+
+/// Local quadratic fit around each sample over ±3σ (finite differences where the window holds
+/// fewer than three samples, or when σ = 0).
+[[nodiscard]] Kinematics estimate_kinematics(std::span<const double> times, std::span<const Eigen::Vector3d> values,
+                                             const DerivativeOptions& options = {});
+
 /// Gaussian basis functions over the canonical phase, centred at even times of the motion.
 class PhaseBasis {
  public:
@@ -65,10 +84,11 @@ class Dmp {
   /// @throws std::invalid_argument when the weights do not match the basis count or tau <= 0.
   Dmp(DmpConfig config, Eigen::Vector3d demo_start, Eigen::Vector3d demo_goal, double demo_duration, DmpWeights weights);
 
-  /// Fits the forcing term to a demonstration (times in s, need not be uniform).
+  /// Fits the forcing term to a demonstration (times in s, need not be uniform); start and
+  /// goal are the smoothed first and last positions.
   /// @throws std::invalid_argument with fewer than 3 samples or non-increasing times.
   [[nodiscard]] static Dmp fit(std::span<const double> times, std::span<const Eigen::Vector3d> positions,
-                               const DmpConfig& config = {});
+                               const DmpConfig& config = {}, const DerivativeOptions& derivatives = {});
 
   /// Per-axis forcing scale for a motion from `start` to `goal` (see DmpConfig).
   [[nodiscard]] Eigen::Vector3d amplitude_scale(const Eigen::Vector3d& start, const Eigen::Vector3d& goal) const;

@@ -50,8 +50,9 @@ MotionPrimitive MotionPrimitive::fit(std::span<const double> times, std::span<co
   }
   LdsParameters reach = options.reach;
   reach.goal = poses.front();
-  return MotionPrimitive(ShapedPrimitive{Dmp::fit(times, positions, options.dmp),
-                                         QuaternionDmp::fit(times, orientations, options.dmp), Lds(reach)});
+  return MotionPrimitive(ShapedPrimitive{Dmp::fit(times, positions, options.dmp, options.derivatives),
+                                         QuaternionDmp::fit(times, orientations, options.dmp, options.derivatives),
+                                         Lds(reach)});
 }
 
 PrimitiveKind MotionPrimitive::kind() const {

@@ -53,6 +53,7 @@ struct PrimitiveFitOptions {
   ClassifyOptions classify;
   LdsFitOptions lds;
   DmpConfig dmp;
+  DerivativeOptions derivatives;  ///< how DMP fits differentiate the (noisy) samples
   LdsParameters reach;  ///< gains and speed caps of the anti-overshoot reach (goal is set by the fit)
   PrimitiveFitOptions() {
     reach.gain = 4.0;

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <Eigen/Cholesky>
+
 #include "core/geometry/pose.hpp"
 #include "core/motion/lds.hpp"
 
@@ -26,32 +28,73 @@ QuaternionDmp::QuaternionDmp(DmpConfig config, Eigen::Quaterniond demo_start, Ei
                                 std::to_string(basis_.size()) + " basis functions");
 }
 
+RotationKinematics estimate_rotation_kinematics(std::span<const double> times,
+                                                std::span<const Eigen::Quaterniond> orientations,
+                                                const DerivativeOptions& options) {
+  const std::size_t n = orientations.size();
+  RotationKinematics k;
+  k.value.reserve(n);
+  for (const auto& q : orientations) k.value.push_back(q.normalized());
+  // finite differences first: the answer where the window is too small, or without smoothing
+  k.velocity.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t lo = i == 0 ? 0 : i - 1;
+    const std::size_t hi = i + 1 == n ? i : i + 1;
+    k.velocity[i] = rotation_vector(k.value[hi] * k.value[lo].conjugate()) / (times[hi] - times[lo]);
+  }
+  k.acceleration = differentiate(times, k.velocity);
+  const double sigma = options.smoothing_sigma;
+  if (!(sigma > 0.0)) return k;
+  // a hair wider than 3σ so that samples exactly at ±3σ fall in on both sides alike; an
+  // asymmetric window would bias the acceleration of odd-order terms
+  const double reach = 3.0 * sigma * (1.0 + 1e-9);
+  std::size_t lo = 0;
+  std::size_t hi = 0;
+  std::vector<Eigen::Quaterniond> smoothed = k.value;
+  for (std::size_t i = 0; i < n; ++i) {
+    while (times[lo] < times[i] - reach) ++lo;
+    while (hi < n && times[hi] <= times[i] + reach) ++hi;
+    if (hi - lo < 3) continue;
+    const Eigen::Quaterniond centre_inverse = k.value[i].conjugate();
+    Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+    Eigen::Matrix3d rhs = Eigen::Matrix3d::Zero();
+    for (std::size_t j = lo; j < hi; ++j) {
+      const double tau = times[j] - times[i];
+      const double w = std::exp(-0.5 * tau * tau / (sigma * sigma));
+      const Eigen::Vector3d basis(1.0, tau, tau * tau);
+      normal += w * basis * basis.transpose();
+      rhs += w * rotation_vector(k.value[j] * centre_inverse) * basis.transpose();
+    }
+    const Eigen::LDLT<Eigen::Matrix3d> ldlt(normal);
+    if (ldlt.info() != Eigen::Success || ldlt.rcond() < 1e-12) continue;
+    // r(τ) ≈ a + b τ + c τ² in the chart at q_i: at r = 0 the chart's derivatives are ω and α
+    const Eigen::Matrix3d coeffs = ldlt.solve(rhs.transpose());
+    smoothed[i] = (quaternion_from_rotation_vector(coeffs.row(0).transpose()) * k.value[i]).normalized();
+    k.velocity[i] = coeffs.row(1).transpose();
+    k.acceleration[i] = 2.0 * coeffs.row(2).transpose();
+  }
+  k.value = std::move(smoothed);
+  return k;
+}
+
 QuaternionDmp QuaternionDmp::fit(std::span<const double> times, std::span<const Eigen::Quaterniond> orientations,
-                                 const DmpConfig& config) {
+                                 const DmpConfig& config, const DerivativeOptions& derivatives) {
   check_times(times, orientations.size(), 3, "QuaternionDmp::fit");
   const PhaseBasis basis(config);
   const std::size_t n = times.size();
   const double t0 = times.front();
   const double tau = times.back() - t0;
-  const Eigen::Quaterniond goal = orientations.back().normalized();
-
-  // world-frame angular velocity by differences of rotation vectors between neighbours
-  std::vector<Eigen::Vector3d> omega(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t lo = k == 0 ? 0 : k - 1;
-    const std::size_t hi = k + 1 == n ? k : k + 1;
-    omega[k] = rotation_vector(orientations[hi] * orientations[lo].conjugate()) / (times[hi] - times[lo]);
-  }
-  const auto alpha = differentiate(times, omega);
+  const RotationKinematics kin = estimate_rotation_kinematics(times, orientations, derivatives);
+  const Eigen::Quaterniond& goal = kin.value.back();
 
   std::vector<double> phases(n);
   std::vector<Eigen::Vector3d> targets(n);
   for (std::size_t k = 0; k < n; ++k) {
     phases[k] = basis.phase(times[k] - t0, tau);
-    const Eigen::Vector3d error = rotation_vector(goal * orientations[k].conjugate());
-    targets[k] = tau * tau * alpha[k] - config.alpha_z * (config.beta_z * error - tau * omega[k]);
+    const Eigen::Vector3d error = rotation_vector(goal * kin.value[k].conjugate());
+    targets[k] = tau * tau * kin.acceleration[k] - config.alpha_z * (config.beta_z * error - tau * kin.velocity[k]);
   }
-  return QuaternionDmp(config, orientations.front(), goal, tau, regress_forcing(basis, config, phases, targets));
+  return QuaternionDmp(config, kin.value.front(), goal, tau, regress_forcing(basis, config, phases, targets));
 }
 
 void QuaternionDmp::step(QuaternionDmpState& s, const Eigen::Quaterniond& goal, const DmpActivations& a, double tau,

@@ -21,6 +21,19 @@ struct QuaternionDmpState {
   double time = 0.0;
 };
 
+/// Smoothed orientations with world-frame angular velocity and acceleration at every sample.
+struct RotationKinematics {
+  std::vector<Eigen::Quaterniond> value;
+  std::vector<Eigen::Vector3d> velocity;
+  std::vector<Eigen::Vector3d> acceleration;
+};
+
+/// The orientation counterpart of estimate_kinematics(): a local quadratic fit of the rotation
+/// vectors of q_j·q_i⁻¹ around each sample i (a chart centred on q_i, so no wrap-around).
+[[nodiscard]] RotationKinematics estimate_rotation_kinematics(std::span<const double> times,
+                                                              std::span<const Eigen::Quaterniond> orientations,
+                                                              const DerivativeOptions& options = {});
+
 /// A fitted orientation DMP; see Dmp for the split between learned and per-rollout values.
 class QuaternionDmp {
  public:
@@ -31,7 +44,7 @@ class QuaternionDmp {
   /// @throws std::invalid_argument with fewer than 3 samples or non-increasing times.
   [[nodiscard]] static QuaternionDmp fit(std::span<const double> times,
                                          std::span<const Eigen::Quaterniond> orientations,
-                                         const DmpConfig& config = {});
+                                         const DmpConfig& config = {}, const DerivativeOptions& derivatives = {});
 
   /// Advances `state` by dt toward `goal` with precomputed activations.
   void step(QuaternionDmpState& state, const Eigen::Quaterniond& goal, const DmpActivations& a, double tau,

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "core/motion/dmp.hpp"
 #include "learning_fixtures.hpp"
@@ -62,6 +63,42 @@ TEST_F(DmpTest, FitsNonUniformSampling) {
     }
   const Dmp sparse = Dmp::fit(t, p);
   EXPECT_LT(rmse(sparse.rollout(kDt), positions), 1.5e-3);
+}
+
+TEST_F(DmpTest, FitIsRobustToSensorNoise) {
+  // 0.5 mm of position noise, as a tracker or a simulated sensor might add
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, 5e-4);
+  auto noisy = positions;
+  for (auto& p : noisy) p += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+  const Dmp smoothed = Dmp::fit(demo.times, noisy);
+  const Dmp raw = Dmp::fit(demo.times, noisy, DmpConfig{}, DerivativeOptions{/*smoothing_sigma=*/0.0});
+  const auto clean_start = positions.front();
+  const auto clean_goal = positions.back();
+  const double with_smoothing = rmse(smoothed.rollout(clean_start, clean_goal, 2.0, kDt, 2.0), positions);
+  const double without = rmse(raw.rollout(clean_start, clean_goal, 2.0, kDt, 2.0), positions);
+  EXPECT_LT(with_smoothing, 1e-3);
+  EXPECT_GT(without, 5e-3) << "plain second differences should be visibly worse, else the test shows nothing";
+}
+
+TEST(EstimateKinematics, RecoversDerivativesOfAPolynomial) {
+  std::vector<double> t;
+  std::vector<Eigen::Vector3d> y;
+  for (int i = 0; i <= 200; ++i) {
+    const double s = 0.005 * i;
+    t.push_back(s);
+    y.emplace_back(s * s, 2.0 * s, 1.0 - s * s * s);
+  }
+  const Kinematics k = estimate_kinematics(t, y);
+  for (std::size_t i = 0; i < t.size(); i += 10) {
+    // quadratics are fitted exactly, wherever the window is
+    EXPECT_NEAR(k.velocity[i].x(), 2.0 * t[i], 1e-9);
+    EXPECT_NEAR(k.acceleration[i].x(), 2.0, 1e-6);
+    EXPECT_NEAR(k.velocity[i].y(), 2.0, 1e-9);
+    // a cubic's acceleration is exact where the ±60 ms window is symmetric, slightly biased at the ends
+    const bool interior = t[i] >= 0.06 && t[i] <= t.back() - 0.06;
+    EXPECT_NEAR(k.acceleration[i].z(), -6.0 * t[i], interior ? 1e-6 : 0.2) << "t=" << t[i];
+  }
 }
 
 TEST(Dmp, RejectsBadDemonstrations) {

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "core/motion/quaternion_dmp.hpp"
 #include "learning_fixtures.hpp"
@@ -41,6 +42,41 @@ TEST_F(QuaternionDmpTest, ReachesNewGoalOrientations) {
         dmp.demo_goal() * Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d(1, 0, 1).normalized()));
     const auto rollout = dmp.rollout(dmp.demo_start(), goal, dmp.demo_duration(), kDt, dmp.demo_duration());
     EXPECT_LT(geometry::angle_between(rollout.back(), goal), 2e-3) << "angle " << angle;
+  }
+}
+
+TEST_F(QuaternionDmpTest, FitIsRobustToSensorNoise) {
+  // about 0.3° of orientation noise on every sample
+  std::mt19937 rng(5);
+  std::normal_distribution<double> noise(0.0, 5e-3);
+  auto noisy = orientations;
+  for (auto& q : noisy)
+    q = geometry::quaternion_from_rotation_vector(Eigen::Vector3d(noise(rng), noise(rng), noise(rng))) * q;
+  const auto error = [&](const QuaternionDmp& d) {
+    const auto r = d.rollout(orientations.front(), orientations.back(), d.demo_duration(), kDt, d.demo_duration());
+    double sum = 0.0;
+    for (std::size_t i = 0; i < r.size(); ++i) sum += std::pow(geometry::angle_between(r[i], orientations[i]), 2);
+    return std::sqrt(sum / r.size());
+  };
+  const double smoothed = error(QuaternionDmp::fit(demo.times, noisy));
+  const double raw = error(QuaternionDmp::fit(demo.times, noisy, DmpConfig{}, DerivativeOptions{0.0}));
+  EXPECT_LT(smoothed, 1e-2);
+  EXPECT_GT(raw, 3.0 * smoothed);
+}
+
+TEST(EstimateRotationKinematics, RecoversConstantAngularVelocity) {
+  const Eigen::Vector3d omega(0.3, -0.5, 0.8);
+  std::vector<double> t;
+  std::vector<Eigen::Quaterniond> q;
+  for (int i = 0; i <= 300; ++i) {
+    t.push_back(0.002 * i);
+    q.push_back(geometry::quaternion_from_rotation_vector(omega * t.back()));
+  }
+  const RotationKinematics k = estimate_rotation_kinematics(t, q);
+  for (std::size_t i = 0; i < t.size(); i += 30) {
+    EXPECT_LT((k.velocity[i] - omega).norm(), 1e-6);
+    EXPECT_LT(k.acceleration[i].norm(), 1e-4);
+    EXPECT_LT(geometry::angle_between(k.value[i], q[i]), 1e-9);
   }
 }
 
