@@ -28,6 +28,8 @@ void add_planning_commands(CLI::App& app, int& exit_code);
 #ifdef OCTAMP_WITH_SIM
 /// Adds scene (the MuJoCo side).
 void add_scene_commands(CLI::App& app, int& exit_code);
+/// Adds render (headless snapshots; libOSMesa is loaded only when it runs).
+void add_render_commands(CLI::App& app, int& exit_code);
 #endif
 
 }  // namespace octamp::app

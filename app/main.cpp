@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   add_planning_commands(app, exit_code);
 #ifdef OCTAMP_WITH_SIM
   add_scene_commands(app, exit_code);
+  add_render_commands(app, exit_code);
 #endif
   try {
     app.parse(argc, argv);
