@@ -3,7 +3,7 @@
      and the white cup upright on tabler. Scenarios move the objects before a run. -->
 <mujoco model="octamp_pouring">
   <compiler angle="radian" autolimits="true"/>
-  <option timestep="0.004" integrator="Euler" solver="Newton" iterations="30" tolerance="1e-8"
+  <option timestep="0.005" integrator="Euler" solver="Newton" iterations="30" tolerance="1e-8"
           cone="elliptic" impratio="5"/>
   <size nconmax="400" njmax="1600"/>
   <visual><global offwidth="1280" offheight="960"/><quality shadowsize="4096"/></visual>

@@ -3,8 +3,8 @@
      before a run; this file is the default initial state and loads in MuJoCo's viewer. -->
 <mujoco model="octamp_stacking">
   <compiler angle="radian" autolimits="true"/>
-  <!-- 4 ms Euler steps; Newton with elliptic cones and impratio so friction grasps do not creep -->
-  <option timestep="0.004" integrator="Euler" solver="Newton" iterations="30" tolerance="1e-8"
+  <!-- 5 ms Euler steps; Newton with elliptic cones and impratio so friction grasps do not creep -->
+  <option timestep="0.005" integrator="Euler" solver="Newton" iterations="30" tolerance="1e-8"
           cone="elliptic" impratio="5"/>
   <size nconmax="200" njmax="800"/>
   <visual><global offwidth="1280" offheight="960"/><quality shadowsize="4096"/></visual>
