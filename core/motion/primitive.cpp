@@ -73,9 +73,9 @@ double MotionPrimitive::nominal_duration() const {
 namespace {
 
 Trajectory generate_shaped(const ShapedPrimitive& s, const Pose& start, double dt, double tau) {
-  const double dmp_steps = static_cast<double>(sample_count(dt, tau));
+  const std::size_t n = sample_count(dt, tau);
   Trajectory out;
-  out.reserve(static_cast<std::size_t>(dmp_steps) + 1);
+  out.reserve(n);
   Pose x{start.position, start.orientation.normalized()};
   double t = 0.0;
   out.push_back({t, x});
@@ -104,7 +104,6 @@ Trajectory generate_shaped(const ShapedPrimitive& s, const Pose& start, double d
   qs.q = x.orientation;
   DmpActivations a;
   const PhaseBasis& basis = s.position.basis();
-  const std::size_t n = sample_count(dt, tau);
   double local = 0.0;
   for (std::size_t i = 1; i < n; ++i) {
     const double t_next = std::min(tau, static_cast<double>(i) * dt);
