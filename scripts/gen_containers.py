@@ -27,7 +27,9 @@ def geoms(name, outer_r, wall, height, mouth_r, density, rgba):
     # the plate's corners stay inside the outer wall; the gaps it leaves at the wall are
     # narrower than a water bead
     plate = outer_r / math.sqrt(2.0) - 0.0005
-    out = [f'<geom name="{name}_bottom" class="object" type="box" size="{plate:.5f} {plate:.5f} {FLOOR / 2:.5f}" '
+    kind = "bottle" if mouth_r is not None else "cup"
+    out = [f'<geom name="{name}_visual" class="visual" type="mesh" mesh="{kind}" rgba="{rgba}"/>',
+           f'<geom name="{name}_bottom" class="object" group="3" type="box" size="{plate:.5f} {plate:.5f} {FLOOR / 2:.5f}" '
            f'pos="0 0 {FLOOR / 2:.5f}" density="{density}" rgba="{rgba}"/>']
     # the rim plate stands in for the ring of walls and shoulders wherever the container touches the
     # table or another object by its top; water passes through it (see defaults.xml)
@@ -117,4 +119,6 @@ def water(path, count, radius, centre, floor_z):
 if __name__ == "__main__":
     root = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "models", "objects")
     main()
-    water(os.path.join(root, "water.xml"), 30, 0.0065, (0.55, 0.18), 0.70)
+    # water.xml starts from this lattice; experiments/sim_bench/settle_water then settles it
+    if not os.path.exists(os.path.join(root, "water.xml")):
+        water(os.path.join(root, "water.xml"), 30, 0.0065, (0.55, 0.18), 0.70)

@@ -1,4 +1,7 @@
-<!-- Shared physics defaults of every octamp scene. Collision groups, one bit each:
+<!-- Shared physics defaults of every octamp scene. Geom groups (what a viewer or renderer shows):
+     1 generated visual meshes, 2 collision geoms that are also their own picture (table, boxes,
+     gripper, water), 3 collision geoms hidden behind a mesh (arm capsules, container walls).
+     Collision groups, one bit each:
      1 table/floor, 2 arm links, 4 gripper, 8 objects, 16 water, 32 container walls, 64 container
      rims. A geom's conaffinity lists the groups it meets, so arm and gripper never test each other
      or the water, water never touches the robot, and containers meet the table and each other
@@ -16,10 +19,11 @@
       <geom contype="1" conaffinity="30" group="2" friction="0.6 0.005 0.0001"/>
     </default>
     <default class="robot">
+      <!-- collision capsules are hidden (group 3); the generated link shells are what one sees -->
       <geom contype="2" conaffinity="9" group="3" rgba="0.95 0.55 0.15 1"/>
     </default>
     <default class="gripper">
-      <geom contype="4" conaffinity="9" group="3" rgba="0.3 0.3 0.32 1"/>
+      <geom contype="4" conaffinity="9" group="2" rgba="0.3 0.3 0.32 1"/>
       <default class="pad">
         <!-- rubber pads: high sliding friction and torsional friction (condim 4) so a side grasp
              on the bottle resists its weight and the twist of a tilted pour -->
@@ -32,7 +36,7 @@
     </default>
     <default class="container_wall">
       <!-- walls hold water and meet boxes, robot and gripper, never the table or other walls -->
-      <geom contype="32" conaffinity="30" group="2" friction="0.6 0.005 0.0001"/>
+      <geom contype="32" conaffinity="30" group="3" friction="0.6 0.005 0.0001"/>
     </default>
     <default class="container_rim">
       <!-- an invisible plate across a container's top: what a cup upside down stands on, or what

@@ -8,35 +8,41 @@
 <mujoco>
   <body name="lwr_base" pos="0 0 0.70">
     <inertial pos="0 0 0.055" mass="2.0" diaginertia="0.0045 0.0045 0.0049"/>
-    <geom name="lwr_base_geom" class="robot" type="cylinder" size="0.07 0.055" pos="0 0 0.055"/>
+    <geom name="lwr_base_geom" class="robot" group="2" type="cylinder" size="0.07 0.055" pos="0 0 0.055"/>
     <body name="lwr_link1" pos="0 0 0.11">
       <inertial pos="0 0 0.12" mass="2.7" diaginertia="0.0114 0.0114 0.0049"/>
       <joint name="lwr_a1" axis="0 0 1" range="-2.96705972839 2.96705972839" armature="0.4" damping="2"/>
+      <geom class="visual" type="mesh" mesh="lwr_link1" rgba="0.95 0.55 0.15 1"/>
       <geom class="robot" type="capsule" size="0.06" fromto="0 0 0.03 0 0 0.2"/>
       <body name="lwr_link2" pos="0 0 0.20">
         <inertial pos="0 0 0.08" mass="2.7" diaginertia="0.0114 0.0114 0.0049"/>
         <joint name="lwr_a2" axis="0 1 0" range="-2.09439510239 2.09439510239" armature="0.4" damping="2"/>
+        <geom class="visual" type="mesh" mesh="lwr_link2" rgba="0.95 0.55 0.15 1"/>
         <geom class="robot" type="capsule" size="0.06" fromto="0 0 0 0 0 0.2"/>
         <body name="lwr_link3" pos="0 0 0.20">
           <inertial pos="0 0 0.12" mass="2.5" diaginertia="0.0106 0.0106 0.0045"/>
           <joint name="lwr_a3" axis="0 0 1" range="-2.96705972839 2.96705972839" armature="0.3" damping="1.5"/>
+          <geom class="visual" type="mesh" mesh="lwr_link3" rgba="0.95 0.55 0.15 1"/>
           <geom class="robot" type="capsule" size="0.055" fromto="0 0 0.03 0 0 0.2"/>
           <body name="lwr_link4" pos="0 0 0.20">
             <inertial pos="0 0 0.08" mass="2.5" diaginertia="0.0106 0.0106 0.0045"/>
             <joint name="lwr_a4" axis="0 -1 0" range="-2.09439510239 2.09439510239" armature="0.3" damping="1.5"/>
+            <geom class="visual" type="mesh" mesh="lwr_link4" rgba="0.95 0.55 0.15 1"/>
             <geom class="robot" type="capsule" size="0.055" fromto="0 0 0 0 0 0.2"/>
             <body name="lwr_link5" pos="0 0 0.20">
               <inertial pos="0 0 0.11" mass="1.7" diaginertia="0.0066 0.0066 0.0026"/>
               <joint name="lwr_a5" axis="0 0 1" range="-2.96705972839 2.96705972839" armature="0.15" damping="0.8"/>
+              <geom class="visual" type="mesh" mesh="lwr_link5" rgba="0.95 0.55 0.15 1"/>
               <geom class="robot" type="capsule" size="0.05" fromto="0 0 0.03 0 0 0.17"/>
               <body name="lwr_link6" pos="0 0 0.19">
                 <inertial pos="0 0 0" mass="1.6" diaginertia="0.0025 0.0025 0.0025"/>
                 <joint name="lwr_a6" axis="0 1 0" range="-2.09439510239 2.09439510239" armature="0.1" damping="0.5"/>
+                <geom class="visual" type="mesh" mesh="lwr_link6" rgba="0.95 0.55 0.15 1"/>
                 <geom class="robot" type="sphere" size="0.055"/>
                 <body name="lwr_link7" pos="0 0 0">
                   <inertial pos="0 0 0.06" mass="0.3" diaginertia="0.0002 0.0002 0.0002"/>
                   <joint name="lwr_a7" axis="0 0 1" range="-2.96705972839 2.96705972839" armature="0.05" damping="0.3"/>
-                  <geom class="robot" type="cylinder" size="0.04 0.01" pos="0 0 0.068"/>
+                  <geom class="robot" group="2" type="cylinder" size="0.04 0.01" pos="0 0 0.068"/>
                   <site name="lwr_flange" pos="0 0 0.078" size="0.005"/>
                   <!-- parallel gripper: palm on the flange, two fingers sliding along the palm's y.
                        Pads meet at y = 0 when closed; each finger opens 0.055 m, a 0.11 m gap
