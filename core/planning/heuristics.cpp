@@ -286,8 +286,12 @@ class LmCutHeuristic final : public Heuristic {
       stack_.pop_back();
       for (int o : rt_.pre_of[static_cast<std::size_t>(f)]) {
         if (!reached_[static_cast<std::size_t>(o)]) continue;
-        if (pcf_[static_cast<std::size_t>(o)] != f && h_[static_cast<std::size_t>(f)] >= maxpre_[static_cast<std::size_t>(o)])
-          continue;  // f was not the maximum and still is not above it: nothing changes
+        // Only lowering an op's maximal precondition can lower its max: h(pcf(o)) == maxpre(o)
+        // holds for every reached op (a lowered pcf is on the stack and recomputes o when popped),
+        // and lowering any other precondition leaves the max where it is. (The old test also
+        // required h(f) >= maxpre(o), which never holds for a strictly lowered non-pcf f, so
+        // every op of every lowered fact was rescanned for nothing.)
+        if (pcf_[static_cast<std::size_t>(o)] != f) continue;
         int best = -1, value = -1;
         for (int p : rt_.ops[static_cast<std::size_t>(o)].pre) {
           if (h_[static_cast<std::size_t>(p)] > value) {

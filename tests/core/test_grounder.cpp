@@ -5,6 +5,7 @@
 
 #include "core/pddl/parser.hpp"
 #include "core/planning/grounder.hpp"
+#include "core/planning/planner.hpp"
 #include "test_helpers.hpp"
 
 using namespace octamp;
@@ -60,4 +61,60 @@ TEST(Grounder, AddAfterDeleteAndNegativePreconditions) {
   EXPECT_EQ(a.pre_neg, std::vector<int>{q});  // (never) is unreachable, so its negation is dropped
   EXPECT_TRUE(std::find(a.add.begin(), a.add.end(), q) != a.add.end());
   EXPECT_TRUE(std::find(a.del.begin(), a.del.end(), q) == a.del.end());  // add wins over delete
+}
+
+namespace {
+
+// Legal PDDL features in one domain: typed constants, a subtype, nested `and`, an empty
+// precondition, a parameterless action, an untyped parameter and untyped objects in a typed
+// domain (type `object`), equality with a variable, a negated static predicate.
+const char* kFeatureDomain = R"((define (domain feat)
+  (:requirements :strips :typing :negative-preconditions :equality)
+  (:types vehicle place - object truck - vehicle)
+  (:constants depot - place)
+  (:predicates (at ?v - vehicle ?p - place) (road ?a - place ?b - place) (ready)
+               (visited ?p - place) (tagged ?x) (broken ?v - vehicle))
+  (:action start :parameters () :precondition () :effect (ready))
+  (:action drive
+    :parameters (?v - vehicle ?a - place ?b - place)
+    :precondition (and (ready) (and (at ?v ?a) (and (road ?a ?b))) (not (= ?a ?b)) (not (broken ?v)))
+    :effect (and (not (at ?v ?a)) (at ?v ?b) (visited ?b)))
+  (:action tag :parameters (?x) :precondition (and (not (tagged ?x))) :effect (tagged ?x))
+  (:action park :parameters (?v - truck) :precondition (at ?v depot) :effect (not (ready))))
+)";
+
+}  // namespace
+
+TEST(Grounder, LegalFeaturesGroundAndPlanCorrectly) {
+  const auto d = pddl::parse_domain(kFeatureDomain, "feat.pddl");
+  const auto p = pddl::parse_problem(R"((define (problem f1) (:domain feat)
+      (:objects t1 - truck t2 - truck a b - place thing)
+      (:init (at t1 a) (road a b) (road b depot) (road a b) (road depot depot) (road b a)
+             (at t2 a) (broken t2) (at t1 a))
+      (:goal (and (at t1 depot) (visited b) (tagged thing) (not (ready)) (not (= a b))))))",
+                                     "f1.pddl", d);
+  EXPECT_EQ(p.init.size(), 7U);  // duplicates dropped
+  const auto t = planning::ground(d, p);
+  EXPECT_FALSE(t.unreachable_goal);
+  int drives = 0, tags = 0, parks = 0;
+  for (const auto& a : t.actions) {
+    if (a.name == "drive") {
+      ++drives;
+      EXPECT_EQ(a.args[0], "t1");          // t2 is broken (a static fact)
+      EXPECT_NE(a.args[1], a.args[2]);     // (road depot depot) is ruled out by (not (= ?a ?b))
+    }
+    if (a.name == "tag") ++tags;
+    if (a.name == "park") ++parks;
+  }
+  EXPECT_EQ(drives, 3);  // a->b, b->depot, b->a
+  EXPECT_EQ(tags, 6);    // every object, the constant depot included
+  EXPECT_EQ(parks, 1);   // only t1 can reach the depot
+  EXPECT_EQ(t.goal_neg.size(), 1U);
+  for (auto h : {planning::HeuristicKind::HMax, planning::HeuristicKind::LmCut}) {
+    const auto o = planning::plan_problem(d, p, {planning::SearchAlgorithm::AStar, h, {}});
+    ASSERT_EQ(o.status, planning::SearchStatus::Solved);
+    EXPECT_EQ(o.plan.size(), 5U);  // start, drive a b, drive b depot, tag thing, park t1
+    const auto v = planning::validate_plan(d, p, o.plan);
+    EXPECT_TRUE(v.valid) << v.message;
+  }
 }

@@ -2,6 +2,10 @@
 // unsolvable from limit reached.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
+#include <iterator>
+
 #include "core/planning/grounder.hpp"
 #include "core/planning/heuristics.hpp"
 #include "core/planning/planner.hpp"
@@ -140,4 +144,171 @@ TEST(Heuristics, AdmissibleOnesNeverExceedTheOptimumAtTheRoot) {
   EXPECT_GE(lmcut, hmax);  // LM-cut dominates h^max
   EXPECT_LE(lmcut, 9);     // the optimal plan has 9 steps
   EXPECT_GT(ff, 0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Property tests: on random small tasks, A* with h^max and with LM-cut finds plans of the
+// breadth-first length, and LM-cut never exceeds the optimal cost to go along an optimal plan.
+
+namespace {
+
+/// Deterministic generator (splitmix64), identical on every platform and standard library.
+struct Rng {
+  std::uint64_t s;
+  std::uint64_t next() {
+    std::uint64_t z = (s += 0x9E3779B97F4A7C15ULL);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    return z ^ (z >> 31);
+  }
+  int below(int n) { return static_cast<int>(next() % static_cast<std::uint64_t>(n)); }
+};
+
+/// A random blocks-world configuration of blocks b1..bn as facts (towers over the table).
+std::string random_towers(Rng& r, int n, bool with_clear) {
+  std::vector<int> perm;
+  for (int i = 1; i <= n; ++i) perm.push_back(i);
+  for (int i = n - 1; i > 0; --i) std::swap(perm[static_cast<std::size_t>(i)], perm[static_cast<std::size_t>(r.below(i + 1))]);
+  std::string out;
+  int below = -1;
+  for (int b : perm) {
+    const std::string name = "b" + std::to_string(b);
+    if (below < 0 || r.below(3) == 0) {
+      if (below >= 0 && with_clear) out += " (clear b" + std::to_string(below) + ")";
+      out += " (ontable " + name + ")";
+    } else {
+      out += " (on " + name + " b" + std::to_string(below) + ")";
+    }
+    below = b;
+  }
+  if (with_clear) out += " (clear b" + std::to_string(below) + ")";
+  return out;
+}
+
+std::vector<std::uint64_t> packed(const planning::GroundTask& t, const std::vector<int>& facts) {
+  std::vector<std::uint64_t> s(static_cast<std::size_t>(planning::StateLayout(t.num_facts()).words()), 0);
+  for (int f : facts) planning::StateLayout::set(s.data(), f);
+  return s;
+}
+
+/// Checks the properties on one grounded task; returns the BFS optimum (-1 when unsolvable).
+int check_optimality_properties(const planning::GroundTask& t, const std::string& what) {
+  const auto bfs = planning::search(t, {SearchAlgorithm::BreadthFirst, HeuristicKind::Blind, {}});
+  EXPECT_NE(bfs.status, SearchStatus::LimitReached) << what;
+  for (auto h : {HeuristicKind::HMax, HeuristicKind::LmCut, HeuristicKind::Blind}) {
+    const auto a = planning::search(t, {SearchAlgorithm::AStar, h, {}});
+    EXPECT_EQ(a.status, bfs.status) << what << " " << to_string(h);
+    EXPECT_EQ(a.plan.size(), bfs.plan.size()) << what << " " << to_string(h);
+    if (a.status == SearchStatus::Solved) {  // the plan really reaches the goal
+      auto s = packed(t, t.init);
+      for (int act : a.plan) {
+        EXPECT_TRUE(planning::is_applicable(t.actions[static_cast<std::size_t>(act)], s.data())) << what;
+        planning::apply(t.actions[static_cast<std::size_t>(act)], s.data());
+      }
+      EXPECT_TRUE(planning::is_goal(t, s.data())) << what << " " << to_string(h);
+    }
+  }
+  const auto g = planning::search(t, {SearchAlgorithm::Gbfs, HeuristicKind::FF, {}});
+  EXPECT_EQ(g.status, bfs.status) << what;
+  if (bfs.status != SearchStatus::Solved) return -1;
+  // Along the optimal plan, h(s_i) <= |plan| - i for both admissible heuristics, and LM-cut
+  // dominates h^max.
+  auto lmcut = planning::make_heuristic(HeuristicKind::LmCut, t);
+  auto hmax = planning::make_heuristic(HeuristicKind::HMax, t);
+  auto s = packed(t, t.init);
+  const int n = static_cast<int>(bfs.plan.size());
+  for (int i = 0; i <= n; ++i) {
+    const int lm = lmcut->compute(s.data());
+    const int hm = hmax->compute(s.data());
+    EXPECT_LE(lm, n - i) << what << " at step " << i;
+    EXPECT_LE(hm, n - i) << what << " at step " << i;
+    EXPECT_GE(lm, hm) << what << " at step " << i;
+    if (i < n) planning::apply(t.actions[static_cast<std::size_t>(bfs.plan[static_cast<std::size_t>(i)])], s.data());
+  }
+  return n;
+}
+
+}  // namespace
+
+TEST(SearchProperties, RandomBlocksWorldAStarMatchesBreadthFirst) {
+  const auto d = test::domain_file("tests/core/data/blocksworld-domain.pddl");
+  Rng r{20261212};
+  for (int k = 0; k < 40; ++k) {
+    const int n = 3 + k % 3;  // 3..5 blocks
+    std::string objs;
+    for (int i = 1; i <= n; ++i) objs += " b" + std::to_string(i);
+    const std::string init = random_towers(r, n, true);
+    std::string goal = random_towers(r, n, false);
+    const std::string text = "(define (problem p) (:domain blocksworld) (:objects" + objs + " - block) (:init (handempty)" +
+                             init + ") (:goal (and" + goal + ")))";
+    const auto p = pddl::parse_problem(text, "random-bw", d);
+    const auto t = planning::ground(d, p);
+    EXPECT_GE(check_optimality_properties(t, text), 0) << text;  // blocks world is always solvable
+  }
+}
+
+TEST(SearchProperties, RandomGripperAStarMatchesBreadthFirst) {
+  const auto d = test::domain_file("tests/core/data/gripper-domain.pddl");
+  Rng r{7};
+  for (int k = 0; k < 20; ++k) {
+    const int rooms = 2 + k % 2, balls = 1 + k % 3;
+    std::string objs = " left right", init = " (gripper left) (gripper right) (free left) (free right)", goal;
+    for (int i = 0; i < rooms; ++i) {
+      objs += " room" + std::to_string(i);
+      init += " (room room" + std::to_string(i) + ")";
+    }
+    init += " (at-robby room" + std::to_string(r.below(rooms)) + ")";
+    for (int i = 0; i < balls; ++i) {
+      const std::string b = "ball" + std::to_string(i);
+      objs += " " + b;
+      init += " (ball " + b + ") (at " + b + " room" + std::to_string(r.below(rooms)) + ")";
+      goal += " (at " + b + " room" + std::to_string(r.below(rooms)) + ")";
+    }
+    const std::string text = "(define (problem p) (:domain gripper) (:objects" + objs + ") (:init" + init +
+                             ") (:goal (and" + goal + ")))";
+    const auto p = pddl::parse_problem(text, "random-gripper", d);
+    EXPECT_GE(check_optimality_properties(planning::ground(d, p), text), 0) << text;
+  }
+}
+
+TEST(SearchProperties, RandomGroundStripsTasksAStarMatchesBreadthFirst) {
+  // Unstructured tasks: multi-effect actions, empty preconditions, negative preconditions,
+  // actions that add what they delete; many are unsolvable.
+  Rng r{42};
+  int solved = 0;
+  for (int k = 0; k < 1500; ++k) {
+    planning::GroundTask t;
+    const int nf = 5 + r.below(12);
+    for (int f = 0; f < nf; ++f) t.facts.push_back("(f" + std::to_string(f) + ")");
+    auto some = [&](int max) {
+      std::vector<int> v;
+      const int c = r.below(max + 1);
+      for (int i = 0; i < c; ++i) v.push_back(r.below(nf));
+      std::sort(v.begin(), v.end());
+      v.erase(std::unique(v.begin(), v.end()), v.end());
+      return v;
+    };
+    const int na = 4 + r.below(30);
+    for (int a = 0; a < na; ++a) {
+      planning::GroundAction g;
+      g.name = "a" + std::to_string(a);
+      g.pre = some(3);
+      if (r.below(4) == 0) {
+        for (int f : some(1))
+          if (!std::binary_search(g.pre.begin(), g.pre.end(), f)) g.pre_neg.push_back(f);
+      }
+      g.add = some(3);
+      if (g.add.empty()) g.add.push_back(r.below(nf));
+      std::vector<int> del = some(3), del_only;
+      std::set_difference(del.begin(), del.end(), g.add.begin(), g.add.end(), std::back_inserter(del_only));
+      g.del = del_only;
+      t.actions.push_back(std::move(g));
+    }
+    t.init = some(3);
+    t.goal_pos = some(3);
+    for (int f : some(1))
+      if (!std::binary_search(t.goal_pos.begin(), t.goal_pos.end(), f)) t.goal_neg.push_back(f);
+    if (check_optimality_properties(t, "random task " + std::to_string(k)) > 0) ++solved;
+  }
+  EXPECT_GT(solved, 150);  // the generator must produce enough solvable tasks to mean something
 }
