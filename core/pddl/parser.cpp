@@ -4,6 +4,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <unordered_set>
 
 #include "core/pddl/lexer.hpp"
 #include "core/pddl/pddl_error.hpp"
@@ -264,6 +265,12 @@ void parse_types(Cursor& c, Domain& d) {
   }
 }
 
+/// End of file inside a definition: the message names the opening paren, not a section.
+[[noreturn]] void unclosed(const Cursor& c, const std::string& what, const SourceLocation& opened) {
+  throw PddlError(c.here(), "unexpected end of file: missing ')' to close the " + what + " definition opened at " +
+                                std::to_string(opened.line) + ":" + std::to_string(opened.column));
+}
+
 ActionSchema parse_action(Cursor& c, const Domain& d, const SourceLocation& where) {
   ActionSchema a;
   const Token& name = c.expect_symbol("an action name");
@@ -331,6 +338,7 @@ Domain parse_domain(std::string_view text, const std::string& file) {
   Cursor c(tokenize(text, file), file);
   Domain d;
   d.file = file;
+  const SourceLocation opened = c.here();
   c.expect_lparen("the domain definition");
   c.expect_keyword("define");
   c.expect_lparen("the domain name");
@@ -340,6 +348,7 @@ Domain parse_domain(std::string_view text, const std::string& file) {
 
   std::set<std::string> seen_sections;
   while (!c.at_rparen()) {
+    if (c.peek().kind == Token::Kind::End) unclosed(c, "domain", opened);
     c.expect_lparen("a domain section such as (:predicates ...)");
     const Token& kw = c.expect_symbol("a section keyword such as :predicates");
     const SourceLocation kw_at = c.at(kw);
@@ -392,6 +401,7 @@ Problem parse_problem(std::string_view text, const std::string& file, const Doma
   Cursor c(tokenize(text, file), file);
   Problem p;
   p.file = file;
+  const SourceLocation opened = c.here();
   c.expect_lparen("the problem definition");
   c.expect_keyword("define");
   c.expect_lparen("the problem name");
@@ -400,6 +410,7 @@ Problem parse_problem(std::string_view text, const std::string& file, const Doma
   c.expect_rparen("the problem name");
 
   std::set<std::string> seen_sections;
+  std::unordered_set<std::string> init_seen;
   bool have_goal = false;
   std::map<std::string, std::string> types;
   for (const auto& k : d.constants) types.emplace(k.name, k.type);
@@ -409,6 +420,7 @@ Problem parse_problem(std::string_view text, const std::string& file, const Doma
   };
   Checker check(d, file);
   while (!c.at_rparen()) {
+    if (c.peek().kind == Token::Kind::End) unclosed(c, "problem", opened);
     c.expect_lparen("a problem section such as (:init ...)");
     const Token& kw = c.expect_symbol("a section keyword such as :init");
     const SourceLocation kw_at = c.at(kw);
@@ -426,7 +438,12 @@ Problem parse_problem(std::string_view text, const std::string& file, const Doma
       check_typing_used(d, objs);
       for (auto& o : objs) {
         check_type_known(d, o);
-        if (types.count(o.name)) throw PddlError(o.where, "duplicate object '" + o.name + "'");
+        if (types.count(o.name)) {
+          const bool constant = std::any_of(d.constants.begin(), d.constants.end(),
+                                            [&](const TypedName& k) { return k.name == o.name; });
+          throw PddlError(o.where, "duplicate object '" + o.name + "'" +
+                                       (constant ? " (already a constant of domain '" + d.name + "')" : ""));
+        }
         types.emplace(o.name, o.type);
         p.objects.push_back(std::move(o));
       }
@@ -440,7 +457,8 @@ Problem parse_problem(std::string_view text, const std::string& file, const Doma
         for (const auto& arg : a.args)
           if (is_variable(arg)) throw PddlError(a.where, "variable '" + arg + "' in :init");
         check.check_atom(a, type_of, ":init");
-        if (std::find(p.init.begin(), p.init.end(), a) == p.init.end()) p.init.push_back(std::move(a));
+        // duplicates are legal and dropped; a set keeps this linear for large initial states
+        if (init_seen.insert(a.str()).second) p.init.push_back(std::move(a));
       }
     } else if (section == ":goal") {
       have_goal = true;

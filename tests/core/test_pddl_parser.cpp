@@ -96,7 +96,7 @@ TEST(PddlParser, ParsesTypesConstantsAndLiterals) {
 TEST(PddlParser, RejectsSyntaxErrorsWithLineAndColumn) {
   bad_domain("(define (domain x)\n  (:predicates (p ?x)\n", "found end of file", 3, 1);
   bad_domain("(define (domain x) (:predicates (p ?x)) (:action a :parameters (?x) :precondition (p ?x) :effect (p ?x))",
-             "expected '(' to open a domain section such as (:predicates ...), found end of file");
+             "unexpected end of file: missing ')' to close the domain definition opened at 1:1");
   bad_domain("(define (domian x))", "expected 'domain'", 1, 10);
   bad_domain("(define (domain x) (:predicates (p ?x)) # )", "unexpected character '#'", 1, 41);
   bad_domain("(define (domain x)\n (:predicates (p x)))", "expected a variable (?name)", 2, 18);
@@ -159,4 +159,14 @@ TEST(PddlParser, ReportsUnreadableFiles) {
   } catch (const PddlError& e) {
     EXPECT_EQ(e.where().file(), "/nonexistent/domain.pddl");
   }
+}
+
+TEST(PddlParser, UnclosedDefinitionsAndConstantClashesHaveSpecificMessages) {
+  // A missing final paren used to read "expected '(' to open a domain section ..., found end of file".
+  bad_domain("(define (domain x)\n (:requirements :strips) (:predicates (p))\n (:action a :parameters () :effect (p))",
+             "unexpected end of file: missing ')' to close the domain definition opened at 1:1", 3);
+  bad_problem("(define (problem p) (:domain mini)\n (:objects b1 - box) (:goal (free air))",
+              "missing ')' to close the problem definition opened at 1:1", 2);
+  bad_problem("(define (problem p) (:domain mini) (:objects air - place) (:goal (free air)))",
+              "duplicate object 'air' (already a constant of domain 'mini')");
 }
