@@ -20,7 +20,8 @@ int main(int argc, char** argv) {
     const Model pouring = Model::scene("pouring");
     std::printf("%-36s %8s %8s %10s %10s\n", "trial", "success", "starts", "rate", "wall s");
     for (const TrialSpec& spec : standardTrials()) {
-      const Model& model = spec.kind == TrialSpec::Kind::ContainerBySide ? pouring : stacking;
+      const bool containers = spec.kind == TrialSpec::Kind::ContainerBySide || spec.kind == TrialSpec::Kind::Pour;
+      const Model& model = containers ? pouring : stacking;
       int ok = 0;
       std::map<std::string, int> failures;
       const auto t0 = std::chrono::steady_clock::now();

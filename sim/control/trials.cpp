@@ -58,6 +58,7 @@ std::string TrialSpec::label() const {
     case Kind::BoxToPart: return object + " " + from_part + "->" + to_part;
     case Kind::BoxOnBox: return object + " " + from_part + "->on " + onto;
     case Kind::ContainerBySide: return object + " by side " + from_part + "->" + to_part;
+    case Kind::Pour: return object + " on " + from_part + " pours into " + onto + " on " + to_part;
   }
   return object;
 }
@@ -73,6 +74,7 @@ std::vector<TrialSpec> standardTrials() {
   out.push_back({TrialSpec::Kind::BoxOnBox, "whiteB", "tablel", "", "blueB"});
   out.push_back({TrialSpec::Kind::ContainerBySide, "bottle", "tablel", "tablem", ""});
   out.push_back({TrialSpec::Kind::ContainerBySide, "whiteC", "tabler", "tablem", ""});
+  out.push_back({TrialSpec::Kind::Pour, "bottle", "tablel", "tablem", "whiteC"});
   return out;
 }
 
@@ -96,7 +98,7 @@ TrialOutcome runTrial(const Model& model, const TrialSpec& spec, std::uint64_t s
   const double start_yaw = jitter(0.4);
   Eigen::Vector3d goal;
   ScriptResult script;
-  const bool boxes = spec.kind != TrialSpec::Kind::ContainerBySide;
+  const bool boxes = spec.kind == TrialSpec::Kind::BoxToPart || spec.kind == TrialSpec::Kind::BoxOnBox;
   if (boxes) {
     const double half = 0.025;
     // the other boxes stand out of the way: side by side on a part the trial does not use
@@ -121,6 +123,32 @@ TrialOutcome runTrial(const Model& model, const TrialSpec& spec, std::uint64_t s
     robot.wait(world, 0.3);
     script = pickFromTop(world, robot, spec.object);
     if (script.ok) script = placeFromTop(world, robot, goal);
+  } else if (spec.kind == TrialSpec::Kind::Pour) {
+    // the bottle with its water on one part, the cup upright on another, the red cup out of the way
+    const Water water(model);
+    const std::string spare = otherPart(spec.from_part, spec.to_part);
+    world.setBodyPose(spec.object, upright(start, start_yaw));
+    goal = partCentre(spec.to_part) + Eigen::Vector3d(jitter(0.02), jitter(0.02), 0.0);
+    world.setBodyPose(spec.onto, upright(goal, jitter(0.4)));
+    for (const char* b : {"whiteC", "redC"}) {
+      if (spec.onto != b) world.setBodyPose(b, upright(partCentre(spare), 0.0));
+    }
+    water.fill(world, spec.object);
+    robot.wait(world, 0.5);
+    script = pickFromSide(world, robot, spec.object, approachYaw(spec.from_part, spec.to_part), 0.10);
+    if (script.ok) script = pourInto(world, robot, spec.onto);
+    robot.wait(world, 1.0);
+    outcome.simulated_time = world.time();
+    outcome.beads_delivered = water.countInside(world, spec.onto);
+    const Pose cup = world.bodyPose(spec.onto);
+    std::string why;
+    if (!script.ok) why = "script: " + script.failure;
+    else if (tilt(cup) > 5.0 * std::numbers::pi / 180.0) why = "knocked the cup over";
+    else if (outcome.beads_delivered < (4 * water.count()) / 5)
+      why = "only " + std::to_string(outcome.beads_delivered) + " of " + std::to_string(water.count()) + " beads in the cup";
+    outcome.success = why.empty();
+    outcome.failure = why;
+    return outcome;
   } else {
     // containers: the cups stand out of the way on the part the trial does not use; the bottle
     // keeps its water

@@ -13,17 +13,17 @@ namespace octamp::sim {
 
 /// What a trial moves and where to.
 struct TrialSpec {
-  enum class Kind { BoxToPart, BoxOnBox, ContainerBySide };
+  enum class Kind { BoxToPart, BoxOnBox, ContainerBySide, Pour };
   Kind kind = Kind::BoxToPart;
   std::string object;       // body moved
   std::string from_part;    // table part it starts on
   std::string to_part;      // table part it ends on (BoxToPart, ContainerBySide)
-  std::string onto;         // box it is stacked on (BoxOnBox)
+  std::string onto;         // box it is stacked on (BoxOnBox), cup poured into (Pour)
   [[nodiscard]] std::string label() const;
 };
 
 /// The trials the issue asks for: every box move part -> other part, a box onto another box,
-/// the bottle by its side and a cup by its side.
+/// the bottle by its side and a cup by its side; and pouring the bottle into a cup.
 [[nodiscard]] std::vector<TrialSpec> standardTrials();
 
 /// Result of one trial.
@@ -31,6 +31,7 @@ struct TrialOutcome {
   bool success = false;
   std::string failure;            // empty on success: what the script or the judge saw
   double placement_error = 0.0;   // m, horizontal distance of the object from its goal
+  int beads_delivered = 0;        // Pour: water beads in the cup at the end
   double simulated_time = 0.0;    // s
 };
 

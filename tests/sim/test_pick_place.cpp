@@ -20,7 +20,8 @@ class PickPlace : public testing::MujocoWarningsFail, public ::testing::WithPara
 
 TEST_P(PickPlace, SucceedsFromJitteredStarts) {
   const TrialSpec& spec = GetParam();
-  const Model model = Model::scene(spec.kind == TrialSpec::Kind::ContainerBySide ? "pouring" : "stacking");
+  const bool containers = spec.kind == TrialSpec::Kind::ContainerBySide || spec.kind == TrialSpec::Kind::Pour;
+  const Model model = Model::scene(containers ? "pouring" : "stacking");
   const int starts = startsPerTrial();
   int ok = 0;
   for (int seed = 1; seed <= starts; ++seed) {
