@@ -1,8 +1,6 @@
 #pragma once
 // The mutable half of a simulation: one run's state over a shared, immutable Model.
 
-#include <cstdint>
-#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
