@@ -91,6 +91,15 @@ struct SearchOptions {
   }
 };
 
+/// Combinations the options accept but whose result is not what the names suggest.
+void warn_about(const planning::SearchConfig& c, const SearchOptions& o) {
+  if (c.algorithm == planning::SearchAlgorithm::AStar && c.heuristic == planning::HeuristicKind::FF)
+    std::cerr << "octamp: note: h^FF is inadmissible, so A* with it is not guaranteed to find an optimal plan "
+                 "(use hmax or lmcut for optimal plans)\n";
+  if (c.algorithm == planning::SearchAlgorithm::BreadthFirst && !o.heuristic.empty())
+    std::cerr << "octamp: note: breadth-first search uses no heuristic; --heuristic " << o.heuristic << " is ignored\n";
+}
+
 void print_outcome(std::ostream& out, const planning::PlanningOutcome& o, bool json, const planning::SearchConfig& c) {
   if (json) {
     out << outcome_json(o, c);
@@ -124,6 +133,7 @@ void add_planning_commands(CLI::App& app, int& exit_code) {
     cmd->callback([=, &exit_code] {
       try {
         const auto config = opts->config();
+        warn_about(config, *opts);
         const auto o = planning::plan_texts(pddl::read_text_file(*domain), *domain, pddl::read_text_file(*problem),
                                             *problem, config);
         report_status(o, *problem);

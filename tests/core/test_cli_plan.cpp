@@ -90,3 +90,14 @@ TEST(CliStates, EmitsProblemsThePlannerSolves) {
   const ProcessResult r = octamp("plan --domain " + kSrc + "/scenarios/pouring/domain.pddl --problem " + prob);
   EXPECT_EQ(r.code, 0) << r.out;
 }
+
+TEST(CliPlan, WarnsThatAStarWithFFIsNotOptimalAndThatBfsIgnoresHeuristics) {
+  const ProcessResult a = octamp("plan --search astar --heuristic ff " + kStacking);
+  EXPECT_EQ(a.code, 0) << a.out;
+  EXPECT_NE(a.out.find("not guaranteed to find an optimal plan"), std::string::npos) << a.out;
+  const ProcessResult b = octamp("plan --search bfs --heuristic lmcut " + kStacking);
+  EXPECT_EQ(b.code, 0) << b.out;
+  EXPECT_NE(b.out.find("--heuristic lmcut is ignored"), std::string::npos) << b.out;
+  const ProcessResult c = octamp("plan " + kStacking);
+  EXPECT_EQ(c.out.find("note:"), std::string::npos) << c.out;  // the default is quiet
+}
