@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <set>
 
 #include "core/pddl/parser.hpp"
@@ -62,6 +63,29 @@ std::string lower(std::string s) {
   for (char& c : s)
     if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
   return s;
+}
+
+/// Parses the scenario's objects with its goal against the domain. The goal is checked inside a
+/// generated problem, so a PddlError located in the goal is moved back to the goal file's own
+/// line and column; one located before it (the objects) names the scenario's objects instead.
+void check_goal(const ScenarioSpec& spec, const pddl::Domain& d) {
+  const std::string goal = spec.goal_text();
+  const std::string text = problem_text(spec, {}, "scenario-check");
+  const std::size_t at = text.rfind(goal);
+  try {
+    (void)pddl::parse_problem(text, spec.goal.string(), d);
+  } catch (const pddl::PddlError& e) {
+    if (at == std::string::npos) throw;
+    const std::string head = text.substr(0, at);
+    const int lines_before = static_cast<int>(std::count(head.begin(), head.end(), '\n'));
+    const int first_line_shift = static_cast<int>(head.size() - (head.rfind('\n') + 1));
+    pddl::SourceLocation w = e.where();
+    if (w.line <= lines_before)
+      throw ScenarioError(spec.file + ": error: the objects do not fit the domain: " + e.cause());
+    if (w.line == lines_before + 1) w.column -= first_line_shift;
+    w.line -= lines_before;
+    throw pddl::PddlError(w, e.cause());
+  }
 }
 
 }  // namespace
@@ -160,7 +184,7 @@ ScenarioSpec load_scenario(const std::filesystem::path& path, const std::filesys
     if (d.name != spec.task)
       throw ScenarioError(f + ": error: task '" + spec.task + "' but the domain '" + spec.domain.string() +
                           "' is '" + d.name + "'");
-    (void)pddl::parse_problem(problem_text(spec, {}, "scenario-check"), spec.goal.string(), d);
+    check_goal(spec, d);
   } catch (const pddl::PddlError& e) {
     throw ScenarioError(f + ": error: the goal or objects do not fit the domain: " + e.what());
   }

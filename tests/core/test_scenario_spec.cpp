@@ -77,3 +77,21 @@ TEST(ScenarioSpec, ProblemTextParsesWithTheGoal) {
   EXPECT_NE(text.find("(:objects whiteb - box blueb - box greenb - box tablel - tablepart"), std::string::npos) << text;
   EXPECT_NE(text.find("(:goal"), std::string::npos);
 }
+
+TEST(ScenarioSpec, GoalErrorsPointIntoTheGoalFile) {
+  // The goal is checked inside a generated problem; its errors used to carry that problem's
+  // line numbers (4 lines off) under the goal file's name.
+  const std::string goal = ::testing::TempDir() + "/octamp-goal.pddl";
+  std::ofstream(goal) << "; a comment line\n(:goal (and (on tablem whiteb)\n            (on whiteb ghost)))\n";
+  std::string text = kGood;
+  text.replace(text.find("scenarios/stacking/goal.pddl"), 28, goal);
+  const std::string path = ::testing::TempDir() + "/octamp-scenario.yaml";
+  std::ofstream(path) << text;
+  try {
+    (void)scenario::load_scenario(path, kData);
+    FAIL() << "expected a ScenarioError";
+  } catch (const scenario::ScenarioError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(goal + ":3:14: error: unknown object 'ghost'"), std::string::npos) << m;
+  }
+}
