@@ -17,7 +17,7 @@
       <freejoint name="bottle"/>
       <include file="../objects/bottle_geoms.xml"/>
     </body>
-    <body name="redC" pos="0.55 0.18 0.9906" quat="0 1 0 0">
+    <body name="redC" pos="0.55 0.18 0.9902" quat="0 1 0 0">
       <freejoint name="redC"/>
       <include file="../objects/redC_geoms.xml"/>
     </body>
