@@ -47,6 +47,24 @@ TEST_F(Controller, ReachesRandomReachablePosesWithin5mmAnd2Degrees) {
   EXPECT_EQ(reached, tried);
 }
 
+TEST_F(Controller, ReachesATargetGivenInAnObjectsFrame) {
+  const Model model = Model::scene("stacking");
+  World world(model);
+  Robot robot(model);
+  setArmConfiguration(world, robot.arm().layout(), robot.arm().config().posture);
+  // 12 cm above blueB's centre, pointing down along the box's -z, pinch along its x
+  const Pose box = world.bodyPose("blueB");
+  const Pose box_T_tcp{Eigen::Vector3d(0.0, 0.0, 0.12),
+                       Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX()))};
+  robot.arm().setTarget(box, box_T_tcp);
+  while (robot.arm().status() == MotionStatus::Moving && world.time() < 10.0) robot.step(world);
+  ASSERT_EQ(robot.arm().status(), MotionStatus::Reached) << toString(robot.arm().status());
+  const Eigen::Isometry3d expected = box.isometry() * box_T_tcp.isometry();
+  const Pose actual = robot.arm().tcpPose(world);
+  EXPECT_LT((actual.position - expected.translation()).norm(), 0.005);
+  EXPECT_LT(actual.orientation.angularDistance(Eigen::Quaterniond(expected.rotation())), 2.0 * std::numbers::pi / 180.0);
+}
+
 TEST_F(Controller, ReportsAFarTargetAsNotReachable) {
   const Model model = Model::scene("stacking");
   World world(model);
