@@ -4,11 +4,16 @@
 // 3); experiments/sim_bench/pick_place_rates measures the full 100.
 
 #include <cstdlib>
+#include <ostream>
 
 #include "sim/control/trials.hpp"
 #include "tests/sim/sim_test_support.hpp"
 
 namespace octamp::sim {
+
+// names the trial in gtest's messages instead of dumping its bytes
+void PrintTo(const TrialSpec& spec, std::ostream* os) { *os << spec.label(); }
+
 namespace {
 
 int startsPerTrial() {
