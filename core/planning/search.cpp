@@ -102,7 +102,10 @@ class Search {
       r.limit_hit = "expansions";
       return true;
     }
-    if ((stats_.expanded & 255U) == 0 && c_.limits.max_seconds < std::numeric_limits<double>::infinity()) {
+    // Checked on every expansion: an expansion of a large task (many successors, each
+    // evaluated) can take a millisecond, so checking every 256th overshot a limit by 0.25 s;
+    // a steady_clock read costs tens of nanoseconds, and only when a time limit is set.
+    if (c_.limits.max_seconds < std::numeric_limits<double>::infinity()) {
       if (std::chrono::duration<double>(Clock::now() - start_).count() > c_.limits.max_seconds) {
         r.limit_hit = "time";
         return true;

@@ -312,3 +312,17 @@ TEST(SearchProperties, RandomGroundStripsTasksAStarMatchesBreadthFirst) {
   }
   EXPECT_GT(solved, 150);  // the generator must produce enough solvable tasks to mean something
 }
+
+TEST(Search, TimeLimitIsNotOvershotOnTasksWithCostlyExpansions) {
+  // 60 blocks: ~3600 ground actions, about a millisecond per A*/h^max expansion. The clock used
+  // to be read every 256 expansions, so a 5 ms limit ended the search after 0.06-0.25 s.
+  const auto d = pddl::parse_domain(pddl::read_text_file(test::source_path("tests/core/data/blocksworld-domain.pddl")), "bw");
+  const auto p = pddl::parse_problem(reverse_tower(60), "rev60", d);
+  const auto t = planning::ground(d, p);
+  SearchConfig c{SearchAlgorithm::AStar, HeuristicKind::HMax, {}};
+  c.limits.max_seconds = 0.005;
+  const auto r = planning::search(t, c);
+  EXPECT_EQ(r.status, SearchStatus::LimitReached);
+  EXPECT_EQ(r.limit_hit, "time");
+  EXPECT_LT(r.seconds, 0.03) << r.stats.expanded << " expansions";
+}
