@@ -104,6 +104,7 @@ class Grounder {
     }
     std::sort(task.init.begin(), task.init.end());
 
+    task.actions.reserve(order.size());
     for (const auto& [ai, b] : order) {
       const CompiledAction& ca = actions_[ai];
       GroundAction g;
