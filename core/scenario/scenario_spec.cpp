@@ -168,14 +168,18 @@ ScenarioSpec load_scenario(const std::filesystem::path& path, const std::filesys
     optional(f, r, "yaw_jitter_deg", spec.randomisation.yaw_jitter_deg);
     optional(f, r, "settle_time", spec.randomisation.settle_time);
     optional(f, r, "drop_height", spec.randomisation.drop_height);
-    if (spec.randomisation.position_jitter < 0 || spec.randomisation.settle_time <= 0)
-      fail(f, r, "'position_jitter' must be >= 0 and 'settle_time' > 0");
+    if (spec.randomisation.position_jitter < 0 || spec.randomisation.settle_time <= 0 ||
+        spec.randomisation.yaw_jitter_deg < 0 || spec.randomisation.drop_height < 0)
+      fail(f, r, "'position_jitter', 'yaw_jitter_deg' and 'drop_height' must be >= 0 and 'settle_time' > 0");
   }
   if (const YAML::Node t = root["tolerances"]) {
     check_keys(f, t, {"max_contact_gap", "min_water_particles", "containment_margin"}, "'tolerances'");
     optional(f, t, "max_contact_gap", spec.tolerances.max_contact_gap);
     optional(f, t, "min_water_particles", spec.tolerances.min_water_particles);
     optional(f, t, "containment_margin", spec.tolerances.containment_margin);
+    if (spec.tolerances.max_contact_gap < 0 || spec.tolerances.min_water_particles < 1 ||
+        spec.tolerances.containment_margin < 0)
+      fail(f, t, "'max_contact_gap' and 'containment_margin' must be >= 0 and 'min_water_particles' >= 1");
   }
 
   // The goal must parse against the domain with exactly these objects.

@@ -95,3 +95,12 @@ TEST(ScenarioSpec, GoalErrorsPointIntoTheGoalFile) {
     EXPECT_NE(m.find(goal + ":3:14: error: unknown object 'ghost'"), std::string::npos) << m;
   }
 }
+
+TEST(ScenarioSpec, RejectsNegativeRandomisationAndTolerances) {
+  // A negative yaw jitter or drop height, or min_water_particles of 0 (water read in every
+  // cup), used to load silently.
+  expect_error(kGood + "randomisation: {yaw_jitter_deg: -5}\n", "must be >= 0", ":10:");
+  expect_error(kGood + "randomisation: {drop_height: -0.01}\n", "must be >= 0", ":10:");
+  expect_error(kGood + "tolerances: {min_water_particles: 0}\n", "'min_water_particles' >= 1", ":10:");
+  expect_error(kGood + "tolerances: {max_contact_gap: -0.001}\n", "must be >= 0", ":10:");
+}
