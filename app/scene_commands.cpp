@@ -83,6 +83,9 @@ void add_scene_commands(CLI::App& app, int& exit_code) {
     } catch (const pddl::PddlError& e) {
       std::cerr << e.what() << "\n";
       exit_code = kBadInput;
+    } catch (const std::invalid_argument& e) {  // e.g. a scenario for a task with no state space
+      std::cerr << "octamp scene: " << e.what() << "\n";
+      exit_code = kBadInput;
     } catch (const predicates::PredicateError& e) {
       std::cerr << "octamp scene: cannot read the settled state: " << e.what() << "\n";
       exit_code = kSceneMismatch;

@@ -45,17 +45,35 @@ RealisedState ScenarioRealiser::realise(World& world, const statespace::Symbolic
   std::set<std::string> objects;
   for (const auto& o : spec.objects) objects.insert(o.name);
 
-  // Read the support of every object off the atoms.
+  // Read the support of every object off the atoms, walking up from the parts: what rests on
+  // S touches S's upper side, and which of its own sides does that tells its orientation. An
+  // object's upper side is its top when upright and its bottom when upside down, so nested
+  // upside-down cups ((under d c) (on c d)) resolve as well as stacks of boxes.
+  const std::set<std::string> atoms(state.atoms.begin(), state.atoms.end());
+  auto holds = [&](const std::string& p, const std::string& x, const std::string& y) {
+    return atoms.count("(" + p + " " + x + " " + y + ")") > 0;
+  };
   std::map<std::string, Placement> placement;
-  for (const auto& a : state.atoms) {
-    const std::string p = arg(a, 0), x = arg(a, 1), y = arg(a, 2);
-    if (!objects.count(x)) continue;
-    if (p == "under" && (parts.count(y) || objects.count(y))) placement[x] = {y, false, false};
-    if (p == "on" && (parts.count(y) || objects.count(y)) && !placement.count(x)) placement[x] = {y, true, false};
-  }
-  for (const auto& a : state.atoms) {
-    const std::string p = arg(a, 0), x = arg(a, 1), y = arg(a, 2);
-    if (p == "in" && objects.count(x) && objects.count(y)) placement[x] = {y, true, true};
+  std::vector<std::pair<std::string, bool>> frontier;  // (support, is an inverted object)
+  for (const auto& part : spec.table_parts) frontier.emplace_back(part, false);
+  while (!frontier.empty()) {
+    const auto [support, support_inverted] = frontier.back();
+    frontier.pop_back();
+    const bool is_part = parts.count(support) > 0;
+    for (const auto& x : objects) {
+      if (placement.count(x)) continue;
+      if (!is_part && holds("in", x, support)) {
+        placement[x] = {support, true, true};  // covering: upside down over the support's top
+      } else {
+        // x rests on `support` when the support's upper side touches x
+        const bool on_upper = is_part || !support_inverted ? holds("on", support, x) : holds("under", support, x);
+        if (!on_upper) continue;
+        if (holds("under", x, support)) placement[x] = {support, false, false};
+        else if (holds("on", x, support)) placement[x] = {support, true, false};
+        else continue;
+      }
+      frontier.emplace_back(x, placement[x].inverted);
+    }
   }
   for (const auto& o : spec.objects)
     if (!placement.count(o.name))

@@ -163,3 +163,16 @@ TEST(ScenarioRealiser, BottleHeldByItsSideRelatesToTheHandLaterally) {
   EXPECT_TRUE(has(f, "(on tablel air)"));
   EXPECT_TRUE(has(f, "(in bottle water)"));
 }
+
+TEST(ScenarioRealiser, NestedUpsideDownCupsAreRealisedAndRead) {
+  // not an enumerated initial state, but a state plans pass through (stack-cup)
+  const sim::TaskScene scene(scenario::load_task_scenario("pouring", kData));
+  sim::World world(scene.model());
+  statespace::SymbolicState state{{"(in bottle water)", "(in hand air)", "(on bottle air)", "(on redc whitec)",
+                                   "(on tablel bottle)", "(on tablem whitec)", "(on tabler air)", "(on whitec tablem)",
+                                   "(side bottle air)", "(side redc air)", "(side whitec air)", "(under bottle tablel)",
+                                   "(under redc air)", "(under whitec redc)"}};
+  std::sort(state.atoms.begin(), state.atoms.end());
+  const auto r = sim::ScenarioRealiser(scene).realise(world, state, 4);
+  EXPECT_TRUE(r.matches()) << diff(r);
+}
