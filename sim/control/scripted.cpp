@@ -19,6 +19,18 @@ ScriptResult move(World& world, Robot& robot, const Pose& target, const std::str
   return {};
 }
 
+// moves the hand over to `above` at the higher of its current and its goal height, then down:
+// a straight diagonal line would sweep the held object or the wrist through what stands between
+ScriptResult carry(World& world, Robot& robot, const Eigen::Vector3d& above, const Eigen::Quaterniond& orientation,
+                   const ScriptConfig& config) {
+  const Eigen::Vector3d now = robot.arm().tcpPose(world).position;
+  const double height = std::max(now.z(), above.z());
+  if (auto r = move(world, robot, {Eigen::Vector3d(above.x(), above.y(), height), orientation}, "transfer", config); !r.ok) {
+    return r;
+  }
+  return move(world, robot, {above, orientation}, "transfer", config);
+}
+
 double yawOf(const Eigen::Quaterniond& q) {
   const Eigen::Vector3d x = q * Eigen::Vector3d::UnitX();
   return std::atan2(x.y(), x.x());
@@ -85,7 +97,7 @@ ScriptResult placeFromTop(World& world, Robot& robot, const Eigen::Vector3d& cen
   const Eigen::Vector3d hand_offset = tcp.position - world.bodyPose(body).position;
   const Eigen::Quaterniond orientation = tcp.orientation;
   const Eigen::Vector3d up(0.0, 0.0, config.lift_height);
-  if (auto r = move(world, robot, {centre + hand_offset + up, orientation}, "transfer", config); !r.ok) return r;
+  if (auto r = carry(world, robot, centre + hand_offset + up, orientation, config); !r.ok) return r;
   // stop a hair above the support so the hand does not press the object into it
   const Eigen::Vector3d down(0.0, 0.0, 0.002);
   if (auto r = move(world, robot, {centre + hand_offset + down, orientation}, "lower", config); !r.ok) return r;
@@ -132,7 +144,7 @@ ScriptResult placeFromSide(World& world, Robot& robot, const Eigen::Vector3d& ba
   const Pose tcp = robot.arm().tcpPose(world);
   const Eigen::Vector3d hand_offset = tcp.position - world.bodyPose(body).position;
   const Eigen::Vector3d up(0.0, 0.0, config.lift_height);
-  if (auto r = move(world, robot, {base + hand_offset + up, tcp.orientation}, "transfer", config); !r.ok) return r;
+  if (auto r = carry(world, robot, base + hand_offset + up, tcp.orientation, config); !r.ok) return r;
   const Eigen::Vector3d down(0.0, 0.0, 0.002);
   if (auto r = move(world, robot, {base + hand_offset + down, tcp.orientation}, "lower", config); !r.ok) return r;
   robot.release(world);

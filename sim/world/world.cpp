@@ -149,8 +149,10 @@ void World::restoreState(const WorldState& s) {
   copyInto(s.mocap_pos, d->mocap_pos, 3 * m->nmocap, "mocap_pos");
   copyInto(s.mocap_quat, d->mocap_quat, 4 * m->nmocap, "mocap_quat");
   mj_forward(m, d);
-  // mj_forward's solve leaves its own result as the next warm start; the saved one continues the
-  // original run bit for bit
+  // mj_forward renormalises free-joint quaternions in qpos and leaves its own solve as the warm
+  // start; renormalising is not idempotent in the last bit, so both go back to the saved values
+  // and the restored run continues bit for bit
+  copyInto(s.qpos, d->qpos, m->nq, "qpos");
   copyInto(s.qacc_warmstart, d->qacc_warmstart, m->nv, "qacc_warmstart");
 }
 
