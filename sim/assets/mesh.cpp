@@ -136,4 +136,10 @@ TriangleMesh importMesh(const std::filesystem::path& path) {
   return mesh;
 }
 
+AlignedBox convertToStl(const std::filesystem::path& input, const std::filesystem::path& stl_output) {
+  const TriangleMesh mesh = importMesh(input);
+  writeBinaryStl(mesh, stl_output);
+  return mesh.bounds();
+}
+
 }  // namespace octamp::sim

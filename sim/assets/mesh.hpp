@@ -46,4 +46,9 @@ void writeBinaryStl(const TriangleMesh& mesh, const std::filesystem::path& path)
 /// @throws MeshError with the file name and assimp's message.
 [[nodiscard]] TriangleMesh importMesh(const std::filesystem::path& path);
 
+/// Converts a user mesh in any assimp format (PLY, glTF, COLLADA, OBJ, ...) into a binary STL
+/// that a scene can reference, and returns its bounding box in the mesh's own frame.
+/// @throws MeshError.
+AlignedBox convertToStl(const std::filesystem::path& input, const std::filesystem::path& stl_output);
+
 }  // namespace octamp::sim

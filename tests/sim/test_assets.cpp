@@ -64,6 +64,26 @@ TEST_F(Assets, ImportsUserMeshesInOtherFormats) {
   }
 }
 
+TEST_F(Assets, UserMeshConvertsToAnStlMujocoLoads) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path();
+  {
+    std::ofstream ply(dir / "octamp_test_user.ply");
+    ply << "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+           "element face 4\nproperty list uchar int vertex_indices\nend_header\n"
+           "0 0 0\n0.1 0 0\n0 0.2 0\n0 0 0.3\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  }
+  const AlignedBox box = convertToStl(dir / "octamp_test_user.ply", dir / "octamp_test_user.stl");
+  EXPECT_LT((box.max() - Eigen::Vector3d(0.1, 0.2, 0.3)).norm(), 1e-6);
+  const std::string xml = "<mujoco><asset><mesh name=\"m\" file=\"" + (dir / "octamp_test_user.stl").string() +
+                          "\"/></asset><worldbody><body><freejoint/><geom type=\"mesh\" mesh=\"m\"/></body>"
+                          "</worldbody></mujoco>";
+  const std::filesystem::path scene = dir / "octamp_test_user.xml";
+  std::ofstream(scene) << xml;
+  const Model model = Model::fromFile(scene);
+  EXPECT_EQ(model.raw()->nmesh, 1);
+  for (const char* f : {"octamp_test_user.ply", "octamp_test_user.stl", "octamp_test_user.xml"}) std::filesystem::remove(dir / f);
+}
+
 TEST_F(Assets, ImportErrorNamesTheFile) {
   try {
     (void)importMesh("/nonexistent/mesh.ply");
