@@ -1,12 +1,26 @@
 # The `octamp` command line: thin, parses arguments and calls the libraries.
+#
+# Two executables so that planning never pays for the physics: `octamp` links only
+# octamp::planning and the C++ runtime statically (a dynamic libstdc++ alone costs ~1.5 ms of
+# process start here), and hands the MuJoCo subcommands (scene, render) to `octamp-sim`, its
+# sibling, by exec. `octamp-sim` has every subcommand and links the MuJoCo side; libOSMesa is
+# never linked (the renderer loads it at run time).
 find_package(CLI11 REQUIRED)
+option(OCTAMP_STATIC_PLANNER "Link the octamp planner executable statically" ON)
+
 add_executable(octamp main.cpp planning_commands.cpp)
-target_link_libraries(octamp PRIVATE octamp::core CLI11::CLI11 octamp_warnings)
+target_link_libraries(octamp PRIVATE octamp::planning CLI11::CLI11 octamp_warnings)
 target_include_directories(octamp PRIVATE ${OCTAMP_SOURCE_ROOT})
 target_compile_definitions(octamp PRIVATE OCTAMP_DATA_DIR="${OCTAMP_DATA_DIR}")
+if(OCTAMP_STATIC_PLANNER)
+  target_link_options(octamp PRIVATE -static)
+endif()
+
 if(TARGET octamp_sim)
-  # the MuJoCo commands; libOSMesa is never linked (the renderer loads it at run time)
-  target_sources(octamp PRIVATE scene_commands.cpp render_commands.cpp)
-  target_link_libraries(octamp PRIVATE octamp::sim)
-  target_compile_definitions(octamp PRIVATE OCTAMP_WITH_SIM=1)
+  add_executable(octamp-sim main.cpp planning_commands.cpp scene_commands.cpp render_commands.cpp)
+  target_link_libraries(octamp-sim PRIVATE octamp::sim CLI11::CLI11 octamp_warnings)
+  target_include_directories(octamp-sim PRIVATE ${OCTAMP_SOURCE_ROOT})
+  target_compile_definitions(octamp-sim PRIVATE OCTAMP_DATA_DIR="${OCTAMP_DATA_DIR}" OCTAMP_WITH_SIM=1)
+  target_compile_definitions(octamp PRIVATE OCTAMP_SIM_SIBLING=1)
+  add_dependencies(octamp octamp-sim)
 endif()

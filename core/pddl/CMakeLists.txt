@@ -1,1 +1,1 @@
-target_sources(octamp_core PRIVATE ast.cpp lexer.cpp parser.cpp)
+target_sources(octamp_planning PRIVATE ast.cpp lexer.cpp parser.cpp)
