@@ -112,7 +112,7 @@ void CartesianController::setTarget(const Pose& world_T_tcp) {
 }
 
 void CartesianController::setTarget(const Pose& world_T_frame, const Pose& frame_T_tcp) {
-  setTarget(Pose::fromIsometry(world_T_frame.isometry() * frame_T_tcp.isometry()));
+  setTarget(world_T_frame * frame_T_tcp);
 }
 
 void CartesianController::advanceCommand(double dt) {

@@ -163,9 +163,9 @@ ScriptResult pourInto(World& world, Robot& robot, std::string_view cup, const Po
     return fail("pour", "nothing is held");
   }
   const Pose tcp = robot.arm().tcpPose(world);
-  const Eigen::Isometry3d tcp_T_world = tcp.isometry().inverse();
+  const Eigen::Isometry3d tcp_T_world = toIsometry(tcp).inverse();
   // the mouth as the hand holds it: wherever the grasp happened to land on the bottle
-  const Eigen::Vector3d mouth_world = world.bodyPose(bottle).isometry() * Eigen::Vector3d(0, 0, pour.bottle_height);
+  const Eigen::Vector3d mouth_world = toIsometry(world.bodyPose(bottle)) * Eigen::Vector3d(0, 0, pour.bottle_height);
   const Eigen::Vector3d mouth_in_tcp = tcp_T_world * mouth_world;
   const Eigen::Vector3d approach = tcp.orientation * Eigen::Vector3d::UnitZ();
   const Pose cup_pose = world.bodyPose(cup);

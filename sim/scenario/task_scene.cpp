@@ -14,8 +14,6 @@ Model compile(const scenario::ScenarioSpec& spec) {
   }
 }
 
-geometry::Pose to_core(const Pose& p) { return geometry::Pose::from(p.position, p.orientation); }
-
 }  // namespace
 
 TaskScene::TaskScene(scenario::ScenarioSpec spec)
@@ -78,7 +76,7 @@ predicates::Observation TaskScene::observe(const World& world) const {
   o.hand_name = "hand";
   for (std::size_t i = 0; i < spec_.objects.size(); ++i) {
     const int b = object_body_[i];
-    o.objects.push_back({spec_.objects[i].name, to_core(world.bodyPose(b)), world.localBoundingBox(b),
+    o.objects.push_back({spec_.objects[i].name, world.bodyPose(b), world.localBoundingBox(b),
                          spec_.objects[i].holds_objects});
   }
   for (const Contact& c : world.contacts()) {

@@ -1,25 +1,15 @@
 #pragma once
-// The geometry currency the sim layer hands out: Eigen types, as core/geometry uses.
+// The geometry currency the sim layer hands out: core's Pose (position + unit quaternion) and
+// Eigen types, so what the physics reports feeds core (predicates, motion primitives) unchanged.
 
 #include <Eigen/Geometry>
 
+#include "core/geometry/pose.hpp"
+
 namespace octamp::sim {
 
-/// Rigid pose: position and unit quaternion (world_T_body unless said otherwise).
-struct Pose {
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();
-  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
-
-  [[nodiscard]] Eigen::Isometry3d isometry() const {
-    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-    t.linear() = orientation.toRotationMatrix();
-    t.translation() = position;
-    return t;
-  }
-  [[nodiscard]] static Pose fromIsometry(const Eigen::Isometry3d& t) {
-    return Pose{t.translation(), Eigen::Quaterniond(t.rotation()).normalized()};
-  }
-};
+/// Rigid pose, world_T_body unless said otherwise: the one pose type of octamp.
+using Pose = geometry::Pose;
 
 /// Spatial velocity of a body's frame origin, both parts in world coordinates.
 struct Twist {
@@ -30,9 +20,17 @@ struct Twist {
 /// Axis-aligned box, in the frame it is said to be in.
 using AlignedBox = Eigen::AlignedBox3d;
 
-/// Angle in radians between two orientations.
-[[nodiscard]] inline double angleBetween(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
-  return a.angularDistance(b);
+/// The pose as an Eigen isometry, for chains of transforms and point mapping.
+[[nodiscard]] inline Eigen::Isometry3d toIsometry(const Pose& p) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = p.orientation.toRotationMatrix();
+  t.translation() = p.position;
+  return t;
+}
+
+/// The pose of an Eigen isometry (its rotation re-normalised as a quaternion).
+[[nodiscard]] inline Pose fromIsometry(const Eigen::Isometry3d& t) {
+  return Pose::from(t.translation(), Eigen::Quaterniond(t.rotation()));
 }
 
 }  // namespace octamp::sim

@@ -49,7 +49,7 @@ int Water::countInside(const World& world, std::string_view container) const {
     return 0;
   }
   const Cavity cavity = containerCavity(*model_, container);
-  const Eigen::Isometry3d world_T_c = world.bodyPose(container).isometry();
+  const Eigen::Isometry3d world_T_c = toIsometry(world.bodyPose(container));
   const Eigen::Isometry3d c_T_world = world_T_c.inverse();
   int inside = 0;
   for (const int b : bodies_) {
@@ -73,7 +73,7 @@ void Water::fill(World& world, std::string_view container) const {
     return;
   }
   const Cavity cavity = containerCavity(*model_, container);
-  const Eigen::Isometry3d world_T_c = world.bodyPose(container).isometry();
+  const Eigen::Isometry3d world_T_c = toIsometry(world.bodyPose(container));
   // square lattice a little looser than touching, so the beads settle without jumping
   const double spacing = 2.0 * radius_ + 0.0012;
   const double reach = cavity.inner_radius - radius_ - 0.0005;

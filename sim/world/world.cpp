@@ -228,7 +228,7 @@ AlignedBox World::worldBoundingBox(int body) const {
   if (local.isEmpty()) {
     return box;
   }
-  const Eigen::Isometry3d t = bodyPose(body).isometry();
+  const Eigen::Isometry3d t = toIsometry(bodyPose(body));
   for (int corner = 0; corner < 8; ++corner) {
     box.extend(t * local.corner(static_cast<AlignedBox::CornerType>(corner)));
   }

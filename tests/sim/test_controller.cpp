@@ -59,7 +59,7 @@ TEST_F(Controller, ReachesATargetGivenInAnObjectsFrame) {
   robot.arm().setTarget(box, box_T_tcp);
   while (robot.arm().status() == MotionStatus::Moving && world.time() < 10.0) robot.step(world);
   ASSERT_EQ(robot.arm().status(), MotionStatus::Reached) << toString(robot.arm().status());
-  const Eigen::Isometry3d expected = box.isometry() * box_T_tcp.isometry();
+  const Eigen::Isometry3d expected = toIsometry(box) * toIsometry(box_T_tcp);
   const Pose actual = robot.arm().tcpPose(world);
   EXPECT_LT((actual.position - expected.translation()).norm(), 0.005);
   EXPECT_LT(actual.orientation.angularDistance(Eigen::Quaterniond(expected.rotation())), 2.0 * std::numbers::pi / 180.0);
