@@ -73,14 +73,16 @@ TEST_P(RenderScenesTest, TopViewShowsTheThreeTableParts) {
 
 TEST_P(RenderScenesTest, ColourFramesAreLitAndShowTheObjects) {
   for (const char* camera : {"front", "side", "top"}) {
-    // looking straight down, the scene's two lights already light the table fully; the
-    // camera-mounted headlight on top of them blows it out to white (docs/rendering.md)
-    const float headlight = std::string(camera) == "top" ? 0.0F : 1.0F;
-    const Image image = renderer->render(*data, NamedCamera{camera}, {.headlight_scale = headlight});
+    // the scenes' headlight is dim and matt, so even the view straight down is not blown out
+    const Image image = renderer->render(*data, NamedCamera{camera});
     // neither black nor blown out: the table region has mid-range brightness
     const int cam = mj_name2id(model.get(), mjOBJ_CAMERA, camera);
-    const Pixel p = project(*model, *data, cam, centre_of_mass("tablem"), 640, 480);
-    const Rgb table = image.at(static_cast<int>(p.x), static_cast<int>(p.y) + 10);
+    // a point of tablem's top 10 cm beside its centre: free of the objects and their shadows
+    auto probe = centre_of_mass("tablem");
+    probe[0] += 0.1;
+    probe[2] += 0.02;
+    const Pixel p = project(*model, *data, cam, probe, 640, 480);
+    const Rgb table = image.at(static_cast<int>(p.x), static_cast<int>(p.y));
     const int brightness = table.r + table.g + table.b;
     EXPECT_GT(brightness, 150) << camera;
     EXPECT_LT(brightness, 3 * 254) << camera << " table is saturated white";
