@@ -1,31 +1,17 @@
 // End to end: the octamp process plans, writes VAL-style plans and JSON, and its exit code
 // tells "plan found", "no plan exists", "limit reached" and "bad input" apart.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <fstream>
 #include <string>
 
+#include "tests/process_runner.hpp"
+
 namespace {
 
-struct ProcessResult {
-  int code = -1;
-  std::string out;
-};
+using octamp::test::ProcessResult;
 
-ProcessResult octamp(const std::string& args) {
-  const std::string cmd = std::string(OCTAMP_BINARY) + " " + args + " 2>&1";
-  ProcessResult r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), pipe)) r.out += buf.data();
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+ProcessResult run(const std::string& args) { return octamp::test::run_octamp(args); }
 
 const std::string kSrc = OCTAMP_SOURCE_DIR;
 const std::string kStacking = "--domain " + kSrc + "/scenarios/stacking/domain.pddl --problem " + kSrc +
@@ -34,7 +20,7 @@ const std::string kStacking = "--domain " + kSrc + "/scenarios/stacking/domain.p
 }  // namespace
 
 TEST(CliPlan, PrintsAValidPlanInValFormat) {
-  const ProcessResult r = octamp("plan " + kStacking);
+  const ProcessResult r = run("plan " + kStacking);
   EXPECT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("(pick-top whiteb blueb)\n"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("; cost = 12 (unit cost)"), std::string::npos) << r.out;
@@ -42,14 +28,14 @@ TEST(CliPlan, PrintsAValidPlanInValFormat) {
 
 TEST(CliPlan, WritesPlanFileThatValidates) {
   const std::string plan = ::testing::TempDir() + "/octamp-stacking.plan";
-  ASSERT_EQ(octamp("plan " + kStacking + " -o " + plan).code, 0);
-  const ProcessResult v = octamp("validate " + kStacking + " --plan " + plan);
+  ASSERT_EQ(run("plan " + kStacking + " -o " + plan).code, 0);
+  const ProcessResult v = run("validate " + kStacking + " --plan " + plan);
   EXPECT_EQ(v.code, 0) << v.out;
   EXPECT_NE(v.out.find("valid: plan valid"), std::string::npos);
 }
 
 TEST(CliPlan, JsonHasPlanLengthExpansionsAndPhaseTimes) {
-  const ProcessResult r = octamp("plan --json " + kStacking);
+  const ProcessResult r = run("plan --json " + kStacking);
   EXPECT_EQ(r.code, 0) << r.out;
   for (const char* key : {"\"status\": \"solved\"", "\"length\": 12", "\"expanded\": ", "\"parse\": ", "\"ground\": ",
                           "\"search\": "})
@@ -58,46 +44,46 @@ TEST(CliPlan, JsonHasPlanLengthExpansionsAndPhaseTimes) {
 
 TEST(CliPlan, ExitCodesSeparateNoPlanLimitAndBadInput) {
   const std::string bw = kSrc + "/tests/core/data/blocksworld-domain.pddl";
-  EXPECT_EQ(octamp("plan --domain " + bw + " --problem " + kSrc + "/tests/core/data/blocksworld-unsolvable.pddl").code, 12);
-  EXPECT_EQ(octamp("plan --search bfs --max-expansions 2 --domain " + bw + " --problem " + kSrc +
+  EXPECT_EQ(run("plan --domain " + bw + " --problem " + kSrc + "/tests/core/data/blocksworld-unsolvable.pddl").code, 12);
+  EXPECT_EQ(run("plan --search bfs --max-expansions 2 --domain " + bw + " --problem " + kSrc +
                    "/tests/core/data/blocksworld-4.pddl")
                 .code,
             23);
   const std::string broken = ::testing::TempDir() + "/octamp-broken.pddl";
   std::ofstream(broken) << "(define (problem b) (:domain stacking)\n (:objects whiteb - box)\n (:init (on whiteb redb))\n (:goal (on whiteb air)))\n";
-  const ProcessResult bad = octamp("plan --domain " + kSrc + "/scenarios/stacking/domain.pddl --problem " + broken);
+  const ProcessResult bad = run("plan --domain " + kSrc + "/scenarios/stacking/domain.pddl --problem " + broken);
   EXPECT_EQ(bad.code, 31);
   EXPECT_NE(bad.out.find(broken + ":3:"), std::string::npos) << bad.out;
   EXPECT_NE(bad.out.find("unknown object 'redb'"), std::string::npos) << bad.out;
-  EXPECT_EQ(octamp("plan --domain /nonexistent.pddl --problem x").code, 31);
-  EXPECT_EQ(octamp("plan --bogus-flag").code, 2);
+  EXPECT_EQ(run("plan --domain /nonexistent.pddl --problem x").code, 31);
+  EXPECT_EQ(run("plan --bogus-flag").code, 2);
 }
 
 TEST(CliPlan, HelpDescribesOptions) {
-  const ProcessResult r = octamp("plan --help");
+  const ProcessResult r = run("plan --help");
   EXPECT_EQ(r.code, 0);
   for (const char* opt : {"--domain", "--problem", "--search", "--json", "--output", "--heuristic", "--max-expansions"})
     EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
 }
 
 TEST(CliStates, EmitsProblemsThePlannerSolves) {
-  const ProcessResult count = octamp("states --task pouring --count");
+  const ProcessResult count = run("states --task pouring --count");
   EXPECT_EQ(count.out, "48\n");
   const std::string prob = ::testing::TempDir() + "/octamp-pouring-seed3.pddl";
-  const ProcessResult s = octamp("states --task pouring --seed 3");
+  const ProcessResult s = run("states --task pouring --seed 3");
   ASSERT_EQ(s.code, 0);
   std::ofstream(prob) << s.out;
-  const ProcessResult r = octamp("plan --domain " + kSrc + "/scenarios/pouring/domain.pddl --problem " + prob);
+  const ProcessResult r = run("plan --domain " + kSrc + "/scenarios/pouring/domain.pddl --problem " + prob);
   EXPECT_EQ(r.code, 0) << r.out;
 }
 
 TEST(CliPlan, WarnsThatAStarWithFFIsNotOptimalAndThatBfsIgnoresHeuristics) {
-  const ProcessResult a = octamp("plan --search astar --heuristic ff " + kStacking);
+  const ProcessResult a = run("plan --search astar --heuristic ff " + kStacking);
   EXPECT_EQ(a.code, 0) << a.out;
   EXPECT_NE(a.out.find("not guaranteed to find an optimal plan"), std::string::npos) << a.out;
-  const ProcessResult b = octamp("plan --search bfs --heuristic lmcut " + kStacking);
+  const ProcessResult b = run("plan --search bfs --heuristic lmcut " + kStacking);
   EXPECT_EQ(b.code, 0) << b.out;
   EXPECT_NE(b.out.find("--heuristic lmcut is ignored"), std::string::npos) << b.out;
-  const ProcessResult c = octamp("plan " + kStacking);
+  const ProcessResult c = run("plan " + kStacking);
   EXPECT_EQ(c.out.find("note:"), std::string::npos) << c.out;  // the default is quiet
 }

@@ -1,31 +1,17 @@
 // End to end: `octamp scene` prints a settled scene's state as a problem `octamp plan` solves;
 // `octamp render` writes a PNG of the requested size; bad scenario files are bad input.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <fstream>
 #include <string>
 
+#include "tests/process_runner.hpp"
+
 namespace {
 
-struct ProcessResult {
-  int code = -1;
-  std::string out;
-};
+using octamp::test::ProcessResult;
 
-ProcessResult octamp(const std::string& args) {
-  const std::string cmd = std::string(OCTAMP_BINARY) + " " + args + " 2>&1";
-  ProcessResult r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), pipe)) r.out += buf.data();
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+ProcessResult run(const std::string& args) { return octamp::test::run_octamp(args); }
 
 const std::string kSrc = OCTAMP_SOURCE_DIR;
 
@@ -34,13 +20,13 @@ const std::string kSrc = OCTAMP_SOURCE_DIR;
 TEST(CliScene, PrintsTheSettledStateAsAProblemThePlannerSolves) {
   for (const std::string task : {"stacking", "pouring"}) {
     const std::string problem = ::testing::TempDir() + "/octamp-scene-" + task + ".pddl";
-    const ProcessResult s = octamp("scene --task " + task + " --seed 7 > " + problem);
+    const ProcessResult s = run("scene --task " + task + " --seed 7 > " + problem);
     ASSERT_EQ(s.code, 0) << s.out;
-    const ProcessResult p = octamp("plan --domain " + kSrc + "/scenarios/" + task + "/domain.pddl --problem " + problem);
+    const ProcessResult p = run("plan --domain " + kSrc + "/scenarios/" + task + "/domain.pddl --problem " + problem);
     EXPECT_EQ(p.code, 0) << p.out;
     EXPECT_NE(p.out.find("; cost = "), std::string::npos);
   }
-  const ProcessResult j = octamp("scene --task stacking --seed 7 --json");
+  const ProcessResult j = run("scene --task stacking --seed 7 --json");
   EXPECT_NE(j.out.find("\"matches\": true"), std::string::npos) << j.out;
 }
 
@@ -49,16 +35,16 @@ TEST(CliScene, BadScenarioFilesAreBadInput) {
   std::ofstream(bad) << "task: stacking\nscene: models/scenes/stacking.xml\ndomain: scenarios/stacking/domain.pddl\n"
                         "goal: scenarios/stacking/goal.pddl\ntable_parts: [tablel, tablem, tabler]\n"
                         "objects:\n  - {name: whiteb, type: box, body: whiteB, colour: white}\n";
-  const ProcessResult r = octamp("scene --scenario " + bad);
+  const ProcessResult r = run("scene --scenario " + bad);
   EXPECT_EQ(r.code, 31);
   EXPECT_NE(r.out.find(bad + ":7:"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("unknown key 'colour'"), std::string::npos) << r.out;
-  EXPECT_EQ(octamp("scene --task juggling").code, 31);
+  EXPECT_EQ(run("scene --task juggling").code, 31);
 }
 
 TEST(CliRender, WritesAPngOfTheRequestedSize) {
   const std::string png = ::testing::TempDir() + "/octamp-render.png";
-  const ProcessResult r = octamp("render --task stacking --seed 2 --camera top --width 320 --height 240 --no-shadows -o " + png);
+  const ProcessResult r = run("render --task stacking --seed 2 --camera top --width 320 --height 240 --no-shadows -o " + png);
   ASSERT_EQ(r.code, 0) << r.out;
   std::ifstream f(png, std::ios::binary);
   std::array<unsigned char, 24> head{};
@@ -69,5 +55,5 @@ TEST(CliRender, WritesAPngOfTheRequestedSize) {
   const auto be32 = [&](int at) { return (head[at] << 24) | (head[at + 1] << 16) | (head[at + 2] << 8) | head[at + 3]; };
   EXPECT_EQ(be32(16), 320);  // IHDR width
   EXPECT_EQ(be32(20), 240);  // IHDR height
-  EXPECT_EQ(octamp("render --task stacking --camera nowhere -o " + png).code, 31);
+  EXPECT_EQ(run("render --task stacking --camera nowhere -o " + png).code, 31);
 }
