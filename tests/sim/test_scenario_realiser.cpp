@@ -176,3 +176,38 @@ TEST(ScenarioRealiser, NestedUpsideDownCupsAreRealisedAndRead) {
   const auto r = sim::ScenarioRealiser(scene).realise(world, state, 4);
   EXPECT_TRUE(r.matches()) << diff(r);
 }
+
+TEST(TaskScene, EverySideOfABoxInTheRealScene) {
+  // the stacking scene read with the lateral relation on, boxes placed by hand
+  auto spec = scenario::load_task_scenario("stacking", kData);
+  spec.vocabulary.lateral = true;
+  const sim::TaskScene scene(std::move(spec));
+  sim::World world(scene.model());
+  const double top = scene.partTop("tablem");
+  const Eigen::Vector2d c = scene.partRegion("tablem").region.center();
+  constexpr double kHalf = 0.025, kGap = 0.0001;  // 0.1 mm above supports: MuJoCo 2.2's box-box quirk
+  // whiteB lying on its side on tablem; blueB standing against it; greenB on tabler
+  const Eigen::Quaterniond on_side(Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitX()));
+  world.setBodyPose("whiteB", {Eigen::Vector3d(c.x(), c.y(), top + kHalf + kGap), on_side});
+  world.setBodyPose("blueB", {Eigen::Vector3d(c.x() + 2 * kHalf + 0.0002, c.y(), top + kHalf + kGap),
+                              Eigen::Quaterniond::Identity()});
+  const Eigen::Vector2d r = scene.partRegion("tabler").region.center();
+  world.setBodyPose("greenB", {Eigen::Vector3d(r.x(), r.y(), top + kHalf + kGap), Eigen::Quaterniond::Identity()});
+  sim::Robot robot(scene.model());
+  robot.arm().holdCurrent(world);
+  // nudge blueB against whiteB, then let both rest
+  robot.wait(world, 0.2);
+  world.setBodyPose("blueB", {world.bodyPose("blueB").position - Eigen::Vector3d(0.0003, 0, 0), world.bodyPose("blueB").orientation});
+  robot.wait(world, 0.5);
+  const auto f = scene.readFacts(world);
+  std::string all;
+  for (const auto& x : f) all += x + " ";
+  EXPECT_TRUE(has(f, "(side whiteb tablem)")) << all;  // its lateral side rests on the part
+  EXPECT_TRUE(has(f, "(on whiteb air)")) << all;
+  EXPECT_TRUE(has(f, "(under whiteb air)")) << all;
+  EXPECT_TRUE(has(f, "(on tablem whiteb)")) << all;
+  EXPECT_TRUE(has(f, "(side blueb whiteb)")) << all;  // touching side by side
+  EXPECT_TRUE(has(f, "(under blueb tablem)")) << all;
+  EXPECT_TRUE(has(f, "(side greenb air)")) << all;
+  EXPECT_TRUE(has(f, "(on tablel air)")) << all;
+}
