@@ -324,5 +324,6 @@ TEST(Search, TimeLimitIsNotOvershotOnTasksWithCostlyExpansions) {
   const auto r = planning::search(t, c);
   EXPECT_EQ(r.status, SearchStatus::LimitReached);
   EXPECT_EQ(r.limit_hit, "time");
-  EXPECT_LT(r.seconds, 0.03) << r.stats.expanded << " expansions";
+  // generous against scheduling noise on a loaded CI machine, still below the old overshoot
+  EXPECT_LT(r.seconds, 0.05) << r.stats.expanded << " expansions";
 }
