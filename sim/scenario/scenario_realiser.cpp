@@ -27,14 +27,6 @@ struct Placement {
   bool covering = false;  ///< upside down over the support with the support's top inside it
 };
 
-std::string arg(const std::string& atom, int k) {
-  // "(pred a b)": k = 0 -> pred, 1 -> a, 2 -> b
-  std::size_t start = 1;
-  for (int i = 0; i < k; ++i) start = atom.find(' ', start) + 1;
-  const std::size_t end = atom.find_first_of(" )", start);
-  return atom.substr(start, end - start);
-}
-
 }  // namespace
 
 RealisedState ScenarioRealiser::realise(World& world, const statespace::SymbolicState& state,

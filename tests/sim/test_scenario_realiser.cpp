@@ -74,7 +74,7 @@ TEST(ScenarioRealiser, IsDeterministicAndJitterDoesNotChangeTheFacts) {
     const auto r = realiser.realise(b, state, seed);
     EXPECT_EQ(r.observed, ra.observed) << "seed " << seed;
   }
-  const auto moved = b.bodyPose("whiteB").position - a.bodyPose("whiteB").position;
+  const Eigen::Vector3d moved = b.bodyPose("whiteB").position - a.bodyPose("whiteB").position;  // not auto: an Eigen expression would dangle
   EXPECT_GT(moved.head<2>().norm(), 1e-4);  // the jitter really moved the boxes
 }
 
