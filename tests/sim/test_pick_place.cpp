@@ -1,9 +1,12 @@
 // Scripted pick-and-place through the Cartesian interface moves a box from every table part to
 // every other part and onto another box, the bottle and a cup by their side, judged from the
-// final physical poses. CI runs a few jittered starts per trial (OCTAMP_PICK_PLACE_STARTS, default
-// 3); experiments/sim_bench/pick_place_rates measures the full 100.
+// final physical poses, over 100 jittered starts per trial with at least 98 % success, as the
+// world issue asks (about 3 min of CI with ctest -j2). OCTAMP_PICK_PLACE_STARTS lowers the count
+// for quick local runs; experiments/sim_bench/pick_place_rates prints the rates.
 
+#include <cmath>
 #include <cstdlib>
+#include <string>
 #include <ostream>
 
 #include "sim/control/trials.hpp"
@@ -18,7 +21,7 @@ namespace {
 
 int startsPerTrial() {
   const char* env = std::getenv("OCTAMP_PICK_PLACE_STARTS");
-  return env != nullptr ? std::max(1, std::atoi(env)) : 3;
+  return env != nullptr ? std::max(1, std::atoi(env)) : 100;
 }
 
 class PickPlace : public testing::MujocoWarningsFail, public ::testing::WithParamInterface<TrialSpec> {};
@@ -29,12 +32,15 @@ TEST_P(PickPlace, SucceedsFromJitteredStarts) {
   const Model model = Model::scene(containers ? "pouring" : "stacking");
   const int starts = startsPerTrial();
   int ok = 0;
+  std::string failures;
   for (int seed = 1; seed <= starts; ++seed) {
     const TrialOutcome o = runTrial(model, spec, static_cast<std::uint64_t>(seed));
-    EXPECT_TRUE(o.success) << spec.label() << ", seed " << seed << ": " << o.failure;
     ok += o.success ? 1 : 0;
+    if (!o.success) failures += "\n  seed " + std::to_string(seed) + ": " + o.failure;
   }
-  EXPECT_GE(ok, static_cast<int>(0.98 * starts)) << spec.label();
+  // at least 98 %: 98 of 100, and every start when only a few are run
+  const int required = static_cast<int>(std::ceil(0.98 * starts));
+  EXPECT_GE(ok, required) << spec.label() << ": " << ok << " of " << starts << failures;
 }
 
 std::string trialName(const ::testing::TestParamInfo<TrialSpec>& info) {
