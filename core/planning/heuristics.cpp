@@ -151,35 +151,39 @@ class BlindHeuristic final : public Heuristic {
   const GroundTask& t_;
 };
 
-class HMaxHeuristic final : public Heuristic {
- public:
-  explicit HMaxHeuristic(const GroundTask& t) : t_(t), rt_(t), ex_(rt_) {
-    for (const auto& op : rt_.ops) cost_.push_back(op.cost);
+/// What the delete-relaxation heuristics share: the relaxed task, its exploration and the
+/// actions' own costs.
+class RelaxationHeuristic : public Heuristic {
+ protected:
+  explicit RelaxationHeuristic(const GroundTask& t) : t_(t), rt_(t), ex_(rt_) {
+    for (const auto& op : rt_.ops) base_cost_.push_back(op.cost);
   }
-  int compute(const std::uint64_t* s) override {
-    ex_.run(s, t_.num_facts(), cost_, RelaxedExploration::Aggregation::Max);
-    return ex_.cost(rt_.goal_fact);
-  }
-  [[nodiscard]] bool admissible() const override { return true; }
 
- private:
   const GroundTask& t_;
   RelaxedTask rt_;
   RelaxedExploration ex_;
-  std::vector<int> cost_;
+  std::vector<int> base_cost_;
+};
+
+class HMaxHeuristic final : public RelaxationHeuristic {
+ public:
+  explicit HMaxHeuristic(const GroundTask& t) : RelaxationHeuristic(t) {}
+  int compute(const std::uint64_t* s) override {
+    ex_.run(s, t_.num_facts(), base_cost_, RelaxedExploration::Aggregation::Max);
+    return ex_.cost(rt_.goal_fact);
+  }
+  [[nodiscard]] bool admissible() const override { return true; }
 };
 
 /// LM-cut with incremental h^max: after each cut only costs decrease, so h^max values are
 /// lowered by propagating from the cut's effects instead of being recomputed from scratch
 /// (the same idea as Fast Downward's implementation, written for octamp's relaxed task).
-class LmCutHeuristic final : public Heuristic {
+class LmCutHeuristic final : public RelaxationHeuristic {
  public:
   explicit LmCutHeuristic(const GroundTask& t)
-      : t_(t), rt_(t), ex_(rt_), h_(static_cast<std::size_t>(rt_.num_facts)), maxpre_(rt_.ops.size()),
+      : RelaxationHeuristic(t), h_(static_cast<std::size_t>(rt_.num_facts)), maxpre_(rt_.ops.size()),
         pcf_(rt_.ops.size()), in_zone_(static_cast<std::size_t>(rt_.num_facts)),
-        in_v0_(static_cast<std::size_t>(rt_.num_facts)), in_cut_(rt_.ops.size()) {
-    for (const auto& op : rt_.ops) base_cost_.push_back(op.cost);
-  }
+        in_v0_(static_cast<std::size_t>(rt_.num_facts)), in_cut_(rt_.ops.size()) {}
 
   int compute(const std::uint64_t* s) override {
     cost_ = base_cost_;
@@ -311,11 +315,7 @@ class LmCutHeuristic final : public Heuristic {
     }
   }
 
-  const GroundTask& t_;
-  RelaxedTask rt_;
-  RelaxedExploration ex_;
-  std::vector<int> base_cost_;
-  std::vector<int> cost_;
+  std::vector<int> cost_;  // base costs lowered by the cuts so far
   std::vector<int> h_;
   std::vector<int> maxpre_;
   std::vector<int> pcf_;
@@ -327,14 +327,12 @@ class LmCutHeuristic final : public Heuristic {
   std::vector<int> cut_;
 };
 
-class FFHeuristic final : public Heuristic {
+class FFHeuristic final : public RelaxationHeuristic {
  public:
   explicit FFHeuristic(const GroundTask& t)
-      : t_(t), rt_(t), ex_(rt_), marked_(rt_.ops.size()), seen_(static_cast<std::size_t>(rt_.num_facts)) {
-    for (const auto& op : rt_.ops) cost_.push_back(op.cost);
-  }
+      : RelaxationHeuristic(t), marked_(rt_.ops.size()), seen_(static_cast<std::size_t>(rt_.num_facts)) {}
   int compute(const std::uint64_t* s) override {
-    ex_.run(s, t_.num_facts(), cost_, RelaxedExploration::Aggregation::Sum);
+    ex_.run(s, t_.num_facts(), base_cost_, RelaxedExploration::Aggregation::Sum);
     if (ex_.cost(rt_.goal_fact) == kInf) return kInf;
     std::fill(marked_.begin(), marked_.end(), false);
     std::fill(seen_.begin(), seen_.end(), false);
@@ -348,7 +346,7 @@ class FFHeuristic final : public Heuristic {
       const int o = ex_.supporter(f);
       if (o < 0 || marked_[static_cast<std::size_t>(o)]) continue;
       marked_[static_cast<std::size_t>(o)] = true;
-      h += cost_[static_cast<std::size_t>(o)];
+      h += base_cost_[static_cast<std::size_t>(o)];
       for (int p : rt_.ops[static_cast<std::size_t>(o)].pre) stack_.push_back(p);
     }
     return h;
@@ -356,10 +354,6 @@ class FFHeuristic final : public Heuristic {
   [[nodiscard]] bool admissible() const override { return false; }
 
  private:
-  const GroundTask& t_;
-  RelaxedTask rt_;
-  RelaxedExploration ex_;
-  std::vector<int> cost_;
   std::vector<char> marked_;
   std::vector<char> seen_;
   std::vector<int> stack_;
