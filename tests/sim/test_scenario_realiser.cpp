@@ -34,6 +34,13 @@ std::string diff(const sim::RealisedState& r) {
   return s;
 }
 
+/// An enumerated initial state of `task` that holds all `atoms` (empty when none does).
+statespace::SymbolicState state_with(const std::string& task, std::initializer_list<const char*> atoms) {
+  for (const auto& s : statespace::enumerate_states(task))
+    if (std::all_of(atoms.begin(), atoms.end(), [&](const char* a) { return s.contains(a); })) return s;
+  return {};
+}
+
 class RandomScenarios : public ::testing::TestWithParam<std::string> {};
 
 }  // namespace
@@ -83,10 +90,7 @@ TEST(ScenarioRealiser, WaterInACupAndCupsBothWaysUp) {
   sim::World world(scene.model());
   const sim::ScenarioRealiser realiser(scene);
   // bottle on tablel uncovered, whitec upright on tablem, redc upside down on tabler
-  statespace::SymbolicState state;
-  for (const auto& s : statespace::enumerate_pouring_states())
-    if (s.contains("(under bottle tablel)") && s.contains("(under whitec tablem)") && s.contains("(on redc tabler)"))
-      state = s;
+  const auto state = state_with("pouring", {"(under bottle tablel)", "(under whitec tablem)", "(on redc tabler)"});
   ASSERT_FALSE(state.atoms.empty());
   const auto r = realiser.realise(world, state, 3);
   EXPECT_TRUE(r.matches()) << diff(r);
@@ -108,12 +112,8 @@ TEST(ScenarioRealiser, WaterInACupAndCupsBothWaysUp) {
 TEST(ScenarioRealiser, HeldBoxRelatesToTheHandFromItsTop) {
   const sim::TaskScene scene(scenario::load_task_scenario("stacking", kData));
   sim::World world(scene.model());
-  const auto states = statespace::enumerate_stacking_states();
   // every box alone on a part
-  statespace::SymbolicState state;
-  for (const auto& s : states)
-    if (s.contains("(under whiteb tablel)") && s.contains("(under blueb tablem)") && s.contains("(under greenb tabler)"))
-      state = s;
+  const auto state = state_with("stacking", {"(under whiteb tablel)", "(under blueb tablem)", "(under greenb tabler)"});
   ASSERT_FALSE(state.atoms.empty());
   ASSERT_TRUE(sim::ScenarioRealiser(scene).realise(world, state, 0).matches());
   sim::Robot robot(scene.model());
@@ -143,11 +143,8 @@ TEST(TaskScene, ReportsScenarioBodiesMissingFromTheScene) {
 TEST(ScenarioRealiser, BottleHeldByItsSideRelatesToTheHandLaterally) {
   const sim::TaskScene scene(scenario::load_task_scenario("pouring", kData));
   sim::World world(scene.model());
-  statespace::SymbolicState state;
-  for (const auto& s : statespace::enumerate_pouring_states())
-    if (s.contains("(under bottle tablel)") && s.contains("(on bottle air)") && s.contains("(under whitec tablem)") &&
-        s.contains("(under redc tabler)"))
-      state = s;
+  const auto state =
+      state_with("pouring", {"(under bottle tablel)", "(on bottle air)", "(under whitec tablem)", "(under redc tabler)"});
   ASSERT_FALSE(state.atoms.empty());
   ASSERT_TRUE(sim::ScenarioRealiser(scene).realise(world, state, 0).matches());
   sim::Robot robot(scene.model());
