@@ -218,6 +218,11 @@ class Reader {
     }
     return v;
   }
+  /// The key `k` followed by its number.
+  double number(std::string_view k) {
+    expect(k);
+    return num();
+  }
   Eigen::Vector3d vec() {
     const double x = num(), y = num(), z = num();
     return {x, y, z};
@@ -252,16 +257,11 @@ LdsParameters read_lds(Reader& r) {
   r.expect("goal");
   p.goal.position = r.vec();
   p.goal.orientation = r.quat();
-  r.expect("gain");
-  p.gain = r.num();
-  r.expect("angular_gain");
-  p.angular_gain = r.num();
-  r.expect("max_speed");
-  p.max_speed = r.num();
-  r.expect("max_angular_speed");
-  p.max_angular_speed = r.num();
-  r.expect("duration");
-  p.duration = r.num();
+  p.gain = r.number("gain");
+  p.angular_gain = r.number("angular_gain");
+  p.max_speed = r.number("max_speed");
+  p.max_angular_speed = r.number("max_angular_speed");
+  p.duration = r.number("duration");
   return p;
 }
 
@@ -334,16 +334,11 @@ MotionPrimitive deserialize_primitive(std::string_view text) {
   const double n = r.num();
   if (n != std::floor(n) || n < 2 || n > kMaxDmpBasis) r.fail("basis_count must be an integer in [2, 100]");
   c.basis_count = static_cast<int>(n);
-  r.expect("alpha_z");
-  c.alpha_z = r.num();
-  r.expect("beta_z");
-  c.beta_z = r.num();
-  r.expect("alpha_x");
-  c.alpha_x = r.num();
-  r.expect("regularization");
-  c.regularization = r.num();
-  r.expect("amplitude_epsilon");
-  c.amplitude_epsilon = r.num();
+  c.alpha_z = r.number("alpha_z");
+  c.beta_z = r.number("beta_z");
+  c.alpha_x = r.number("alpha_x");
+  c.regularization = r.number("regularization");
+  c.amplitude_epsilon = r.number("amplitude_epsilon");
   r.expect("duration");
   const double tau = r.num();
   r.expect("start");
