@@ -8,6 +8,7 @@
 #include "core/pddl/parser.hpp"
 #include "core/planning/grounder.hpp"
 #include "core/planning/planner.hpp"
+#include "core/statespace/blocks_world.hpp"
 #include "core/statespace/initial_states.hpp"
 
 using namespace octamp;
@@ -47,15 +48,7 @@ const Problem& hardest_cached(const std::string& task) {
 
 std::string blocks_domain() { return pddl::read_text_file(kData + "/tests/core/data/blocksworld-domain.pddl"); }
 
-/// n blocks in one tower b1..bn (b1 at the bottom), goal: the reversed tower.
-std::string reverse_tower(int n) {
-  std::string objs, init = "(handempty) (ontable b1) (clear b" + std::to_string(n) + ")", goal;
-  for (int i = 1; i <= n; ++i) objs += " b" + std::to_string(i);
-  for (int i = 2; i <= n; ++i) init += " (on b" + std::to_string(i) + " b" + std::to_string(i - 1) + ")";
-  for (int i = 1; i < n; ++i) goal += " (on b" + std::to_string(i) + " b" + std::to_string(i + 1) + ")";
-  return "(define (problem rev) (:domain blocksworld) (:objects" + objs + " - block) (:init " + init +
-         ") (:goal (and" + goal + ")))";
-}
+std::string reverse_tower(int n) { return statespace::reverse_tower_problem(n); }
 
 void report(benchmark::State& state, const planning::PlanningOutcome& o) {
   state.counters["plan_length"] = static_cast<double>(o.plan.size());

@@ -10,6 +10,7 @@
 #include "core/planning/heuristics.hpp"
 #include "core/planning/planner.hpp"
 #include "core/planning/search.hpp"
+#include "core/statespace/blocks_world.hpp"
 #include "test_helpers.hpp"
 
 using namespace octamp;
@@ -31,15 +32,7 @@ planning::PlanningOutcome run(const std::string& dom, const std::string& prob, S
   return o;
 }
 
-/// A blocks-world problem with n blocks: a single tower 1..n reversed into n..1.
-std::string reverse_tower(int n) {
-  std::string objs, init = "(handempty) (ontable b1) (clear b" + std::to_string(n) + ")", goal;
-  for (int i = 1; i <= n; ++i) objs += " b" + std::to_string(i);
-  for (int i = 2; i <= n; ++i) init += " (on b" + std::to_string(i) + " b" + std::to_string(i - 1) + ")";
-  for (int i = 1; i < n; ++i) goal += " (on b" + std::to_string(i) + " b" + std::to_string(i + 1) + ")";
-  return "(define (problem rev) (:domain blocksworld) (:objects" + objs + " - block) (:init " + init +
-         ") (:goal (and" + goal + ")))";
-}
+std::string reverse_tower(int n) { return statespace::reverse_tower_problem(n); }
 
 }  // namespace
 
