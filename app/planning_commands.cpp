@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "app/commands.hpp"
+#include "app/json_text.hpp"
 #include "core/pddl/parser.hpp"
 #include "core/pddl/pddl_error.hpp"
 #include "core/planning/planner.hpp"
@@ -16,27 +17,6 @@ namespace octamp::app {
 namespace {
 
 using planning::SearchStatus;
-
-std::string json_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '"': o += "\\\""; break;
-      case '\\': o += "\\\\"; break;
-      case '\n': o += "\\n"; break;
-      case '\t': o += "\\t"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          std::ostringstream u;
-          u << "\\u" << std::hex << std::setw(4) << std::setfill('0') << static_cast<int>(c);
-          o += u.str();
-        } else {
-          o += c;
-        }
-    }
-  }
-  return o;
-}
 
 int exit_code_of(SearchStatus s) {
   switch (s) {

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "app/commands.hpp"
+#include "app/json_text.hpp"
 #include "core/pddl/pddl_error.hpp"
 #include "core/predicates/predicate_reader.hpp"
 #include "core/scenario/scenario_spec.hpp"
@@ -14,16 +15,6 @@
 #include "sim/world/error.hpp"
 
 namespace octamp::app {
-
-namespace {
-
-std::string json_list(const std::vector<std::string>& v) {
-  std::string s = "[";
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", \"" : "\"") + v[i] + "\"";
-  return s + "]";
-}
-
-}  // namespace
 
 void add_scene_commands(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand(
