@@ -13,6 +13,7 @@
 #include <string>
 
 #include "sim/render/image.hpp"
+#include "sim/render/offscreen_renderer.hpp"
 
 namespace octamp::sim::testing {
 
@@ -151,5 +152,21 @@ inline std::string temp_dir(const std::string& name) {
                           ::testing::UnitTest::GetInstance()->current_test_info()->name();
   return dir;
 }
+
+/// The inline scene compiled, stepped forward once and given a renderer: what every render
+/// suite starts from.
+class RenderSceneFixture : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    model = load_model_text(kSceneXml);
+    ASSERT_NE(model, nullptr);
+    data = make_forward_data(*model);
+    renderer = std::make_unique<OffscreenRenderer>(*model);
+  }
+
+  ModelPtr model;
+  DataPtr data;
+  std::unique_ptr<OffscreenRenderer> renderer;
+};
 
 }  // namespace octamp::sim::testing

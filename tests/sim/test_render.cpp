@@ -15,15 +15,8 @@ namespace {
 
 using namespace octamp::sim::testing;
 
-class RenderTest : public ::testing::Test {
+class RenderTest : public RenderSceneFixture {
  protected:
-  void SetUp() override {
-    model = load_model_text(kSceneXml);
-    ASSERT_NE(model, nullptr);
-    data = make_forward_data(*model);
-    renderer = std::make_unique<OffscreenRenderer>(*model);
-  }
-
   int camera_id(const char* name) const { return mj_name2id(model.get(), mjOBJ_CAMERA, name); }
 
   // Colour at the pixel where a body's centre projects, from a fixed camera.
@@ -33,10 +26,6 @@ class RenderTest : public ::testing::Test {
     EXPECT_TRUE(p.in_front) << body << " behind camera " << camera;
     return image.at(static_cast<int>(p.x), static_cast<int>(p.y));
   }
-
-  ModelPtr model;
-  DataPtr data;
-  std::unique_ptr<OffscreenRenderer> renderer;
 };
 
 TEST_F(RenderTest, EachBoxHasItsColourWhereItsCentreProjectsInEveryNamedCamera) {

@@ -16,22 +16,16 @@ namespace {
 
 using namespace octamp::sim::testing;
 
-class RenderSequenceTest : public ::testing::Test {
+class RenderSequenceTest : public RenderSceneFixture {
  protected:
   void SetUp() override {
-    model = load_model_text(kSceneXml);
-    ASSERT_NE(model, nullptr);
-    data = make_forward_data(*model);
-    renderer = std::make_unique<OffscreenRenderer>(*model);
+    RenderSceneFixture::SetUp();
     dir = temp_dir("sequence");
     std::filesystem::remove_all(dir);
   }
   FrameSequenceOptions options(double rate) const {
     return {.directory = dir, .frames_per_second = rate, .settings = {.width = 160, .height = 120, .shadows = false}};
   }
-  ModelPtr model;
-  DataPtr data;
-  std::unique_ptr<OffscreenRenderer> renderer;
   std::string dir;
 };
 

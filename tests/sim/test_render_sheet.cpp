@@ -50,18 +50,7 @@ TEST(RenderPng, ErrorsNameTheFile) {
   EXPECT_THROW((void)Image(4, 4).crop(2, 2, 3, 1), RenderError);
 }
 
-class RenderSheetTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    model = load_model_text(kSceneXml);
-    ASSERT_NE(model, nullptr);
-    data = make_forward_data(*model);
-    renderer = std::make_unique<OffscreenRenderer>(*model);
-  }
-  ModelPtr model;
-  DataPtr data;
-  std::unique_ptr<OffscreenRenderer> renderer;
-};
+class RenderSheetTest : public RenderSceneFixture {};
 
 TEST_F(RenderSheetTest, CaptionBandShowsTextCentredAndCutsLongText) {
   const Image empty = renderer->render_caption("", 300, 30);
