@@ -6,6 +6,7 @@
 #include <string>
 
 #include "tests/process_runner.hpp"
+#include "tests/scratch_path.hpp"
 
 namespace {
 
@@ -27,7 +28,7 @@ TEST(CliPlan, PrintsAValidPlanInValFormat) {
 }
 
 TEST(CliPlan, WritesPlanFileThatValidates) {
-  const std::string plan = ::testing::TempDir() + "/octamp-stacking.plan";
+  const std::string plan = octamp::test::scratch_path("stacking.plan").string();
   ASSERT_EQ(run("plan " + kStacking + " -o " + plan).code, 0);
   const ProcessResult v = run("validate " + kStacking + " --plan " + plan);
   EXPECT_EQ(v.code, 0) << v.out;
@@ -49,7 +50,7 @@ TEST(CliPlan, ExitCodesSeparateNoPlanLimitAndBadInput) {
                    "/tests/core/data/blocksworld-4.pddl")
                 .code,
             23);
-  const std::string broken = ::testing::TempDir() + "/octamp-broken.pddl";
+  const std::string broken = octamp::test::scratch_path("broken.pddl").string();
   std::ofstream(broken) << "(define (problem b) (:domain stacking)\n (:objects whiteb - box)\n (:init (on whiteb redb))\n (:goal (on whiteb air)))\n";
   const ProcessResult bad = run("plan --domain " + kSrc + "/scenarios/stacking/domain.pddl --problem " + broken);
   EXPECT_EQ(bad.code, 31);
@@ -69,7 +70,7 @@ TEST(CliPlan, HelpDescribesOptions) {
 TEST(CliStates, EmitsProblemsThePlannerSolves) {
   const ProcessResult count = run("states --task pouring --count");
   EXPECT_EQ(count.out, "48\n");
-  const std::string prob = ::testing::TempDir() + "/octamp-pouring-seed3.pddl";
+  const std::string prob = octamp::test::scratch_path("pouring-seed3.pddl").string();
   const ProcessResult s = run("states --task pouring --seed 3");
   ASSERT_EQ(s.code, 0);
   std::ofstream(prob) << s.out;

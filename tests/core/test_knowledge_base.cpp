@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "core/schema/knowledge_base.hpp"
+#include "tests/scratch_path.hpp"
 
 namespace octamp::schema {
 namespace {
@@ -119,7 +120,7 @@ namespace octamp::schema {
 namespace {
 
 TEST(KnowledgeBaseFile, SaveAndLoadRoundTrip) {
-  const std::string path = ::testing::TempDir() + "/octamp_kb_roundtrip.kb";
+  const std::string path = octamp::test::scratch_path("roundtrip.kb").string();
   const std::vector<Schema> schemata = parse_knowledge_base(kFig2);
   save_knowledge_base(path, schemata);
   const auto loaded = load_knowledge_base(path);
@@ -129,7 +130,7 @@ TEST(KnowledgeBaseFile, SaveAndLoadRoundTrip) {
 }
 
 TEST(KnowledgeBaseFile, ErrorsNameTheFile) {
-  const std::string path = ::testing::TempDir() + "/octamp_kb_bad.kb";
+  const std::string path = octamp::test::scratch_path("bad.kb").string();
   {
     std::ofstream out(path);
     out << "schema(a, [], TRUE)\nschema(b, [, TRUE)\n";

@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "core/scenario/scenario_spec.hpp"
+#include "tests/scratch_path.hpp"
 
 using namespace octamp;
 
@@ -13,7 +14,7 @@ const std::filesystem::path kData = OCTAMP_SOURCE_DIR;
 
 /// Writes `text` to a temporary scenario file and loads it, expecting an error with `cause`.
 void expect_error(const std::string& text, const std::string& cause, const std::string& location = "") {
-  const std::string path = ::testing::TempDir() + "/octamp-scenario.yaml";
+  const std::string path = test::scratch_path("scenario.yaml").string();
   std::ofstream(path) << text;
   try {
     (void)scenario::load_scenario(path, kData);
@@ -81,11 +82,11 @@ TEST(ScenarioSpec, ProblemTextParsesWithTheGoal) {
 TEST(ScenarioSpec, GoalErrorsPointIntoTheGoalFile) {
   // The goal is checked inside a generated problem; its errors used to carry that problem's
   // line numbers (4 lines off) under the goal file's name.
-  const std::string goal = ::testing::TempDir() + "/octamp-goal.pddl";
+  const std::string goal = test::scratch_path("goal.pddl").string();
   std::ofstream(goal) << "; a comment line\n(:goal (and (on tablem whiteb)\n            (on whiteb ghost)))\n";
   std::string text = kGood;
   text.replace(text.find("scenarios/stacking/goal.pddl"), 28, goal);
-  const std::string path = ::testing::TempDir() + "/octamp-scenario.yaml";
+  const std::string path = test::scratch_path("scenario.yaml").string();
   std::ofstream(path) << text;
   try {
     (void)scenario::load_scenario(path, kData);

@@ -6,6 +6,7 @@
 
 #include "sim/assets/mesh.hpp"
 #include "sim/world/world.hpp"
+#include "tests/scratch_path.hpp"
 #include "tests/sim/sim_test_support.hpp"
 
 namespace octamp::sim {
@@ -38,7 +39,7 @@ TEST_F(Assets, RevolvedCupHasTheVolumeOfItsWallsAndBottom) {
 
 TEST_F(Assets, StlRoundTripsThroughAssimp) {
   const TriangleMesh shell = linkShell(0.05, 0.0, 0.2);
-  const std::filesystem::path path = std::filesystem::temp_directory_path() / "octamp_test_shell.stl";
+  const std::filesystem::path path = octamp::test::scratch_path("shell.stl");
   writeBinaryStl(shell, path);
   const TriangleMesh back = importMesh(path);
   EXPECT_EQ(back.faces.size(), shell.faces.size());

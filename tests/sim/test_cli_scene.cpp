@@ -6,6 +6,7 @@
 #include <string>
 
 #include "tests/process_runner.hpp"
+#include "tests/scratch_path.hpp"
 
 namespace {
 
@@ -19,7 +20,7 @@ const std::string kSrc = OCTAMP_SOURCE_DIR;
 
 TEST(CliScene, PrintsTheSettledStateAsAProblemThePlannerSolves) {
   for (const std::string task : {"stacking", "pouring"}) {
-    const std::string problem = ::testing::TempDir() + "/octamp-scene-" + task + ".pddl";
+    const std::string problem = octamp::test::scratch_path("scene-" + task + ".pddl").string();
     const ProcessResult s = run("scene --task " + task + " --seed 7 > " + problem);
     ASSERT_EQ(s.code, 0) << s.out;
     const ProcessResult p = run("plan --domain " + kSrc + "/scenarios/" + task + "/domain.pddl --problem " + problem);
@@ -31,7 +32,7 @@ TEST(CliScene, PrintsTheSettledStateAsAProblemThePlannerSolves) {
 }
 
 TEST(CliScene, BadScenarioFilesAreBadInput) {
-  const std::string bad = ::testing::TempDir() + "/octamp-bad-scenario.yaml";
+  const std::string bad = octamp::test::scratch_path("bad-scenario.yaml").string();
   std::ofstream(bad) << "task: stacking\nscene: models/scenes/stacking.xml\ndomain: scenarios/stacking/domain.pddl\n"
                         "goal: scenarios/stacking/goal.pddl\ntable_parts: [tablel, tablem, tabler]\n"
                         "objects:\n  - {name: whiteb, type: box, body: whiteB, colour: white}\n";
@@ -43,7 +44,7 @@ TEST(CliScene, BadScenarioFilesAreBadInput) {
 }
 
 TEST(CliRender, WritesAPngOfTheRequestedSize) {
-  const std::string png = ::testing::TempDir() + "/octamp-render.png";
+  const std::string png = octamp::test::scratch_path("render.png").string();
   const ProcessResult r = run("render --task stacking --seed 2 --camera top --width 320 --height 240 --no-shadows -o " + png);
   ASSERT_EQ(r.code, 0) << r.out;
   std::ifstream f(png, std::ios::binary);
