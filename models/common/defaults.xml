@@ -3,8 +3,8 @@
      gripper, water), 3 collision geoms hidden behind a mesh (arm capsules, container walls).
      Collision groups, one bit each:
      1 table/floor, 2 arm links, 4 gripper, 8 objects, 16 water, 32 container walls, 64 container
-     rims. A geom's conaffinity lists the groups it meets, so arm and gripper never test each other
-     or the water, water never touches the robot, and containers meet the table and each other
+     rims. A geom's conaffinity lists the groups it meets, so arm links meet each other and the
+     gripper (self-collision; the fingers do not test each other), water never touches the robot, and containers meet the table and each other
      through one flat rim or bottom plate (4 contacts) instead of a ring of 12 walls (100 and more):
      the contact list stays small, which is what keeps the scenes fast. -->
 <mujoco>
@@ -20,10 +20,10 @@
     </default>
     <default class="robot">
       <!-- collision capsules are hidden (group 3); the generated link shells are what one sees -->
-      <geom contype="2" conaffinity="9" group="3" rgba="0.95 0.55 0.15 1"/>
+      <geom contype="2" conaffinity="15" group="3" rgba="0.95 0.55 0.15 1"/>
     </default>
     <default class="gripper">
-      <geom contype="4" conaffinity="9" group="2" rgba="0.3 0.3 0.32 1"/>
+      <geom contype="4" conaffinity="11" group="2" rgba="0.3 0.3 0.32 1"/>
       <default class="pad">
         <!-- rubber pads: high sliding friction and torsional friction (condim 4) so a side grasp
              on the bottle resists its weight and the twist of a tilted pour -->

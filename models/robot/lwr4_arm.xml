@@ -33,7 +33,9 @@
               <inertial pos="0 0 0.11" mass="1.7" diaginertia="0.0066 0.0066 0.0026"/>
               <joint name="lwr_a5" axis="0 0 1" range="-2.96705972839 2.96705972839" armature="0.15" damping="0.8"/>
               <geom class="visual" type="mesh" mesh="lwr_link5" rgba="0.95 0.55 0.15 1"/>
-              <geom class="robot" type="capsule" size="0.05" fromto="0 0 0.03 0 0 0.17"/>
+              <!-- ends 2 cm below the A6 axis: the wrist sphere of link 6 covers the rest, and a
+                   longer capsule would meet the flange whenever A6 bends -->
+              <geom class="robot" type="capsule" size="0.05" fromto="0 0 0.03 0 0 0.12"/>
               <body name="lwr_link6" pos="0 0 0.19">
                 <inertial pos="0 0 0" mass="1.6" diaginertia="0.0025 0.0025 0.0025"/>
                 <joint name="lwr_a6" axis="0 1 0" range="-2.09439510239 2.09439510239" armature="0.1" damping="0.5"/>

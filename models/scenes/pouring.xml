@@ -30,4 +30,5 @@
     <include file="../objects/water.xml"/>
   </worldbody>
   <include file="../robot/lwr4_actuators.xml"/>
+  <include file="../robot/lwr4_self_contact.xml"/>
 </mujoco>

@@ -30,4 +30,5 @@
     </body>
   </worldbody>
   <include file="../robot/lwr4_actuators.xml"/>
+  <include file="../robot/lwr4_self_contact.xml"/>
 </mujoco>

@@ -43,6 +43,10 @@ CartesianController::CartesianController(const Model& model, ControllerConfig co
   if (!scratch_) {
     throw SimError(model.source() + ": mj_makeData failed for the IK scratch data");
   }
+  for (int i = 0; i < kArmJoints; ++i) {
+    lower_[i] = std::max(layout_.lower[i], -config_.self_contact_range[i]);
+    upper_[i] = std::min(layout_.upper[i], config_.self_contact_range[i]);
+  }
 }
 
 Pose CartesianController::kinematics(const JointVector& q,
@@ -162,8 +166,8 @@ void CartesianController::solveIkStep(double dt) {
     pull[i] = config_.nullspace_gain * dt * (config_.posture[i] - q_ref_[i]);
     // near a limit the redundancy is spent on moving away from it, before the clamp would stall
     // the task
-    const double to_lower = q_ref_[i] - layout_.lower[i];
-    const double to_upper = layout_.upper[i] - q_ref_[i];
+    const double to_lower = q_ref_[i] - lower_[i];
+    const double to_upper = upper_[i] - q_ref_[i];
     if (to_lower < config_.limit_zone) {
       pull[i] += 4.0 * config_.nullspace_gain * dt * (config_.limit_zone - to_lower);
     }
@@ -183,8 +187,8 @@ void CartesianController::solveIkStep(double dt) {
     }
   }
   for (int i = 0; i < kArmJoints; ++i) {
-    const double lo = layout_.lower[i] + config_.limit_margin;
-    const double hi = layout_.upper[i] - config_.limit_margin;
+    const double lo = lower_[i] + config_.limit_margin;
+    const double hi = upper_[i] - config_.limit_margin;
     const double next = std::clamp(q_ref_[i] + scale * dq[i], lo, hi);
     qd_ref_[i] = (next - q_ref_[i]) / dt;
     q_ref_[i] = next;

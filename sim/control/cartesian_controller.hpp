@@ -33,6 +33,11 @@ struct ControllerConfig {
   double nullspace_gain = 2.0;           // 1 / s, pull towards the posture
   double limit_margin = 0.03;            // rad kept from each joint limit
   double limit_zone = 0.35;              // rad from a limit where the null space pushes back
+  // |q| the IK keeps each joint within besides its mechanical limit: the arm's own links meet
+  // beyond it (self-collision is on). A6: the flange reaches link 5 at |A6| = 105 degrees
+  // (models/robot/lwr4_self_contact.xml), so the IK works inside 100 degrees and spends the
+  // redundant elbow on a posture that does not fold the wrist onto the forearm.
+  JointVector self_contact_range{3.2, 3.2, 3.2, 3.2, 3.2, 1.745, 3.2};
   // null-space rest posture: elbow up, tool pointing down over the table centre
   JointVector posture{0.0, 0.6, 0.0, -1.5, 0.0, 1.0, 0.0};
   double position_tolerance = 0.002;     // m, for Reached
@@ -89,6 +94,8 @@ class CartesianController {
   const Model* model_;
   ControllerConfig config_;
   ArmLayout layout_;
+  JointVector lower_{};  // working range: mechanical limits narrowed by self_contact_range
+  JointVector upper_{};
   MjDataPtr scratch_;
   // MuJoCo writes Jacobians row-major, 3 x nv; allocated once so the loop does not allocate
   Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> jacp_;

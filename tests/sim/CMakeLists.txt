@@ -3,6 +3,7 @@
 octamp_add_test(test_scene_load test_scene_load.cpp LIBS octamp::sim)
 octamp_add_test(test_rest test_rest.cpp LIBS octamp::sim)
 octamp_add_test(test_controller test_controller.cpp LIBS octamp::sim)
+octamp_add_test(test_self_contact test_self_contact.cpp LIBS octamp::sim)
 octamp_add_test(test_gripper test_gripper.cpp LIBS octamp::sim)
 octamp_add_test(test_pick_place test_pick_place.cpp LIBS octamp::sim)
 octamp_add_test(test_water test_water.cpp LIBS octamp::sim)
