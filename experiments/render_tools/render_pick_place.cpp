@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
     const Model model = Model::scene("stacking");
     World world(model);
     Robot robot(model);
+    setArmConfiguration(world, robot.arm().layout(), robot.arm().config().posture);
     robot.wait(world, 0.3);
 
     OffscreenRenderer renderer(*world.rawModel());

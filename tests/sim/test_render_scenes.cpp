@@ -109,6 +109,9 @@ TEST(RenderScenesDeterminism, ScriptedPickIsBitIdenticalWithSnapshotsOn) {
   const auto run = [&](SnapshotRecorder* recorder) {
     World world(model);
     Robot robot(model);
+    // from the rest posture, as every run starts (the scene's zero posture is the straight-up
+    // singular arm, from which damped least squares may take a poor branch)
+    setArmConfiguration(world, robot.arm().layout(), robot.arm().config().posture);
     if (recorder != nullptr) robot.setObserver([&](const World& w) { recorder->after_step(*w.raw()); });
     robot.wait(world, 0.2);
     const ScriptResult result = pickFromTop(world, robot, "whiteB");
