@@ -7,5 +7,5 @@
   <geom name="pedestal" class="visual" type="cylinder" size="0.09 0.35" pos="0 0 0.35" rgba="0.25 0.25 0.27 1"/>
   <camera name="front" pos="1.65 0 1.25" xyaxes="0 1 0 -0.45 0 0.89" fovy="45"/>
   <camera name="side" pos="0.55 -1.25 1.15" xyaxes="1 0 0 0 0.37 0.93" fovy="45"/>
-  <camera name="top" pos="0.45 0 2.1" xyaxes="0 1 0 -1 0 0" fovy="45"/>
+  <camera name="top" pos="1.05 0 1.75" xyaxes="0 1 0 -0.9 0 0.437" fovy="38"/>
 </mujoco>

@@ -45,14 +45,15 @@
                   <inertial pos="0 0 0.06" mass="0.3" diaginertia="0.0002 0.0002 0.0002"/>
                   <joint name="lwr_a7" axis="0 0 1" range="-2.96705972839 2.96705972839" armature="0.05" damping="0.3"/>
                   <geom class="robot" group="2" type="cylinder" size="0.04 0.01" pos="0 0 0.068"/>
-                  <site name="lwr_flange" pos="0 0 0.078" size="0.005"/>
+                  <site name="lwr_flange" pos="0 0 0.078" size="0.005" group="4"/>
                   <!-- parallel gripper: palm on the flange, two fingers sliding along the palm's y.
                        Pads meet at y = 0 when closed; each finger opens 0.055 m, a 0.11 m gap
                        that takes the 0.08 m bottle by its side. -->
                   <body name="gripper" pos="0 0 0.078">
                     <inertial pos="0 0 0.025" mass="0.45" diaginertia="0.0006 0.0004 0.0006"/>
                     <geom name="gripper_palm" class="gripper" type="box" size="0.03 0.075 0.02" pos="0 0 0.02"/>
-                    <site name="tcp" pos="0 0 0.10" size="0.006" rgba="1 0 0 0.5"/>
+                    <!-- sites in group 4: a viewer or renderer hides them unless asked (MuJoCo shows groups 0-2) -->
+                    <site name="tcp" pos="0 0 0.10" size="0.006" rgba="1 0 0 0.5" group="4"/>
                     <body name="finger_l" pos="0 0 0.04">
                       <inertial pos="0 0.009 0.04" mass="0.05" diaginertia="2e-5 2e-5 1e-5"/>
                       <joint name="finger_l" type="slide" axis="0 1 0" range="0 0.055" armature="0.05" damping="10"/>

@@ -65,7 +65,9 @@ TEST_P(RenderScenesTest, TopViewShowsTheThreeTableParts) {
   const GeomIdImage ids = renderer->render_geom_ids(*data, NamedCamera{"top"}, 640, 480);
   for (const char* part : {"tablel", "tablem", "tabler"}) {
     auto p = centre_of_mass(part);
-    p[0] -= 0.11;  // beside the object standing in the middle of the part, still on the part
+    // between the object standing in the middle of the part and the camera, which looks down
+    // from beyond the table's far edge (a point behind a tall container would be hidden)
+    p[0] += 0.11;
     p[2] += 0.02;  // the top surface
     EXPECT_EQ(body_seen(ids, "top", p), mj_name2id(model.get(), mjOBJ_BODY, part)) << part;
   }
