@@ -1,6 +1,7 @@
 #include "sim/assets/mesh.hpp"
 
 #include <assimp/Importer.hpp>
+#include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -112,6 +113,9 @@ void writeBinaryStl(const TriangleMesh& mesh, const std::filesystem::path& path)
 
 TriangleMesh importMesh(const std::filesystem::path& path) {
   Assimp::Importer importer;
+  // assimp turns a COLLADA file declared Z_UP into its own Y-up frame, which would lay the mesh
+  // on its side in MuJoCo's Z-up world; every format is read in the coordinates it was written in
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   const aiScene* scene = importer.ReadFile(
       path.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices);
   if (scene == nullptr || scene->mNumMeshes == 0) {

@@ -14,6 +14,7 @@
 
 #include "sim/render/image.hpp"
 #include "sim/render/offscreen_renderer.hpp"
+#include "tests/scratch_path.hpp"
 
 namespace octamp::sim::testing {
 
@@ -147,11 +148,8 @@ inline HueBlob find_hue(const Image& image, Hue hue) {
   return blob;
 }
 
-inline std::string temp_dir(const std::string& name) {
-  const std::string dir = std::string(::testing::TempDir()) + "octamp_" + name + "_" +
-                          ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  return dir;
-}
+/// A directory path of the running test's own (see tests/scratch_path.hpp).
+inline std::string temp_dir(const std::string& name) { return octamp::test::scratch_path(name).string(); }
 
 /// The inline scene compiled, stepped forward once and given a renderer: what every render
 /// suite starts from.

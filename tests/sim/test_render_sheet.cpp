@@ -46,7 +46,7 @@ TEST(RenderPng, ErrorsNameTheFile) {
   } catch (const RenderError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/octamp.png"), std::string::npos);
   }
-  EXPECT_THROW(write_png(Image(), "/tmp/empty.png"), RenderError);
+  EXPECT_THROW(write_png(Image(), octamp::test::scratch_path("empty.png").string()), RenderError);
   EXPECT_THROW((void)Image(4, 4).crop(2, 2, 3, 1), RenderError);
 }
 
