@@ -18,7 +18,10 @@ const char* relation(Side s) {
   switch (s) {
     case Side::Top: return "on";
     case Side::Bottom: return "under";
-    case Side::Lateral: return "side";
+    case Side::PlusX:
+    case Side::MinusX:
+    case Side::PlusY:
+    case Side::MinusY: return "side";
   }
   return "?";
 }
@@ -29,7 +32,7 @@ class FactSet {
   explicit FactSet(const Vocabulary& v) : v_(v) {}
 
   void relate(const std::string& x, Side s, const std::string& y) {
-    if (s == Side::Lateral && !v_.lateral) return;
+    if (is_lateral(s) && !v_.lateral) return;
     touched_[x][static_cast<std::size_t>(s)] = true;
     facts_.insert(fact(relation(s), x, y));
   }
@@ -43,7 +46,7 @@ class FactSet {
  private:
   const Vocabulary& v_;
   std::set<std::string> facts_;
-  std::map<std::string, std::array<bool, 3>> touched_;
+  std::map<std::string, std::array<bool, 6>> touched_;
 };
 
 }  // namespace
@@ -53,7 +56,8 @@ Side side_of(const geometry::Pose& world_T_object, const Eigen::Vector3d& d) {
   const Eigen::Vector3d local = world_T_object.orientation.conjugate() * d;
   const double ax = std::abs(local.x()), ay = std::abs(local.y()), az = std::abs(local.z());
   if (az >= ax && az >= ay) return local.z() >= 0 ? Side::Top : Side::Bottom;
-  return Side::Lateral;
+  if (ax >= ay) return local.x() >= 0 ? Side::PlusX : Side::MinusX;
+  return local.y() >= 0 ? Side::PlusY : Side::MinusY;
 }
 
 std::vector<std::string> read_facts(const Observation& o, const Vocabulary& v, const Tolerances& t) {
@@ -151,9 +155,13 @@ std::vector<std::string> read_facts(const Observation& o, const Vocabulary& v, c
 
   // Untouched sides relate to air.
   for (const auto& obj : o.objects) {
-    for (Side s : {Side::Top, Side::Bottom, Side::Lateral}) {
-      if (s == Side::Lateral && !v.lateral) continue;
+    for (Side s : {Side::Top, Side::Bottom}) {
       if (!facts.touched(obj.name, s)) facts.add(fact(relation(s), obj.name, v.air));
+    }
+    if (v.lateral) {
+      const bool any = facts.touched(obj.name, Side::PlusX) || facts.touched(obj.name, Side::MinusX) ||
+                       facts.touched(obj.name, Side::PlusY) || facts.touched(obj.name, Side::MinusY);
+      if (!any) facts.add(fact("side", obj.name, v.air));
     }
   }
   return facts.sorted();

@@ -21,8 +21,14 @@
 
 namespace octamp::predicates {
 
-/// Which side of an object a direction leaves it by.
-enum class Side { Top, Bottom, Lateral };
+/// The six sides of an object in its own frame, named by their outward normals: top +z,
+/// bottom -z, and the four lateral sides +x, -x, +y, -y.
+enum class Side { Top, Bottom, PlusX, MinusX, PlusY, MinusY };
+
+/// True for the four sides around an object (not top or bottom). The domains have one lateral
+/// relation, `side`: a contact on any of them is `(side x y)`, and `(side x air)` holds only
+/// when all four are free (a side grasp needs room all around).
+[[nodiscard]] constexpr bool is_lateral(Side s) { return s != Side::Top && s != Side::Bottom; }
 
 /// One manipulable object as observed.
 struct ObservedObject {

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "core/predicates/predicate_reader.hpp"
 
@@ -58,10 +60,56 @@ TEST(PredicateReader, SideOfFollowsTheObjectFrame) {
   const auto up = geometry::Pose::identity();
   EXPECT_EQ(predicates::side_of(up, Eigen::Vector3d::UnitZ()), Side::Top);
   EXPECT_EQ(predicates::side_of(up, -Eigen::Vector3d::UnitZ()), Side::Bottom);
-  EXPECT_EQ(predicates::side_of(up, Eigen::Vector3d::UnitX()), Side::Lateral);
+  EXPECT_EQ(predicates::side_of(up, Eigen::Vector3d::UnitX()), Side::PlusX);
+  EXPECT_EQ(predicates::side_of(up, -Eigen::Vector3d::UnitX()), Side::MinusX);
+  EXPECT_EQ(predicates::side_of(up, Eigen::Vector3d::UnitY()), Side::PlusY);
+  EXPECT_EQ(predicates::side_of(up, -Eigen::Vector3d::UnitY()), Side::MinusY);
   const auto down = geometry::Pose::from(Eigen::Vector3d::Zero(), flipped());
   EXPECT_EQ(predicates::side_of(down, Eigen::Vector3d::UnitZ()), Side::Bottom);
   EXPECT_EQ(predicates::side_of(down, -Eigen::Vector3d::UnitZ()), Side::Top);
+  EXPECT_EQ(predicates::side_of(down, Eigen::Vector3d::UnitY()), Side::MinusY);  // flipped about x
+  // turned by 90 degrees of yaw, the world's +x leaves the object by its -y side
+  const auto turned = geometry::Pose::from(Eigen::Vector3d::Zero(), yaw(kPi / 2));
+  EXPECT_EQ(predicates::side_of(turned, Eigen::Vector3d::UnitX()), Side::MinusY);
+  EXPECT_EQ(predicates::side_of(turned, Eigen::Vector3d::UnitY()), Side::PlusX);
+  // the best-matching normal wins: mostly +x with some -z is still the +x side
+  EXPECT_EQ(predicates::side_of(up, Eigen::Vector3d(0.8, 0.1, -0.5)), Side::PlusX);
+  for (Side s : {Side::PlusX, Side::MinusX, Side::PlusY, Side::MinusY}) EXPECT_TRUE(predicates::is_lateral(s));
+  EXPECT_FALSE(predicates::is_lateral(Side::Top));
+  EXPECT_FALSE(predicates::is_lateral(Side::Bottom));
+}
+
+TEST(PredicateReader, EachLateralSideOfABoxRelatesAndFreesTheOthers) {
+  // blueb touches whiteb's +x, -x, +y and -y side in turn (the contact normal points from
+  // whiteb to blueb): each gives (side whiteb blueb) and (side blueb whiteb), whiteb is no
+  // longer (side whiteb air), and top and bottom stay as they were
+  const std::vector<Eigen::Vector3d> directions{Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitX(),
+                                                Eigen::Vector3d::UnitY(), -Eigen::Vector3d::UnitY()};
+  for (const Eigen::Vector3d& d : directions) {
+    for (const double whiteb_yaw : {0.0, kPi / 2, 0.3}) {
+      Observation o = cell();
+      const Eigen::Vector3d w(0.5, 0.0, 0.025);
+      const Eigen::Vector3d b = w + 0.05 * d;
+      o.objects = {box("whiteb", w, yaw(whiteb_yaw)), box("blueb", b)};
+      o.parts[1].region = Eigen::AlignedBox2d(Eigen::Vector2d(0.3, -0.2), Eigen::Vector2d(0.7, 0.2));
+      o.parts[0].region = Eigen::AlignedBox2d(Eigen::Vector2d(0.3, 0.2), Eigen::Vector2d(0.7, 0.4));
+      o.parts[2].region = Eigen::AlignedBox2d(Eigen::Vector2d(0.3, -0.4), Eigen::Vector2d(0.7, -0.2));
+      rest_on_table(o, "whiteb", w.x(), w.y(), 0.01);
+      rest_on_table(o, "blueb", b.x(), b.y(), 0.01);
+      o.contacts.push_back({"whiteb", "blueb", w + 0.025 * d, d, -0.0001});
+      const auto f = predicates::read_facts(o, predicates::Vocabulary::pouring());
+      const std::string where = "direction " + std::to_string(d.x()) + "," + std::to_string(d.y()) +
+                                " yaw " + std::to_string(whiteb_yaw);
+      EXPECT_TRUE(has(f, "(side whiteb blueb)")) << where;
+      EXPECT_TRUE(has(f, "(side blueb whiteb)")) << where;
+      EXPECT_FALSE(has(f, "(side whiteb air)")) << where;
+      EXPECT_FALSE(has(f, "(side blueb air)")) << where;
+      EXPECT_TRUE(has(f, "(on whiteb air)")) << where;
+      EXPECT_TRUE(has(f, "(under whiteb tablem)")) << where;
+      EXPECT_FALSE(has(f, "(on whiteb blueb)")) << where;
+      EXPECT_FALSE(has(f, "(under whiteb blueb)")) << where;
+    }
+  }
 }
 
 TEST(PredicateReader, StackOfBoxesOnParts) {
