@@ -306,9 +306,14 @@ TEST(SearchProperties, RandomGroundStripsTasksAStarMatchesBreadthFirst) {
   EXPECT_GT(solved, 150);  // the generator must produce enough solvable tasks to mean something
 }
 
-TEST(Search, TimeLimitIsNotOvershotOnTasksWithCostlyExpansions) {
-  // 60 blocks: ~3600 ground actions, about a millisecond per A*/h^max expansion. The clock used
-  // to be read every 256 expansions, so a 5 ms limit ended the search after 0.06-0.25 s.
+TEST(Search, TimeLimitIsCheckedOnEveryExpansionOfTasksWithCostlyExpansions) {
+  // 60 blocks: ~3600 ground actions, 0.3-1 ms per A*/h^max expansion. The clock used
+  // to be read only when the expansion count was a multiple of 256, so a 5 ms limit ended the
+  // search after 256 expansions (0.06-0.25 s). What is checked is that behaviour, not the wall
+  // time (unit tests assert no timings; performance is for the benchmarks): the search stops
+  // on the first expansion after the limit, so it cannot have reached the 256th (with the old
+  // check it stops at exactly 256). On the project machine about 16 expansions fit in 5 ms; a
+  // loaded machine only makes them slower, hence fewer, and only one 16x faster could fit 256.
   const auto d = pddl::parse_domain(pddl::read_text_file(test::source_path("tests/core/data/blocksworld-domain.pddl")), "bw");
   const auto p = pddl::parse_problem(reverse_tower(60), "rev60", d);
   const auto t = planning::ground(d, p);
@@ -317,6 +322,8 @@ TEST(Search, TimeLimitIsNotOvershotOnTasksWithCostlyExpansions) {
   const auto r = planning::search(t, c);
   EXPECT_EQ(r.status, SearchStatus::LimitReached);
   EXPECT_EQ(r.limit_hit, "time");
-  // generous against scheduling noise on a loaded CI machine, still below the old overshoot
-  EXPECT_LT(r.seconds, 0.05) << r.stats.expanded << " expansions";
+  EXPECT_TRUE(r.plan.empty());
+  EXPECT_GE(r.seconds, c.limits.max_seconds);  // it stopped because the limit had passed, not before
+  RecordProperty("expanded", static_cast<int>(r.stats.expanded));
+  EXPECT_LT(r.stats.expanded, 256U) << "the time limit is not checked on every expansion";
 }

@@ -1,6 +1,9 @@
 // Same commands from the same state give bit-identical trajectories; save/restore and clone
 // continue a run exactly.
 
+#include <utility>
+#include <vector>
+
 #include "sim/control/scripted.hpp"
 #include "sim/world/error.hpp"
 #include "tests/sim/sim_test_support.hpp"
@@ -14,22 +17,34 @@ std::vector<double> qpos(const World& world) {
   return {world.raw()->qpos, world.raw()->qpos + world.rawModel()->nq};
 }
 
-std::vector<double> pickAndPlace(const Model& model) {
+/// Every step of a scripted pick-and-place: qpos, qvel and the controls written, concatenated.
+std::vector<std::vector<double>> pickAndPlace(const Model& model) {
   World world(model);
   Robot robot(model);
   setArmConfiguration(world, robot.arm().layout(), robot.arm().config().posture);
+  std::vector<std::vector<double>> trajectory;
+  robot.setObserver([&](const World& w) {
+    const mjData* d = w.raw();
+    const mjModel* m = w.rawModel();
+    std::vector<double> row(d->qpos, d->qpos + m->nq);
+    row.insert(row.end(), d->qvel, d->qvel + m->nv);
+    row.insert(row.end(), d->ctrl, d->ctrl + m->nu);
+    trajectory.push_back(std::move(row));
+  });
   EXPECT_TRUE(pickFromTop(world, robot, "whiteB").ok);
   EXPECT_TRUE(placeFromTop(world, robot, Eigen::Vector3d(0.55, 0.0, 0.7751)).ok);
-  return qpos(world);
+  return trajectory;
 }
 
 TEST_F(Determinism, SameCommandsGiveBitIdenticalTrajectories) {
   const Model model = Model::scene("stacking");
-  const std::vector<double> first = pickAndPlace(model);
-  const std::vector<double> second = pickAndPlace(model);
+  const auto first = pickAndPlace(model);
+  const auto second = pickAndPlace(model);
+  ASSERT_GT(first.size(), 1000U);  // a real run: several seconds of 5 ms steps
   ASSERT_EQ(first.size(), second.size());
-  for (std::size_t i = 0; i < first.size(); ++i) {
-    EXPECT_EQ(first[i], second[i]) << "qpos[" << i << "]";  // exact, not near
+  for (std::size_t step = 0; step < first.size(); ++step) {
+    // exact, not near: the whole state and the controls at every step
+    ASSERT_EQ(first[step], second[step]) << "first difference at step " << step;
   }
 }
 
