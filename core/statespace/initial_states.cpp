@@ -118,6 +118,25 @@ std::vector<SymbolicState> enumerate_pouring_states() {
         }
       }
     }
+    // The cups nested, both upside down: the lower one on a free part, the upper one on the
+    // lower one's bottom (what stack-cup leaves); the other free part is empty.
+    for (std::size_t lower = 0; lower < 2; ++lower) {
+      for (std::size_t fp = 0; fp < 2; ++fp) {
+        auto atoms = base;
+        const std::string& d = cups[lower];
+        const std::string& c = cups[1 - lower];
+        atoms.push_back(atom("on", "bottle", "air"));
+        cup_on_part(atoms, d, free_parts[fp], false);
+        // d's bottom faces up and carries c: replace (under d air) by (under d c)
+        atoms.erase(std::find(atoms.begin(), atoms.end(), atom("under", d, "air")));
+        atoms.push_back(atom("under", d, c));
+        atoms.push_back(atom("on", c, d));
+        atoms.push_back(atom("under", c, "air"));
+        atoms.push_back(atom("side", c, "air"));
+        atoms.push_back(atom("on", free_parts[1 - fp], "air"));
+        out.push_back(finish(std::move(atoms)));
+      }
+    }
   }
   return out;
 }

@@ -4,7 +4,8 @@
 //   stacking: the boxes whiteb, blueb, greenb in ordered stacks over tablel, tablem, tabler
 //             (60 states); hand empty.
 //   pouring:  the bottle (with water) upright on a part; each cup upright or upside down on a
-//             free part, or one cup upside down covering the bottle (48 states); hand empty.
+//             free part, or one cup upside down covering the bottle, or the two cups nested
+//             upside down on one free part (60 states); hand empty.
 
 #include <cstdint>
 #include <string>

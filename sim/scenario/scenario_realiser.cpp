@@ -106,8 +106,11 @@ RealisedState ScenarioRealiser::realise(World& world, const statespace::Symbolic
       support_top = scene.partTop(pl.support);
     } else {
       xy = placed.at(pl.support).position.head<2>();
-      // stacked boxes get a little of the jitter; a covering cup is centred on the bottle's mouth
-      if (!pl.covering)
+      // stacked boxes get a little of the jitter; a covering cup is centred on the bottle's mouth,
+      // and a cup nested on a cup on the lower one's bottom: the cups' square bottom plates and
+      // rims stand in for discs, and with an offset the lower plate's edge meets the upper cup's
+      // walls sideways, which reads as a lateral contact (1 of 200 pouring seeds did)
+      if (!pl.covering && !spec.object(name).holds_objects)
         xy += Eigen::Vector2d(symmetric(rng, rnd.position_jitter / 2), symmetric(rng, rnd.position_jitter / 2));
       support_top = top_of.at(pl.support);
     }

@@ -69,7 +69,7 @@ TEST(CliPlan, HelpDescribesOptions) {
 
 TEST(CliStates, EmitsProblemsThePlannerSolves) {
   const ProcessResult count = run("states --task pouring --count");
-  EXPECT_EQ(count.out, "48\n");
+  EXPECT_EQ(count.out, "60\n");
   const std::string prob = octamp::test::scratch_path("pouring-seed3.pddl").string();
   const ProcessResult s = run("states --task pouring --seed 3");
   ASSERT_EQ(s.code, 0);

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <set>
+#include <string>
+#include <utility>
 
 #include "core/statespace/initial_states.hpp"
 
@@ -10,7 +12,8 @@ using namespace octamp::statespace;
 
 TEST(InitialStates, CountsMatchTheCombinatorics) {
   EXPECT_EQ(enumerate_stacking_states().size(), 60U);  // 3! orders x C(5,2) ways to cut into 3 stacks
-  EXPECT_EQ(enumerate_pouring_states().size(), 48U);   // 3 bottle parts x (8 uncovered + 8 covered)
+  // 3 bottle parts x (8 uncovered + 8 covered + 4 nested: which cup is below, on which free part)
+  EXPECT_EQ(enumerate_pouring_states().size(), 60U);
 }
 
 TEST(InitialStates, AreDistinct) {
@@ -46,6 +49,32 @@ TEST(InitialStates, PouringCoversAtMostOneCupAndWaterIsInTheBottle) {
     EXPECT_EQ(s.contains("(on bottle air)"), !(w || r));
   }
   EXPECT_EQ(covered, 24);
+}
+
+TEST(InitialStates, EveryPouringStateIsConsistent) {
+  int nested = 0;
+  for (const auto& s : enumerate_pouring_states()) {
+    EXPECT_TRUE(s.contains("(in hand air)"));
+    for (const std::string obj : {"bottle", "whitec", "redc"}) {
+      for (const std::string rel : {"on", "under", "side"}) {
+        int n = 0;
+        for (const auto& a : s.atoms) n += a.rfind("(" + rel + " " + obj + " ", 0) == 0 ? 1 : 0;
+        EXPECT_EQ(n, 1) << rel << " " << obj;  // each side of each object touches one thing
+      }
+    }
+    for (const std::string part : {"tablel", "tablem", "tabler"}) {
+      int n = 0;
+      for (const auto& a : s.atoms) n += a.rfind("(on " + part + " ", 0) == 0 ? 1 : 0;
+      EXPECT_EQ(n, 1) << part;  // a part holds one object or air
+    }
+    // a nested pair touches both ways: the upper cup's top on the lower cup's bottom
+    for (const auto& [c, d] : {std::pair{"whitec", "redc"}, std::pair{"redc", "whitec"}}) {
+      const bool up = s.contains("(on " + std::string(c) + " " + d + ")");
+      EXPECT_EQ(up, s.contains("(under " + std::string(d) + " " + c + ")"));
+      nested += up ? 1 : 0;
+    }
+  }
+  EXPECT_EQ(nested, 12);  // 3 bottle parts x which cup is below x which free part
 }
 
 TEST(InitialStates, DrawsAreReproducibleAndSpread) {

@@ -306,7 +306,7 @@ TEST(PlannerIndependence, AStarLengthAndVerdictMatchNaiveReferenceOnEveryInitial
   std::vector<Group> groups;
   groups.push_back({"stacking", task_cases("stacking", D.stacking, "stacking")});
   groups.push_back({"pouring", task_cases("pouring", D.pouring, "pouring")});
-  // Without stack-cup most pouring states are unsolvable (docs/planner.md: 32 of 48), which
+  // Without stack-cup most pouring states are unsolvable (docs/planner.md: 36 of 60), which
   // exercises the verdict in both directions on the same objects.
   groups.push_back({"pouring-no-stack-cup", task_cases("pouring", D.pouring_no_stack, "pouring-no-stack-cup")});
   groups.push_back({"data", data_cases()});
@@ -337,9 +337,9 @@ TEST(PlannerIndependence, AStarLengthAndVerdictMatchNaiveReferenceOnEveryInitial
     RecordProperty(g.tag + "_unsolvable", g.unsolvable);
   }
   EXPECT_EQ(groups[0].solved, 60);
-  EXPECT_EQ(groups[1].solved, 48);
-  EXPECT_EQ(groups[2].unsolvable, 32);
-  EXPECT_EQ(groups[2].solved, 16);
+  EXPECT_EQ(groups[1].solved, 60);
+  EXPECT_EQ(groups[2].unsolvable, 36);  // the 12 nested states are 8 solvable, 4 not
+  EXPECT_EQ(groups[2].solved, 24);
   EXPECT_EQ(groups[3].unsolvable, 1);  // blocksworld-unsolvable
 }
 
