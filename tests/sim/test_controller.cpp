@@ -2,6 +2,8 @@
 // when a target is out of reach or the arm is blocked.
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <numbers>
 #include <random>
 
@@ -106,6 +108,49 @@ TEST_F(Controller, KeepsJointsInsideTheirLimits) {
   // a target behind the robot drives joints towards their limits
   (void)robot.moveTo(world, {Eigen::Vector3d(-0.5, 0.3, 1.2), robot.arm().tcpPose(world).orientation}, 6.0);
   EXPECT_GT(margin, 0.0);
+}
+
+TEST_F(Controller, MotionsStayWithinTheirSpeedLimitsAndStartAndStopSmoothly) {
+  // a long move with a large turn of the hand: the TCP and every joint stay under their limits
+  // (the reference is limited; the arm tracks it through the impedance, so allow 25 % of lag
+  // and catch-up: measured 283 mm/s against the 250 mm/s limit), and the speed ramps up and down
+  // instead of jumping (measured at most 6 mm/s change from one 5 ms step to the next)
+  const Model model = Model::scene("stacking");
+  World world(model);
+  Robot robot(model);
+  setArmConfiguration(world, robot.arm().layout(), robot.arm().config().posture);
+  const ControllerConfig& config = robot.arm().config();
+  const ArmLayout& arm = robot.arm().layout();
+  const double dt = model.raw()->opt.timestep;
+  double tcp_peak = 0.0;
+  double largest_jump = 0.0;  // change of TCP speed from one step to the next
+  double previous_speed = 0.0;
+  std::array<double, kArmJoints> joint_peak{};
+  Eigen::Vector3d previous = robot.arm().tcpPose(world).position;
+  robot.setObserver([&](const World& w) {
+    const Eigen::Vector3d p = w.sitePose(arm.tcp_site).position;
+    const double speed = (p - previous).norm() / dt;
+    tcp_peak = std::max(tcp_peak, speed);
+    largest_jump = std::max(largest_jump, std::abs(speed - previous_speed));
+    previous_speed = speed;
+    previous = p;
+    for (int i = 0; i < kArmJoints; ++i) joint_peak[i] = std::max(joint_peak[i], std::abs(w.raw()->qvel[arm.dof[i]]));
+  });
+  const Pose start = robot.arm().tcpPose(world);
+  const Pose goal{start.position + Eigen::Vector3d(0.05, -0.35, -0.15),
+                  start.orientation * Eigen::Quaterniond(Eigen::AngleAxisd(1.2, Eigen::Vector3d::UnitZ()))};
+  const MotionResult r = robot.moveTo(world, goal, 10.0);
+  ASSERT_EQ(r.status, MotionStatus::Reached) << toString(r.status);
+  RecordProperty("tcp_peak_mm_per_s", static_cast<int>(1000 * tcp_peak));
+  RecordProperty("largest_step_change_mm_per_s", static_cast<int>(1000 * largest_jump));
+  EXPECT_GT(tcp_peak, 0.5 * config.max_linear_speed);  // it did move fast enough to test the limit
+  EXPECT_LT(tcp_peak, 1.25 * config.max_linear_speed) << "TCP peak " << tcp_peak << " m/s";
+  for (int i = 0; i < kArmJoints; ++i) {
+    EXPECT_LT(joint_peak[i], 1.25 * config.max_joint_speed[i]) << "A" << i + 1 << " peak " << joint_peak[i];
+  }
+  // the reference accelerates at config.acceleration: a step changes the speed by a * dt,
+  // so even with tracking noise no step comes near a jump to full speed
+  EXPECT_LT(largest_jump, 0.2 * config.max_linear_speed) << "largest step-to-step change " << largest_jump;
 }
 
 }  // namespace
