@@ -2,6 +2,9 @@
 // and the exact text round trip of parameters.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <limits>
+
 #include "core/motion/primitive.hpp"
 #include "learning_fixtures.hpp"
 
@@ -74,6 +77,99 @@ TEST(MotionPrimitive, LinearReachRemovesOvershootOfPlainDmpOnFarStart) {
   for (std::size_t i = 0; i < from_start.size(); ++i)
     worst = std::max(worst, (with_reach[offset + i].pose.position - from_start[i].pose.position).norm());
   EXPECT_LT(worst, 5e-3);
+}
+
+// How far a trajectory goes past `goal` along the direction of the motion it is asked for,
+// start -> goal (<= 0: it never passes the goal in that direction).
+double overshoot_past_goal(const Trajectory& traj, const Eigen::Vector3d& start, const Eigen::Vector3d& goal) {
+  const Eigen::Vector3d direction = (goal - start).normalized();
+  double worst = -std::numeric_limits<double>::infinity();
+  for (const auto& p : traj) worst = std::max(worst, (p.pose.position - goal).dot(direction));
+  return worst;
+}
+
+TEST(MotionPrimitive, LinearReachRemovesOvershootOfPlainDmpOnFarGoal) {
+  // z rises 4 cm net with a 7 cm peak: the DMP's per-axis amplitude ratio scales that bump
+  const auto demo = testing::make_shaped_demo({0.15, 0.0, 0.1}, {0.0, 0.05, 0.14}, 2.0, 500.0, 0.05, 0.3);
+  const MotionPrimitive fitted = MotionPrimitive::fit(demo.times, demo.poses);
+  ASSERT_NE(fitted.shaped(), nullptr);
+  ShapedPrimitive plain = *fitted.shaped();
+  plain.reach_first = false;
+  const MotionPrimitive plain_dmp(plain);
+
+  // Same start as demonstrated (the world frame is the demonstration's object frame), goal 40 cm
+  // below the demonstrated one. A primitive's goal lives in the object frame, so a far goal is
+  // an object that has moved: world_T_object is the translation from the old goal to the new.
+  const Eigen::Vector3d shift(0.0, 0.0, -0.4);
+  const Pose world_T_object = Pose::from(shift, Eigen::Quaterniond::Identity());
+  const Pose start = demo.poses.front();
+  const Eigen::Vector3d demo_goal = fitted.goal().position;
+  const Eigen::Vector3d far_goal = demo_goal + shift;
+  ASSERT_GT((far_goal - demo_goal).norm(), 0.3);
+  const Trajectory with_plain = plain_dmp.generate_in_world(start, world_T_object, kDt);
+  const Trajectory with_reach = fitted.generate_in_world(start, world_T_object, kDt);
+
+  // the plain primitive is exactly the plain position DMP rolled out to the far goal
+  const double tau = fitted.nominal_duration();
+  const auto rolled = plain.position.rollout(start.position, far_goal, tau, kDt, tau);
+  ASSERT_EQ(rolled.size(), with_plain.size());
+  for (std::size_t i = 0; i < rolled.size(); ++i) ASSERT_LT((rolled[i] - with_plain[i].pose.position).norm(), 1e-9) << i;
+
+  // both arrive
+  EXPECT_LT((with_plain.back().pose.position - far_goal).norm(), 1e-3);
+  EXPECT_LT((with_reach.back().pose.position - far_goal).norm(), 1e-3);
+
+  const double plain_overshoot = overshoot_past_goal(with_plain, start.position, far_goal);
+  const double reach_overshoot = overshoot_past_goal(with_reach, start.position, far_goal);
+  std::printf("far goal: overshoot past the goal along start->goal: plain DMP %.4f m, linear reach + DMP %.6f m\n",
+              plain_overshoot, reach_overshoot);
+  EXPECT_GT(plain_overshoot, 0.01) << "the plain DMP should overshoot here, else the test shows nothing";
+  EXPECT_LT(reach_overshoot, 1e-3);
+
+  // the strategy is a straight reach to the moved demonstrated start, then the demonstrated shape
+  const Eigen::Vector3d entry = (world_T_object * start).position;
+  const Trajectory shape = fitted.generate(start, kDt);
+  ASSERT_GT(with_reach.size(), shape.size());
+  const std::size_t offset = with_reach.size() - shape.size();
+  const Eigen::Vector3d line = (entry - start.position).normalized();
+  double off_line = 0.0;
+  for (std::size_t i = 0; i < offset; ++i) {
+    const Eigen::Vector3d d = with_reach[i].pose.position - start.position;
+    off_line = std::max(off_line, (d - d.dot(line) * line).norm());
+  }
+  EXPECT_LT(off_line, 1e-9);
+  EXPECT_LT((with_reach[offset].pose.position - entry).norm(), 2.5e-3);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < shape.size(); ++i)
+    worst = std::max(worst, (with_reach[offset + i].pose.position - (world_T_object * shape[i].pose).position).norm());
+  EXPECT_LT(worst, 5e-3);
+}
+
+TEST(MotionPrimitive, LinearReachOnFarGoalOvershootsNoMoreThanTheDemonstrationItself) {
+  // goal 40 cm above the demonstrated one: now the demonstrated shape itself passes its goal
+  // along start->goal (its z peak lies above the goal), so the strategy cannot be at zero; it
+  // must stay at what was demonstrated while the plain DMP multiplies it
+  const auto demo = testing::make_shaped_demo({0.15, 0.0, 0.1}, {0.0, 0.05, 0.14}, 2.0, 500.0, 0.05, 0.3);
+  const MotionPrimitive fitted = MotionPrimitive::fit(demo.times, demo.poses);
+  ShapedPrimitive plain = *fitted.shaped();
+  plain.reach_first = false;
+  const MotionPrimitive plain_dmp(plain);
+  const Eigen::Vector3d shift(0.0, 0.0, 0.4);
+  const Pose world_T_object = Pose::from(shift, Eigen::Quaterniond::Identity());
+  const Pose start = demo.poses.front();
+  const Eigen::Vector3d far_goal = fitted.goal().position + shift;
+  Trajectory demonstrated;  // the demonstration moved with the object
+  for (const auto& p : demo.poses) demonstrated.push_back({0.0, world_T_object * p});
+  const double own = overshoot_past_goal(demonstrated, start.position, far_goal);
+  const double plain_overshoot =
+      overshoot_past_goal(plain_dmp.generate_in_world(start, world_T_object, kDt), start.position, far_goal);
+  const double reach_overshoot =
+      overshoot_past_goal(fitted.generate_in_world(start, world_T_object, kDt), start.position, far_goal);
+  std::printf("far goal above: demonstration itself %.4f m, plain DMP %.4f m, linear reach + DMP %.4f m\n", own,
+              plain_overshoot, reach_overshoot);
+  EXPECT_GT(own, 0.005);
+  EXPECT_LT(reach_overshoot, own + 2e-3);
+  EXPECT_GT(plain_overshoot, 10.0 * own);
 }
 
 TEST(MotionPrimitive, ShapedPrimitiveReproducesDemonstration) {

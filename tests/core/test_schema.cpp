@@ -2,6 +2,10 @@
 // emphasis, and preemption when the target is lost or out of reach.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <string>
+#include <vector>
+
 #include "core/demonstration/segmenter.hpp"
 #include "core/schema/knowledge_base.hpp"
 #include "core/schema/schema_builder.hpp"
@@ -159,6 +163,93 @@ TEST(SchemaExecution, RunsToSuccessAndSetsThePostCondition) {
   EXPECT_EQ(run.status(), ExecutionStatus::Succeeded);
   EXPECT_TRUE(run.conditions().contains("holding(hand, bottle)"));
   EXPECT_THROW(run.complete_active_leaf(), std::logic_error);
+}
+
+// Every node of the running schema whose object is `object`, with its emphasis.
+void collect_emphasis(const Behaviour& b, const std::string& object, std::vector<double>& out) {
+  if (b.object == object) out.push_back(b.emphasis);
+  for (const auto& c : b.children) collect_emphasis(c, object, out);
+}
+
+TEST(SchemaExecution, EmphasisFollowsTheHandTickByTick) {
+  constexpr double kScale = 0.2;  // ExecutionConfig's default emphasis scale
+  SchemaExecution run(grounded_pick());
+  const Pose bottle = Pose::from({0.6, 0.1, 0.8}, Eigen::Quaterniond::Identity());
+  // the cup is another object: its distance must not change the bottle schema's emphasis
+  const Eigen::Vector3d towards(-1.0, 0.0, 0.0);
+  const Eigen::Vector3d hand_far = bottle.position - 0.5 * towards;  // 0.5 m away, on the -x side
+  std::size_t node_count = 0;
+  std::vector<double> last;
+  const auto tick_at = [&](const Eigen::Vector3d& hand_position, const Eigen::Vector3d& cup_position) {
+    const ObjectObservation seen[] = {{"cup", Pose::from(cup_position, Eigen::Quaterniond::Identity())},
+                                      {"bottle", bottle}};
+    EXPECT_EQ(run.tick(Pose::from(hand_position, Eigen::Quaterniond::Identity()), seen), ExecutionStatus::Running);
+    std::vector<double> now;
+    collect_emphasis(run.schema().root, "bottle", now);
+    const double expected = kScale / (kScale + (hand_position - bottle.position).norm());
+    for (const double e : now) {
+      EXPECT_GE(e, 0.0);
+      EXPECT_LE(e, 1.0);
+      EXPECT_NEAR(e, expected, 1e-12);
+    }
+    return now;
+  };
+
+  // 50 ticks toward the bottle, 1 cm per tick, ending in contact; the cup wanders meanwhile
+  for (int i = 0; i <= 50; ++i) {
+    const Eigen::Vector3d hand = hand_far + 0.01 * i * towards;
+    const std::vector<double> now = tick_at(hand, Eigen::Vector3d(0.2 + 0.3 * std::sin(i), -0.4, 0.8));
+    if (i == 0) {
+      node_count = now.size();
+      ASSERT_EQ(node_count, 1 + run.schema().leaves().size()) << "root and every leaf track the bottle";
+      ASSERT_GE(node_count, 3u);
+      for (const double e : now) EXPECT_NEAR(e, kScale / (kScale + 0.5), 1e-12);
+    } else {
+      ASSERT_EQ(now.size(), node_count);
+      for (std::size_t k = 0; k < now.size(); ++k) EXPECT_GT(now[k], last[k]) << "tick " << i << " node " << k;
+    }
+    last = now;
+  }
+  for (const double e : last) EXPECT_NEAR(e, 1.0, 1e-9) << "contact";
+
+  // and back out along another direction: strictly decreasing every tick
+  const Eigen::Vector3d away = Eigen::Vector3d(0.0, 1.0, 1.0).normalized();
+  for (int i = 1; i <= 50; ++i) {
+    const std::vector<double> now = tick_at(bottle.position + 0.01 * i * away, Eigen::Vector3d(0.2, -0.4 + 0.01 * i, 0.8));
+    ASSERT_EQ(now.size(), node_count);
+    for (std::size_t k = 0; k < now.size(); ++k) EXPECT_LT(now[k], last[k]) << "tick " << i << " node " << k;
+    last = now;
+  }
+  for (const double e : last) EXPECT_NEAR(e, kScale / (kScale + 0.5), 1e-12);
+  // moving the hand never completed a leaf: the first segment is still the one to run
+  ASSERT_NE(run.active_leaf(), nullptr);
+  EXPECT_EQ(run.active_leaf()->label, run.schema().leaves().front()->label);
+}
+
+TEST(SchemaExecution, EmphasisFollowsAMovingObject) {
+  // the hand holds still and the bottle comes closer, then leaves: emphasis is recomputed from
+  // the current observation every tick, not remembered
+  SchemaExecution run(grounded_pick());
+  const Pose hand = Pose::from({0.3, 0.0, 0.8}, Eigen::Quaterniond::Identity());
+  double last = -1.0;
+  for (int i = 0; i <= 40; ++i) {
+    const Pose bottle = Pose::from({0.3 + 0.4 - 0.01 * i, 0.0, 0.8}, Eigen::Quaterniond::Identity());
+    const ObjectObservation seen[] = {{"bottle", bottle}};
+    ASSERT_EQ(run.tick(hand, seen), ExecutionStatus::Running);
+    const double e = run.schema().root.emphasis;
+    EXPECT_NEAR(e, emphasis_from_distance(0.4 - 0.01 * i, 0.2), 1e-12);
+    EXPECT_GT(e, last);
+    last = e;
+  }
+  EXPECT_NEAR(last, 1.0, 1e-9);
+  for (int i = 1; i <= 40; ++i) {
+    const ObjectObservation seen[] = {{"bottle", Pose::from({0.3, 0.01 * i, 0.8}, Eigen::Quaterniond::Identity())}};
+    ASSERT_EQ(run.tick(hand, seen), ExecutionStatus::Running);
+    EXPECT_LT(run.schema().root.emphasis, last);
+    EXPECT_GE(run.schema().root.emphasis, 0.0);
+    last = run.schema().root.emphasis;
+  }
+  EXPECT_NEAR(last, 0.2 / (0.2 + 0.4), 1e-12);
 }
 
 TEST(SchemaExecution, PreemptsWhenTheTargetDisappears) {

@@ -1,19 +1,28 @@
 // The SQLite schema database: round trip, reopen, abstraction and SA lookups, duplicates,
 // migration, and the files it must refuse without touching them (corrupt, foreign, newer,
-// locked), plus recovery from a writer that died mid-transaction.
+// locked), plus recovery from a writer killed in the middle of a stream of inserts.
 #include <gtest/gtest.h>
 
 #include <sqlite3.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <optional>
+#include <random>
+#include <thread>
+#include <vector>
 
 #include "core/schema/schema_builder.hpp"
 #include "core/schemadb/schema_database.hpp"
 #include "learning_fixtures.hpp"
+#include "tests/scratch_path.hpp"
 
 namespace octamp::schemadb {
 namespace {
@@ -269,28 +278,187 @@ TEST_F(SchemaDatabaseTest, LockedDatabaseGivesAClearError) {
   EXPECT_EQ(db.size(), 1);
 }
 
-TEST_F(SchemaDatabaseTest, WriterDyingMidTransactionLosesOnlyThatWrite) {
-  {
-    SchemaDatabase db(path.string());
-    db.insert(key, key, grounded("kept"));
+// The i-th schema the killed writer below stores: its own label, key, observed key, motion (the
+// shaped segment's goal depends on i, so rows of different schemata cannot pass for each other)
+// and provenance.
+struct WriterRecord {
+  ActionContextKey key;
+  ActionContextKey observed;
+  schema::Schema schema;
+  Provenance provenance;
+};
+
+WriterRecord writer_record(int i) {
+  const std::string n = std::to_string(i);
+  WriterRecord r;
+  r.key = key_of("-", "pick-top b" + n + " t", "-");
+  r.observed = key_of("place-top cup t", "pick-top b" + n + " t", "pour water b" + n + " cup");
+  const schema::Schema abstract = schema::make_abstract_schema("w" + n, "b" + n, {"holding(hand, b" + n + ")"});
+  demonstration::Segment approach;
+  const auto straight = testing::make_straight_demo(Pose::from({0.4, 0, 0.1}, Eigen::Quaterniond::Identity()),
+                                                    Pose::from({0.15, 0, 0.1}, Eigen::Quaterniond::Identity()), 1.0, 100.0);
+  approach.times = straight.times;
+  approach.poses = straight.poses;
+  demonstration::Segment pour;
+  const auto shaped = testing::make_shaped_demo({0.15, 0, 0.1}, {0.05, 0.001 * i, 0.12}, 2.0, 100.0);
+  pour.times = shaped.times;
+  pour.poses = shaped.poses;
+  pour.gripper_at_end = motion::GripperCommand::Open;
+  r.schema = schema::ground_schema(abstract, {approach, pour});
+  r.provenance = Provenance{"writer-" + n, "2026-01-01T00:00:" + std::to_string(10 + i % 50) + "Z", 100 + i, 1.0 + 0.25 * i};
+  return r;
+}
+
+// What the writer tells the parent after an insert has returned (so after its commit).
+struct Committed {
+  std::int64_t index;
+  std::int64_t id;
+};
+
+std::int64_t raw_count(const fs::path& p, const char* sql) {
+  sqlite3* db = nullptr;
+  EXPECT_EQ(sqlite3_open_v2(p.c_str(), &db, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
+  sqlite3_stmt* st = nullptr;
+  EXPECT_EQ(sqlite3_prepare_v2(db, sql, -1, &st, nullptr), SQLITE_OK) << sql;
+  std::int64_t n = -1;
+  if (st && sqlite3_step(st) == SQLITE_ROW) n = sqlite3_column_int64(st, 0);
+  sqlite3_finalize(st);
+  sqlite3_close(db);
+  return n;
+}
+
+std::string integrity_check(const fs::path& p) {
+  sqlite3* db = nullptr;
+  EXPECT_EQ(sqlite3_open_v2(p.c_str(), &db, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
+  sqlite3_stmt* st = nullptr;
+  EXPECT_EQ(sqlite3_prepare_v2(db, "PRAGMA integrity_check", -1, &st, nullptr), SQLITE_OK);
+  std::string out;
+  while (st && sqlite3_step(st) == SQLITE_ROW) out += reinterpret_cast<const char*>(sqlite3_column_text(st, 0));
+  sqlite3_finalize(st);
+  sqlite3_close(db);
+  return out;
+}
+
+// A stored schema is complete when everything insert() wrote comes back equal.
+void expect_complete(const SchemaDatabase& db, const WriterRecord& r, std::optional<std::int64_t> id) {
+  SCOPED_TRACE(r.schema.label());
+  const auto found = db.find(r.key);
+  ASSERT_TRUE(found.has_value());
+  if (id) {
+    EXPECT_EQ(found->id, *id);
   }
+  EXPECT_EQ(found->key, r.key);
+  EXPECT_EQ(found->observed, r.observed);
+  EXPECT_EQ(found->schema, r.schema);  // tree, conditions, gripper commands, exact primitive text
+  ASSERT_EQ(found->schema.leaves().size(), 2u);
+  ASSERT_TRUE(found->schema.leaves()[1]->primitive.has_value());
+  EXPECT_EQ(motion::serialize(*found->schema.leaves()[1]->primitive), motion::serialize(*r.schema.leaves()[1]->primitive));
+  ASSERT_TRUE(found->provenance.has_value());
+  EXPECT_EQ(found->provenance->source, r.provenance.source);
+  EXPECT_EQ(found->provenance->recorded_at, r.provenance.recorded_at);
+  EXPECT_EQ(found->provenance->sample_count, r.provenance.sample_count);
+  EXPECT_EQ(found->provenance->duration, r.provenance.duration);
+  EXPECT_FALSE(found->created_at.empty());
+  const auto by_label = db.find_by_label(r.schema.label());
+  ASSERT_TRUE(by_label.has_value());
+  EXPECT_EQ(by_label->id, found->id);
+}
+
+TEST_F(SchemaDatabaseTest, WriterKilledMidStreamLosesAtMostTheWriteInProgress) {
+  constexpr int kTotal = 400;       // more than the writer gets through before the kill
+  constexpr int kKillAfter = 20;    // reported commits before the kill
+  const fs::path file = octamp::test::scratch_path("killed-writer.sqlite");
+  fs::remove(file);
+  fs::remove(fs::path(file.string() + "-journal"));
+  // built before the fork: the writer inserts exactly what the parent later expects to read
+  std::vector<WriterRecord> records;
+  for (int i = 0; i < kTotal; ++i) records.push_back(writer_record(i));
+
+  int pipe_fd[2];
+  ASSERT_EQ(::pipe(pipe_fd), 0);
   const pid_t child = ::fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
-    // half of an insert, then the process dies without committing or closing
-    sqlite3* db = nullptr;
-    sqlite3_open(path.c_str(), &db);
-    sqlite3_exec(db, "BEGIN IMMEDIATE; INSERT INTO schemata (label, target_object, knowledge_base, created_at) "
-                     "VALUES ('orphan', 'x', 'schema(orphan, [], TRUE)', '');",
-                 nullptr, nullptr, nullptr);
-    ::_exit(0);
+    ::close(pipe_fd[0]);
+    int code = 0;
+    try {
+      SchemaDatabase db(file.string());  // default options: synchronous = FULL, as in use
+      for (int i = 0; i < kTotal; ++i) {
+        const std::int64_t id = db.insert(records[i].key, records[i].observed, records[i].schema, records[i].provenance);
+        const Committed c{i, id};  // 16 bytes < PIPE_BUF: written whole or not at all
+        if (::write(pipe_fd[1], &c, sizeof c) != static_cast<ssize_t>(sizeof c)) ::_exit(4);
+      }
+      code = 3;  // never killed: the parent reports this
+    } catch (...) {
+      code = 2;
+    }
+    ::_exit(code);
   }
+  ::close(pipe_fd[1]);
+  std::vector<Committed> reported;
+  std::vector<std::chrono::steady_clock::time_point> arrivals;
+  std::mt19937 random(std::random_device{}());
+  bool killed = false;
+  Committed c{};
+  for (;;) {
+    const ssize_t n = ::read(pipe_fd[0], &c, sizeof c);
+    if (n == 0) break;  // writer gone, pipe drained
+    if (n < 0 && errno == EINTR) continue;
+    ASSERT_EQ(n, static_cast<ssize_t>(sizeof c));
+    reported.push_back(c);
+    arrivals.push_back(std::chrono::steady_clock::now());
+    if (!killed && static_cast<int>(reported.size()) >= kKillAfter) {
+      // land anywhere in the next insert or two: wait a random fraction of the time one takes
+      const auto per_insert = (arrivals.back() - arrivals.front()) / (arrivals.size() - 1);
+      std::uniform_real_distribution<double> fraction(0.0, 1.5);
+      std::this_thread::sleep_for(std::chrono::duration_cast<std::chrono::nanoseconds>(per_insert * fraction(random)));
+      ASSERT_EQ(::kill(child, SIGKILL), 0);
+      killed = true;  // keep reading: commits reported before the kill landed count too
+    }
+  }
+  ::close(pipe_fd[0]);
   int status = 0;
   ASSERT_EQ(::waitpid(child, &status, 0), child);
-  SchemaDatabase db(path.string());
-  EXPECT_EQ(db.size(), 1);
-  EXPECT_FALSE(db.find_by_label("orphan").has_value());
-  EXPECT_EQ(db.find(key)->schema, grounded("kept"));
+  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL)
+      << "the writer should die by SIGKILL, exit status " << (WIFEXITED(status) ? WEXITSTATUS(status) : -1)
+      << " (2: error, 3: finished before the kill)";
+  ASSERT_GE(static_cast<int>(reported.size()), kKillAfter);
+  const auto k = static_cast<std::int64_t>(reported.size());
+  const bool hot_journal = fs::exists(file.string() + "-journal") && fs::file_size(file.string() + "-journal") > 0;
+  for (std::int64_t i = 0; i < k; ++i) ASSERT_EQ(reported[i].index, i) << "reports come in insertion order";
+
+  std::optional<SchemaDatabase> reopened;
+  try {
+    reopened.emplace(file.string());
+  } catch (const SchemaDatabaseError& e) {
+    FAIL() << "the file the writer died in must open: " << e.what();
+  }
+  const SchemaDatabase& db = *reopened;
+  const std::int64_t stored = db.size();
+  std::printf("writer killed after %lld reported commits; %lld stored; hot journal left: %s\n",
+              static_cast<long long>(k), static_cast<long long>(stored), hot_journal ? "yes" : "no");
+  EXPECT_TRUE(stored == k || stored == k + 1) << stored << " stored, " << k << " reported";
+  for (std::int64_t i = 0; i < k; ++i) expect_complete(db, records[i], reported[i].id);
+  // the insert in progress at the kill either committed whole or left nothing
+  const auto& next = records[k];
+  if (stored == k + 1) {
+    expect_complete(db, next, std::nullopt);
+  } else {
+    EXPECT_FALSE(db.find(next.key).has_value());
+    EXPECT_FALSE(db.find_by_label(next.schema.label()).has_value());
+  }
+  for (std::int64_t i = k + 1; i < kTotal; ++i) {
+    ASSERT_FALSE(db.find(records[i].key).has_value()) << i;
+  }
+  // no partial rows anywhere: every table holds exactly the complete schemata
+  EXPECT_EQ(raw_count(file, "SELECT count(*) FROM schemata"), stored);
+  EXPECT_EQ(raw_count(file, "SELECT count(*) FROM action_contexts"), stored);
+  EXPECT_EQ(raw_count(file, "SELECT count(*) FROM segments"), 2 * stored);
+  EXPECT_EQ(raw_count(file, "SELECT count(*) FROM demonstrations"), stored);
+  EXPECT_EQ(integrity_check(file), "ok");
+  reopened.reset();
+  fs::remove(file);
+  fs::remove(fs::path(file.string() + "-journal"));
 }
 
 TEST_F(SchemaDatabaseTest, DefaultPathLivesUnderResultsAndFoldersAreCreated) {
