@@ -1,6 +1,7 @@
 #include "sim/scenario/scenario_realiser.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <random>
@@ -31,6 +32,24 @@ struct Placement {
 
 RealisedState ScenarioRealiser::realise(World& world, const statespace::SymbolicState& state,
                                         std::uint64_t seed) const {
+  std::mt19937_64 rng(seed);
+  return realise(world, state, [&rng](int /*axis*/, double limit) { return symmetric(rng, limit); });
+}
+
+RealisedState ScenarioRealiser::realise(World& world, const statespace::SymbolicState& state,
+                                        const FixedJitter& jitter) const {
+  for (const double f : {jitter.x, jitter.y, jitter.yaw}) {
+    if (!(f >= -1.0 && f <= 1.0)) {
+      throw scenario::ScenarioError(scene_->spec().file + ": error: a fixed jitter is a fraction of the jitter range in [-1, 1], not " +
+                                    std::to_string(f));
+    }
+  }
+  const std::array<double, 3> fraction{jitter.x, jitter.y, jitter.yaw};
+  return realise(world, state, [fraction](int axis, double limit) { return fraction[static_cast<std::size_t>(axis)] * limit; });
+}
+
+RealisedState ScenarioRealiser::realise(World& world, const statespace::SymbolicState& state,
+                                        const Perturbation& perturb) const {
   const TaskScene& scene = *scene_;
   const auto& spec = scene.spec();
   const std::set<std::string> parts(spec.table_parts.begin(), spec.table_parts.end());
@@ -76,7 +95,6 @@ RealisedState ScenarioRealiser::realise(World& world, const statespace::Symbolic
   const ArmLayout& arm = scene.arm();
   setArmConfiguration(world, arm, ControllerConfig{}.posture);
 
-  std::mt19937_64 rng(seed);
   std::map<std::string, Pose> placed;
   std::map<std::string, double> top_of;  // world height of each placed object's upper surface
   // Place supports before what stands on them; parts are always ready.
@@ -102,7 +120,11 @@ RealisedState ScenarioRealiser::realise(World& world, const statespace::Symbolic
     double support_top;
     if (parts.count(pl.support)) {
       xy = scene.partRegion(pl.support).region.center();
-      xy += Eigen::Vector2d(symmetric(rng, rnd.position_jitter), symmetric(rng, rnd.position_jitter));
+      // one statement per draw: the order of a call's arguments is unspecified in C++, and the
+      // seeded draws must come in the same order with every compiler
+      const double dx = perturb(0, rnd.position_jitter);
+      const double dy = perturb(1, rnd.position_jitter);
+      xy += Eigen::Vector2d(dx, dy);
       support_top = scene.partTop(pl.support);
     } else {
       xy = placed.at(pl.support).position.head<2>();
@@ -110,11 +132,14 @@ RealisedState ScenarioRealiser::realise(World& world, const statespace::Symbolic
       // and a cup nested on a cup on the lower one's bottom: the cups' square bottom plates and
       // rims stand in for discs, and with an offset the lower plate's edge meets the upper cup's
       // walls sideways, which reads as a lateral contact (1 of 200 pouring seeds did)
-      if (!pl.covering && !spec.object(name).holds_objects)
-        xy += Eigen::Vector2d(symmetric(rng, rnd.position_jitter / 2), symmetric(rng, rnd.position_jitter / 2));
+      if (!pl.covering && !spec.object(name).holds_objects) {
+        const double dx = perturb(0, rnd.position_jitter / 2);
+        const double dy = perturb(1, rnd.position_jitter / 2);
+        xy += Eigen::Vector2d(dx, dy);
+      }
       support_top = top_of.at(pl.support);
     }
-    const double yaw = symmetric(rng, rnd.yaw_jitter_deg * kPi / 180.0);
+    const double yaw = perturb(2, rnd.yaw_jitter_deg * kPi / 180.0);
     Eigen::Quaterniond q(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
     double z;
     if (!pl.inverted) {

@@ -5,6 +5,7 @@
 // its rest posture, and reads the state back.
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,15 @@ struct RealisedState {
   [[nodiscard]] bool matches() const { return intended == observed; }
 };
 
+/// One fixed perturbation instead of a seeded draw, as fractions of the scenario's jitter
+/// ranges in [-1, 1]: (1, 1, 1) puts every object at +position_jitter in x and y and
+/// +yaw_jitter_deg, the corner of the range that random draws rarely reach.
+struct FixedJitter {
+  double x = 0.0;
+  double y = 0.0;
+  double yaw = 0.0;
+};
+
 /// Physical realisation of symbolic states in a TaskScene. Deterministic in the seed.
 class ScenarioRealiser {
  public:
@@ -29,10 +39,18 @@ class ScenarioRealiser {
 
   /// Resets `world`, places the objects for `state` with jitter drawn from `seed`, settles and
   /// reads the state. @throws scenario::ScenarioError when the atoms do not describe a
-  /// placement (an object with no support); DivergenceError if the physics diverges.
+  /// placement (an object with no support), or a FixedJitter outside [-1, 1];
+  /// DivergenceError if the physics diverges.
   RealisedState realise(World& world, const statespace::SymbolicState& state, std::uint64_t seed) const;
+  /// The same with every object perturbed by `jitter` (stacked boxes by half of it relative to
+  /// the box below, as the seeded draw does).
+  RealisedState realise(World& world, const statespace::SymbolicState& state, const FixedJitter& jitter) const;
 
  private:
+  /// A perturbation within +-limit; `axis` 0, 1 for x, y and 2 for yaw.
+  using Perturbation = std::function<double(int axis, double limit)>;
+  RealisedState realise(World& world, const statespace::SymbolicState& state, const Perturbation& perturb) const;
+
   const TaskScene* scene_;
 };
 

@@ -85,6 +85,45 @@ TEST(ScenarioRealiser, IsDeterministicAndJitterDoesNotChangeTheFacts) {
   EXPECT_GT(moved.head<2>().norm(), 1e-4);  // the jitter really moved the boxes
 }
 
+TEST(ScenarioRealiser, JitterAtTheCornersOfItsRangeDoesNotChangeTheFacts) {
+  // every object at +-1 cm in x and y and +-15 degrees of yaw at once (the scenarios' ranges),
+  // which seeded draws almost never reach: stacks of boxes, cups both ways up, the covered
+  // bottle and nested cups still read as the intended state
+  struct Case {
+    const char* task;
+    std::vector<std::string> atoms;  // not an initializer_list: its array would not outlive `cases`
+  };
+  const std::vector<Case> cases{
+      {"stacking", {"(on whiteb blueb)", "(on blueb greenb)"}},  // a tower of three
+      {"stacking", {"(on tablel whiteb)", "(on tablem blueb)", "(on tabler greenb)"}},
+      {"pouring", {"(in redc bottle)", "(under whitec tablem)"}},  // covered bottle, upright cup
+      {"pouring", {"(on whitec tablel)", "(on redc tabler)"}},     // both cups upside down
+      {"pouring", {"(on redc whitec)"}},                            // nested
+  };
+  for (const Case& c : cases) {
+    const sim::TaskScene scene(scenario::load_task_scenario(c.task, kData));
+    sim::World world(scene.model());
+    const sim::ScenarioRealiser realiser(scene);
+    statespace::SymbolicState state;
+    for (const auto& s : statespace::enumerate_states(c.task))
+      if (std::all_of(c.atoms.begin(), c.atoms.end(), [&](const std::string& a) { return s.contains(a); })) state = s;
+    ASSERT_FALSE(state.atoms.empty()) << c.task << ": no enumerated state has the atoms";
+    for (const double x : {-1.0, 1.0}) {
+      for (const double y : {-1.0, 1.0}) {
+        for (const double yaw : {-1.0, 1.0}) {
+          const auto r = realiser.realise(world, state, sim::FixedJitter{x, y, yaw});
+          EXPECT_TRUE(r.matches()) << c.task << " jitter (" << x << ", " << y << ", " << yaw << "):" << diff(r);
+        }
+      }
+    }
+  }
+  const sim::TaskScene scene(scenario::load_task_scenario("stacking", kData));
+  sim::World world(scene.model());
+  EXPECT_THROW((void)sim::ScenarioRealiser(scene).realise(world, statespace::enumerate_stacking_states().front(),
+                                                          sim::FixedJitter{1.5, 0.0, 0.0}),
+               scenario::ScenarioError);
+}
+
 TEST(ScenarioRealiser, WaterInACupAndCupsBothWaysUp) {
   const sim::TaskScene scene(scenario::load_task_scenario("pouring", kData));
   sim::World world(scene.model());
