@@ -92,8 +92,10 @@ std::vector<std::string> read_facts(const Observation& o, const Vocabulary& v, c
       auto& acc = on_table.try_emplace(obj, Eigen::Vector3d::Zero(), 0).first->second;
       acc.first += c.position;
       acc.second += 1;
-      // direction from the object towards the table
-      table_direction[obj] = a_table ? Eigen::Vector3d(-c.normal) : c.normal;
+      // direction from the object towards the table, summed over its table contacts so that one
+      // contact with a jittery normal (an edge touching first) does not decide the side alone
+      table_direction.try_emplace(obj, Eigen::Vector3d::Zero()).first->second +=
+          a_table ? Eigen::Vector3d(-c.normal) : c.normal;
       continue;
     }
     const ObservedObject& a = require_object(c.a);
