@@ -163,6 +163,19 @@ TEST(PredicateReader, EverySideOfABox) {
   EXPECT_TRUE(has(g, "(under whiteb air)"));
 }
 
+TEST(PredicateReader, OneTiltedTableContactDoesNotTurnTheBox) {
+  // four table contacts of an upright box, the last one at an edge with a mostly sideways
+  // normal (as a settling corner gives): the box still stands on its bottom
+  Observation o = cell();
+  o.objects = {box("whiteb", {0.5, 0.0, 0.025})};
+  rest_on_table(o, "whiteb", 0.5, 0.0);
+  o.contacts.push_back({"whiteb", "table", {0.52, 0.02, 0.0}, Eigen::Vector3d(0.9, 0.0, -0.43).normalized(), -0.0001});
+  const auto f = predicates::read_facts(o, predicates::Vocabulary::pouring());
+  EXPECT_TRUE(has(f, "(under whiteb tablem)"));
+  EXPECT_TRUE(has(f, "(side whiteb air)"));
+  EXPECT_FALSE(has(f, "(side whiteb tablem)"));
+}
+
 TEST(PredicateReader, CoveredBottleAndWater) {
   Observation o = cell();
   ObservedObject bottle{"bottle", geometry::Pose::from({0.5, -0.2, 0.0}, Eigen::Quaterniond::Identity()),
