@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
+#include <vector>
 
 #include <Eigen/Cholesky>
 
@@ -94,6 +96,7 @@ void CartesianController::holdCurrent(const World& world) {
   blocked_for_ = 0.0;
   stalled_for_ = 0.0;
   stuck_for_ = 0.0;
+  in_detour_ = false;
   initialised_ = true;
 }
 
@@ -113,6 +116,8 @@ void CartesianController::setTarget(const Pose& world_T_tcp) {
   stalled_for_ = 0.0;
   stuck_for_ = 0.0;
   best_residual_ = 1e9;
+  detour_tried_ = false;
+  in_detour_ = false;
 }
 
 void CartesianController::setTarget(const Pose& world_T_frame, const Pose& frame_T_tcp) {
@@ -203,6 +208,11 @@ void CartesianController::updateStatus(const World& world, double dt) {
   blocked_for_ = deviation > config_.blocked_distance ? blocked_for_ + dt : 0.0;
   if (blocked_for_ > config_.blocked_time) {
     status_ = MotionStatus::Blocked;
+    in_detour_ = false;
+    return;
+  }
+  if (in_detour_) {
+    status_ = MotionStatus::Moving;
     return;
   }
   if (!command_at_target_) {
@@ -238,10 +248,98 @@ void CartesianController::updateStatus(const World& world, double dt) {
     stalled_for_ += dt;
   }
   if (residual_ > ik_tolerance && stalled_for_ > config_.unreachable_time) {
+    if (!detour_tried_) {
+      detour_tried_ = true;
+      if (const auto q = searchConfiguration(target_)) {
+        // the straight line is stuck, the target is not: go there in joint space
+        detour_from_ = q_ref_;
+        detour_to_ = *q;
+        detour_elapsed_ = 0.0;
+        detour_duration_ = 0.2;
+        // a smoothstep's peak speed is 1.5 times its mean: the slowest joint at detour_speed of
+        // its limit, and the TCP about as fast as a straight motion, so the arm can follow
+        for (int i = 0; i < kArmJoints; ++i) {
+          const double joint_speed = config_.detour_speed * config_.max_joint_speed[i];
+          detour_duration_ = std::max(detour_duration_, 1.5 * std::abs(detour_to_[i] - detour_from_[i]) / joint_speed);
+        }
+        const double tcp_distance = (kinematics(detour_to_, nullptr).position - reference_tcp_.position).norm();
+        detour_duration_ = std::max(detour_duration_, 1.5 * tcp_distance / config_.max_linear_speed);
+        in_detour_ = true;
+        status_ = MotionStatus::Moving;
+        return;
+      }
+    }
     status_ = MotionStatus::NotReachable;
     return;
   }
   status_ = MotionStatus::Moving;
+}
+
+std::optional<JointVector> CartesianController::searchConfiguration(const Pose& target) {
+  // starts: where the reference is, the rest posture, then random configurations from a fixed
+  // seed, so the same call always finds the same configuration
+  std::vector<JointVector> starts{q_ref_, config_.posture};
+  std::mt19937_64 rng(0x0c7a3d);
+  for (int n = 0; n < config_.ik_restarts; ++n) {
+    JointVector q{};
+    for (int i = 0; i < kArmJoints; ++i) {
+      const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;
+      q[i] = lower_[i] + config_.limit_margin + u * (upper_[i] - lower_[i] - 2.0 * config_.limit_margin);
+    }
+    starts.push_back(q);
+  }
+  std::optional<JointVector> best;
+  double best_distance = 0.0;
+  constexpr double lambda2 = 0.05 * 0.05;
+  for (JointVector q : starts) {
+    for (int iteration = 0; iteration < 300; ++iteration) {
+      Eigen::Matrix<double, 6, kArmJoints> j;
+      const Pose at = kinematics(q, &j);
+      Eigen::Matrix<double, 6, 1> e;
+      e.head<3>() = target.position - at.position;
+      e.tail<3>() = rotationError(target.orientation, at.orientation);
+      if (e.head<3>().norm() < 1e-4 && e.tail<3>().norm() < 1e-3) {
+        double distance = 0.0;
+        for (int i = 0; i < kArmJoints; ++i) distance += std::abs(q[i] - q_ref_[i]);
+        if (!best || distance < best_distance) {
+          best = q;
+          best_distance = distance;
+        }
+        break;
+      }
+      const Eigen::Matrix<double, 6, 6> jjt = j * j.transpose() + lambda2 * Eigen::Matrix<double, 6, 6>::Identity();
+      Eigen::Matrix<double, kArmJoints, 1> dq = j.transpose() * jjt.ldlt().solve(e);
+      const double norm = dq.norm();
+      if (norm > 0.3) dq *= 0.3 / norm;  // small steps keep the search on one branch
+      for (int i = 0; i < kArmJoints; ++i) {
+        q[i] = std::clamp(q[i] + dq[i], lower_[i] + config_.limit_margin, upper_[i] - config_.limit_margin);
+      }
+    }
+  }
+  return best;
+}
+
+void CartesianController::advanceDetour(double dt) {
+  detour_elapsed_ += dt;
+  const double u = std::min(1.0, detour_elapsed_ / detour_duration_);
+  const double s = u * u * (3.0 - 2.0 * u);  // smoothstep: starts and stops at rest
+  const double ds = 6.0 * u * (1.0 - u) / detour_duration_;
+  for (int i = 0; i < kArmJoints; ++i) {
+    const double span = detour_to_[i] - detour_from_[i];
+    q_ref_[i] = detour_from_[i] + s * span;
+    qd_ref_[i] = ds * span;
+  }
+  reference_tcp_ = kinematics(q_ref_, nullptr);
+  if (u >= 1.0) {
+    // there: back to Cartesian control, holding the target
+    in_detour_ = false;
+    commanded_ = target_;
+    command_at_target_ = true;
+    speed_ = 0.0;
+    stalled_for_ = 0.0;
+    stuck_for_ = 0.0;
+    best_residual_ = 1e9;
+  }
 }
 
 void CartesianController::update(World& world) {
@@ -261,7 +359,9 @@ void CartesianController::update(World& world) {
     rebase_ = false;
   }
   const double dt = world.model().timestep();
-  if (status_ != MotionStatus::Blocked) {
+  if (in_detour_) {
+    advanceDetour(dt);
+  } else if (status_ != MotionStatus::Blocked) {
     advanceCommand(dt);
     solveIkStep(dt);
   } else {

@@ -3,6 +3,8 @@
 // damped-least-squares IK on MuJoCo's Jacobians feeding a joint impedance with gravity
 // compensation that writes the arm's torque actuators.
 
+#include <optional>
+
 #include <Eigen/Core>
 
 #include "sim/control/arm_layout.hpp"
@@ -47,10 +49,17 @@ struct ControllerConfig {
   double blocked_time = 0.3;             // s the deviation must last
   double unreachable_time = 0.5;         // s without IK progress at the target
   double stuck_time = 1.0;               // s at rest away from a reached reference: blocked too
+  int ik_restarts = 48;                  // random starts of the configuration search
+  double detour_speed = 0.5;             // peak joint speed of a detour, fraction of max_joint_speed
 };
 
 /// Cartesian controller of the LWR IV. One per World; it owns a scratch mjData for IK, so the
 /// reference trajectory never depends on how well the arm tracks it (impedance behaviour).
+/// The reference moves in a straight line; when that line stalls short of the target (a joint
+/// limit or the elbow on an unfavourable branch in the way), the controller searches for a joint
+/// configuration that reaches the target (multi-start damped least squares on the scratch
+/// data) and moves there in joint space. Only a target that no configuration inside the working
+/// range reaches is NotReachable.
 class CartesianController {
  public:
   CartesianController(const Model& model, ControllerConfig config = {});
@@ -90,6 +99,10 @@ class CartesianController {
   void advanceCommand(double dt);
   void solveIkStep(double dt);
   void updateStatus(const World& world, double dt);
+  // a configuration within the working range whose TCP is at `target` (1e-4 m, 1e-3 rad),
+  // the one nearest to the reference; nullopt when none of the starts converges
+  std::optional<JointVector> searchConfiguration(const Pose& target);
+  void advanceDetour(double dt);
 
   const Model* model_;
   ControllerConfig config_;
@@ -116,6 +129,13 @@ class CartesianController {
   double stuck_for_ = 0.0;
   double best_residual_ = 0.0;
   double residual_ = 0.0;
+  // joint-space detour towards a configuration found by searchConfiguration
+  bool detour_tried_ = false;  // once per target
+  bool in_detour_ = false;
+  JointVector detour_from_{};
+  JointVector detour_to_{};
+  double detour_elapsed_ = 0.0;
+  double detour_duration_ = 0.0;
 };
 
 }  // namespace octamp::sim

@@ -25,19 +25,25 @@ TEST_F(Controller, ReachesRandomReachablePosesWithin5mmAnd2Degrees) {
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   int tried = 0;
   int reached = 0;
-  while (tried < 25) {
-    // reachable by construction: the pose of a random configuration around the working posture,
-    // kept above the boxes so the hand meets nothing on the way
+  while (tried < 100) {
+    // reachable by construction: the pose of a random configuration up to 1 rad per joint from
+    // the working posture, kept above the boxes so the hand meets nothing on the way. Each
+    // target starts from where the last one ended, so far-apart postures follow each other:
+    // without the controller's joint-space detour 47 of these 100 ended short of their target
+    // (the straight line stalls at a joint limit or on the wrong elbow branch); with it none do.
     JointVector q = home;
     const ArmLayout& arm = robot.arm().layout();
+    const ControllerConfig& config = robot.arm().config();
     for (int i = 0; i < kArmJoints; ++i) {
-      // inside the limits by more than the controller's own safety margin
-      q[i] = std::clamp(q[i] + 0.6 * unit(rng), arm.lower[i] + 0.05, arm.upper[i] - 0.05);
+      // inside the working range by more than the controller's own safety margin
+      const double lo = std::max(arm.lower[i], -config.self_contact_range[i]) + 0.05;
+      const double hi = std::min(arm.upper[i], config.self_contact_range[i]) - 0.05;
+      q[i] = std::clamp(q[i] + 1.0 * unit(rng), lo, hi);
     }
     const Pose target = robot.arm().forwardKinematics(q);
     if (target.position.z() < 0.85 || target.position.x() < 0.3) continue;
     ++tried;
-    const MotionResult r = robot.moveTo(world, target, 10.0);
+    const MotionResult r = robot.moveTo(world, target, 20.0);
     const Pose actual = robot.arm().tcpPose(world);
     const double position_error = (actual.position - target.position).norm();
     const double angle_error = actual.orientation.angularDistance(target.orientation);
