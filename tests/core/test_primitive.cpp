@@ -50,14 +50,19 @@ TEST(MotionPrimitive, FitPicksTheFamilyFromTheData) {
   EXPECT_EQ(MotionPrimitive::fit(shaped.times, shaped.poses).kind(), PrimitiveKind::Shaped);
 }
 
+// The same shaped primitive run as a plain DMP, without the linear reach to the surveillance area.
+MotionPrimitive without_reach(const MotionPrimitive& shaped) {
+  ShapedPrimitive plain = *shaped.shaped();
+  plain.reach_first = false;
+  return MotionPrimitive(plain);
+}
+
 TEST(MotionPrimitive, LinearReachRemovesOvershootOfPlainDmpOnFarStart) {
   // z moves 4 cm net but 7 cm out and back: a small amplitude the plain DMP rescales a lot
   const auto demo = testing::make_shaped_demo({0.15, 0.0, 0.1}, {0.0, 0.05, 0.14}, 2.0, 500.0, 0.05, 0.3);
   const MotionPrimitive fitted = MotionPrimitive::fit(demo.times, demo.poses);
   ASSERT_NE(fitted.shaped(), nullptr);
-  ShapedPrimitive plain = *fitted.shaped();
-  plain.reach_first = false;
-  const MotionPrimitive plain_dmp(plain);
+  const MotionPrimitive plain_dmp = without_reach(fitted);
 
   // far start outside the surveillance sphere: every axis amplitude differs from the demonstration
   const Pose far = Pose::from({0.9, -0.6, 0.7}, demo.poses.front().orientation);
@@ -93,9 +98,7 @@ TEST(MotionPrimitive, LinearReachRemovesOvershootOfPlainDmpOnFarGoal) {
   const auto demo = testing::make_shaped_demo({0.15, 0.0, 0.1}, {0.0, 0.05, 0.14}, 2.0, 500.0, 0.05, 0.3);
   const MotionPrimitive fitted = MotionPrimitive::fit(demo.times, demo.poses);
   ASSERT_NE(fitted.shaped(), nullptr);
-  ShapedPrimitive plain = *fitted.shaped();
-  plain.reach_first = false;
-  const MotionPrimitive plain_dmp(plain);
+  const MotionPrimitive plain_dmp = without_reach(fitted);
 
   // Same start as demonstrated (the world frame is the demonstration's object frame), goal 40 cm
   // below the demonstrated one. A primitive's goal lives in the object frame, so a far goal is
@@ -111,7 +114,7 @@ TEST(MotionPrimitive, LinearReachRemovesOvershootOfPlainDmpOnFarGoal) {
 
   // the plain primitive is exactly the plain position DMP rolled out to the far goal
   const double tau = fitted.nominal_duration();
-  const auto rolled = plain.position.rollout(start.position, far_goal, tau, kDt, tau);
+  const auto rolled = plain_dmp.shaped()->position.rollout(start.position, far_goal, tau, kDt, tau);
   ASSERT_EQ(rolled.size(), with_plain.size());
   for (std::size_t i = 0; i < rolled.size(); ++i) ASSERT_LT((rolled[i] - with_plain[i].pose.position).norm(), 1e-9) << i;
 

@@ -33,15 +33,15 @@ using schema::SymbolicAction;
 using Kind = SchemaDatabaseError::Kind;
 
 // A schema with one linear and one shaped leaf, grounded from synthetic segments.
-schema::Schema grounded(const std::string& label) {
-  const schema::Schema abstract = schema::make_abstract_schema(label, "bottle", {"holding(hand, bottle)"});
+schema::Schema grounded(const std::string& label, const std::string& target = "bottle", double pour_y = 0.0) {
+  const schema::Schema abstract = schema::make_abstract_schema(label, target, {"holding(hand, " + target + ")"});
   demonstration::Segment approach;
   const auto straight = testing::make_straight_demo(Pose::from({0.4, 0, 0.1}, Eigen::Quaterniond::Identity()),
                                                     Pose::from({0.15, 0, 0.1}, Eigen::Quaterniond::Identity()), 1.0, 100.0);
   approach.times = straight.times;
   approach.poses = straight.poses;
   demonstration::Segment pour;
-  const auto shaped = testing::make_shaped_demo({0.15, 0, 0.1}, {0.05, 0, 0.12}, 2.0, 100.0);
+  const auto shaped = testing::make_shaped_demo({0.15, 0, 0.1}, {0.05, pour_y, 0.12}, 2.0, 100.0);
   pour.times = shaped.times;
   pour.poses = shaped.poses;
   pour.gripper_at_end = motion::GripperCommand::Open;
@@ -293,18 +293,7 @@ WriterRecord writer_record(int i) {
   WriterRecord r;
   r.key = key_of("-", "pick-top b" + n + " t", "-");
   r.observed = key_of("place-top cup t", "pick-top b" + n + " t", "pour water b" + n + " cup");
-  const schema::Schema abstract = schema::make_abstract_schema("w" + n, "b" + n, {"holding(hand, b" + n + ")"});
-  demonstration::Segment approach;
-  const auto straight = testing::make_straight_demo(Pose::from({0.4, 0, 0.1}, Eigen::Quaterniond::Identity()),
-                                                    Pose::from({0.15, 0, 0.1}, Eigen::Quaterniond::Identity()), 1.0, 100.0);
-  approach.times = straight.times;
-  approach.poses = straight.poses;
-  demonstration::Segment pour;
-  const auto shaped = testing::make_shaped_demo({0.15, 0, 0.1}, {0.05, 0.001 * i, 0.12}, 2.0, 100.0);
-  pour.times = shaped.times;
-  pour.poses = shaped.poses;
-  pour.gripper_at_end = motion::GripperCommand::Open;
-  r.schema = schema::ground_schema(abstract, {approach, pour});
+  r.schema = grounded("w" + n, "b" + n, 0.001 * i);
   r.provenance = Provenance{"writer-" + n, "2026-01-01T00:00:" + std::to_string(10 + i % 50) + "Z", 100 + i, 1.0 + 0.25 * i};
   return r;
 }
