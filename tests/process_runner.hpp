@@ -1,6 +1,6 @@
 #pragma once
-// Runs the octamp executable under test as a separate process, as a user would, and captures
-// its output (stdout and stderr together) and exit code. Shared by the CLI tests.
+// Runs a program (the octamp executable under test, or a tool) as a separate process, as a user
+// would, and captures its output (stdout and stderr together) and exit code.
 #include <sys/wait.h>
 
 #include <array>
@@ -14,9 +14,9 @@ struct ProcessResult {
   std::string out;
 };
 
-/// `OCTAMP_BINARY args 2>&1`, through the shell (so args may redirect).
-inline ProcessResult run_octamp(const std::string& args) {
-  const std::string cmd = std::string(OCTAMP_BINARY) + " " + args + " 2>&1";
+/// `command 2>&1` through the shell.
+inline ProcessResult run_command(const std::string& command) {
+  const std::string cmd = command + " 2>&1";
   ProcessResult r;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return r;
@@ -26,5 +26,10 @@ inline ProcessResult run_octamp(const std::string& args) {
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
 }
+
+#ifdef OCTAMP_BINARY
+/// `OCTAMP_BINARY args 2>&1`, through the shell (so args may redirect).
+inline ProcessResult run_octamp(const std::string& args) { return run_command(std::string(OCTAMP_BINARY) + " " + args); }
+#endif
 
 }  // namespace octamp::test

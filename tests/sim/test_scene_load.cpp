@@ -2,8 +2,13 @@
 
 #include <algorithm>
 
+#include <filesystem>
+#include <string>
+
 #include "sim/world/error.hpp"
 #include "sim/world/world.hpp"
+#include "tests/process_runner.hpp"
+#include "tests/scratch_path.hpp"
 #include "tests/sim/sim_test_support.hpp"
 
 namespace octamp::sim {
@@ -24,6 +29,23 @@ TEST_F(SceneLoad, EverySceneCompilesWithCamerasLightsAndTableParts) {
     }
     World world(model);
     world.step(10);
+  }
+}
+
+TEST_F(SceneLoad, MujocoOwnProgramsLoadAndRunTheScenesUnchanged) {
+  // the scene files as they are, read by MuJoCo's own sample programs (Debian's
+  // libmujoco-samples, the package of MuJoCo's viewer `mujoco-simulate`) without octamp's code:
+  // compiled to a binary model, loaded back, and stepped
+  for (const char* scene : {"stacking", "pouring"}) {
+    const std::string xml = std::string(OCTAMP_SOURCE_DIR) + "/models/scenes/" + scene + ".xml";
+    const std::string mjb = octamp::test::scratch_path(std::string(scene) + ".mjb").string();
+    const auto compiled = octamp::test::run_command("mujoco-compile " + xml + " " + mjb);
+    EXPECT_EQ(compiled.code, 0) << compiled.out;
+    EXPECT_NE(compiled.out.find("Done"), std::string::npos) << compiled.out;
+    const auto ran = octamp::test::run_command("mujoco-testspeed " + mjb + " 200 1");
+    EXPECT_EQ(ran.code, 0) << ran.out;
+    EXPECT_NE(ran.out.find("Steps per second"), std::string::npos) << ran.out;
+    std::filesystem::remove(mjb);
   }
 }
 
