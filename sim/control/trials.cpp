@@ -71,7 +71,10 @@ std::vector<TrialSpec> standardTrials() {
       if (from != to) out.push_back({TrialSpec::Kind::BoxToPart, "whiteB", from, to, ""});
     }
   }
+  // onto another box standing on tablem, from either outer part and with each box once on top
   out.push_back({TrialSpec::Kind::BoxOnBox, "whiteB", "tablel", "", "blueB"});
+  out.push_back({TrialSpec::Kind::BoxOnBox, "greenB", "tabler", "", "whiteB"});
+  out.push_back({TrialSpec::Kind::BoxOnBox, "blueB", "tablel", "", "greenB"});
   out.push_back({TrialSpec::Kind::ContainerBySide, "bottle", "tablel", "tablem", ""});
   out.push_back({TrialSpec::Kind::ContainerBySide, "whiteC", "tabler", "tablem", ""});
   out.push_back({TrialSpec::Kind::Pour, "bottle", "tablel", "tablem", "whiteC"});
