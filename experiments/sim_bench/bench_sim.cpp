@@ -5,6 +5,7 @@
 
 #include <time.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -24,6 +25,8 @@ struct Measurement {
   double simulated = 0.0;
   double wall = 0.0;
   double cpu = 0.0;  // this thread's CPU time: what the figures mean on a machine shared with others
+  int peak_contacts = 0;  // largest ncon of any step, against the model's fixed nconmax
+  int peak_rows = 0;      // largest nefc (constraint rows), against njmax
 };
 
 double threadCpuSeconds() {
@@ -42,7 +45,11 @@ Measurement measure(const Model& model, int repeats, const std::function<void(Wo
     setArmConfiguration(world, robot.arm().layout(), robot.arm().config().posture);
     prepare(world, robot);
     long steps = 0;
-    robot.setObserver([&steps](const World&) { ++steps; });
+    robot.setObserver([&steps, &m](const World& w) {
+      ++steps;
+      m.peak_contacts = std::max(m.peak_contacts, w.raw()->ncon);
+      m.peak_rows = std::max(m.peak_rows, w.raw()->nefc);
+    });
     const double t0 = world.time();
     const auto start = std::chrono::steady_clock::now();
     const double cpu_start = threadCpuSeconds();
@@ -55,11 +62,12 @@ Measurement measure(const Model& model, int repeats, const std::function<void(Wo
   return m;
 }
 
-void report(const char* scene, const char* workload, const Measurement& m, double target) {
+void report(const char* scene, const Model& model, const char* workload, const Measurement& m, double target) {
   const double rtf = m.simulated / m.cpu;
-  std::printf("%-9s %-36s %7.1f %8ld %10.0f %8.1f %10.0f %8.1f  %s (>= %.0fx)\n", scene, workload, m.simulated,
-              m.steps, static_cast<double>(m.steps) / m.cpu, rtf, static_cast<double>(m.steps) / m.wall,
-              m.simulated / m.wall, rtf >= target ? "ok" : "BELOW TARGET", target);
+  std::printf("%-9s %-36s %7.1f %8ld %10.0f %8.1f %10.0f %8.1f %5d/%-4d %5d/%-5d %s (>= %.0fx)\n", scene, workload,
+              m.simulated, m.steps, static_cast<double>(m.steps) / m.cpu, rtf, static_cast<double>(m.steps) / m.wall,
+              m.simulated / m.wall, m.peak_contacts, model.raw()->nconmax, m.peak_rows, model.raw()->njmax,
+              rtf >= target ? "ok" : "BELOW TARGET", target);
   std::fflush(stdout);
 }
 
@@ -71,23 +79,23 @@ int main(int argc, char** argv) {
     const Model stacking = Model::scene("stacking");
     const Model pouring = Model::scene("pouring");
     std::printf("timestep %.1f ms; single thread; %d repeats each; real-time factors per CPU second of this thread (target) and per wall second\n", 1000.0 * stacking.timestep(), repeats);
-    std::printf("%-9s %-36s %7s %8s %10s %8s %10s %8s\n", "scene", "workload", "sim s", "steps", "steps/cpu-s",
-                "x real", "steps/wall-s", "x real");
+    std::printf("%-9s %-36s %7s %8s %10s %8s %10s %8s %10s %11s\n", "scene", "workload", "sim s", "steps", "steps/cpu-s",
+                "x real", "steps/wall-s", "x real", "peak con", "peak rows");
     const auto nothing = [](World&, Robot&) {};
     const auto hold = [](World& w, Robot& r) { r.wait(w, 10.0); };
 
-    report("stacking", "hold posture 10 s", measure(stacking, repeats, nothing, hold), 100.0);
-    report("stacking", "pick whiteB, stack on blueB", measure(stacking, repeats, nothing, [](World& w, Robot& r) {
+    report("stacking", stacking, "hold posture 10 s", measure(stacking, repeats, nothing, hold), 100.0);
+    report("stacking", stacking, "pick whiteB, stack on blueB", measure(stacking, repeats, nothing, [](World& w, Robot& r) {
              (void)pickFromTop(w, r, "whiteB");
              (void)placeFromTop(w, r, w.bodyPose("blueB").position + Eigen::Vector3d(0, 0, 0.0501));
            }), 100.0);
 
-    report("pouring", "hold posture 10 s (30 beads)", measure(pouring, repeats, nothing, hold), 20.0);
+    report("pouring", pouring, "hold posture 10 s (30 beads)", measure(pouring, repeats, nothing, hold), 20.0);
     const auto clear_cups = [](World& w, Robot&) {
       w.setBodyPose("redC", {Eigen::Vector3d(0.46, -0.18, 0.7001), Eigen::Quaterniond::Identity()});
       w.setBodyPose("whiteC", {Eigen::Vector3d(0.55, 0.0, 0.7001), Eigen::Quaterniond::Identity()});
     };
-    report("pouring", "pick bottle by side, pour into cup", measure(pouring, repeats, clear_cups, [](World& w, Robot& r) {
+    report("pouring", pouring, "pick bottle by side, pour into cup", measure(pouring, repeats, clear_cups, [](World& w, Robot& r) {
              (void)pickFromSide(w, r, "bottle", -std::numbers::pi / 3.0, 0.10);
              (void)pourInto(w, r, "whiteC");
            }), 20.0);

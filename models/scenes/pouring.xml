@@ -5,7 +5,7 @@
   <compiler angle="radian" autolimits="true"/>
   <option timestep="0.005" integrator="Euler" solver="Newton" iterations="30" tolerance="1e-8"
           cone="elliptic" impratio="5"/>
-  <size nconmax="400" njmax="1600"/>
+  <size nconmax="400" njmax="1000"/>
   <!-- a dimmer, matt headlight: at MuJoCo's default the top view of the table washes out -->
   <visual><global offwidth="1280" offheight="960"/><quality shadowsize="4096"/>
     <headlight ambient="0.15 0.15 0.15" diffuse="0.12 0.12 0.12" specular="0.05 0.05 0.05"/></visual>
