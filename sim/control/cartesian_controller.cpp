@@ -192,8 +192,11 @@ void CartesianController::solveIkStep(double dt) {
     }
   }
   for (int i = 0; i < kArmJoints; ++i) {
-    const double lo = lower_[i] + config_.limit_margin;
-    const double hi = upper_[i] - config_.limit_margin;
+    // a reference that starts outside the working range (an arm put there, or pushed) is not
+    // snapped back in one step, which would be a torque spike: it may only move inwards, and
+    // the limit repulsion above brings it in at the joint speed limits
+    const double lo = std::min(lower_[i] + config_.limit_margin, q_ref_[i]);
+    const double hi = std::max(upper_[i] - config_.limit_margin, q_ref_[i]);
     const double next = std::clamp(q_ref_[i] + scale * dq[i], lo, hi);
     qd_ref_[i] = (next - q_ref_[i]) / dt;
     q_ref_[i] = next;
@@ -248,7 +251,7 @@ void CartesianController::updateStatus(const World& world, double dt) {
     stalled_for_ += dt;
   }
   if (residual_ > ik_tolerance && stalled_for_ > config_.unreachable_time) {
-    if (!detour_tried_) {
+    if (!detour_tried_ && detours_allowed_) {
       detour_tried_ = true;
       if (const auto q = searchConfiguration(target_)) {
         // the straight line is stuck, the target is not: go there in joint space
@@ -257,7 +260,8 @@ void CartesianController::updateStatus(const World& world, double dt) {
         detour_elapsed_ = 0.0;
         detour_duration_ = 0.2;
         // a smoothstep's peak speed is 1.5 times its mean: the slowest joint at detour_speed of
-        // its limit, and the TCP about as fast as a straight motion, so the arm can follow
+        // its limit, and at least as long as the straight line between the end points would
+        // take (the joint-space path itself can be longer), so the arm can follow
         for (int i = 0; i < kArmJoints; ++i) {
           const double joint_speed = config_.detour_speed * config_.max_joint_speed[i];
           detour_duration_ = std::max(detour_duration_, 1.5 * std::abs(detour_to_[i] - detour_from_[i]) / joint_speed);

@@ -77,6 +77,11 @@ class CartesianController {
   }
   /// Changes the null-space rest posture (e.g. one suited to side grasps).
   void setPosture(const JointVector& posture) { config_.posture = posture; }
+  /// Allows or forbids joint-space detours. A detour does not keep the hand's orientation or
+  /// check its path for collisions, so Robot forbids them while the gripper holds an object
+  /// (a held bottle would tilt and spill); a stalled straight line is then NotReachable.
+  void setDetoursAllowed(bool allowed) { detours_allowed_ = allowed; }
+  [[nodiscard]] bool detoursAllowed() const noexcept { return detours_allowed_; }
   /// Computes and writes the arm torques; call between World::stepBegin() and stepEnd().
   void update(World& world);
 
@@ -130,6 +135,7 @@ class CartesianController {
   double best_residual_ = 0.0;
   double residual_ = 0.0;
   // joint-space detour towards a configuration found by searchConfiguration
+  bool detours_allowed_ = true;
   bool detour_tried_ = false;  // once per target
   bool in_detour_ = false;
   JointVector detour_from_{};

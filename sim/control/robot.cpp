@@ -45,7 +45,9 @@ int Robot::grasp(World& world, double timeout) {
   }
   // the fingers stop on the object before the set point runs out; let the force build up
   wait(world, 0.1);
-  return gripper_.graspedBody(world);
+  const int held = gripper_.graspedBody(world);
+  arm_.setDetoursAllowed(held < 0);
+  return held;
 }
 
 void Robot::release(World& world, double width, double timeout) {
@@ -58,6 +60,7 @@ void Robot::release(World& world, double width, double timeout) {
   while (world.time() - start < timeout && !gripper_.settled(world)) {
     step(world);
   }
+  arm_.setDetoursAllowed(true);
 }
 
 void setArmConfiguration(World& world, const ArmLayout& layout, const JointVector& q,

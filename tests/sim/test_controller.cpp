@@ -8,6 +8,7 @@
 #include <random>
 
 #include "sim/control/robot.hpp"
+#include "sim/control/scripted.hpp"
 #include "tests/sim/sim_test_support.hpp"
 
 namespace octamp::sim {
@@ -96,6 +97,50 @@ TEST_F(Controller, ReportsPushingIntoTheTableAsBlocked) {
   // and it recovers: a free target is reached again afterwards
   const MotionResult back = robot.moveTo(world, tcp, 10.0);
   EXPECT_EQ(back.status, MotionStatus::Reached) << toString(back.status);
+}
+
+TEST_F(Controller, AnArmRestingOutsideTheWorkingRangeIsNotSnappedBackInOneStep) {
+  // A6 at 104 degrees: outside the IK's working range of 100 (and short of the self-contact
+  // at 105). Clamping the reference into the range in one 5 ms step asked for about 20 rad/s.
+  const Model model = Model::scene("stacking");
+  World world(model);
+  Robot robot(model);
+  JointVector q = robot.arm().config().posture;
+  q[5] = 104.0 * std::numbers::pi / 180.0;
+  setArmConfiguration(world, robot.arm().layout(), q);
+  robot.arm().holdCurrent(world);
+  const ArmLayout& arm = robot.arm().layout();
+  const double dt = model.raw()->opt.timestep;
+  double reference_peak = 0.0;  // the reference's A6 speed: what the impedance is asked to follow
+  double actual_peak = 0.0;
+  double previous = robot.arm().referenceJoints()[5];
+  robot.setObserver([&](const World& w) {
+    const double now = robot.arm().referenceJoints()[5];
+    reference_peak = std::max(reference_peak, std::abs(now - previous) / dt);
+    previous = now;
+    actual_peak = std::max(actual_peak, std::abs(w.raw()->qvel[arm.dof[5]]));
+  });
+  const Pose tcp = robot.arm().tcpPose(world);
+  (void)robot.moveTo(world, {tcp.position + Eigen::Vector3d(0.0, 0.0, 0.05), tcp.orientation}, 5.0);
+  const double limit = robot.arm().config().max_joint_speed[5];
+  EXPECT_LE(reference_peak, limit * (1.0 + 1e-9)) << "A6 reference peak " << reference_peak << " rad/s";
+  EXPECT_LT(actual_peak, limit) << "A6 peak " << actual_peak << " rad/s";
+}
+
+TEST_F(Controller, HoldingAnObjectForbidsJointSpaceDetours) {
+  // a detour does not keep the hand's orientation: with a box (or a bottle of water) in the
+  // hand, a stalled straight line must be reported, not turned into a joint-space swing
+  const Model model = Model::scene("stacking");
+  World world(model);
+  Robot robot(model);
+  setArmConfiguration(world, robot.arm().layout(), robot.arm().config().posture);
+  EXPECT_TRUE(robot.arm().detoursAllowed());
+  const ScriptResult picked = pickFromTop(world, robot, "whiteB");
+  ASSERT_TRUE(picked.ok) << picked.failure;
+  ASSERT_EQ(robot.gripper().graspedBody(world), model.bodyId("whiteB"));
+  EXPECT_FALSE(robot.arm().detoursAllowed());
+  robot.release(world);
+  EXPECT_TRUE(robot.arm().detoursAllowed());
 }
 
 TEST_F(Controller, KeepsJointsInsideTheirLimits) {
