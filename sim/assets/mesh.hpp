@@ -42,8 +42,9 @@ struct TriangleMesh {
 /// Writes a binary STL (MuJoCo 2.2 reads it). @throws MeshError.
 void writeBinaryStl(const TriangleMesh& mesh, const std::filesystem::path& path);
 
-/// Reads any format assimp supports, merging all its meshes into one, in the file's units and
-/// coordinates as written (node transforms applied; a COLLADA up_axis is not turned into Y-up).
+/// Reads any format assimp supports, merging all its meshes into one, in the axes as written
+/// (node transforms applied; a COLLADA up_axis is not turned into Y-up). Lengths are the file's
+/// numbers, except that a COLLADA file's declared <unit> is converted to metres, MuJoCo's unit.
 /// @throws MeshError with the file name and assimp's message.
 [[nodiscard]] TriangleMesh importMesh(const std::filesystem::path& path);
 

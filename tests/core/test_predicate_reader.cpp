@@ -79,10 +79,11 @@ TEST(PredicateReader, SideOfFollowsTheObjectFrame) {
   EXPECT_FALSE(predicates::is_lateral(Side::Bottom));
 }
 
-TEST(PredicateReader, EachLateralSideOfABoxRelatesAndFreesTheOthers) {
+TEST(PredicateReader, EachLateralSideOfABoxGivesTheSideRelation) {
   // blueb touches whiteb's +x, -x, +y and -y side in turn (the contact normal points from
   // whiteb to blueb): each gives (side whiteb blueb) and (side blueb whiteb), whiteb is no
-  // longer (side whiteb air), and top and bottom stay as they were
+  // longer (side whiteb air), and top and bottom stay as they were. The domains have one
+  // lateral relation, so the four sides give the same facts; side_of tells them apart.
   const std::vector<Eigen::Vector3d> directions{Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitX(),
                                                 Eigen::Vector3d::UnitY(), -Eigen::Vector3d::UnitY()};
   for (const Eigen::Vector3d& d : directions) {

@@ -154,9 +154,8 @@ TEST(MotionPrimitive, LinearReachOnFarGoalOvershootsNoMoreThanTheDemonstrationIt
   // must stay at what was demonstrated while the plain DMP multiplies it
   const auto demo = testing::make_shaped_demo({0.15, 0.0, 0.1}, {0.0, 0.05, 0.14}, 2.0, 500.0, 0.05, 0.3);
   const MotionPrimitive fitted = MotionPrimitive::fit(demo.times, demo.poses);
-  ShapedPrimitive plain = *fitted.shaped();
-  plain.reach_first = false;
-  const MotionPrimitive plain_dmp(plain);
+  ASSERT_NE(fitted.shaped(), nullptr);
+  const MotionPrimitive plain_dmp = without_reach(fitted);
   const Eigen::Vector3d shift(0.0, 0.0, 0.4);
   const Pose world_T_object = Pose::from(shift, Eigen::Quaterniond::Identity());
   const Pose start = demo.poses.front();

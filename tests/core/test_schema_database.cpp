@@ -354,14 +354,16 @@ void expect_complete(const SchemaDatabase& db, const WriterRecord& r, std::optio
 }
 
 TEST_F(SchemaDatabaseTest, WriterKilledMidStreamLosesAtMostTheWriteInProgress) {
-  constexpr int kTotal = 400;       // more than the writer gets through before the kill
   constexpr int kKillAfter = 20;    // reported commits before the kill
   const fs::path file = octamp::test::scratch_path("killed-writer.sqlite");
   fs::remove(file);
   fs::remove(fs::path(file.string() + "-journal"));
-  // built before the fork: the writer inserts exactly what the parent later expects to read
-  std::vector<WriterRecord> records;
-  for (int i = 0; i < kTotal; ++i) records.push_back(writer_record(i));
+  // writer_record(i) is a pure function of i: the writer inserts exactly what the parent later
+  // expects to read, and it never runs out, so it cannot finish before the kill however slowly
+  // the parent gets scheduled
+  const std::uint32_t seed = std::random_device{}();
+  SCOPED_TRACE("kill-point seed " + std::to_string(seed));
+  RecordProperty("kill_point_seed", std::to_string(seed));
 
   int pipe_fd[2];
   ASSERT_EQ(::pipe(pipe_fd), 0);
@@ -372,12 +374,15 @@ TEST_F(SchemaDatabaseTest, WriterKilledMidStreamLosesAtMostTheWriteInProgress) {
     int code = 0;
     try {
       SchemaDatabase db(file.string());  // default options: synchronous = FULL, as in use
-      for (int i = 0; i < kTotal; ++i) {
-        const std::int64_t id = db.insert(records[i].key, records[i].observed, records[i].schema, records[i].provenance);
+      for (int i = 0;; ++i) {
+        const WriterRecord r = writer_record(i);
+        const std::int64_t id = db.insert(r.key, r.observed, r.schema, r.provenance);
         const Committed c{i, id};  // 16 bytes < PIPE_BUF: written whole or not at all
         if (::write(pipe_fd[1], &c, sizeof c) != static_cast<ssize_t>(sizeof c)) ::_exit(4);
       }
-      code = 3;  // never killed: the parent reports this
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "writer: %s\n", e.what());
+      code = 2;
     } catch (...) {
       code = 2;
     }
@@ -386,7 +391,7 @@ TEST_F(SchemaDatabaseTest, WriterKilledMidStreamLosesAtMostTheWriteInProgress) {
   ::close(pipe_fd[1]);
   std::vector<Committed> reported;
   std::vector<std::chrono::steady_clock::time_point> arrivals;
-  std::mt19937 random(std::random_device{}());
+  std::mt19937 random(seed);
   bool killed = false;
   Committed c{};
   for (;;) {
@@ -410,7 +415,7 @@ TEST_F(SchemaDatabaseTest, WriterKilledMidStreamLosesAtMostTheWriteInProgress) {
   ASSERT_EQ(::waitpid(child, &status, 0), child);
   ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL)
       << "the writer should die by SIGKILL, exit status " << (WIFEXITED(status) ? WEXITSTATUS(status) : -1)
-      << " (2: error, 3: finished before the kill)";
+      << " (2: the insert threw, 4: the pipe broke)";
   ASSERT_GE(static_cast<int>(reported.size()), kKillAfter);
   const auto k = static_cast<std::int64_t>(reported.size());
   const bool hot_journal = fs::exists(file.string() + "-journal") && fs::file_size(file.string() + "-journal") > 0;
@@ -427,17 +432,17 @@ TEST_F(SchemaDatabaseTest, WriterKilledMidStreamLosesAtMostTheWriteInProgress) {
   std::printf("writer killed after %lld reported commits; %lld stored; hot journal left: %s\n",
               static_cast<long long>(k), static_cast<long long>(stored), hot_journal ? "yes" : "no");
   EXPECT_TRUE(stored == k || stored == k + 1) << stored << " stored, " << k << " reported";
-  for (std::int64_t i = 0; i < k; ++i) expect_complete(db, records[i], reported[i].id);
+  for (std::int64_t i = 0; i < k; ++i) expect_complete(db, writer_record(static_cast<int>(i)), reported[i].id);
   // the insert in progress at the kill either committed whole or left nothing
-  const auto& next = records[k];
+  const WriterRecord next = writer_record(static_cast<int>(k));
   if (stored == k + 1) {
     expect_complete(db, next, std::nullopt);
   } else {
     EXPECT_FALSE(db.find(next.key).has_value());
     EXPECT_FALSE(db.find_by_label(next.schema.label()).has_value());
   }
-  for (std::int64_t i = k + 1; i < kTotal; ++i) {
-    ASSERT_FALSE(db.find(records[i].key).has_value()) << i;
+  for (std::int64_t i = k + 1; i < k + 20; ++i) {
+    ASSERT_FALSE(db.find(writer_record(static_cast<int>(i)).key).has_value()) << i;
   }
   // no partial rows anywhere: every table holds exactly the complete schemata
   EXPECT_EQ(raw_count(file, "SELECT count(*) FROM schemata"), stored);

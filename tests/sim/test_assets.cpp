@@ -106,6 +106,19 @@ TEST_F(Assets, ImportsUserMeshesInOtherFormats) {
   std::filesystem::remove_all(dir);
 }
 
+TEST_F(Assets, ColladaUnitsBecomeMetres) {
+  // the same tetrahedron written in centimetres, declared so: its corners come in metres
+  const std::filesystem::path dir = scratchDir();
+  std::string text = kTetraDae;
+  const std::string metre = R"(<unit name="meter" meter="1"/>)";
+  text.replace(text.find(metre), metre.size(), R"(<unit name="centimeter" meter="0.01"/>)");
+  std::ofstream(dir / "tetra_cm.dae") << text;
+  const TriangleMesh mesh = importMesh(dir / "tetra_cm.dae");
+  EXPECT_LT((mesh.bounds().max() - Eigen::Vector3d(0.001, 0.002, 0.003)).norm(), 1e-9)
+      << "max corner " << mesh.bounds().max().transpose();
+  std::filesystem::remove_all(dir);
+}
+
 TEST_F(Assets, UserMeshConvertsToAnStlMujocoLoads) {
   const std::filesystem::path dir = scratchDir();
   std::ofstream(dir / "user.ply") << kTetraPly;

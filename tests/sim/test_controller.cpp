@@ -149,11 +149,17 @@ TEST_F(Controller, KeepsJointsInsideTheirLimits) {
   Robot robot(model);
   setArmConfiguration(world, robot.arm().layout(), robot.arm().config().posture);
   const ArmLayout& arm = robot.arm().layout();
+  const ControllerConfig& config = robot.arm().config();
   double margin = 1.0;
   robot.setObserver([&](const World& w) {
     for (int i = 0; i < kArmJoints; ++i) {
       const double q = w.raw()->qpos[arm.qpos[i]];
-      margin = std::min({margin, q - arm.lower[i], arm.upper[i] - q});
+      // the working range: mechanical limits narrowed by self_contact_range (A6 +-100 degrees);
+      // the arm tracks the reference within a few mrad, so allow 0.01 rad past the reference's
+      // own 0.03 rad margin
+      const double lo = std::max(arm.lower[i], -config.self_contact_range[i]) - 0.01;
+      const double hi = std::min(arm.upper[i], config.self_contact_range[i]) + 0.01;
+      margin = std::min({margin, q - lo, hi - q});
     }
   });
   // a target behind the robot drives joints towards their limits

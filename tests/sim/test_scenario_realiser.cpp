@@ -201,7 +201,7 @@ TEST(ScenarioRealiser, BottleHeldByItsSideRelatesToTheHandLaterally) {
 }
 
 TEST(ScenarioRealiser, NestedUpsideDownCupsAreRealisedAndRead) {
-  // not an enumerated initial state, but a state plans pass through (stack-cup)
+  // what stack-cup leaves (and, since the nested states were added, an enumerated state too)
   const sim::TaskScene scene(scenario::load_task_scenario("pouring", kData));
   sim::World world(scene.model());
   statespace::SymbolicState state{{"(in bottle water)", "(in hand air)", "(on bottle air)", "(on redc whitec)",
