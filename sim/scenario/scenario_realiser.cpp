@@ -33,7 +33,7 @@ struct Placement {
 RealisedState ScenarioRealiser::realise(World& world, const statespace::SymbolicState& state,
                                         std::uint64_t seed) const {
   std::mt19937_64 rng(seed);
-  return realise(world, state, [&rng](int /*axis*/, double limit) { return symmetric(rng, limit); });
+  return realise(world, state, [&rng](int /*object*/, int /*axis*/, double limit) { return symmetric(rng, limit); });
 }
 
 RealisedState ScenarioRealiser::realise(World& world, const statespace::SymbolicState& state,
@@ -45,7 +45,11 @@ RealisedState ScenarioRealiser::realise(World& world, const statespace::Symbolic
     }
   }
   const std::array<double, 3> fraction{jitter.x, jitter.y, jitter.yaw};
-  return realise(world, state, [fraction](int axis, double limit) { return fraction[static_cast<std::size_t>(axis)] * limit; });
+  const bool alternate = jitter.alternate;
+  return realise(world, state, [fraction, alternate](int object, int axis, double limit) {
+    const double sign = alternate && object % 2 == 1 ? -1.0 : 1.0;
+    return sign * fraction[static_cast<std::size_t>(axis)] * limit;
+  });
 }
 
 RealisedState ScenarioRealiser::realise(World& world, const statespace::SymbolicState& state,
@@ -112,7 +116,9 @@ RealisedState ScenarioRealiser::realise(World& world, const statespace::Symbolic
       throw scenario::ScenarioError(spec.file + ": error: the state's supports form a cycle");
   }
   const auto& rnd = spec.randomisation;
+  int index = 0;  // of the object in placement order, for perturbations that alternate
   for (const auto& name : order) {
+    const int object = index++;
     const Placement& pl = placement.at(name);
     const int body = scene.objectBody(name);
     const AlignedBox local = world.localBoundingBox(body);
@@ -122,8 +128,8 @@ RealisedState ScenarioRealiser::realise(World& world, const statespace::Symbolic
       xy = scene.partRegion(pl.support).region.center();
       // one statement per draw: the order of a call's arguments is unspecified in C++, and the
       // seeded draws must come in the same order with every compiler
-      const double dx = perturb(0, rnd.position_jitter);
-      const double dy = perturb(1, rnd.position_jitter);
+      const double dx = perturb(object, 0, rnd.position_jitter);
+      const double dy = perturb(object, 1, rnd.position_jitter);
       xy += Eigen::Vector2d(dx, dy);
       support_top = scene.partTop(pl.support);
     } else {
@@ -133,13 +139,20 @@ RealisedState ScenarioRealiser::realise(World& world, const statespace::Symbolic
       // rims stand in for discs, and with an offset the lower plate's edge meets the upper cup's
       // walls sideways, which reads as a lateral contact (1 of 200 pouring seeds did)
       if (!pl.covering && !spec.object(name).holds_objects) {
-        const double dx = perturb(0, rnd.position_jitter / 2);
-        const double dy = perturb(1, rnd.position_jitter / 2);
+        const double dx = perturb(object, 0, rnd.position_jitter / 2);
+        const double dy = perturb(object, 1, rnd.position_jitter / 2);
         xy += Eigen::Vector2d(dx, dy);
       }
       support_top = top_of.at(pl.support);
     }
-    const double yaw = perturb(2, rnd.yaw_jitter_deg * kPi / 180.0);
+    double yaw = perturb(object, 2, rnd.yaw_jitter_deg * kPi / 180.0);
+    if (!parts.count(pl.support) && !pl.covering && spec.object(name).holds_objects) {
+      // a nested cup takes the yaw of the cup below: the square plates that stand in for the
+      // round bottom and rim only meet flat when aligned (a corner reaches past the other cup's
+      // inner wall); the draw above still happens, so later draws do not shift
+      const Eigen::Matrix3d below = placed.at(pl.support).orientation.toRotationMatrix();
+      yaw = std::atan2(below(1, 0), below(0, 0));
+    }
     Eigen::Quaterniond q(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
     double z;
     if (!pl.inverted) {

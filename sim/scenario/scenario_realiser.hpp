@@ -25,11 +25,14 @@ struct RealisedState {
 
 /// One fixed perturbation instead of a seeded draw, as fractions of the scenario's jitter
 /// ranges in [-1, 1]: (1, 1, 1) puts every object at +position_jitter in x and y and
-/// +yaw_jitter_deg, the corner of the range that random draws rarely reach.
+/// +yaw_jitter_deg, a corner of the range. With `alternate`, every second object in placement
+/// order gets the opposite sign, so a box on a box is turned by twice the yaw range relative to
+/// the one below and shifted by the two offsets against each other.
 struct FixedJitter {
   double x = 0.0;
   double y = 0.0;
   double yaw = 0.0;
+  bool alternate = false;
 };
 
 /// Physical realisation of symbolic states in a TaskScene. Deterministic in the seed.
@@ -47,8 +50,9 @@ class ScenarioRealiser {
   RealisedState realise(World& world, const statespace::SymbolicState& state, const FixedJitter& jitter) const;
 
  private:
-  /// A perturbation within +-limit; `axis` 0, 1 for x, y and 2 for yaw.
-  using Perturbation = std::function<double(int axis, double limit)>;
+  /// A perturbation within +-limit of the `object`-th placed object; `axis` 0, 1 for x, y and 2
+  /// for yaw.
+  using Perturbation = std::function<double(int object, int axis, double limit)>;
   RealisedState realise(World& world, const statespace::SymbolicState& state, const Perturbation& perturb) const;
 
   const TaskScene* scene_;

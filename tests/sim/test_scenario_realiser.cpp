@@ -87,7 +87,8 @@ TEST(ScenarioRealiser, IsDeterministicAndJitterDoesNotChangeTheFacts) {
 
 TEST(ScenarioRealiser, JitterAtTheCornersOfItsRangeDoesNotChangeTheFacts) {
   // every object at +-1 cm in x and y and +-15 degrees of yaw at once (the scenarios' ranges),
-  // which seeded draws almost never reach: stacks of boxes, cups both ways up, the covered
+  // all the same way or alternating from object to object (a stacked box then sits 30 degrees
+  // turned and shifted against the one below): stacks of boxes, cups both ways up, the covered
   // bottle and nested cups still read as the intended state
   struct Case {
     const char* task;
@@ -111,8 +112,11 @@ TEST(ScenarioRealiser, JitterAtTheCornersOfItsRangeDoesNotChangeTheFacts) {
     for (const double x : {-1.0, 1.0}) {
       for (const double y : {-1.0, 1.0}) {
         for (const double yaw : {-1.0, 1.0}) {
-          const auto r = realiser.realise(world, state, sim::FixedJitter{x, y, yaw});
-          EXPECT_TRUE(r.matches()) << c.task << " jitter (" << x << ", " << y << ", " << yaw << "):" << diff(r);
+          for (const bool alternate : {false, true}) {
+            const auto r = realiser.realise(world, state, sim::FixedJitter{x, y, yaw, alternate});
+            EXPECT_TRUE(r.matches()) << c.task << " jitter (" << x << ", " << y << ", " << yaw << ")"
+                                     << (alternate ? " alternating" : "") << ":" << diff(r);
+          }
         }
       }
     }
