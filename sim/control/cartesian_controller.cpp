@@ -49,6 +49,13 @@ CartesianController::CartesianController(const Model& model, ControllerConfig co
     lower_[i] = std::max(layout_.lower[i], -config_.self_contact_range[i]);
     upper_[i] = std::min(layout_.upper[i], config_.self_contact_range[i]);
   }
+  const mjModel* m = model.raw();
+  on_robot_.assign(static_cast<std::size_t>(m->nbody), false);
+  for (int b = 1; b < m->nbody; ++b) {
+    for (int a = b; a > 0; a = m->body_parentid[a]) {
+      if (a == layout_.base_body) on_robot_[static_cast<std::size_t>(b)] = true;
+    }
+  }
 }
 
 Pose CartesianController::kinematics(const JointVector& q,
@@ -253,7 +260,7 @@ void CartesianController::updateStatus(const World& world, double dt) {
   if (residual_ > ik_tolerance && stalled_for_ > config_.unreachable_time) {
     if (!detour_tried_ && detours_allowed_) {
       detour_tried_ = true;
-      if (const auto q = searchConfiguration(target_)) {
+      if (const auto q = searchConfiguration(world, target_)) {
         // the straight line is stuck, the target is not: go there in joint space
         detour_from_ = q_ref_;
         detour_to_ = *q;
@@ -279,7 +286,7 @@ void CartesianController::updateStatus(const World& world, double dt) {
   status_ = MotionStatus::Moving;
 }
 
-std::optional<JointVector> CartesianController::searchConfiguration(const Pose& target) {
+std::optional<JointVector> CartesianController::searchConfiguration(const World& world, const Pose& target) {
   // starts: where the reference is, the rest posture, then random configurations from a fixed
   // seed, so the same call always finds the same configuration
   std::vector<JointVector> starts{q_ref_, config_.posture};
@@ -292,8 +299,7 @@ std::optional<JointVector> CartesianController::searchConfiguration(const Pose& 
     }
     starts.push_back(q);
   }
-  std::optional<JointVector> best;
-  double best_distance = 0.0;
+  std::vector<std::pair<double, JointVector>> found;  // (distance from the reference, q)
   constexpr double lambda2 = 0.05 * 0.05;
   for (JointVector q : starts) {
     for (int iteration = 0; iteration < 300; ++iteration) {
@@ -305,10 +311,7 @@ std::optional<JointVector> CartesianController::searchConfiguration(const Pose& 
       if (e.head<3>().norm() < 1e-4 && e.tail<3>().norm() < 1e-3) {
         double distance = 0.0;
         for (int i = 0; i < kArmJoints; ++i) distance += std::abs(q[i] - q_ref_[i]);
-        if (!best || distance < best_distance) {
-          best = q;
-          best_distance = distance;
-        }
+        found.emplace_back(distance, q);
         break;
       }
       const Eigen::Matrix<double, 6, 6> jjt = j * j.transpose() + lambda2 * Eigen::Matrix<double, 6, 6>::Identity();
@@ -320,7 +323,37 @@ std::optional<JointVector> CartesianController::searchConfiguration(const Pose& 
       }
     }
   }
-  return best;
+  // the nearest configuration whose joint-space path from the reference is free
+  std::stable_sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [distance, q] : found) {
+    if (pathIsFree(world, q_ref_, q)) return q;
+  }
+  return std::nullopt;
+}
+
+bool CartesianController::pathIsFree(const World& world, const JointVector& from, const JointVector& to) {
+  // the scene as it is now, in the scratch data, with the arm moved along the straight line in
+  // joint space; the robot may touch (a pre-grasp pose beside an object) but not press into
+  // anything, itself included
+  const mjModel* m = model_->raw();
+  mjData* d = scratch_.get();
+  std::copy(world.raw()->qpos, world.raw()->qpos + m->nq, d->qpos);
+  double span = 0.0;
+  for (int i = 0; i < kArmJoints; ++i) span = std::max(span, std::abs(to[i] - from[i]));
+  const int samples = std::max(2, static_cast<int>(std::ceil(span / config_.detour_check_step)));
+  for (int k = 1; k <= samples; ++k) {
+    const double s = static_cast<double>(k) / samples;
+    for (int i = 0; i < kArmJoints; ++i) d->qpos[layout_.qpos[i]] = from[i] + s * (to[i] - from[i]);
+    mj_kinematics(m, d);
+    mj_collision(m, d);
+    for (int c = 0; c < d->ncon; ++c) {
+      const mjContact& contact = d->contact[c];
+      const bool robot = on_robot_[static_cast<std::size_t>(m->geom_bodyid[contact.geom1])] ||
+                         on_robot_[static_cast<std::size_t>(m->geom_bodyid[contact.geom2])];
+      if (robot && contact.dist < -config_.detour_clearance) return false;
+    }
+  }
+  return true;
 }
 
 void CartesianController::advanceDetour(double dt) {

@@ -4,6 +4,7 @@
 // compensation that writes the arm's torque actuators.
 
 #include <optional>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -51,6 +52,8 @@ struct ControllerConfig {
   double stuck_time = 1.0;               // s at rest away from a reached reference: blocked too
   int ik_restarts = 48;                  // random starts of the configuration search
   double detour_speed = 0.5;             // peak joint speed of a detour, fraction of max_joint_speed
+  double detour_check_step = 0.05;       // rad of joint travel between collision checks of a detour
+  double detour_clearance = 0.002;       // m of penetration a detour's path may show (touching is fine)
 };
 
 /// Cartesian controller of the LWR IV. One per World; it owns a scratch mjData for IK, so the
@@ -58,8 +61,9 @@ struct ControllerConfig {
 /// The reference moves in a straight line; when that line stalls short of the target (a joint
 /// limit or the elbow on an unfavourable branch in the way), the controller searches for a joint
 /// configuration that reaches the target (multi-start damped least squares on the scratch
-/// data) and moves there in joint space. Only a target that no configuration inside the working
-/// range reaches is NotReachable.
+/// data) whose straight joint-space path from the reference presses the arm into nothing (the
+/// scene as it is, checked along the path), and moves there in joint space. Only a target that
+/// no such configuration inside the working range reaches is NotReachable.
 class CartesianController {
  public:
   CartesianController(const Model& model, ControllerConfig config = {});
@@ -106,12 +110,16 @@ class CartesianController {
   void updateStatus(const World& world, double dt);
   // a configuration within the working range whose TCP is at `target` (1e-4 m, 1e-3 rad),
   // the one nearest to the reference; nullopt when none of the starts converges
-  std::optional<JointVector> searchConfiguration(const Pose& target);
+  std::optional<JointVector> searchConfiguration(const World& world, const Pose& target);
+  // true when moving the arm from `from` to `to` in a straight joint-space line presses it
+  // into nothing (the scene as in `world`, sampled every detour_check_step of joint travel)
+  bool pathIsFree(const World& world, const JointVector& from, const JointVector& to);
   void advanceDetour(double dt);
 
   const Model* model_;
   ControllerConfig config_;
   ArmLayout layout_;
+  std::vector<bool> on_robot_;  // per body: part of the arm or gripper
   JointVector lower_{};  // working range: mechanical limits narrowed by self_contact_range
   JointVector upper_{};
   MjDataPtr scratch_;

@@ -56,6 +56,39 @@ TEST_F(Controller, ReachesRandomReachablePosesWithin5mmAnd2Degrees) {
   EXPECT_EQ(reached, tried);
 }
 
+TEST_F(Controller, DetoursBetweenFarApartPosturesDoNotDriveTheArmIntoAnything) {
+  // 100 chained targets up to 1.2 rad per joint from the rest posture: many need a joint-space
+  // detour, and a detour's straight joint path can sweep the hand through the robot's own base
+  // or the table. The path is checked before it is taken, so no motion ends Blocked (before the
+  // check 2 of these did, against the base); at most one may run out of its 20 s
+  const Model model = Model::scene("stacking");
+  World world(model);
+  Robot robot(model);
+  const JointVector home = robot.arm().config().posture;
+  setArmConfiguration(world, robot.arm().layout(), home);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const ArmLayout& arm = robot.arm().layout();
+  const ControllerConfig& config = robot.arm().config();
+  int tried = 0;
+  int reached = 0;
+  while (tried < 100) {
+    JointVector q = home;
+    for (int i = 0; i < kArmJoints; ++i) {
+      const double lo = std::max(arm.lower[i], -config.self_contact_range[i]) + 0.05;
+      const double hi = std::min(arm.upper[i], config.self_contact_range[i]) - 0.05;
+      q[i] = std::clamp(q[i] + 1.2 * unit(rng), lo, hi);
+    }
+    const Pose target = robot.arm().forwardKinematics(q);
+    if (target.position.z() < 0.85 || target.position.x() < 0.3) continue;
+    ++tried;
+    const MotionResult r = robot.moveTo(world, target, 20.0);
+    EXPECT_NE(r.status, MotionStatus::Blocked) << "pose " << tried;
+    reached += r.status == MotionStatus::Reached ? 1 : 0;
+  }
+  EXPECT_GE(reached, 99);
+}
+
 TEST_F(Controller, ReachesATargetGivenInAnObjectsFrame) {
   const Model model = Model::scene("stacking");
   World world(model);
