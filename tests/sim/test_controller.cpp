@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <vector>
 
 #include "sim/control/robot.hpp"
 #include "sim/control/scripted.hpp"
@@ -16,75 +17,74 @@ namespace {
 
 using Controller = testing::MujocoWarningsFail;
 
-TEST_F(Controller, ReachesRandomReachablePosesWithin5mmAnd2Degrees) {
+/// `count` TCP poses of random configurations up to `spread` rad per joint from the rest
+/// posture, inside the working range by more than the controller's own margin and above the
+/// boxes: reachable by construction, and the hand meets nothing at them.
+std::vector<Pose> randomTargets(CartesianController& arm, double spread, int count) {
+  const ArmLayout& layout = arm.layout();
+  const ControllerConfig& config = arm.config();
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<Pose> targets;
+  while (static_cast<int>(targets.size()) < count) {
+    JointVector q = config.posture;
+    for (int i = 0; i < kArmJoints; ++i) {
+      const double lo = std::max(layout.lower[i], -config.self_contact_range[i]) + 0.05;
+      const double hi = std::min(layout.upper[i], config.self_contact_range[i]) - 0.05;
+      q[i] = std::clamp(q[i] + spread * unit(rng), lo, hi);
+    }
+    const Pose target = arm.forwardKinematics(q);
+    if (target.position.z() >= 0.85 && target.position.x() >= 0.3) targets.push_back(target);
+  }
+  return targets;
+}
+
+/// How one motion of a chain ended: its status and how far the TCP is from the target.
+struct ChainedMotion {
+  MotionStatus status = MotionStatus::Moving;
+  double position_error = 0.0;
+  double angle_error = 0.0;
+};
+
+/// Moves through 100 randomTargets(spread) one after the other, each from where the last
+/// ended, so far-apart postures follow each other.
+std::vector<ChainedMotion> runChain(double spread) {
   const Model model = Model::scene("stacking");
   World world(model);
   Robot robot(model);
-  const JointVector home = robot.arm().config().posture;
-  setArmConfiguration(world, robot.arm().layout(), home);
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  int tried = 0;
-  int reached = 0;
-  while (tried < 100) {
-    // reachable by construction: the pose of a random configuration up to 1 rad per joint from
-    // the working posture, kept above the boxes so the hand meets nothing on the way. Each
-    // target starts from where the last one ended, so far-apart postures follow each other:
-    // without the controller's joint-space detour 47 of these 100 ended short of their target
-    // (the straight line stalls at a joint limit or on the wrong elbow branch); with it none do.
-    JointVector q = home;
-    const ArmLayout& arm = robot.arm().layout();
-    const ControllerConfig& config = robot.arm().config();
-    for (int i = 0; i < kArmJoints; ++i) {
-      // inside the working range by more than the controller's own safety margin
-      const double lo = std::max(arm.lower[i], -config.self_contact_range[i]) + 0.05;
-      const double hi = std::min(arm.upper[i], config.self_contact_range[i]) - 0.05;
-      q[i] = std::clamp(q[i] + 1.0 * unit(rng), lo, hi);
-    }
-    const Pose target = robot.arm().forwardKinematics(q);
-    if (target.position.z() < 0.85 || target.position.x() < 0.3) continue;
-    ++tried;
+  setArmConfiguration(world, robot.arm().layout(), robot.arm().config().posture);
+  std::vector<ChainedMotion> out;
+  for (const Pose& target : randomTargets(robot.arm(), spread, 100)) {
     const MotionResult r = robot.moveTo(world, target, 20.0);
     const Pose actual = robot.arm().tcpPose(world);
-    const double position_error = (actual.position - target.position).norm();
-    const double angle_error = actual.orientation.angularDistance(target.orientation);
-    EXPECT_EQ(r.status, MotionStatus::Reached) << "pose " << tried << ": " << toString(r.status);
-    EXPECT_LT(position_error, 0.005) << "pose " << tried;
-    EXPECT_LT(angle_error, 2.0 * std::numbers::pi / 180.0) << "pose " << tried;
-    reached += r.status == MotionStatus::Reached ? 1 : 0;
+    out.push_back({r.status, (actual.position - target.position).norm(),
+                   actual.orientation.angularDistance(target.orientation)});
   }
-  EXPECT_EQ(reached, tried);
+  return out;
+}
+
+TEST_F(Controller, ReachesRandomReachablePosesWithin5mmAnd2Degrees) {
+  // up to 1 rad per joint: without the controller's joint-space detour 47 of these 100 ended
+  // short of their target (the straight line stalls at a joint limit or on the wrong elbow
+  // branch); with it none do
+  const std::vector<ChainedMotion> chain = runChain(1.0);
+  for (std::size_t n = 0; n < chain.size(); ++n) {
+    EXPECT_EQ(chain[n].status, MotionStatus::Reached) << "pose " << n + 1 << ": " << toString(chain[n].status);
+    EXPECT_LT(chain[n].position_error, 0.005) << "pose " << n + 1;
+    EXPECT_LT(chain[n].angle_error, 2.0 * std::numbers::pi / 180.0) << "pose " << n + 1;
+  }
 }
 
 TEST_F(Controller, DetoursBetweenFarApartPosturesDoNotDriveTheArmIntoAnything) {
-  // 100 chained targets up to 1.2 rad per joint from the rest posture: many need a joint-space
-  // detour, and a detour's straight joint path can sweep the hand through the robot's own base
-  // or the table. The path is checked before it is taken, so no motion ends Blocked (before the
-  // check 2 of these did, against the base); at most one may run out of its 20 s
-  const Model model = Model::scene("stacking");
-  World world(model);
-  Robot robot(model);
-  const JointVector home = robot.arm().config().posture;
-  setArmConfiguration(world, robot.arm().layout(), home);
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  const ArmLayout& arm = robot.arm().layout();
-  const ControllerConfig& config = robot.arm().config();
-  int tried = 0;
+  // up to 1.2 rad per joint: many need a joint-space detour, and a detour's straight joint path
+  // can sweep the hand through the robot's own base or the table. The path is checked before
+  // it is taken, so no motion ends Blocked (before the check 2 of these did, against the
+  // base); at most one may run out of its 20 s
+  const std::vector<ChainedMotion> chain = runChain(1.2);
   int reached = 0;
-  while (tried < 100) {
-    JointVector q = home;
-    for (int i = 0; i < kArmJoints; ++i) {
-      const double lo = std::max(arm.lower[i], -config.self_contact_range[i]) + 0.05;
-      const double hi = std::min(arm.upper[i], config.self_contact_range[i]) - 0.05;
-      q[i] = std::clamp(q[i] + 1.2 * unit(rng), lo, hi);
-    }
-    const Pose target = robot.arm().forwardKinematics(q);
-    if (target.position.z() < 0.85 || target.position.x() < 0.3) continue;
-    ++tried;
-    const MotionResult r = robot.moveTo(world, target, 20.0);
-    EXPECT_NE(r.status, MotionStatus::Blocked) << "pose " << tried;
-    reached += r.status == MotionStatus::Reached ? 1 : 0;
+  for (std::size_t n = 0; n < chain.size(); ++n) {
+    EXPECT_NE(chain[n].status, MotionStatus::Blocked) << "pose " << n + 1;
+    reached += chain[n].status == MotionStatus::Reached ? 1 : 0;
   }
   EXPECT_GE(reached, 99);
 }
