@@ -5,6 +5,8 @@
 
 #include <mujoco/mujoco.h>
 
+#include "sim/control/robot.hpp"
+
 #include <string>
 #include <vector>
 
@@ -32,6 +34,20 @@ class MujocoWarningsFail : public ::testing::Test {
 
  private:
   void (*previous_)(const char*) = nullptr;
+};
+
+/// A scene with the robot at its rest posture, as every run starts: the model, a world on it and
+/// the robot. Tests unpack it with `auto& [model, world, robot] = cell;`.
+struct RestingCell {
+  explicit RestingCell(const std::string& scene) : model(Model::scene(scene)), world(model), robot(model) {
+    setArmConfiguration(world, robot.arm().layout(), robot.arm().config().posture);
+  }
+  RestingCell(const RestingCell&) = delete;  // world and robot point at the model
+  RestingCell& operator=(const RestingCell&) = delete;
+
+  Model model;
+  World world;
+  Robot robot;
 };
 
 }  // namespace octamp::sim::testing

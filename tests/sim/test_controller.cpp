@@ -49,10 +49,8 @@ struct ChainedMotion {
 /// Moves through 100 randomTargets(spread) one after the other, each from where the last
 /// ended, so far-apart postures follow each other.
 std::vector<ChainedMotion> runChain(double spread) {
-  const Model model = Model::scene("stacking");
-  World world(model);
-  Robot robot(model);
-  setArmConfiguration(world, robot.arm().layout(), robot.arm().config().posture);
+  testing::RestingCell cell("stacking");
+  auto& [model, world, robot] = cell;
   std::vector<ChainedMotion> out;
   for (const Pose& target : randomTargets(robot.arm(), spread, 100)) {
     const MotionResult r = robot.moveTo(world, target, 20.0);
@@ -90,10 +88,8 @@ TEST_F(Controller, DetoursBetweenFarApartPosturesDoNotDriveTheArmIntoAnything) {
 }
 
 TEST_F(Controller, ReachesATargetGivenInAnObjectsFrame) {
-  const Model model = Model::scene("stacking");
-  World world(model);
-  Robot robot(model);
-  setArmConfiguration(world, robot.arm().layout(), robot.arm().config().posture);
+  testing::RestingCell cell("stacking");
+  auto& [model, world, robot] = cell;
   // 12 cm above blueB's centre, pointing down along the box's -z, pinch along its x
   const Pose box = world.bodyPose("blueB");
   const Pose box_T_tcp{Eigen::Vector3d(0.0, 0.0, 0.12),
@@ -108,20 +104,16 @@ TEST_F(Controller, ReachesATargetGivenInAnObjectsFrame) {
 }
 
 TEST_F(Controller, ReportsAFarTargetAsNotReachable) {
-  const Model model = Model::scene("stacking");
-  World world(model);
-  Robot robot(model);
-  setArmConfiguration(world, robot.arm().layout(), robot.arm().config().posture);
+  testing::RestingCell cell("stacking");
+  auto& [model, world, robot] = cell;
   const Pose far{Eigen::Vector3d(1.6, 0.0, 1.0), robot.arm().tcpPose(world).orientation};
   const MotionResult r = robot.moveTo(world, far, 15.0);
   EXPECT_EQ(r.status, MotionStatus::NotReachable) << toString(r.status);
 }
 
 TEST_F(Controller, ReportsPushingIntoTheTableAsBlocked) {
-  const Model model = Model::scene("stacking");
-  World world(model);
-  Robot robot(model);
-  setArmConfiguration(world, robot.arm().layout(), robot.arm().config().posture);
+  testing::RestingCell cell("stacking");
+  auto& [model, world, robot] = cell;
   // between the boxes, 5 cm under the table top
   const Pose tcp = robot.arm().tcpPose(world);
   const Pose into{Eigen::Vector3d(0.55, 0.09, 0.65), tcp.orientation};
@@ -163,10 +155,8 @@ TEST_F(Controller, AnArmRestingOutsideTheWorkingRangeIsNotSnappedBackInOneStep) 
 TEST_F(Controller, HoldingAnObjectForbidsJointSpaceDetours) {
   // a detour does not keep the hand's orientation: with a box (or a bottle of water) in the
   // hand, a stalled straight line must be reported, not turned into a joint-space swing
-  const Model model = Model::scene("stacking");
-  World world(model);
-  Robot robot(model);
-  setArmConfiguration(world, robot.arm().layout(), robot.arm().config().posture);
+  testing::RestingCell cell("stacking");
+  auto& [model, world, robot] = cell;
   EXPECT_TRUE(robot.arm().detoursAllowed());
   const ScriptResult picked = pickFromTop(world, robot, "whiteB");
   ASSERT_TRUE(picked.ok) << picked.failure;
@@ -177,10 +167,8 @@ TEST_F(Controller, HoldingAnObjectForbidsJointSpaceDetours) {
 }
 
 TEST_F(Controller, KeepsJointsInsideTheirLimits) {
-  const Model model = Model::scene("stacking");
-  World world(model);
-  Robot robot(model);
-  setArmConfiguration(world, robot.arm().layout(), robot.arm().config().posture);
+  testing::RestingCell cell("stacking");
+  auto& [model, world, robot] = cell;
   const ArmLayout& arm = robot.arm().layout();
   const ControllerConfig& config = robot.arm().config();
   double margin = 1.0;
@@ -205,10 +193,8 @@ TEST_F(Controller, MotionsStayWithinTheirSpeedLimitsAndStartAndStopSmoothly) {
   // (the reference is limited; the arm tracks it through the impedance, so allow 25 % of lag
   // and catch-up: measured 283 mm/s against the 250 mm/s limit), and the speed ramps up and down
   // instead of jumping (measured at most 6 mm/s change from one 5 ms step to the next)
-  const Model model = Model::scene("stacking");
-  World world(model);
-  Robot robot(model);
-  setArmConfiguration(world, robot.arm().layout(), robot.arm().config().posture);
+  testing::RestingCell cell("stacking");
+  auto& [model, world, robot] = cell;
   const ControllerConfig& config = robot.arm().config();
   const ArmLayout& arm = robot.arm().layout();
   const double dt = model.raw()->opt.timestep;

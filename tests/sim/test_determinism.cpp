@@ -49,10 +49,8 @@ TEST_F(Determinism, SameCommandsGiveBitIdenticalTrajectories) {
 }
 
 TEST_F(Determinism, RestoredStateReplaysBitIdentically) {
-  const Model model = Model::scene("pouring");
-  World world(model);
-  Robot robot(model);
-  setArmConfiguration(world, robot.arm().layout(), robot.arm().config().posture);
+  testing::RestingCell cell("pouring");
+  auto& [model, world, robot] = cell;
   robot.arm().setTarget({Eigen::Vector3d(0.5, -0.1, 0.95), robot.arm().tcpPose(world).orientation});
   robot.wait(world, 0.5);
   const WorldState saved = world.saveState();

@@ -9,10 +9,8 @@ namespace {
 using GripperTest = testing::MujocoWarningsFail;
 
 TEST_F(GripperTest, OpensWideEnoughForTheBottleAndClosesEmpty) {
-  const Model model = Model::scene("stacking");
-  World world(model);
-  Robot robot(model);
-  setArmConfiguration(world, robot.arm().layout(), robot.arm().config().posture);
+  testing::RestingCell cell("stacking");
+  auto& [model, world, robot] = cell;
   robot.release(world);
   EXPECT_GT(robot.gripper().width(world), 0.10);
   EXPECT_EQ(robot.grasp(world), -1);
@@ -20,10 +18,8 @@ TEST_F(GripperTest, OpensWideEnoughForTheBottleAndClosesEmpty) {
 }
 
 TEST_F(GripperTest, DetectsAGraspedBoxAndHoldsItByFriction) {
-  const Model model = Model::scene("stacking");
-  World world(model);
-  Robot robot(model);
-  setArmConfiguration(world, robot.arm().layout(), robot.arm().config().posture);
+  testing::RestingCell cell("stacking");
+  auto& [model, world, robot] = cell;
   const ScriptResult r = pickFromTop(world, robot, "blueB");
   ASSERT_TRUE(r.ok) << r.failure;
   EXPECT_EQ(robot.gripper().graspedBody(world), model.bodyId("blueB"));

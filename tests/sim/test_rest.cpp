@@ -10,10 +10,8 @@ namespace {
 using Rest = testing::MujocoWarningsFail;
 
 void expectRestsFor10Seconds(const char* scene) {
-  const Model model = Model::scene(scene);
-  World world(model);
-  Robot robot(model);
-  setArmConfiguration(world, robot.arm().layout(), robot.arm().config().posture);
+  testing::RestingCell cell(scene);
+  auto& [model, world, robot] = cell;
   std::vector<int> bodies;
   for (const std::string& name : world.objectNames()) bodies.push_back(model.bodyId(name));
   const Water water(model);

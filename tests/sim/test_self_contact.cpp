@@ -38,10 +38,8 @@ std::vector<std::string> selfContacts(const World& world) {
 
 TEST_F(SelfContact, TheRestPostureTouchesNothingOfItsOwn) {
   for (const std::string scene : {"stacking", "pouring"}) {
-    const Model model = Model::scene(scene);
-    World world(model);
-    Robot robot(model);
-    setArmConfiguration(world, robot.arm().layout(), robot.arm().config().posture);
+    testing::RestingCell cell(scene);
+    auto& [model, world, robot] = cell;
     EXPECT_TRUE(selfContacts(world).empty()) << scene << ": " << ::testing::PrintToString(selfContacts(world));
   }
 }

@@ -13,10 +13,8 @@ namespace {
 using WaterTest = testing::MujocoWarningsFail;
 
 TEST_F(WaterTest, UprightBottleKeepsItsWaterFor10Seconds) {
-  const Model model = Model::scene("pouring");
-  World world(model);
-  Robot robot(model);
-  setArmConfiguration(world, robot.arm().layout(), robot.arm().config().posture);
+  testing::RestingCell cell("pouring");
+  auto& [model, world, robot] = cell;
   const Water water(model);
   ASSERT_GE(water.count(), 20);
   EXPECT_EQ(water.countInside(world, "bottle"), water.count());
@@ -37,10 +35,8 @@ TEST_F(WaterTest, FillPutsEveryBeadIntoTheContainer) {
 }
 
 TEST_F(WaterTest, TiltedBottlePoursMostOfItIntoAnUprightCup) {
-  const Model model = Model::scene("pouring");
-  World world(model);
-  Robot robot(model);
-  setArmConfiguration(world, robot.arm().layout(), robot.arm().config().posture);
+  testing::RestingCell cell("pouring");
+  auto& [model, world, robot] = cell;
   const Water water(model);
   // the red cup off the bottle, the white cup upright on the middle part
   world.setBodyPose("redC", {Eigen::Vector3d(0.46, -0.18, 0.7001), Eigen::Quaterniond::Identity()});
