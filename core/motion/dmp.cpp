@@ -7,6 +7,7 @@
 #include <Eigen/Cholesky>
 
 #include "core/motion/lds.hpp"
+#include "core/motion/local_quadratic_fit.hpp"
 
 namespace octamp::motion {
 
@@ -89,32 +90,14 @@ Kinematics estimate_kinematics(std::span<const double> times, std::span<const Ei
   k.acceleration = differentiate(times, k.velocity);
   const double sigma = options.smoothing_sigma;
   if (!(sigma > 0.0)) return k;
-  // a hair wider than 3σ so that samples exactly at ±3σ fall in on both sides alike; an
-  // asymmetric window would bias the acceleration of odd-order terms
-  const double reach = 3.0 * sigma * (1.0 + 1e-9);
-  std::size_t lo = 0;
-  std::size_t hi = 0;
+  LocalQuadraticFit fit(times, sigma);
   for (std::size_t i = 0; i < n; ++i) {
-    // sliding window [lo, hi) of samples within ±3σ of t_i
-    while (times[lo] < times[i] - reach) ++lo;
-    while (hi < n && times[hi] <= times[i] + reach) ++hi;
-    if (hi - lo < 3) continue;
-    Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
-    Eigen::Matrix3d rhs = Eigen::Matrix3d::Zero();  // column m = Σ w τ^m y
-    for (std::size_t j = lo; j < hi; ++j) {
-      const double tau = times[j] - times[i];
-      const double w = std::exp(-0.5 * tau * tau / (sigma * sigma));
-      const Eigen::Vector3d basis(1.0, tau, tau * tau);
-      normal += w * basis * basis.transpose();
-      rhs += w * values[j] * basis.transpose();
-    }
-    const Eigen::LDLT<Eigen::Matrix3d> ldlt(normal);
-    if (ldlt.info() != Eigen::Success || ldlt.rcond() < 1e-12) continue;
+    const auto coeffs = fit.at(i, [&](std::size_t j) -> const Eigen::Vector3d& { return values[j]; });
+    if (!coeffs) continue;
     // y(t_i + τ) ≈ a + b τ + c τ²: value a, velocity b, acceleration 2c
-    const Eigen::Matrix3d coeffs = ldlt.solve(rhs.transpose());  // rows a, b, c
-    k.value[i] = coeffs.row(0).transpose();
-    k.velocity[i] = coeffs.row(1).transpose();
-    k.acceleration[i] = 2.0 * coeffs.row(2).transpose();
+    k.value[i] = coeffs->row(0).transpose();
+    k.velocity[i] = coeffs->row(1).transpose();
+    k.acceleration[i] = 2.0 * coeffs->row(2).transpose();
   }
   return k;
 }

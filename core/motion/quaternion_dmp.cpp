@@ -8,6 +8,7 @@
 
 #include "core/geometry/pose.hpp"
 #include "core/motion/lds.hpp"
+#include "core/motion/local_quadratic_fit.hpp"
 
 namespace octamp::motion {
 
@@ -45,33 +46,17 @@ RotationKinematics estimate_rotation_kinematics(std::span<const double> times,
   k.acceleration = differentiate(times, k.velocity);
   const double sigma = options.smoothing_sigma;
   if (!(sigma > 0.0)) return k;
-  // a hair wider than 3σ so that samples exactly at ±3σ fall in on both sides alike; an
-  // asymmetric window would bias the acceleration of odd-order terms
-  const double reach = 3.0 * sigma * (1.0 + 1e-9);
-  std::size_t lo = 0;
-  std::size_t hi = 0;
   std::vector<Eigen::Quaterniond> smoothed = k.value;
+  LocalQuadraticFit fit(times, sigma);
   for (std::size_t i = 0; i < n; ++i) {
-    while (times[lo] < times[i] - reach) ++lo;
-    while (hi < n && times[hi] <= times[i] + reach) ++hi;
-    if (hi - lo < 3) continue;
     const Eigen::Quaterniond centre_inverse = k.value[i].conjugate();
-    Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
-    Eigen::Matrix3d rhs = Eigen::Matrix3d::Zero();
-    for (std::size_t j = lo; j < hi; ++j) {
-      const double tau = times[j] - times[i];
-      const double w = std::exp(-0.5 * tau * tau / (sigma * sigma));
-      const Eigen::Vector3d basis(1.0, tau, tau * tau);
-      normal += w * basis * basis.transpose();
-      rhs += w * rotation_vector(k.value[j] * centre_inverse) * basis.transpose();
-    }
-    const Eigen::LDLT<Eigen::Matrix3d> ldlt(normal);
-    if (ldlt.info() != Eigen::Success || ldlt.rcond() < 1e-12) continue;
+    const auto coeffs =
+        fit.at(i, [&](std::size_t j) { return rotation_vector(k.value[j] * centre_inverse); });
+    if (!coeffs) continue;
     // r(τ) ≈ a + b τ + c τ² in the chart at q_i: at r = 0 the chart's derivatives are ω and α
-    const Eigen::Matrix3d coeffs = ldlt.solve(rhs.transpose());
-    smoothed[i] = (quaternion_from_rotation_vector(coeffs.row(0).transpose()) * k.value[i]).normalized();
-    k.velocity[i] = coeffs.row(1).transpose();
-    k.acceleration[i] = 2.0 * coeffs.row(2).transpose();
+    smoothed[i] = (quaternion_from_rotation_vector(coeffs->row(0).transpose()) * k.value[i]).normalized();
+    k.velocity[i] = coeffs->row(1).transpose();
+    k.acceleration[i] = 2.0 * coeffs->row(2).transpose();
   }
   k.value = std::move(smoothed);
   return k;
