@@ -14,6 +14,8 @@ enum ExitCode : int {
   kUsageError = 2,
   kSceneMismatch = 3,  ///< the settled scene is not the intended symbolic state
   kSimulationFailure = 4,  ///< the physics diverged
+  kExecutionFailed = 5,    ///< a plan was found but its execution did not reach the goal
+  kMissingDemonstration = 6,  ///< an unknown action context with the teacher switched off
   kNoPlan = 12,        ///< the problem is proved unsolvable
   kLimitReached = 23,  ///< a node or time limit ended the search
   kBadInput = 31,      ///< malformed or inconsistent input file
@@ -30,6 +32,8 @@ void add_planning_commands(CLI::App& app, int& exit_code);
 void add_scene_commands(CLI::App& app, int& exit_code);
 /// Adds render (headless snapshots; libOSMesa is loaded only when it runs).
 void add_render_commands(CLI::App& app, int& exit_code);
+/// Adds solve (the execution loop through action contexts).
+void add_solve_command(CLI::App& app, int& exit_code);
 #endif
 
 }  // namespace octamp::app

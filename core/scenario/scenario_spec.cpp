@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <map>
 #include <set>
 
 #include "core/pddl/parser.hpp"
@@ -120,7 +121,7 @@ ScenarioSpec load_scenario(const std::filesystem::path& path, const std::filesys
   }
   check_keys(f, root,
              {"task", "scene", "domain", "goal", "table_parts", "objects", "water", "relations", "randomisation",
-              "tolerances"},
+              "tolerances", "context"},
              "the scenario");
   auto resolve = [&](const YAML::Node& n, const std::string& what) {
     std::filesystem::path p = scalar<std::string>(f, n, what);
@@ -182,9 +183,44 @@ ScenarioSpec load_scenario(const std::filesystem::path& path, const std::filesys
       fail(f, t, "'max_contact_gap' and 'containment_margin' must be >= 0 and 'min_water_particles' >= 1");
   }
 
+  std::map<std::string, int> target_lines;  // operator -> line, to point at a bad entry later
+  if (const YAML::Node c = root["context"]) {
+    check_keys(f, c, {"abstract_types", "schema_targets"}, "'context'");
+    if (const YAML::Node t = c["abstract_types"]) {
+      if (!t.IsSequence()) fail(f, t, "'abstract_types' must be a list of PDDL type names");
+      for (const auto& n : t) spec.keying.abstract_types.push_back(lower(scalar<std::string>(f, n, "a type name")));
+    }
+    if (const YAML::Node t = c["schema_targets"]) {
+      if (!t.IsMap()) fail(f, t, "'schema_targets' must map operator names to 1-based argument numbers");
+      for (const auto& kv : t) {
+        const std::string op = lower(scalar<std::string>(f, kv.first, "an operator name"));
+        const int arg = scalar<int>(f, kv.second, "the target argument of '" + op + "'");
+        if (arg < 1) fail(f, kv.second, "the target argument of '" + op + "' must be >= 1");
+        spec.keying.schema_targets.emplace_back(op, arg);
+        target_lines[op] = kv.first.Mark().line + 1;
+      }
+    }
+  }
+
   // The goal must parse against the domain with exactly these objects.
   try {
     const auto d = pddl::load_domain(spec.domain.string());
+    for (const auto& [op, arg] : spec.keying.schema_targets) {
+      const pddl::ActionSchema* found = nullptr;
+      for (const auto& a : d.actions)
+        if (a.name == op) found = &a;
+      const std::string at = f + ":" + std::to_string(target_lines[op]) + ": error: ";
+      if (!found) throw ScenarioError(at + "'schema_targets' names '" + op + "', which the domain '" +
+                                      spec.domain.string() + "' does not define");
+      if (arg > static_cast<int>(found->params.size()))
+        throw ScenarioError(at + "'" + op + "' has " + std::to_string(found->params.size()) +
+                            " parameters, so argument " + std::to_string(arg) + " cannot be its target");
+    }
+    for (const auto& t : spec.keying.abstract_types) {
+      bool declared = false;
+      for (const auto& o : spec.objects) declared = declared || o.type == t;
+      if (!declared) throw ScenarioError(f + ": error: 'abstract_types' lists '" + t + "', the type of no object");
+    }
     if (d.name != spec.task)
       throw ScenarioError(f + ": error: task '" + spec.task + "' but the domain '" + spec.domain.string() +
                           "' is '" + d.name + "'");
@@ -193,6 +229,12 @@ ScenarioSpec load_scenario(const std::filesystem::path& path, const std::filesys
     throw ScenarioError(f + ": error: the goal or objects do not fit the domain: " + e.what());
   }
   return spec;
+}
+
+int ContextKeying::target_argument(const std::string& action) const {
+  for (const auto& [op, arg] : schema_targets)
+    if (op == action) return arg - 1;
+  return 0;
 }
 
 ScenarioSpec load_task_scenario(const std::string& task, const std::filesystem::path& data_dir) {

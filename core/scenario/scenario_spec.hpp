@@ -34,6 +34,21 @@ struct Randomisation {
   double drop_height = 0.002;     ///< m: objects are placed this far above their support
 };
 
+/// How plan steps become action-context keys and which object a schema's motions follow.
+struct ContextKeying {
+  /// Object types whose members are keyed by their type name (stacking: "box", so box colours
+  /// are ignored, paper Sec. IV). Table parts and other objects keep their names.
+  std::vector<std::string> abstract_types;
+  /// Per operator, the 1-based argument naming the target object: the object whose frame the
+  /// demonstrated motion is learned in and around which the surveillance sphere is kept
+  /// (a pick follows the object picked, a place the support it goes onto). Operators not
+  /// listed take their first argument.
+  std::vector<std::pair<std::string, int>> schema_targets;
+
+  /// The target argument index (0-based) of `action`.
+  [[nodiscard]] int target_argument(const std::string& action) const;
+};
+
 /// A whole scenario, paths resolved to absolute ones.
 struct ScenarioSpec {
   std::string file;  ///< the scenario file itself, for messages
@@ -47,6 +62,7 @@ struct ScenarioSpec {
   predicates::Vocabulary vocabulary;
   predicates::Tolerances tolerances;
   Randomisation randomisation;
+  ContextKeying keying;
 
   /// The object of a PDDL name. @throws ScenarioError naming the file when unknown.
   [[nodiscard]] const ScenarioObject& object(const std::string& name) const;

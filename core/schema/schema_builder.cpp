@@ -36,6 +36,12 @@ Schema ground_schema(const Schema& abstract, const std::vector<demonstration::Se
       leaf.post_conditions.insert(leaf.post_conditions.end(), abstract.root.post_conditions.begin(),
                                   abstract.root.post_conditions.end());
     leaf.primitive = motion::MotionPrimitive::fit(seg.times, seg.poses, options.fit);
+    if (const motion::ShapedPrimitive* shaped = leaf.primitive->shaped();
+        shaped && !seg.inside_area && options.plain_dmp_outside_area) {
+      motion::ShapedPrimitive plain = *shaped;
+      plain.reach_first = false;
+      leaf.primitive = motion::MotionPrimitive(std::move(plain));
+    }
     leaf.gripper_at_end = seg.gripper_at_end;
     s.root.children.push_back(std::move(leaf));
   }

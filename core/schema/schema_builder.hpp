@@ -23,6 +23,14 @@ namespace octamp::schema {
 /// Options of ground_schema().
 struct GroundingOptions {
   motion::PrimitiveFitOptions fit;
+  /// Anti-overshoot strategy per segment. A segment that starts inside the surveillance sphere
+  /// starts where the previous one ended, so its shaped primitive first reaches the
+  /// demonstrated start (in the object's frame) and replays the shape unscaled. A segment that
+  /// starts outside (the transit from wherever the previous action left the hand) has no
+  /// meaningful start in the object's frame: reaching the demonstrated one would first carry
+  /// the hand to where it happened to be during the demonstration, so its DMP runs from the
+  /// actual start instead (true, the default) or also reaches first (false).
+  bool plain_dmp_outside_area = true;
 };
 
 /// Attaches the demonstrated segments as the leaves of `abstract`'s root. The abstract schema

@@ -21,3 +21,19 @@ tolerances:
   max_contact_gap: 0.002
   min_water_particles: 5
   containment_margin: 0.002
+context:
+  abstract_types: []      # every object keeps its name: the cups differ in what they are for
+  schema_targets:         # 1-based argument whose frame a motion is learned in
+    pick-top: 1
+    place-top: 2
+    pick-bottom: 1
+    place-bottom: 2
+    pick-side: 1
+    pick-side-inverted: 1
+    place-side: 2
+    place-side-inverted: 2
+    stack-cup: 2          # the cup it goes onto
+    unstack-cup: 1        # the cup lifted
+    uncover: 1            # the cup lifted off the bottle
+    cover: 2              # the bottle it goes over
+    pour: 1               # the cup poured into

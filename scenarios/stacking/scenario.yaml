@@ -17,3 +17,8 @@ randomisation:
   settle_time: 1.0      # s
 tolerances:
   max_contact_gap: 0.002
+context:
+  abstract_types: [box]   # box colours are ignored in action-context keys (paper Sec. IV)
+  schema_targets:         # 1-based argument whose frame a motion is learned in
+    pick-top: 1           # the box picked
+    place-top: 2          # the support it goes onto

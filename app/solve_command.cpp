@@ -1,0 +1,139 @@
+// solve: one seeded problem end to end — realise in MuJoCo, plan, execute through action
+// contexts (demonstrations on a miss), check every action's effects in the physics.
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "app/commands.hpp"
+#include "app/seed_option.hpp"
+#include "core/execution/context_keyer.hpp"
+#include "core/pddl/pddl_error.hpp"
+#include "core/scenario/scenario_spec.hpp"
+#include "core/schemadb/schema_database.hpp"
+#include "sim/execution/execution_loop.hpp"
+#include "sim/render/snapshot_recorder.hpp"
+#include "sim/world/error.hpp"
+
+namespace octamp::app {
+
+namespace {
+
+struct SolveOptions {
+  std::string task;
+  std::string seed = "0";
+  std::string mode = "ac";
+  std::string db;
+  std::string teacher = "on";
+  std::string teacher_seed;
+  std::vector<std::string> perturb;
+  std::string snapshots;
+  int max_replans = 3;
+  bool json = false;
+};
+
+void print_human(const execution::ProblemReport& r) {
+  std::cout << std::fixed << std::setprecision(2);
+  for (const auto& a : r.actions) {
+    std::cout << "plan " << a.plan << " step " << std::setw(2) << a.step << "  " << std::left << std::setw(34) << a.action
+              << std::right << (a.demonstrated ? " demonstrated" : " hit         ") << "  " << (a.ok ? "ok    " : "FAILED")
+              << "  sim " << std::setw(5) << a.sim_seconds << " s  wall " << std::setw(5) << a.wall_seconds << " s"
+              << "  key [" << a.key << "]";
+    if (!a.ok) std::cout << "\n    cause: " << a.cause;
+    std::cout << "\n";
+  }
+  std::cout << r.task << " seed " << r.seed << " (" << r.mode << "): " << (r.solved ? "solved" : "NOT solved") << ", "
+            << r.end << "; plan length " << r.plan_length << ", " << r.actions.size() << " actions, "
+            << r.demonstrations << " demonstrations, " << r.failures << " failures, " << r.replans << " replans, "
+            << r.new_acs << " new ACs (" << r.acs_total << " stored); sim " << r.sim_seconds << " s, wall "
+            << r.wall_seconds << " s\n";
+}
+
+}  // namespace
+
+void add_solve_command(CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand(
+      "solve", "Realise a seeded random problem in MuJoCo, plan it and execute it through action contexts:\n"
+               "stored schemata for known contexts, a teacher's demonstration for new ones");
+  auto o = std::make_shared<SolveOptions>();
+  cmd->add_option("--task", o->task, "stacking or pouring")->required()->check(CLI::IsMember({"stacking", "pouring"}));
+  cmd->add_option("--seed", o->seed, "seed of the random initial state (a non-negative integer, default 0)");
+  cmd->add_option("--mode", o->mode, "ac: key schemata by action context (the method); sa: by the action alone")
+      ->check(CLI::IsMember({"ac", "sa"}));
+  cmd->add_option("--db", o->db, "schema database file kept across calls (default: a fresh one in memory)");
+  cmd->add_option("--teacher", o->teacher, "on: demonstrate unknown contexts; off: an unknown context is an error")
+      ->check(CLI::IsMember({"on", "off"}));
+  cmd->add_option("--teacher-seed", o->teacher_seed, "seed of the teacher's variation (default: the problem seed)");
+  cmd->add_option("--perturb", o->perturb, "push an object: OBJECT:FX,FY,FZ[:DURATION]@t=S|near=D (repeatable)");
+  cmd->add_option("--snapshots", o->snapshots, "folder for a contact sheet of the execution, one tile per action");
+  cmd->add_option("--max-replans", o->max_replans, "replans allowed after failures (default 3)")->check(CLI::Range(0, 100));
+  cmd->add_flag("--json", o->json, "print the report as JSON");
+  cmd->callback([o, &exit_code] {
+    const auto seed = parse_seed(o->seed);
+    const auto teacher_seed = o->teacher_seed.empty() ? seed : parse_seed(o->teacher_seed);
+    if (!seed || !teacher_seed) {
+      std::cerr << "octamp solve: --seed and --teacher-seed take a non-negative integer below 2^64, got '"
+                << (!seed ? o->seed : o->teacher_seed) << "'\n";
+      exit_code = kUsageError;
+      return;
+    }
+    std::vector<sim::Perturbation> pushes;
+    try {
+      for (const auto& p : o->perturb) pushes.push_back(sim::parse_perturbation(p));
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "octamp solve: " << e.what() << "\n";
+      exit_code = kUsageError;
+      return;
+    }
+    try {
+      const sim::TaskScene scene(scenario::load_task_scenario(o->task, data_dir()));
+      for (const auto& p : pushes) (void)scene.spec().object(p.object);  // unknown object: bad input
+      schemadb::OpenOptions open;
+      if (o->db.empty()) open.sync_to_disk = false;
+      // an in-memory database is SQLite's ":memory:"; a file is created when missing
+      schemadb::SchemaDatabase db(o->db.empty() ? ":memory:" : o->db, open);
+      std::optional<sim::TeachingOracle> teacher;
+      if (o->teacher == "on") teacher.emplace(scene, *teacher_seed);
+      sim::LoopConfig config;
+      config.mode = execution::key_kind_from_string(o->mode);
+      config.max_replans = o->max_replans;
+      sim::ExecutionLoop loop(scene, db, teacher ? &*teacher : nullptr, config);
+
+      std::unique_ptr<sim::OffscreenRenderer> renderer;
+      std::unique_ptr<sim::SnapshotRecorder> snapshots;
+      sim::StepObserver observer;
+      if (!o->snapshots.empty()) {
+        std::filesystem::create_directories(o->snapshots);
+        renderer = std::make_unique<sim::OffscreenRenderer>(*scene.model().raw());
+        snapshots = std::make_unique<sim::SnapshotRecorder>(*renderer);
+        observer = [&](const sim::World& w, const execution::ActionRecord& a) {
+          snapshots->after_action(*w.raw(), a.action + (a.ok ? "" : " (failed)"));
+        };
+      }
+      const execution::ProblemReport report = loop.solve(*seed, pushes, observer);
+      if (snapshots && !snapshots->snapshots().empty())
+        snapshots->write_contact_sheet((std::filesystem::path(o->snapshots) / "execution.png").string());
+      if (o->json) std::cout << execution::to_json(report) << "\n";
+      else print_human(report);
+      exit_code = report.solved ? kSuccess : kExecutionFailed;
+    } catch (const sim::MissingDemonstration& e) {
+      std::cerr << "octamp solve: " << e.what() << "\n";
+      exit_code = kMissingDemonstration;
+    } catch (const scenario::ScenarioError& e) {
+      std::cerr << e.what() << "\n";
+      exit_code = kBadInput;
+    } catch (const pddl::PddlError& e) {
+      std::cerr << e.what() << "\n";
+      exit_code = kBadInput;
+    } catch (const schemadb::SchemaDatabaseError& e) {
+      std::cerr << "octamp solve: " << e.what() << "\n";
+      exit_code = kBadInput;
+    } catch (const sim::DivergenceError& e) {
+      std::cerr << "octamp solve: the simulation diverged: " << e.what() << "\n";
+      exit_code = kSimulationFailure;
+    }
+  });
+}
+
+}  // namespace octamp::app

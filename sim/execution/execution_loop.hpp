@@ -1,0 +1,76 @@
+#pragma once
+// The machine running (paper Fig. 1): a seeded random scenario realised in MuJoCo, planned
+// from the state read off the physics, and executed step by step through action contexts.
+// A known context runs its stored schema; an unknown one asks the teacher (when there is one)
+// to demonstrate the action, which moves the scene on, and learns a schema from what the robot
+// recorded. After every action the predicates of the settled scene are compared with the
+// operator's effects; a mismatch or a controller verdict is a failure with its physical cause,
+// and the loop replans from the observed state.
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/demonstration/segmenter.hpp"
+#include "core/execution/context_keyer.hpp"
+#include "core/execution/execution_report.hpp"
+#include "core/execution/task_planner.hpp"
+#include "core/schema/schema_builder.hpp"
+#include "core/schemadb/schema_database.hpp"
+#include "sim/execution/perturbation.hpp"
+#include "sim/execution/schema_player.hpp"
+#include "sim/teaching/teaching_oracle.hpp"
+
+namespace octamp::sim {
+
+/// A context the database does not hold, met with the teacher switched off.
+class MissingDemonstration : public std::runtime_error {
+ public:
+  MissingDemonstration(const std::string& key, int step)
+      : std::runtime_error("no schema stored for action context '" + key + "' (plan step " + std::to_string(step) +
+                           ") and the teacher is off"),
+        key_(key) {}
+  [[nodiscard]] const std::string& key() const noexcept { return key_; }
+
+ private:
+  std::string key_;
+};
+
+/// Settings of the loop.
+struct LoopConfig {
+  schema::KeyKind mode = schema::KeyKind::Context;
+  int max_replans = 3;
+  double settle_time = 0.4;  ///< s the scene rests after an action before its predicates are read
+  demonstration::SegmenterConfig segmenter;
+  schema::GroundingOptions grounding;
+  PlayerConfig player;
+};
+
+/// Per step observer: world after the action, the record of it. For snapshots and logs.
+using StepObserver = std::function<void(const World&, const execution::ActionRecord&)>;
+
+/// Solves seeded problems of one scenario against one schema database.
+class ExecutionLoop {
+ public:
+  /// `teacher` may be null: a miss then throws MissingDemonstration.
+  ExecutionLoop(const TaskScene& scene, schemadb::SchemaDatabase& database, TeachingOracle* teacher,
+                LoopConfig config = {});
+
+  /// Realises the scenario of `seed`, plans and executes it. `pushes` are applied as events.
+  /// @throws MissingDemonstration (teacher off), scenario::ScenarioError for an unknown object in
+  /// a push, DivergenceError when the physics diverges, SchemaDatabaseError on storage faults.
+  execution::ProblemReport solve(std::uint64_t seed, const std::vector<Perturbation>& pushes = {},
+                                 const StepObserver& observer = {});
+
+ private:
+  const TaskScene* scene_;
+  schemadb::SchemaDatabase* database_;
+  TeachingOracle* teacher_;
+  LoopConfig config_;
+  execution::ContextKeyer keyer_;
+  execution::TaskPlanner planner_;
+  demonstration::Segmenter segmenter_;
+};
+
+}  // namespace octamp::sim

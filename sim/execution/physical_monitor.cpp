@@ -1,0 +1,88 @@
+#include "sim/execution/physical_monitor.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace octamp::sim {
+
+namespace {
+
+double tiltOf(const Pose& p) {
+  const double c = std::abs((p.orientation * Eigen::Vector3d::UnitZ()).z());  // upside down is not tilted
+  return std::acos(std::clamp(c, -1.0, 1.0));
+}
+
+std::string newtons(double f) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.1f N", f);
+  return b;
+}
+
+// beads on the floor or lying on the table outside every container
+int spilled(const TaskScene& scene, const World& world) {
+  const Water& w = scene.water();
+  if (w.count() == 0) return 0;
+  int inside = 0;
+  for (const auto& o : scene.spec().objects)
+    if (scene.model().findId(mjOBJ_GEOM, o.body + "_wall0") >= 0) inside += w.countInside(world, o.body);
+  return w.count() - inside;
+}
+
+}  // namespace
+
+PhysicalMonitor::PhysicalMonitor(const TaskScene& scene, const Robot& robot) : scene_(&scene), robot_(&robot) {
+  const mjModel* m = scene.model().raw();
+  on_robot_.assign(static_cast<std::size_t>(m->nbody), false);
+  const int base = scene.model().bodyId("lwr_base");
+  for (int b = 0; b < m->nbody; ++b) {
+    // a body is part of the robot when the base is among its ancestors
+    for (int a = b; a > 0; a = m->body_parentid[a])
+      if (a == base) on_robot_[static_cast<std::size_t>(b)] = true;
+  }
+}
+
+void PhysicalMonitor::begin(const World& world, const std::string& target) {
+  target_ = target;
+  peak_force_.assign(scene_->spec().objects.size(), 0.0);
+  start_tilt_.clear();
+  for (const auto& o : scene_->spec().objects) start_tilt_.push_back(tiltOf(world.bodyPose(scene_->objectBody(o.name))));
+  spilled_at_start_ = spilled(*scene_, world);
+}
+
+void PhysicalMonitor::sample(const World& world) {
+  if (peak_force_.empty()) return;
+  const int held = robot_->gripper().graspedBody(world);
+  const auto& objects = scene_->spec().objects;
+  for (const Contact& c : world.contacts()) {
+    const bool r1 = on_robot_[static_cast<std::size_t>(c.body1)];
+    const bool r2 = on_robot_[static_cast<std::size_t>(c.body2)];
+    if (r1 == r2) continue;
+    const int other = r1 ? c.body2 : c.body1;
+    if (other == held) continue;
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+      if (scene_->objectBody(objects[i].name) != other) continue;
+      // the fingers closing on the target are the grasp itself
+      if (objects[i].name == target_ && c.normal_force < 30.0) continue;
+      peak_force_[i] = std::max(peak_force_[i], c.normal_force);
+    }
+  }
+}
+
+std::string PhysicalMonitor::explain(const World& world) const {
+  std::string out;
+  auto add = [&](const std::string& s) { out += (out.empty() ? "" : "; ") + s; };
+  const auto& objects = scene_->spec().objects;
+  const double table_top = scene_->partTop(scene_->spec().table_parts.front());
+  for (std::size_t i = 0; i < objects.size() && i < peak_force_.size(); ++i) {
+    const Pose p = world.bodyPose(scene_->objectBody(objects[i].name));
+    if (peak_force_[i] > 2.0) add("the robot struck " + objects[i].name + " (peak " + newtons(peak_force_[i]) + ")");
+    if (p.position.z() < table_top - 0.05) add(objects[i].name + " fell off the table");
+    else if (tiltOf(p) > start_tilt_[i] + 0.5 && robot_->gripper().graspedBody(world) != scene_->objectBody(objects[i].name))
+      add(objects[i].name + " was knocked over (tilted " + std::to_string(static_cast<int>(tiltOf(p) * 180.0 / 3.14159265)) + " deg)");
+  }
+  const int now = spilled(*scene_, world);
+  if (now > spilled_at_start_) add(std::to_string(now - spilled_at_start_) + " water beads spilled outside the containers");
+  return out;
+}
+
+}  // namespace octamp::sim

@@ -1,0 +1,96 @@
+#include "sim/execution/schema_player.hpp"
+
+#include <chrono>
+#include <vector>
+
+#include "core/schema/schema_traversal.hpp"
+#include "sim/scenario/target_frame.hpp"
+
+namespace octamp::sim {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+}  // namespace
+
+PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema& schema) const {
+  PlayOutcome out;
+  schema::SchemaExecution run(schema);
+  const double dt = world.model().timestep();
+  // names of everything a schema may target: objects and table parts, observed each tick
+  std::vector<std::string> names;
+  for (const auto& o : scene_->spec().objects) names.push_back(o.name);
+  for (const auto& p : scene_->spec().table_parts) names.push_back(p);
+  std::vector<schema::ObjectObservation> seen(names.size());
+
+  auto tick = [&]() {
+    const auto t0 = Clock::now();
+    const Pose base_inv = robotBase(world).inverse();
+    for (std::size_t i = 0; i < names.size(); ++i) seen[i] = {names[i], base_inv * targetFrame(*scene_, world, names[i])};
+    const auto status = run.tick(base_inv * robot.arm().tcpPose(world), seen);
+    out.timings.traversal_ms += msSince(t0);
+    return status;
+  };
+
+  while (true) {
+    const auto status = tick();
+    if (status == schema::ExecutionStatus::Succeeded) break;
+    if (status == schema::ExecutionStatus::Preempted) {
+      out.failure = std::string("schema preempted: ") + schema::to_string(run.cause()) + " (" + schema.root.object + ")";
+      return out;
+    }
+    if (status == schema::ExecutionStatus::Blocked) {
+      out.failure = "schema blocked: no released segment and the post-condition does not hold";
+      return out;
+    }
+    const schema::Behaviour* leaf = run.active_leaf();
+    if (!leaf->primitive) {
+      out.failure = "segment " + leaf->label + " has no motion primitive (abstract schema)";
+      return out;
+    }
+    const std::string leaf_label = leaf->label;
+    const motion::GripperCommand command = leaf->gripper_at_end;
+    // the segment starts from the target's pose now: a pushed object is followed (Fig. 9)
+    const auto t0 = Clock::now();
+    const Pose base = robotBase(world);
+    const Pose base_inv = base.inverse();
+    const motion::Trajectory trajectory = leaf->primitive->generate_in_world(
+        base_inv * robot.arm().tcpPose(world), base_inv * targetFrame(*scene_, world, schema.root.object), dt);
+    out.timings.trajectory_ms += msSince(t0);
+
+    const double start = world.time();
+    for (const auto& point : trajectory) {
+      robot.arm().setTarget(base * point.pose);
+      robot.step(world);
+      const MotionStatus s = robot.arm().status();
+      if (s == MotionStatus::Blocked || s == MotionStatus::NotReachable) {
+        out.failure = "segment " + leaf_label + ": the arm is " + toString(s);
+        return out;
+      }
+      if (tick() == schema::ExecutionStatus::Preempted) {
+        out.failure = std::string("schema preempted during ") + leaf_label + ": " + schema::to_string(run.cause());
+        return out;
+      }
+      if (world.time() - start > config_.leaf_timeout) {
+        out.failure = "segment " + leaf_label + ": timed out";
+        return out;
+      }
+    }
+    const MotionResult settled = robot.moveTo(world, base * trajectory.back().pose, config_.settle_timeout);
+    if (settled.status != MotionStatus::Reached) {
+      out.failure = "segment " + leaf_label + ": end pose " +
+                    (settled.status == MotionStatus::Moving ? std::string("not reached in time") : toString(settled.status));
+      return out;
+    }
+    if (command == motion::GripperCommand::Close) (void)robot.grasp(world);
+    if (command == motion::GripperCommand::Open) robot.release(world);
+    if (tick() != schema::ExecutionStatus::Running) continue;  // the loop's tick reports it
+    run.complete_active_leaf();
+  }
+  out.completed = true;
+  return out;
+}
+
+}  // namespace octamp::sim

@@ -1,0 +1,44 @@
+#pragma once
+// Runs a stored, grounded schema on the robot (paper Sec. III-C): traverses it once per
+// control step (emphasis, preemption when the target is lost or out of reach), and for each
+// active leaf generates the leaf's trajectory from the hand's pose with the target's *current*
+// frame, follows it with the Cartesian controller, and issues the leaf's gripper command when
+// the motion ends. Uses only the schema and the scene: no teacher code.
+
+#include <functional>
+#include <string>
+
+#include "core/execution/execution_report.hpp"
+#include "core/schema/behaviour.hpp"
+#include "sim/control/robot.hpp"
+#include "sim/scenario/task_scene.hpp"
+
+namespace octamp::sim {
+
+/// How a schema was run; `failure` holds the controller's or the schema's verdict.
+struct PlayOutcome {
+  bool completed = false;
+  std::string failure;
+  execution::GroundingTimings timings;
+};
+
+/// Limits of schema execution.
+struct PlayerConfig {
+  double settle_timeout = 3.0;  ///< s to come to rest at a leaf's final pose
+  double leaf_timeout = 30.0;   ///< s for one leaf, trajectory included
+};
+
+/// Plays grounded schemata in one World.
+class SchemaPlayer {
+ public:
+  SchemaPlayer(const TaskScene& scene, PlayerConfig config = {}) : scene_(&scene), config_(config) {}
+
+  /// Executes `schema`, whose target is `schema.root.object`, to its end or its first failure.
+  PlayOutcome play(World& world, Robot& robot, const schema::Schema& schema) const;
+
+ private:
+  const TaskScene* scene_;
+  PlayerConfig config_;
+};
+
+}  // namespace octamp::sim

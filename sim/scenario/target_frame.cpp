@@ -1,0 +1,31 @@
+#include "sim/scenario/target_frame.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace octamp::sim {
+
+double yawSymmetry(const std::string& type) { return type == "box" ? std::numbers::pi / 2.0 : std::numbers::pi / 6.0; }
+
+Pose targetFrame(const TaskScene& scene, const World& world, const std::string& name) {
+  for (const auto& p : scene.spec().table_parts) {
+    if (p != name) continue;
+    const auto& region = scene.partRegion(p);
+    const Eigen::Vector2d c = region.region.center();
+    return {Eigen::Vector3d(c.x(), c.y(), scene.partTop(p)), Eigen::Quaterniond::Identity()};
+  }
+  const auto& object = scene.spec().object(name);  // throws naming the scenario file
+  const Pose pose = world.bodyPose(scene.objectBody(name));
+  const Eigen::Vector3d x = pose.orientation * Eigen::Vector3d::UnitX();
+  Eigen::Vector3d axis = x;
+  // an object lying with its x axis near the vertical has no usable yaw there; its y axis has
+  if (std::hypot(x.x(), x.y()) < 0.3) axis = pose.orientation * Eigen::Vector3d::UnitY();
+  const double yaw = std::atan2(axis.y(), axis.x());
+  const double symmetry = yawSymmetry(object.type);
+  const double nearest = yaw - symmetry * std::round(yaw / symmetry);
+  return {pose.position, Eigen::Quaterniond(Eigen::AngleAxisd(nearest, Eigen::Vector3d::UnitZ()))};
+}
+
+Pose robotBase(const World& world) { return world.bodyPose("lwr_base"); }
+
+}  // namespace octamp::sim

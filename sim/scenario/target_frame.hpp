@@ -1,0 +1,29 @@
+#pragma once
+// The frame a motion is learned and replayed in: the target object's position with an
+// orientation that carries only what the object's shape makes meaningful. A box looks the
+// same every quarter turn and a 12-sided container every 30 degrees, so a frame taken from the
+// raw yaw would turn a learned approach direction by a random multiple of the symmetry between
+// demonstration and replay. The frame keeps the table's vertical and takes, among the object's
+// symmetric yaws, the one nearest the table's x axis: the teacher's approach, expressed in it,
+// comes back along the same side of the table (to within the object's own turn) under the
+// realiser's +-15 degree yaw jitter. Tilt is dropped too: an upside-down cup keeps the table's
+// vertical as its frame's z, so "above the object" means above it. A table part's frame is the
+// centre of its top surface.
+
+#include <string>
+
+#include "sim/scenario/task_scene.hpp"
+
+namespace octamp::sim {
+
+/// Yaw symmetry of a scenario object type, radians: boxes pi/2, the 12-sided containers pi/6.
+[[nodiscard]] double yawSymmetry(const std::string& type);
+
+/// World pose of the target frame of `name` (an object or a table part of the scene).
+/// @throws scenario::ScenarioError when the name is neither.
+[[nodiscard]] Pose targetFrame(const TaskScene& scene, const World& world, const std::string& name);
+
+/// Pose of the robot base (the frame demonstrations and primitives are expressed in).
+[[nodiscard]] Pose robotBase(const World& world);
+
+}  // namespace octamp::sim

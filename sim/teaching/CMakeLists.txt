@@ -1,0 +1,1 @@
+target_sources(octamp_sim PRIVATE teaching_oracle.cpp)

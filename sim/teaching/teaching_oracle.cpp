@@ -1,0 +1,302 @@
+#include "sim/teaching/teaching_oracle.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <stdexcept>
+
+#include "sim/control/scripted.hpp"
+
+namespace octamp::sim {
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+double toolYaw(const Pose& tcp) {
+  // the pinch direction of a top-down tool, as an angle about the vertical
+  const Eigen::Vector3d y = tcp.orientation * Eigen::Vector3d::UnitY();
+  return std::atan2(y.y(), y.x()) - kPi / 2.0;
+}
+
+/// One demonstration in progress: the teacher's hands on this robot in this world.
+class Lesson {
+ public:
+  Lesson(const TaskScene& scene, World& world, Robot& robot, const OracleConfig& config, std::mt19937_64& rng)
+      : scene_(scene), world_(world), robot_(robot), config_(config), rng_(rng) {}
+
+  double jitter(double a) { return a * std::uniform_real_distribution<double>(-1.0, 1.0)(rng_); }
+  Eigen::Vector3d jitterXY(double a) { return {jitter(a), jitter(a), 0.0}; }
+
+  int body(const std::string& name) const {
+    for (const auto& p : scene_.spec().table_parts)
+      if (p == name) return scene_.partBody(p);
+    return scene_.objectBody(name);
+  }
+  bool isPart(const std::string& name) const {
+    const auto& parts = scene_.spec().table_parts;
+    return std::find(parts.begin(), parts.end(), name) != parts.end();
+  }
+  Pose tcp() const { return robot_.arm().tcpPose(world_); }
+
+  /// The free top surface a held object is set down on: a part's centre, or the top of an
+  /// object at its axis.
+  Eigen::Vector3d supportTop(const std::string& name) const {
+    if (isPart(name)) {
+      const Eigen::Vector2d c = scene_.partRegion(name).region.center();
+      return {c.x(), c.y(), scene_.partTop(name)};
+    }
+    const int b = body(name);
+    const AlignedBox box = world_.worldBoundingBox(b);
+    const Eigen::Vector3d p = world_.bodyPose(b).position;
+    return {p.x(), p.y(), box.max().z()};
+  }
+
+  std::optional<std::string> go(const Pose& target, const std::string& phase) {
+    const MotionResult r = robot_.moveTo(world_, target, config_.timeout);
+    if (r.status == MotionStatus::Reached) return std::nullopt;
+    return phase + ": " + (r.status == MotionStatus::Moving ? std::string("timed out") : toString(r.status));
+  }
+
+  /// A person lifts the hand clear of everything before crossing the table.
+  std::optional<std::string> rise(double height, const std::string& phase) {
+    const Pose now = tcp();
+    if (now.position.z() >= height - 0.01) return std::nullopt;
+    return go({Eigen::Vector3d(now.position.x(), now.position.y(), height), now.orientation}, phase);
+  }
+
+  std::optional<std::string> closeOn(const std::string& object) {
+    const int b = body(object);
+    if (robot_.grasp(world_) != b) return "grasp: the fingers did not close on " + object;
+    return std::nullopt;
+  }
+
+  std::optional<std::string> checkHeld(const std::string& object, const std::string& phase) {
+    if (robot_.gripper().graspedBody(world_) != body(object)) return phase + ": " + object + " slipped out of the grasp";
+    return std::nullopt;
+  }
+
+  // ---- grasps from above (boxes; vessels by the rim; upside-down cups by their bottom) ----
+  std::optional<std::string> pickFromAbove(const std::string& object, double grasp_below_top, double lift_speed) {
+    const int b = body(object);
+    const Pose pose = world_.bodyPose(b);
+    const std::string& type = scene_.spec().object(object).type;
+    // a box or a 12-sided vessel looks the same every symmetric turn: take the pair of faces
+    // nearest the wrist's present yaw, so the wrist turns least
+    const double yaw = nearestSymmetricYaw(pose, toolYaw(tcp()), type == "box" ? kPi / 2.0 : kPi / 6.0);
+    const Eigen::Quaterniond down = topDownOrientation(yaw);
+    robot_.release(world_);
+    if (auto e = rise(config_.free_height + jitter(config_.height_noise), "rise")) return e;
+    const AlignedBox box = world_.worldBoundingBox(b);
+    // boxes are pinched at their centre; vessels a little under their top, where the walls are
+    const double z = type == "box" ? pose.position.z() : box.max().z() - grasp_below_top;
+    const Eigen::Vector3d grasp = Eigen::Vector3d(pose.position.x(), pose.position.y(), z) + jitterXY(0.002);
+    const Eigen::Vector3d above = grasp + Eigen::Vector3d(0, 0, config_.approach_height + jitter(config_.height_noise));
+    if (auto e = go({above + jitterXY(config_.position_noise), down}, "approach")) return e;
+    if (auto e = go({grasp, down}, "descend")) return e;
+    if (auto e = closeOn(object)) return e;
+    const ControllerConfig normal = robot_.arm().config();
+    if (lift_speed > 0.0) robot_.arm().setSpeedLimits(lift_speed, normal.max_angular_speed);
+    // lifting a cup off what it sits on: straight up, slowly, until its rim is clear, so friction
+    // at the rim does not drag or tip what is underneath
+    const double clear = lift_speed > 0.0 ? 0.06 : 0.0;
+    std::optional<std::string> e;
+    if (clear > 0.0) e = go({grasp + Eigen::Vector3d(0, 0, clear), down}, "lift clear");
+    robot_.arm().setSpeedLimits(normal.max_linear_speed, normal.max_angular_speed);
+    if (e) return e;
+    const Eigen::Vector3d lifted(grasp.x(), grasp.y(), config_.carry_height + jitter(config_.height_noise));
+    if (auto e2 = go({lifted, down}, "lift")) return e2;
+    return checkHeld(object, "lift");
+  }
+
+  /// Sets the held object's lowest point down on `support`'s top, centred on it, from above.
+  std::optional<std::string> placeOnto(const std::string& object, const std::string& support) {
+    if (auto e = checkHeld(object, "carry")) return e;
+    const int b = body(object);
+    const Pose hand = tcp();
+    const AlignedBox box = world_.worldBoundingBox(b);
+    const Eigen::Vector3d origin = world_.bodyPose(b).position;
+    const Eigen::Vector3d hand_from_bottom = hand.position - Eigen::Vector3d(origin.x(), origin.y(), box.min().z());
+    // the object lands where the support's top is; a hair above it so the hand never presses
+    // the object into the support
+    const Eigen::Vector3d bottom = supportTop(support) + jitterXY(0.002) + Eigen::Vector3d(0, 0, 0.002);
+    const Eigen::Vector3d goal = bottom + hand_from_bottom;
+    const Eigen::Vector3d above = goal + Eigen::Vector3d(0, 0, config_.approach_height + jitter(config_.height_noise));
+    if (auto e = go({Eigen::Vector3d(above.x(), above.y(), std::max(above.z(), hand.position.z())) +
+                         jitterXY(config_.position_noise),
+                     hand.orientation},
+                    "transfer"))
+      return e;
+    if (auto e = go({above, hand.orientation}, "approach")) return e;
+    if (auto e = go({goal, hand.orientation}, "lower")) return e;
+    robot_.release(world_);
+    const Pose now = tcp();
+    return go({Eigen::Vector3d(now.position.x(), now.position.y(),
+                               std::max(now.position.z() + 0.08, config_.free_height + jitter(config_.height_noise))),
+               now.orientation},
+              "retreat");
+  }
+
+  // ---- side grasps (vessels) ----
+  /// The side approach whose corridor is free: the hand comes in along `yaw` with the open
+  /// fingers 11 cm wide, so an object standing within that corridor on the near side would be
+  /// struck. Among free corridors the preferred direction comes first.
+  std::optional<double> freeApproach(const std::string& object, const std::vector<double>& preferred) const {
+    const Eigen::Vector3d p = world_.bodyPose(body(object)).position;
+    for (const double yaw : preferred) {
+      const Eigen::Vector2d dir(std::cos(yaw), std::sin(yaw));
+      bool free = true;
+      for (const auto& o : scene_.spec().objects) {
+        if (o.name == object) continue;
+        const int ob = scene_.objectBody(o.name);
+        if (robot_.gripper().graspedBody(world_) == ob) continue;
+        const Eigen::Vector2d q = world_.bodyPose(ob).position.head<2>() - p.head<2>();
+        const double along = -q.dot(dir);             // how far back along the approach it stands
+        const double across = std::abs(q.x() * dir.y() - q.y() * dir.x());
+        const AlignedBox b = world_.localBoundingBox(ob);
+        const double radius = 0.5 * std::max(b.sizes().x(), b.sizes().y());
+        if (along > 0.0 && along < 0.30 && across < radius + 0.075) free = false;
+      }
+      if (free) return yaw;
+    }
+    return std::nullopt;
+  }
+
+  std::optional<std::string> pickBySide(const std::string& object, const std::vector<double>& preferred,
+                                        double height_above_table) {
+    const auto yaw = freeApproach(object, preferred);
+    if (!yaw) return "approach: every side corridor to " + object + " is blocked by a neighbour";
+    const int b = body(object);
+    const Pose pose = world_.bodyPose(b);
+    const double face = nearestSymmetricYaw(pose, *yaw, kPi / 6.0);
+    const Eigen::Quaterniond side = sideOrientation(face);
+    const Eigen::Vector3d dir(std::cos(face), std::sin(face), 0.0);
+    const double table = world_.worldBoundingBox(b).min().z();
+    const Eigen::Vector3d grasp = Eigen::Vector3d(pose.position.x(), pose.position.y(), table + height_above_table) +
+                                  Eigen::Vector3d(0, 0, jitter(0.003));
+    robot_.release(world_);
+    if (auto e = rise(config_.free_height + jitter(config_.height_noise), "rise")) return e;
+    const Eigen::Vector3d pre = grasp - (0.10 + jitter(0.01)) * dir;
+    const double clear = world_.worldBoundingBox(b).max().z() + config_.approach_height;
+    if (auto e = go({Eigen::Vector3d(pre.x(), pre.y(), std::max(clear, tcp().position.z())), side}, "approach")) return e;
+    if (auto e = go({pre, side}, "align")) return e;
+    if (auto e = go({grasp, side}, "enter")) return e;
+    if (auto e = closeOn(object)) return e;
+    const Eigen::Vector3d lifted = grasp + Eigen::Vector3d(0, 0, 0.15 + jitter(config_.height_noise));
+    if (auto e = go({lifted, side}, "lift")) return e;
+    return checkHeld(object, "lift");
+  }
+
+  /// Sets a side-held vessel down with its lowest point on the part, then backs off along the
+  /// approach and rises. `turn` first rolls the wrist half a turn about the approach, which
+  /// turns the vessel over.
+  std::optional<std::string> placeBySide(const std::string& object, const std::string& part, bool turn) {
+    if (auto e = checkHeld(object, "carry")) return e;
+    if (turn) {
+      const Pose hand = tcp();
+      const Eigen::Quaterniond rolled =
+          hand.orientation * Eigen::Quaterniond(Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitZ()));
+      const Eigen::Vector3d up(hand.position.x(), hand.position.y(), std::max(hand.position.z(), config_.carry_height));
+      if (auto e = go({up, hand.orientation}, "lift to turn")) return e;
+      if (auto e = go({up, rolled}, "turn over")) return e;
+      if (auto e = checkHeld(object, "turn over")) return e;
+    }
+    const int b = body(object);
+    const Pose hand = tcp();
+    const AlignedBox box = world_.worldBoundingBox(b);
+    const Eigen::Vector3d origin = world_.bodyPose(b).position;
+    const Eigen::Vector3d hand_from_bottom = hand.position - Eigen::Vector3d(origin.x(), origin.y(), box.min().z());
+    const Eigen::Vector3d goal = supportTop(part) + jitterXY(0.002) + Eigen::Vector3d(0, 0, 0.002) + hand_from_bottom;
+    const Eigen::Vector3d above = goal + Eigen::Vector3d(0, 0, 0.15 + jitter(config_.height_noise));
+    if (auto e = go({Eigen::Vector3d(above.x(), above.y(), std::max(above.z(), hand.position.z())), hand.orientation},
+                    "transfer"))
+      return e;
+    if (auto e = go({above, hand.orientation}, "approach")) return e;
+    if (auto e = go({goal, hand.orientation}, "lower")) return e;
+    robot_.release(world_);
+    const Eigen::Vector3d dir = hand.orientation * Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d back = tcp().position - (0.10 + jitter(0.01)) * dir;
+    if (auto e = go({back, hand.orientation}, "retreat")) return e;
+    return go({Eigen::Vector3d(back.x(), back.y(), std::max(back.z() + 0.08, config_.free_height)), hand.orientation},
+              "clear");
+  }
+
+  const TaskScene& scene_;
+  World& world_;
+  Robot& robot_;
+  const OracleConfig& config_;
+  std::mt19937_64& rng_;
+};
+
+const std::string& arg(const schema::SymbolicAction& a, std::size_t i) {
+  if (i >= a.args.size()) throw std::invalid_argument("teacher: '" + a.str() + "' lacks argument " + std::to_string(i + 1));
+  return a.args[i];
+}
+
+}  // namespace
+
+TeachingOracle::TeachingOracle(const TaskScene& scene, std::uint64_t seed, OracleConfig config)
+    : scene_(&scene), config_(config), rng_(seed) {}
+
+TeacherOutcome TeachingOracle::demonstrate(World& world, Robot& robot, const TeachingRequest& request) {
+  Lesson lesson(*scene_, world, robot, config_, rng_);
+  const ControllerConfig normal = robot.arm().config();
+  // a person's pace varies from one demonstration to the next
+  const double pace = 1.0 + lesson.jitter(config_.speed_noise);
+  robot.arm().setSpeedLimits(normal.max_linear_speed * pace, normal.max_angular_speed * pace);
+  const std::string& op = request.now.name;
+  const std::string& next = request.next.name;
+  std::optional<std::string> failure;
+  if (op == "pick-top") {
+    failure = lesson.pickFromAbove(arg(request.now, 0), 0.02, 0.0);
+  } else if (op == "place-top") {
+    failure = lesson.placeOnto(arg(request.now, 0), arg(request.now, 1));
+  } else if (op == "pick-bottom" || op == "unstack-cup" || op == "uncover") {
+    // an upside-down cup is taken by its bottom, which faces up; off another cup or the
+    // bottle it is first lifted straight up and slowly (the rim rests on what is below)
+    const bool off_something = op != "pick-bottom";
+    failure = lesson.pickFromAbove(arg(request.now, 0), 0.025, off_something ? 0.05 : 0.0);
+  } else if (op == "place-bottom" || op == "stack-cup" || op == "cover") {
+    // the cup's opening faces down: it lands on its rim, over the part, the cup or the bottle
+    const std::string& support = op == "place-bottom" ? arg(request.now, 1) : arg(request.now, 1);
+    failure = lesson.placeOnto(arg(request.now, 0), support);
+  } else if (op == "pick-side" || op == "pick-side-inverted") {
+    const std::string& object = arg(request.now, 0);
+    const std::string& type = scene_->spec().object(object).type;
+    // the wrist (a 5.5 cm sphere 18 cm behind the pads) must clear the table, so a cup is
+    // held high on its wall; the bottle at its middle for a transfer (least torque, the water
+    // sloshes least) and higher, nearer the mouth, when a pour follows: the mouth then swings
+    // on a short radius and ends over the cup
+    double height = type == "cup" ? 0.068 : 0.10;
+    if (next == "pour") height = 0.12;
+    std::vector<double> preferred{kPi / 3.0, -kPi / 3.0, kPi / 6.0, -kPi / 6.0, 0.0};
+    if (next == "pour" && request.next.args.size() >= 3) {
+      // pick2pour: come in so the hand faces along the line to the cup; the tilt about the
+      // pinch axis then swings the mouth towards the cup, not back over the bottle's own part
+      const Eigen::Vector3d b = world.bodyPose(scene_->objectBody(object)).position;
+      const Eigen::Vector3d c = world.bodyPose(scene_->objectBody(request.next.args[0])).position;
+      if (c.y() > b.y()) std::swap(preferred[0], preferred[1]);
+    } else if (!next.empty() && request.next.args.size() >= 2 && next.rfind("place", 0) == 0) {
+      // pick2place: come in from the side away from the destination, so carrying it there is a
+      // forward motion of the arm and the fingers never sweep over the destination part
+      const Eigen::Vector3d b = world.bodyPose(scene_->objectBody(object)).position;
+      const std::string& to = request.next.args[1];
+      if (lesson.isPart(to) && lesson.supportTop(to).y() > b.y()) std::swap(preferred[0], preferred[1]);
+    }
+    failure = lesson.pickBySide(object, preferred, height);
+  } else if (op == "place-side" || op == "place-side-inverted") {
+    // a vessel held by its side goes down the same way up unless the operator turns it over
+    failure = lesson.placeBySide(arg(request.now, 0), arg(request.now, 1), op == "place-side-inverted");
+  } else if (op == "pour") {
+    const ScriptResult r = pourInto(world, robot, scene_->spec().object(arg(request.now, 0)).body);
+    if (!r.ok) failure = r.failure;
+  } else {
+    robot.arm().setSpeedLimits(normal.max_linear_speed, normal.max_angular_speed);
+    throw std::invalid_argument("teacher: no demonstration known for operator '" + op + "'");
+  }
+  robot.arm().setSpeedLimits(normal.max_linear_speed, normal.max_angular_speed);
+  return {!failure.has_value(), failure.value_or("")};
+}
+
+}  // namespace octamp::sim
