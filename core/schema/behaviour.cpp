@@ -69,4 +69,29 @@ bool Schema::is_grounded() const {
 
 const Behaviour* Schema::find(std::string_view label) const { return find_in(root, label); }
 
+namespace {
+
+void rename(Behaviour& b, const std::string& from, const std::string& to) {
+  auto fix = [&](std::vector<Condition>& conditions) {
+    for (auto& c : conditions) {
+      // a segment's done condition names its own node: "label(from).done" -> "label(to).done"
+      const std::string old_suffix = "(" + from + ").done";
+      if (c.size() > old_suffix.size() && c.compare(c.size() - old_suffix.size(), old_suffix.size(), old_suffix) == 0)
+        c = c.substr(0, c.size() - old_suffix.size()) + "(" + to + ").done";
+    }
+  };
+  if (b.object == from) b.object = to;
+  fix(b.releasers);
+  fix(b.post_conditions);
+  for (auto& c : b.children) rename(c, from, to);
+}
+
+}  // namespace
+
+Schema bind_target(const Schema& schema, const std::string& target) {
+  Schema out = schema;
+  if (schema.root.object != target) rename(out.root, schema.root.object, target);
+  return out;
+}
+
 }  // namespace octamp::schema

@@ -72,4 +72,10 @@ struct Schema {
   friend bool operator==(const Schema& a, const Schema& b) { return same_schema_node(a.root, b.root); }
 };
 
+/// The schema with every node's object set to `target`: a stored schema is learned on one
+/// object and grounded on another (its Obj is a variable, paper Sec. II-B), e.g. the motion of
+/// "place-top box box" learned onto whiteb and replayed onto blueb. Conditions keep their text:
+/// the segments' ".done" conditions are renamed with their nodes, so the chain stays intact.
+[[nodiscard]] Schema bind_target(const Schema& schema, const std::string& target);
+
 }  // namespace octamp::schema

@@ -117,7 +117,7 @@ execution::ProblemReport ExecutionLoop::solve(std::uint64_t seed, const std::vec
       std::optional<demonstration::DemonstrationRecord> record;
       try {
         if (stored && stored->schema.is_grounded()) {
-          const PlayOutcome played = player.play(world, robot, stored->schema);
+          const PlayOutcome played = player.play(world, robot, schema::bind_target(stored->schema, target));
           rec.timings = played.timings;
           if (!played.completed) failure = played.failure;
         } else {

@@ -17,7 +17,8 @@ constexpr double kPi = std::numbers::pi;
 double toolYaw(const Pose& tcp) {
   // the pinch direction of a top-down tool, as an angle about the vertical
   const Eigen::Vector3d y = tcp.orientation * Eigen::Vector3d::UnitY();
-  return std::atan2(y.y(), y.x()) - kPi / 2.0;
+  // topDownOrientation(yaw) turns the tool's y axis to the angle yaw - pi/2
+  return std::atan2(y.y(), y.x()) + kPi / 2.0;
 }
 
 /// One demonstration in progress: the teacher's hands on this robot in this world.
@@ -39,6 +40,15 @@ class Lesson {
     return std::find(parts.begin(), parts.end(), name) != parts.end();
   }
   Pose tcp() const { return robot_.arm().tcpPose(world_); }
+  /// The tool yaw of the arm's present configuration with the last wrist joint (A7) centred:
+  /// the faces nearest it leave A7 the most travel either way. (Over the table's outer parts
+  /// the elbow twists A1, A3 and A5 by a radian each, so a fixed yaw would put A7 at its limit.)
+  double centredWristYaw() {
+    JointVector q = robot_.arm().referenceJoints();
+    q[6] = 0.0;
+    return toolYaw(robot_.arm().forwardKinematics(q));
+  }
+  double approachAbove() { return config_.approach_height + jitter(config_.height_noise); }
 
   /// The free top surface a held object is set down on: a part's centre, or the top of an
   /// object at its axis.
@@ -83,8 +93,9 @@ class Lesson {
     const Pose pose = world_.bodyPose(b);
     const std::string& type = scene_.spec().object(object).type;
     // a box or a 12-sided vessel looks the same every symmetric turn: take the pair of faces
-    // nearest the wrist's present yaw, so the wrist turns least
-    const double yaw = nearestSymmetricYaw(pose, toolYaw(tcp()), type == "box" ? kPi / 2.0 : kPi / 6.0);
+    // nearest the yaw the wrist has with A7 centred. Nearest the present tool yaw would let the
+    // wrist wind up over a plan, a quarter turn at a time, into its joint limit
+    const double yaw = nearestSymmetricYaw(pose, centredWristYaw(), type == "box" ? kPi / 2.0 : kPi / 6.0);
     const Eigen::Quaterniond down = topDownOrientation(yaw);
     robot_.release(world_);
     if (auto e = rise(config_.free_height + jitter(config_.height_noise), "rise")) return e;
@@ -92,8 +103,10 @@ class Lesson {
     // boxes are pinched at their centre; vessels a little under their top, where the walls are
     const double z = type == "box" ? pose.position.z() : box.max().z() - grasp_below_top;
     const Eigen::Vector3d grasp = Eigen::Vector3d(pose.position.x(), pose.position.y(), z) + jitterXY(0.002);
-    const Eigen::Vector3d above = grasp + Eigen::Vector3d(0, 0, config_.approach_height + jitter(config_.height_noise));
-    if (auto e = go({above + jitterXY(config_.position_noise), down}, "approach")) return e;
+    // straight over to a point just inside the 0.2 m surveillance sphere above the object, then
+    // straight down: the fingers come from above, where neighbouring stacks cannot be
+    const Eigen::Vector3d above = grasp + Eigen::Vector3d(0, 0, approachAbove()) + jitterXY(config_.position_noise);
+    if (auto e = go({above, down}, "approach")) return e;
     if (auto e = go({grasp, down}, "descend")) return e;
     if (auto e = closeOn(object)) return e;
     const ControllerConfig normal = robot_.arm().config();
@@ -122,14 +135,24 @@ class Lesson {
     // the object into the support
     const Eigen::Vector3d bottom = supportTop(support) + jitterXY(0.002) + Eigen::Vector3d(0, 0, 0.002);
     const Eigen::Vector3d goal = bottom + hand_from_bottom;
-    const Eigen::Vector3d above = goal + Eigen::Vector3d(0, 0, config_.approach_height + jitter(config_.height_noise));
-    if (auto e = go({Eigen::Vector3d(above.x(), above.y(), std::max(above.z(), hand.position.z())) +
-                         jitterXY(config_.position_noise),
-                     hand.orientation},
-                    "transfer"))
-      return e;
-    if (auto e = go({above, hand.orientation}, "approach")) return e;
-    if (auto e = go({goal, hand.orientation}, "lower")) return e;
+    // the same straight-over-then-down as a pick, above the support's own origin (its centre, or
+    // a part's top) so the descent starts inside the support's surveillance sphere; never less
+    // than 8 cm above the place pose, so the held object comes down onto it, not sideways
+    const double frame_z = isPart(support) ? supportTop(support).z() : world_.bodyPose(body(support)).position.z();
+    const Eigen::Vector3d above(goal.x(), goal.y(), std::max(frame_z + approachAbove(), goal.z() + 0.08));
+    // a held box may be set down turned by any quarter turn (it looks the same), so the wrist
+    // takes the quarter turn that brings A7 nearest its centre, never winding up towards a limit
+    Eigen::Quaterniond orientation = hand.orientation;
+    if (scene_.spec().object(object).type == "box") {
+      const double now_yaw = toolYaw(hand);
+      const double want = centredWristYaw();
+      const double turn = (kPi / 2.0) * std::round(std::remainder(want - now_yaw, 2.0 * kPi) / (kPi / 2.0));
+      orientation = Eigen::Quaterniond(Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ())) * hand.orientation;
+    }
+    // the held object hangs below the hand: turning the hand about the vertical through the hand
+    // keeps it over the same place
+    if (auto e = go({above + jitterXY(config_.position_noise), orientation}, "transfer")) return e;
+    if (auto e = go({goal, orientation}, "lower")) return e;
     robot_.release(world_);
     const Pose now = tcp();
     return go({Eigen::Vector3d(now.position.x(), now.position.y(),

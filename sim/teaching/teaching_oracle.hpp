@@ -34,9 +34,11 @@ struct TeacherOutcome {
 struct OracleConfig {
   double carry_height = 1.00;      ///< hand height while carrying: a held box clears a 3-box tower
   double free_height = 0.95;       ///< hand height after letting go
-  double approach_height = 0.12;   ///< above a grasp or place pose before the last straight descent
+  /// Height above the target's origin where the last straight descent starts: inside the 0.2 m
+  /// surveillance sphere (with its 1 cm hysteresis and the noise), so the descent is one segment.
+  double approach_height = 0.17;
   double position_noise = 0.003;   ///< m, uniform, per waypoint: no two demonstrations alike
-  double height_noise = 0.01;      ///< m, uniform, on approach and carry heights
+  double height_noise = 0.008;     ///< m, uniform, on approach and carry heights
   double speed_noise = 0.15;       ///< fraction of the controller's speed limits, uniform
   double timeout = 8.0;            ///< s per guided motion
 };
