@@ -48,6 +48,7 @@ void print_human(const execution::ProblemReport& r) {
             << r.demonstrations << " demonstrations, " << r.failures << " failures, " << r.replans << " replans, "
             << r.new_acs << " new ACs (" << r.acs_total << " stored); sim " << r.sim_seconds << " s, wall "
             << r.wall_seconds << " s\n";
+  for (const auto& e : r.events) std::cout << "  event: " << e << "\n";
 }
 
 }  // namespace

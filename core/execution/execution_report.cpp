@@ -51,7 +51,9 @@ std::string to_json(const ProblemReport& r, JsonTimings timings) {
   o += ", \"sim_seconds\": " + number(r.sim_seconds);
   if (t) o += ", \"wall_seconds\": " + number(r.wall_seconds) + ", \"plan_ms\": " + number(r.plan_ms);
   o += ", \"end\": " + json_string(r.end);
-  o += ", \"initial_state\": [";
+  o += ", \"events\": [";
+  for (std::size_t i = 0; i < r.events.size(); ++i) o += (i ? ", " : "") + json_string(r.events[i]);
+  o += "], \"initial_state\": [";
   for (std::size_t i = 0; i < r.initial_state.size(); ++i) o += (i ? ", " : "") + json_string(r.initial_state[i]);
   o += "], \"actions\": [";
   for (std::size_t i = 0; i < r.actions.size(); ++i) {

@@ -47,6 +47,7 @@ struct ProblemReport {
   double sim_seconds = 0.0;
   double wall_seconds = 0.0;
   std::string end;                          ///< why the problem ended, e.g. "goal reached"
+  std::vector<std::string> events;          ///< scenario events that happened (pushes and their effect)
   std::vector<ActionRecord> actions;
 };
 

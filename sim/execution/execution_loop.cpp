@@ -196,6 +196,8 @@ execution::ProblemReport ExecutionLoop::solve(std::uint64_t seed, const std::vec
       finished = true;
     }
   }
+  robot.wait(world, 0.6);  // a push late in the last action gets its displacement measured
+  report.events = schedule.fired();
   robot.setObserver({});
   report.acs_total = database_->size();
   report.new_acs = report.acs_total - acs_before;

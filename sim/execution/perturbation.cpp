@@ -58,12 +58,21 @@ Perturbation parse_perturbation(const std::string& text) {
 
 PerturbationSchedule::PerturbationSchedule(std::vector<Perturbation> pushes, std::vector<int> bodies, double start_time)
     : pushes_(std::move(pushes)), bodies_(std::move(bodies)), started_(pushes_.size(), -1.0),
-      done_(pushes_.size(), false), start_time_(start_time) {}
+      done_(pushes_.size(), false), start_time_(start_time), start_position_(pushes_.size()),
+      moved_(pushes_.size(), -1.0) {}
 
 void PerturbationSchedule::update(World& world, const Eigen::Vector3d& tcp) {
   mjData* d = world.rawMutable();
   for (std::size_t i = 0; i < pushes_.size(); ++i) {
-    if (done_[i]) continue;
+    if (done_[i]) {
+      if (moved_[i] < 0.0 && world.time() - started_[i] >= pushes_[i].duration + 0.5) {
+        moved_[i] = (world.bodyPose(bodies_[i]).position - start_position_[i]).head<2>().norm();
+        char b[120];
+        std::snprintf(b, sizeof b, "t=%.3f s: %s moved %.1f mm", world.time(), pushes_[i].object.c_str(), moved_[i] * 1000.0);
+        fired_.emplace_back(b);
+      }
+      continue;
+    }
     const Perturbation& p = pushes_[i];
     double* xfrc = d->xfrc_applied + 6 * bodies_[i];
     if (started_[i] < 0.0) {
@@ -71,6 +80,7 @@ void PerturbationSchedule::update(World& world, const Eigen::Vector3d& tcp) {
       const bool fire = (p.at_time && world.time() - start_time_ >= *p.at_time) || (p.near && (tcp - at).norm() <= *p.near);
       if (!fire) continue;
       started_[i] = world.time();
+      start_position_[i] = at;
       for (int k = 0; k < 3; ++k) xfrc[k] = p.force[k];
       char b[160];
       std::snprintf(b, sizeof b, "t=%.3f s: pushed %s by (%g, %g, %g) N for %g s", world.time(), p.object.c_str(),

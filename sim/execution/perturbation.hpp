@@ -35,14 +35,20 @@ class PerturbationSchedule {
 
   /// Call after every step with the TCP position: starts, continues or ends pushes.
   void update(World& world, const Eigen::Vector3d& tcp);
-  /// Human-readable log of the pushes that fired ("t=3.215 s: pushed whiteb by (0, 6, 0) N").
+  /// Human-readable log of the pushes that fired ("t=3.215 s: pushed whiteb by (0, 6, 0) N ...")
+  /// and, half a second after each push ended, how far it moved the object.
   [[nodiscard]] const std::vector<std::string>& fired() const noexcept { return fired_; }
+  /// Horizontal displacement of each push's object, start to half a second after the push
+  /// (negative while unknown), metres.
+  [[nodiscard]] const std::vector<double>& displacements() const noexcept { return moved_; }
 
  private:
   std::vector<Perturbation> pushes_;
   std::vector<int> bodies_;
   std::vector<double> started_;  // sim time a push started, or -1
   std::vector<bool> done_;
+  std::vector<Eigen::Vector3d> start_position_;
+  std::vector<double> moved_;
   double start_time_ = 0.0;
   std::vector<std::string> fired_;
 };

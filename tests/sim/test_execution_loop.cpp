@@ -1,0 +1,159 @@
+// The execution loop end to end in MuJoCo: learning from scratch, reuse with the teacher off,
+// the Fig. 4 shape over 30 problems, perturbations absorbed or forcing a replan, determinism.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "core/execution/execution_report.hpp"
+#include "core/statespace/initial_states.hpp"
+#include "sim/execution/execution_loop.hpp"
+#include "tests/scratch_path.hpp"
+
+namespace {
+
+using namespace octamp;
+
+const sim::TaskScene& stacking() {
+  static const sim::TaskScene scene(scenario::load_task_scenario("stacking", OCTAMP_SOURCE_DIR));
+  return scene;
+}
+
+// the seed whose drawn state is the paper's Table II stacking state (tablem-greenB-blueB-whiteB)
+std::uint64_t table2Seed() {
+  const auto states = statespace::enumerate_states("stacking");
+  for (std::uint64_t s = 0; s < 100000; ++s) {
+    const auto& st = statespace::draw_state(states, s);
+    if (st.contains("(under greenb tablem)") && st.contains("(under blueb greenb)") && st.contains("(under whiteb blueb)"))
+      return s;
+  }
+  ADD_FAILURE() << "no seed draws the Table II state";
+  return 0;
+}
+
+schemadb::SchemaDatabase scratchDb(const std::string& path) {
+  std::filesystem::remove(path);
+  schemadb::OpenOptions o;
+  o.sync_to_disk = false;
+  return schemadb::SchemaDatabase(path, o);
+}
+
+}  // namespace
+
+TEST(ExecutionLoop, LearnsTableTwoThenReusesItWithTheTeacherOff) {
+  const std::string path = test::scratch_path("table2.sqlite").string();
+  const std::uint64_t seed = table2Seed();
+  {
+    auto db = scratchDb(path);
+    sim::TeachingOracle teacher(stacking(), seed);
+    sim::ExecutionLoop loop(stacking(), db, &teacher);
+    const auto r = loop.solve(seed);
+    EXPECT_TRUE(r.solved) << execution::to_json(r);
+    EXPECT_EQ(r.plan_length, 12);
+    EXPECT_EQ(r.failures, 0) << execution::to_json(r);
+    EXPECT_GT(r.demonstrations, 0);
+    EXPECT_EQ(r.new_acs, r.acs_total);
+  }
+  // a new database connection, no teacher: only what the file holds and the scene
+  schemadb::SchemaDatabase db(path);
+  const auto stored = db.size();
+  sim::ExecutionLoop loop(stacking(), db, nullptr);
+  const auto r = loop.solve(seed);
+  EXPECT_TRUE(r.solved) << execution::to_json(r);
+  EXPECT_EQ(r.demonstrations, 0);
+  EXPECT_EQ(r.failures, 0) << execution::to_json(r);
+  EXPECT_EQ(db.size(), stored);
+  for (const auto& a : r.actions) {
+    EXPECT_FALSE(a.demonstrated);
+    EXPECT_GT(a.timings.trajectory_ms, 0.0);
+  }
+}
+
+TEST(ExecutionLoop, AnUnknownContextWithTheTeacherOffNamesTheKey) {
+  auto db = scratchDb(test::scratch_path("empty.sqlite").string());
+  sim::ExecutionLoop loop(stacking(), db, nullptr);
+  try {
+    (void)loop.solve(3);
+    FAIL() << "an empty database cannot execute a plan without a teacher";
+  } catch (const sim::MissingDemonstration& e) {
+    EXPECT_NE(e.key().find("pick-top box"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(db.size(), 0);
+}
+
+TEST(ExecutionLoop, ThirtyStackingProblemsAllSolvedWithFallingDemonstrations) {
+  auto db = scratchDb(test::scratch_path("thirty.sqlite").string());
+  sim::TeachingOracle teacher(stacking(), 2024);
+  sim::ExecutionLoop loop(stacking(), db, &teacher);
+  int first = 0, last = 0, actions_last = 0;
+  for (std::uint64_t s = 1; s <= 30; ++s) {
+    const auto r = loop.solve(s);
+    EXPECT_TRUE(r.solved) << "seed " << s << ": " << execution::to_json(r);
+    EXPECT_EQ(r.failures, 0) << "seed " << s << ": " << execution::to_json(r);
+    if (s <= 10) first += r.demonstrations;
+    if (s > 20) {
+      last += r.demonstrations;
+      actions_last += static_cast<int>(r.actions.size());
+    }
+  }
+  // the Fig. 4 shape: most contexts are met early; late problems mostly reuse
+  EXPECT_LT(last * 4, first) << "demonstrations in problems 1-10: " << first << ", 21-30: " << last;
+  EXPECT_LT(last * 10, actions_last) << "demonstration ratio of problems 21-30 above 10 %";
+  EXPECT_GT(db.size(), 20);
+}
+
+TEST(ExecutionLoop, ASmallPushDuringTheApproachIsAbsorbed) {
+  const std::string path = test::scratch_path("push.sqlite").string();
+  auto db = scratchDb(path);
+  sim::TeachingOracle teacher(stacking(), 1);
+  sim::ExecutionLoop loop(stacking(), db, &teacher);
+  ASSERT_TRUE(loop.solve(1).solved);
+  sim::ExecutionLoop replay(stacking(), db, nullptr);
+  // the first pick's target, pushed sideways as the hand enters its surveillance sphere
+  const auto r = replay.solve(1, {sim::parse_perturbation("greenb:0,0.92,0:0.1@near=0.19")});
+  ASSERT_EQ(r.events.size(), 2u) << execution::to_json(r);
+  EXPECT_TRUE(r.solved) << execution::to_json(r);
+  EXPECT_EQ(r.replans, 0);
+  EXPECT_EQ(r.failures, 0);
+  EXPECT_NE(r.events[1].find("greenb moved"), std::string::npos);
+  const double mm = std::stod(r.events[1].substr(r.events[1].find("moved") + 6));
+  EXPECT_GT(mm, 20.0) << r.events[1];
+}
+
+TEST(ExecutionLoop, AHardPushFailsTheActionWithItsPhysicalCause) {
+  auto db = scratchDb(test::scratch_path("shove.sqlite").string());
+  sim::TeachingOracle teacher(stacking(), 1);
+  sim::ExecutionLoop loop(stacking(), db, &teacher);
+  ASSERT_TRUE(loop.solve(1).solved);
+  const auto r = loop.solve(1, {sim::parse_perturbation("greenb:0,4,0:0.3@near=0.19")});
+  ASSERT_FALSE(r.actions.empty());
+  EXPECT_FALSE(r.actions.front().ok) << execution::to_json(r);
+  EXPECT_NE(r.actions.front().cause.find("greenb fell off the table"), std::string::npos) << r.actions.front().cause;
+  EXPECT_GE(r.failures, 1);
+  EXPECT_FALSE(r.solved);  // a box on the floor is out of every plan's reach
+}
+
+TEST(ExecutionLoop, TheSameSeedsGiveTheSameReport) {
+  auto once = [](const std::string& path) {
+    auto db = scratchDb(path);
+    sim::TeachingOracle teacher(stacking(), 5);
+    sim::ExecutionLoop loop(stacking(), db, &teacher);
+    std::string out = execution::to_json(loop.solve(5), execution::JsonTimings::Omit);
+    out += execution::to_json(loop.solve(6), execution::JsonTimings::Omit);
+    return out;
+  };
+  EXPECT_EQ(once(test::scratch_path("a.sqlite").string()), once(test::scratch_path("b.sqlite").string()));
+}
+
+TEST(ExecutionLoop, SingleActionKeysShareOneSchemaPerAction) {
+  auto db = scratchDb(test::scratch_path("sa.sqlite").string());
+  sim::TeachingOracle teacher(stacking(), 9);
+  sim::LoopConfig config;
+  config.mode = schema::KeyKind::SingleAction;
+  sim::ExecutionLoop loop(stacking(), db, &teacher, config);
+  const auto r = loop.solve(table2Seed());
+  EXPECT_EQ(r.mode, "sa");
+  for (const auto& a : r.actions) EXPECT_EQ(a.key.substr(0, 4), "* | ") << a.key;
+  // SA keys are a_now abstracted: pick-top box {tablel, tablem, tabler, box}, place-top likewise
+  EXPECT_LE(db.size(), 8);
+  EXPECT_LT(r.demonstrations, r.plan_length);
+}
