@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "app/commands.hpp"
+#include "app/seed_option.hpp"
 #include "app/json_text.hpp"
 #include "core/pddl/parser.hpp"
 #include "core/pddl/pddl_error.hpp"
@@ -165,14 +166,22 @@ void add_planning_commands(CLI::App& app, int& exit_code) {
   {
     auto* cmd = app.add_subcommand("states", "Write symbolic initial states of a task as PDDL problems (all, or one drawn from a seed)");
     auto task = std::make_shared<std::string>();
+    auto seed_text = std::make_shared<std::string>("0");
     auto seed = std::make_shared<std::uint64_t>(0);
     auto all = std::make_shared<bool>(false);
     auto count = std::make_shared<bool>(false);
     cmd->add_option("--task", *task, "stacking or pouring")->required()->check(CLI::IsMember({"stacking", "pouring"}));
-    cmd->add_option("--seed", *seed, "draw the state for this seed (default 0)");
+    cmd->add_option("--seed", *seed_text, "draw the state for this seed (default 0)");
     cmd->add_flag("--all", *all, "print every valid initial state, separated by blank lines");
     cmd->add_flag("--count", *count, "print only the number of valid initial states");
     cmd->callback([=, &exit_code] {
+      if (const auto parsed = parse_seed(*seed_text)) {
+        *seed = *parsed;
+      } else {
+        std::cerr << "octamp states: --seed takes a non-negative integer below 2^64, got '" << *seed_text << "'\n";
+        exit_code = kUsageError;
+        return;
+      }
       try {
         const auto states = statespace::enumerate_states(*task);
         const auto& objects = statespace::task_objects(*task);

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "app/commands.hpp"
+#include "app/seed_option.hpp"
 #include "app/json_text.hpp"
 #include "core/pddl/pddl_error.hpp"
 #include "core/predicates/predicate_reader.hpp"
@@ -22,13 +23,21 @@ void add_scene_commands(CLI::App& app, int& exit_code) {
                "read back from the physics as a PDDL problem (goal included) that `octamp plan` takes");
   auto task = std::make_shared<std::string>();
   auto scenario_file = std::make_shared<std::string>();
+  auto seed_text = std::make_shared<std::string>("0");
   auto seed = std::make_shared<std::uint64_t>(0);
   auto json = std::make_shared<bool>(false);
   cmd->add_option("--task", *task, "stacking or pouring (reads scenarios/<task>/scenario.yaml)");
   cmd->add_option("--scenario", *scenario_file, "a scenario file instead of the task's own");
-  cmd->add_option("--seed", *seed, "seed of the random initial state (default 0)");
+  cmd->add_option("--seed", *seed_text, "seed of the random initial state (default 0)");
   cmd->add_flag("--json", *json, "print JSON: intended and observed facts, whether they match, timings");
   cmd->callback([=, &exit_code] {
+      if (const auto parsed = parse_seed(*seed_text)) {
+        *seed = *parsed;
+      } else {
+        std::cerr << "octamp scene: --seed takes a non-negative integer below 2^64, got '" << *seed_text << "'\n";
+        exit_code = kUsageError;
+        return;
+      }
     using Clock = std::chrono::steady_clock;
     try {
       if (task->empty() == scenario_file->empty()) {

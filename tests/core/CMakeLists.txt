@@ -23,3 +23,4 @@ octamp_add_test(test_predicate_reader test_predicate_reader.cpp LIBS octamp::cor
 octamp_add_test(test_scenario_spec test_scenario_spec.cpp LIBS octamp::core)
 octamp_add_test(test_learning_pipeline test_learning_pipeline.cpp LIBS octamp::core)
 octamp_add_test(test_planner_independence test_planner_independence.cpp LIBS octamp::core)
+octamp_add_test(test_context_keyer test_context_keyer.cpp LIBS octamp::core)

@@ -1,0 +1,120 @@
+// Plan steps to action-context keys: the scenario's abstraction (stacking ignores box colours),
+// SA keys on a_now alone, the schema target per operator, and schemata rebound to a new target.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "core/execution/context_keyer.hpp"
+#include "core/execution/task_planner.hpp"
+#include "core/schema/schema_builder.hpp"
+#include "tests/scratch_path.hpp"
+
+namespace {
+
+using namespace octamp;
+using schema::SymbolicAction;
+
+const scenario::ScenarioSpec& stacking() {
+  static const auto spec = scenario::load_task_scenario("stacking", OCTAMP_SOURCE_DIR);
+  return spec;
+}
+
+std::vector<SymbolicAction> plan(std::initializer_list<const char*> steps) {
+  std::vector<SymbolicAction> p;
+  for (const char* s : steps) p.push_back(SymbolicAction::parse(s));
+  return p;
+}
+
+}  // namespace
+
+TEST(ContextKeyer, StackingKeysIgnoreBoxColoursButKeepTableParts) {
+  const execution::ContextKeyer keyer(stacking(), schema::KeyKind::Context);
+  const auto p = plan({"pick-top whiteb blueb", "place-top whiteb tablel", "pick-top blueb greenb"});
+  const auto k = keyer.key_at(p, 1);
+  EXPECT_EQ(k.lookup.str(), "pick-top box box | place-top box tablel | pick-top box box");
+  EXPECT_EQ(k.observed.str(), "pick-top whiteb blueb | place-top whiteb tablel | pick-top blueb greenb");
+  EXPECT_EQ(keyer.key_at(p, 0).lookup.pre.str(), "");
+  EXPECT_EQ(keyer.key_at(p, 2).lookup.post.str(), "");
+  // another colour in the same context gives the same key
+  const auto q = plan({"pick-top greenb whiteb", "place-top greenb tablel", "pick-top whiteb blueb"});
+  EXPECT_EQ(keyer.key_at(q, 1).lookup, k.lookup);
+}
+
+TEST(ContextKeyer, SingleActionKeysDropTheNeighbours) {
+  const execution::ContextKeyer keyer(stacking(), schema::KeyKind::SingleAction);
+  const auto p = plan({"pick-top whiteb blueb", "place-top whiteb tablel"});
+  EXPECT_EQ(keyer.key_at(p, 1).lookup.str(), "* | place-top box tablel | *");
+  EXPECT_EQ(keyer.key_at(p, 1).lookup, keyer.key_at(plan({"place-top blueb tablel"}), 0).lookup);
+}
+
+TEST(ContextKeyer, TheTargetIsTheScenariosArgument) {
+  const execution::ContextKeyer keyer(stacking(), schema::KeyKind::Context);
+  EXPECT_EQ(keyer.target_object(SymbolicAction::parse("pick-top whiteb blueb")), "whiteb");
+  EXPECT_EQ(keyer.target_object(SymbolicAction::parse("place-top whiteb blueb")), "blueb");
+  EXPECT_THROW((void)keyer.target_object(SymbolicAction::parse("place-top whiteb")), std::invalid_argument);
+  const auto pouring = scenario::load_task_scenario("pouring", OCTAMP_SOURCE_DIR);
+  const execution::ContextKeyer p(pouring, schema::KeyKind::Context);
+  EXPECT_EQ(p.target_object(SymbolicAction::parse("pour whitec bottle tablem")), "whitec");
+  EXPECT_EQ(p.target_object(SymbolicAction::parse("cover redc bottle tabler")), "bottle");
+  EXPECT_EQ(p.key_at(plan({"pour whitec bottle tablem"}), 0).lookup.str(), "- | pour whitec bottle tablem | -");
+}
+
+TEST(ContextKeyer, ABadContextSectionNamesTheFileAndLine) {
+  const std::string file = test::scratch_path("context.yaml").string();
+  auto write = [&](const std::string& context) {
+    std::ofstream(file) << "task: stacking\nscene: models/scenes/stacking.xml\ndomain: scenarios/stacking/domain.pddl\n"
+                           "goal: scenarios/stacking/goal.pddl\ntable_parts: [tablel, tablem, tabler]\nobjects:\n"
+                           "  - {name: whiteb, type: box, body: whiteB}\n  - {name: blueb, type: box, body: blueB}\n"
+                           "  - {name: greenb, type: box, body: greenB}\n"
+                        << context;
+  };
+  write("context:\n  schema_targets:\n    pick-up: 1\n");
+  try {
+    (void)scenario::load_scenario(file, OCTAMP_SOURCE_DIR);
+    FAIL();
+  } catch (const scenario::ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find(file + ":12:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'pick-up'"), std::string::npos) << e.what();
+  }
+  write("context:\n  schema_targets:\n    pick-top: 3\n");
+  EXPECT_THROW((void)scenario::load_scenario(file, OCTAMP_SOURCE_DIR), scenario::ScenarioError);
+  write("context:\n  abstract_types: [cup]\n");
+  EXPECT_THROW((void)scenario::load_scenario(file, OCTAMP_SOURCE_DIR), scenario::ScenarioError);
+  write("context:\n  colours: [white]\n");
+  EXPECT_THROW((void)scenario::load_scenario(file, OCTAMP_SOURCE_DIR), scenario::ScenarioError);
+}
+
+TEST(TaskPlanner, PredictsTheOperatorsEffectsOnTheObservedState) {
+  const execution::TaskPlanner planner(stacking());
+  const std::vector<std::string> init{"(in hand air)",         "(on blueb air)",   "(on greenb air)",
+                                      "(on tablel whiteb)",    "(on tablem blueb)", "(on tabler greenb)",
+                                      "(on whiteb air)",       "(under blueb tablem)", "(under greenb tabler)",
+                                      "(under whiteb tablel)"};
+  const auto r = planner.plan(init);
+  ASSERT_EQ(r.status, planning::SearchStatus::Solved);
+  ASSERT_FALSE(r.plan.empty());
+  const auto next = execution::TaskPlanner::predict(r.task, r.plan[0], init);
+  EXPECT_NE(next, init);
+  EXPECT_TRUE(std::binary_search(next.begin(), next.end(), "(in hand " + r.plan[0].args[0] + ")"));
+  EXPECT_FALSE(execution::TaskPlanner::goal_holds(r.task, init));
+  EXPECT_THROW((void)execution::TaskPlanner::predict(r.task, SymbolicAction::parse("place-top whiteb blueb"), init),
+               std::invalid_argument);
+  auto state = init;
+  for (const auto& a : r.plan) state = execution::TaskPlanner::predict(r.task, a, state);
+  EXPECT_TRUE(execution::TaskPlanner::goal_holds(r.task, state));
+}
+
+TEST(BindTarget, RenamesTheObjectAndKeepsTheSegmentChain) {
+  schema::Schema s = schema::make_abstract_schema("m", "whiteb", {"on(whiteb, air)"});
+  schema::Behaviour s1{.label = "m_s1", .object = "whiteb", .post_conditions = {"m_s1(whiteb).done"}};
+  schema::Behaviour s2{.label = "m_s2", .object = "whiteb", .releasers = {"m_s1(whiteb).done"},
+                       .post_conditions = {"m_s2(whiteb).done", "on(whiteb, air)"}};
+  s.root.children = {s1, s2};
+  const schema::Schema b = schema::bind_target(s, "blueb");
+  EXPECT_EQ(b.root.object, "blueb");
+  EXPECT_EQ(b.root.children[1].object, "blueb");
+  EXPECT_EQ(b.root.children[1].releasers[0], "m_s1(blueb).done");
+  EXPECT_EQ(b.root.children[1].releasers[0], b.root.children[0].done_condition());
+  EXPECT_EQ(b.root.children[1].post_conditions[1], "on(whiteb, air)");  // the planner's condition text stays
+  EXPECT_EQ(schema::bind_target(s, "whiteb"), s);
+}

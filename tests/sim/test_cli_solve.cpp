@@ -1,0 +1,72 @@
+// `octamp solve` as a user runs it: learn into a database file, replay in a fresh process with
+// the teacher off, JSON fields, and the exit codes of bad input, which never touch the file.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include "tests/process_runner.hpp"
+#include "tests/scratch_path.hpp"
+
+namespace {
+
+using octamp::test::ProcessResult;
+
+ProcessResult run(const std::string& args) { return octamp::test::run_octamp(args); }
+
+std::string bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+}  // namespace
+
+TEST(CliSolve, LearnsIntoAFileAndReplaysInAFreshProcessWithTheTeacherOff) {
+  const std::string db = octamp::test::scratch_path("solve.sqlite").string();
+  std::filesystem::remove(db);
+  const ProcessResult learn = run("solve --task stacking --seed 1 --db " + db + " --json");
+  ASSERT_EQ(learn.code, 0) << learn.out;
+  for (const char* field : {"\"solved\": true", "\"plan_length\": ", "\"demonstrations\": 8", "\"failures\": 0",
+                            "\"replans\": 0", "\"acs_total\": 8", "\"sim_seconds\": ", "\"wall_seconds\": ",
+                            "\"timings_ms\": {\"query\": ", "\"outcome\": \"ok\"", "\"cause\": null"})
+    EXPECT_NE(learn.out.find(field), std::string::npos) << field << " in " << learn.out;
+  const ProcessResult replay = run("solve --task stacking --seed 1 --db " + db + " --teacher off");
+  ASSERT_EQ(replay.code, 0) << replay.out;
+  EXPECT_NE(replay.out.find("0 demonstrations, 0 failures"), std::string::npos) << replay.out;
+  EXPECT_EQ(replay.out.find("demonstrated"), std::string::npos) << replay.out;
+
+  // a context the file does not hold, teacher off: its own exit code, the key named, file intact
+  const std::string before = bytes(db);
+  const ProcessResult miss = run("solve --task stacking --seed 3 --db " + db + " --teacher off");
+  EXPECT_EQ(miss.code, 6) << miss.out;
+  EXPECT_NE(miss.out.find("no schema stored for action context"), std::string::npos) << miss.out;
+  EXPECT_EQ(bytes(db), before);
+}
+
+TEST(CliSolve, BadInputIsRefusedAndLeavesTheDatabaseAlone) {
+  const std::string db = octamp::test::scratch_path("kept.sqlite").string();
+  std::filesystem::remove(db);
+  ASSERT_EQ(run("solve --task stacking --seed 2 --db " + db).code, 0);
+  const std::string before = bytes(db);
+  EXPECT_EQ(run("solve --task stacking --seed -5 --db " + db).code, 2);
+  EXPECT_EQ(run("solve --task stacking --seed 18446744073709551616 --db " + db).code, 2);
+  EXPECT_EQ(run("solve --task stacking --seed 1.5 --db " + db).code, 2);
+  EXPECT_EQ(run("solve --task juggling --seed 1 --db " + db).code, 2);
+  EXPECT_EQ(run("solve --task stacking --seed 1 --mode xy --db " + db).code, 2);
+  EXPECT_EQ(run("solve --task stacking --seed 1 --perturb nothing@t=1 --db " + db).code, 2);
+  const ProcessResult unknown = run("solve --task stacking --seed 1 --perturb redb:0,1,0@t=1 --db " + db);
+  EXPECT_EQ(unknown.code, 31) << unknown.out;
+  EXPECT_NE(unknown.out.find("unknown object 'redb'"), std::string::npos) << unknown.out;
+  EXPECT_EQ(bytes(db), before);
+
+  // a file that is not a schema database: named, exit 31, not changed
+  const std::string foreign = octamp::test::scratch_path("foreign.sqlite").string();
+  std::ofstream(foreign) << "this is not an SQLite file, it holds someone's notes\n";
+  const std::string notes = bytes(foreign);
+  const ProcessResult bad = run("solve --task stacking --seed 1 --db " + foreign);
+  EXPECT_EQ(bad.code, 31) << bad.out;
+  EXPECT_NE(bad.out.find(foreign), std::string::npos) << bad.out;
+  EXPECT_EQ(bytes(foreign), notes);
+}
