@@ -33,6 +33,7 @@ int spilled(const TaskScene& scene, const World& world) {
 PhysicalMonitor::PhysicalMonitor(const TaskScene& scene, const Robot& robot) : scene_(&scene), robot_(&robot) {
   const mjModel* m = scene.model().raw();
   on_robot_.assign(static_cast<std::size_t>(m->nbody), false);
+  for (const auto& o : scene.spec().objects) object_body_.push_back(scene.objectBody(o.name));
   const int base = scene.model().bodyId("lwr_base");
   for (int b = 0; b < m->nbody; ++b) {
     // a body is part of the robot when the base is among its ancestors
@@ -53,17 +54,26 @@ void PhysicalMonitor::sample(const World& world) {
   if (peak_force_.empty()) return;
   const int held = robot_->gripper().graspedBody(world);
   const auto& objects = scene_->spec().objects;
-  for (const Contact& c : world.contacts()) {
-    const bool r1 = on_robot_[static_cast<std::size_t>(c.body1)];
-    const bool r2 = on_robot_[static_cast<std::size_t>(c.body2)];
+  const mjModel* m = world.rawModel();
+  const mjData* d = world.raw();
+  // straight off mjData: only robot-object contacts need their force, and this runs every step
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& c = d->contact[i];
+    if (c.exclude != 0) continue;
+    const int b1 = m->geom_bodyid[c.geom1];
+    const int b2 = m->geom_bodyid[c.geom2];
+    const bool r1 = on_robot_[static_cast<std::size_t>(b1)];
+    const bool r2 = on_robot_[static_cast<std::size_t>(b2)];
     if (r1 == r2) continue;
-    const int other = r1 ? c.body2 : c.body1;
+    const int other = r1 ? b2 : b1;
     if (other == held) continue;
-    for (std::size_t i = 0; i < objects.size(); ++i) {
-      if (scene_->objectBody(objects[i].name) != other) continue;
+    for (std::size_t k = 0; k < objects.size(); ++k) {
+      if (object_body_[k] != other) continue;
+      mjtNum force[6];
+      mj_contactForce(m, d, i, force);
       // the fingers closing on the target are the grasp itself
-      if (objects[i].name == target_ && c.normal_force < 30.0) continue;
-      peak_force_[i] = std::max(peak_force_[i], c.normal_force);
+      if (objects[k].name == target_ && force[0] < 30.0) continue;
+      peak_force_[k] = std::max(peak_force_[k], static_cast<double>(force[0]));
     }
   }
 }

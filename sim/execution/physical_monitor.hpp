@@ -29,6 +29,7 @@ class PhysicalMonitor {
   const TaskScene* scene_;
   const Robot* robot_;
   std::vector<bool> on_robot_;       // per body
+  std::vector<int> object_body_;     // per scenario object
   std::vector<double> peak_force_;   // per scenario object: robot contact force, N
   std::vector<double> start_tilt_;   // per scenario object, rad
   std::string target_;

@@ -1,5 +1,6 @@
 #include "sim/execution/schema_player.hpp"
 
+#include <array>
 #include <chrono>
 #include <vector>
 
@@ -19,16 +20,15 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
   PlayOutcome out;
   schema::SchemaExecution run(schema);
   const double dt = world.model().timestep();
-  // names of everything a schema may target: objects and table parts, observed each tick
-  std::vector<std::string> names;
-  for (const auto& o : scene_->spec().objects) names.push_back(o.name);
-  for (const auto& p : scene_->spec().table_parts) names.push_back(p);
-  std::vector<schema::ObjectObservation> seen(names.size());
+  // the schemata octamp learns have one target object (the abstract schema's), so that is the
+  // one object the emphasis and the preemption check need to see each tick
+  std::array<schema::ObjectObservation, 1> seen{};
+  const std::string target = schema.root.object;
 
   auto tick = [&]() {
     const auto t0 = Clock::now();
     const Pose base_inv = robotBase(world).inverse();
-    for (std::size_t i = 0; i < names.size(); ++i) seen[i] = {names[i], base_inv * targetFrame(*scene_, world, names[i])};
+    seen[0] = {target, base_inv * targetFrame(*scene_, world, target)};
     const auto status = run.tick(base_inv * robot.arm().tcpPose(world), seen);
     out.timings.traversal_ms += msSince(t0);
     return status;
