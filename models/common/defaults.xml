@@ -40,8 +40,10 @@
     </default>
     <default class="container_rim">
       <!-- an invisible plate across a container's top: what a cup upside down stands on, or what
-           rests on a container; water passes through it -->
-      <geom contype="64" conaffinity="79" group="3" friction="0.6 0.005 0.0001" rgba="0 0 0 0"/>
+           rests on a container; water passes through it. Rims do not meet rims: a cup lowered
+           upside down over the bottle passes its opening over the bottle's mouth until its floor
+           rests on the mouth, the covering state (in cup bottle) the realiser builds -->
+      <geom contype="64" conaffinity="15" group="3" friction="0.6 0.005 0.0001" rgba="0 0 0 0"/>
     </default>
     <default class="water">
       <!-- frictionless beads (condim 1 wins by priority) flow out of a tilted bottle like a liquid

@@ -19,7 +19,9 @@
       <freejoint name="bottle"/>
       <include file="../objects/bottle_geoms.xml"/>
     </body>
-    <body name="redC" pos="0.55 0.18 0.9902" quat="0 1 0 0">
+    <!-- covering the bottle as the realiser and the teacher cover it: upside down, its floor
+         resting on the bottle's mouth (z = 0.7001 + 0.200 + 0.006), the neck inside it -->
+    <body name="redC" pos="0.55 0.18 0.9062" quat="0 1 0 0">
       <freejoint name="redC"/>
       <include file="../objects/redC_geoms.xml"/>
     </body>

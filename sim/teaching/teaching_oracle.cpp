@@ -1,6 +1,7 @@
 #include "sim/teaching/teaching_oracle.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -13,6 +14,16 @@ namespace octamp::sim {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+// lowest the pads of a level hand may come to a surface: the wrist sphere (radius 0.055 m, on
+// the tool axis 0.178 m behind the pads) would touch it below this
+constexpr double kMinPadHeight = 0.06;
+// half the height of a finger pad: a top grasp reaches this far below the tool centre point
+constexpr double kPadHalfHeight = 0.0225;
+// a covering cup's floor plate (6 mm) rests on the bottle's mouth; its walls reach down over the
+// bottle's neck, which stays narrower than the cup (outer radius 0.035-0.037 m against the
+// cup's 0.037 m) for 2 cm below the mouth and widens to the bottle's 0.040 m below that. Fingers
+// closing on the cup lower down would stop on the bottle instead
+constexpr double kCoverBand = 0.006 + 0.015;
 
 double toolYaw(const Pose& tcp) {
   // the pinch direction of a top-down tool, as an angle about the vertical
@@ -78,7 +89,11 @@ class Lesson {
 
   std::optional<std::string> closeOn(const std::string& object) {
     const int b = body(object);
-    if (robot_.grasp(world_) != b) return "grasp: the fingers did not close on " + object;
+    if (robot_.grasp(world_) != b) {
+      char gap[32];
+      std::snprintf(gap, sizeof gap, "%.1f mm", robot_.gripper().width(world_) * 1000.0);
+      return "grasp: the fingers closed to " + std::string(gap) + " without holding " + object;
+    }
     return std::nullopt;
   }
 
@@ -124,13 +139,17 @@ class Lesson {
   }
 
   /// Sets the held object's lowest point down on `support`'s top, centred on it, from above.
-  std::optional<std::string> placeOnto(const std::string& object, const std::string& support) {
+  /// `origin_above_top`, when given, is where the held object's origin comes to rest above the
+  /// support's top instead of its lowest point touching it (a cup covering the bottle).
+  std::optional<std::string> placeOnto(const std::string& object, const std::string& support,
+                                       std::optional<double> origin_above_top = std::nullopt) {
     if (auto e = checkHeld(object, "carry")) return e;
     const int b = body(object);
     const Pose hand = tcp();
     const AlignedBox box = world_.worldBoundingBox(b);
     const Eigen::Vector3d origin = world_.bodyPose(b).position;
-    const Eigen::Vector3d hand_from_bottom = hand.position - Eigen::Vector3d(origin.x(), origin.y(), box.min().z());
+    const double rest = origin_above_top ? origin.z() - *origin_above_top : box.min().z();
+    const Eigen::Vector3d hand_from_bottom = hand.position - Eigen::Vector3d(origin.x(), origin.y(), rest);
     // the object lands where the support's top is; a hair above it so the hand never presses
     // the object into the support
     const Eigen::Vector3d bottom = supportTop(support) + jitterXY(0.002) + Eigen::Vector3d(0, 0, 0.002);
@@ -195,14 +214,15 @@ class Lesson {
     const double face = nearestSymmetricYaw(pose, *yaw, kPi / 6.0);
     const Eigen::Quaterniond side = sideOrientation(face);
     const Eigen::Vector3d dir(std::cos(face), std::sin(face), 0.0);
-    const double table = world_.worldBoundingBox(b).min().z();
-    const Eigen::Vector3d grasp = Eigen::Vector3d(pose.position.x(), pose.position.y(), table + height_above_table) +
-                                  Eigen::Vector3d(0, 0, jitter(0.003));
+    const AlignedBox box = world_.worldBoundingBox(b);
+    const Eigen::Vector3d grasp = Eigen::Vector3d(pose.position.x(), pose.position.y(), box.min().z() + height_above_table) +
+                                  Eigen::Vector3d(0, 0, jitter(0.002));
     robot_.release(world_);
-    if (auto e = rise(config_.free_height + jitter(config_.height_noise), "rise")) return e;
-    const Eigen::Vector3d pre = grasp - (0.10 + jitter(0.01)) * dir;
-    const double clear = world_.worldBoundingBox(b).max().z() + config_.approach_height;
-    if (auto e = go({Eigen::Vector3d(pre.x(), pre.y(), std::max(clear, tcp().position.z())), side}, "approach")) return e;
+    // in beside the object, fingers level and 10 cm short of it, a little above its top; then
+    // down beside it and straight in, so the open fingers never sweep across its top
+    const Eigen::Vector3d pre = grasp - (0.10 + jitter(0.005)) * dir;
+    const Eigen::Vector3d pre_high(pre.x(), pre.y(), std::max(box.max().z() + 0.06, grasp.z() + 0.03));
+    if (auto e = go({pre_high + jitterXY(config_.position_noise), side}, "approach")) return e;
     if (auto e = go({pre, side}, "align")) return e;
     if (auto e = go({grasp, side}, "enter")) return e;
     if (auto e = closeOn(object)) return e;
@@ -211,18 +231,25 @@ class Lesson {
     return checkHeld(object, "lift");
   }
 
-  /// Sets a side-held vessel down with its lowest point on the part, then backs off along the
-  /// approach and rises. `turn` first rolls the wrist half a turn about the approach, which
-  /// turns the vessel over.
+  /// Sets a side-held vessel down on the part, then backs off along the approach and rises.
+  /// `turn` first rolls the wrist half a turn about the (horizontal) approach, which turns the
+  /// vessel over. The hand goes no lower than kMinPadHeight above the part: below it the wrist
+  /// meets the table, so a vessel held higher on its wall than that is let go just above the
+  /// part and drops the rest of the way onto its flat rim or bottom.
   std::optional<std::string> placeBySide(const std::string& object, const std::string& part, bool turn) {
     if (auto e = checkHeld(object, "carry")) return e;
     if (turn) {
       const Pose hand = tcp();
-      const Eigen::Quaterniond rolled =
-          hand.orientation * Eigen::Quaterniond(Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitZ()));
       const Eigen::Vector3d up(hand.position.x(), hand.position.y(), std::max(hand.position.z(), config_.carry_height));
       if (auto e = go({up, hand.orientation}, "lift to turn")) return e;
-      if (auto e = go({up, rolled}, "turn over")) return e;
+      // two quarter turns, in the sense that brings A7 back towards its centre: one half turn
+      // has no shortest way round and A7 has too little travel left for the wrong one
+      const double sense = robot_.arm().referenceJoints()[6] > 0.0 ? -1.0 : 1.0;
+      for (int quarter = 1; quarter <= 2; ++quarter) {
+        const Eigen::Quaterniond rolled =
+            hand.orientation * Eigen::Quaterniond(Eigen::AngleAxisd(sense * quarter * kPi / 2.0, Eigen::Vector3d::UnitZ()));
+        if (auto e = go({up, rolled}, "turn over")) return e;
+      }
       if (auto e = checkHeld(object, "turn over")) return e;
     }
     const int b = body(object);
@@ -230,8 +257,10 @@ class Lesson {
     const AlignedBox box = world_.worldBoundingBox(b);
     const Eigen::Vector3d origin = world_.bodyPose(b).position;
     const Eigen::Vector3d hand_from_bottom = hand.position - Eigen::Vector3d(origin.x(), origin.y(), box.min().z());
-    const Eigen::Vector3d goal = supportTop(part) + jitterXY(0.002) + Eigen::Vector3d(0, 0, 0.002) + hand_from_bottom;
-    const Eigen::Vector3d above = goal + Eigen::Vector3d(0, 0, 0.15 + jitter(config_.height_noise));
+    const Eigen::Vector3d top = supportTop(part) + jitterXY(0.002);
+    Eigen::Vector3d goal = top + Eigen::Vector3d(0, 0, 0.002) + hand_from_bottom;
+    goal.z() = std::max(goal.z(), top.z() + kMinPadHeight);
+    const Eigen::Vector3d above = goal + Eigen::Vector3d(0, 0, 0.12 + jitter(config_.height_noise));
     if (auto e = go({Eigen::Vector3d(above.x(), above.y(), std::max(above.z(), hand.position.z())), hand.orientation},
                     "transfer"))
       return e;
@@ -279,20 +308,30 @@ TeacherOutcome TeachingOracle::demonstrate(World& world, Robot& robot, const Tea
     // an upside-down cup is taken by its bottom, which faces up; off another cup or the
     // bottle it is first lifted straight up and slowly (the rim rests on what is below)
     const bool off_something = op != "pick-bottom";
-    failure = lesson.pickFromAbove(arg(request.now, 0), 0.025, off_something ? 0.05 : 0.0);
+    // a cup over the bottle shows only its floor above the bottle's mouth (the bottle's neck
+    // fills the rest of it), and a cup that is to cover the bottle next must go down over the
+    // neck: both are held by that top band alone, the pads' lower edges clear of the mouth
+    double below_top = 0.025;
+    if (op == "uncover" || next == "cover") below_top = -(kPadHalfHeight - kCoverBand);
+    failure = lesson.pickFromAbove(arg(request.now, 0), below_top, off_something ? 0.05 : 0.0);
   } else if (op == "place-bottom" || op == "stack-cup" || op == "cover") {
     // the cup's opening faces down: it lands on its rim, over the part, the cup or the bottle
-    const std::string& support = op == "place-bottom" ? arg(request.now, 1) : arg(request.now, 1);
-    failure = lesson.placeOnto(arg(request.now, 0), support);
+    const std::string& support = arg(request.now, 1);
+    // covering: the cup goes down over the neck until its floor rests on the mouth, so its
+    // origin (the outside of its floor) ends a floor's thickness above the mouth
+    failure = lesson.placeOnto(arg(request.now, 0), support, op == "cover" ? std::optional<double>(0.006) : std::nullopt);
   } else if (op == "pick-side" || op == "pick-side-inverted") {
     const std::string& object = arg(request.now, 0);
     const std::string& type = scene_->spec().object(object).type;
     // the wrist (a 5.5 cm sphere 18 cm behind the pads) must clear the table, so a cup is
-    // held high on its wall; the bottle at its middle for a transfer (least torque, the water
-    // sloshes least) and higher, nearer the mouth, when a pour follows: the mouth then swings
-    // on a short radius and ends over the cup
+    // held high on its wall, the bottle at its middle (least torque, the water sloshes least)
     double height = type == "cup" ? 0.068 : 0.10;
-    if (next == "pour") height = 0.12;
+    // pick2turn: a cup about to be turned over is held as low as the wrist allows, so that
+    // after the half turn the pads sit as high above its rim as possible and it drops the least
+    // (a cup is 9 cm tall: held at h it ends 9 - h above what was its bottom)
+    const bool turn_next = (op == "pick-side" && next == "place-side-inverted") ||
+                           (op == "pick-side-inverted" && next == "place-side");
+    if (type == "cup" && turn_next) height = kMinPadHeight;
     std::vector<double> preferred{kPi / 3.0, -kPi / 3.0, kPi / 6.0, -kPi / 6.0, 0.0};
     if (next == "pour" && request.next.args.size() >= 3) {
       // pick2pour: come in so the hand faces along the line to the cup; the tilt about the
@@ -309,8 +348,13 @@ TeacherOutcome TeachingOracle::demonstrate(World& world, Robot& robot, const Tea
     }
     failure = lesson.pickBySide(object, preferred, height);
   } else if (op == "place-side" || op == "place-side-inverted") {
-    // a vessel held by its side goes down the same way up unless the operator turns it over
-    failure = lesson.placeBySide(arg(request.now, 0), arg(request.now, 1), op == "place-side-inverted");
+    // place-side sets a vessel down upright, place-side-inverted upside down: the teacher turns
+    // it over in the hand when it is held the other way up
+    const std::string& object = arg(request.now, 0);
+    const Pose held = world.bodyPose(scene_->objectBody(object));
+    const bool upright_now = (held.orientation * Eigen::Vector3d::UnitZ()).z() > 0.0;
+    const bool want_upright = op == "place-side";
+    failure = lesson.placeBySide(object, arg(request.now, 1), upright_now != want_upright);
   } else if (op == "pour") {
     const ScriptResult r = pourInto(world, robot, scene_->spec().object(arg(request.now, 0)).body);
     if (!r.ok) failure = r.failure;

@@ -55,7 +55,14 @@ TEST_P(RenderScenesTest, EveryCameraShowsEveryObjectWhereItIs) {
     for (const std::string& object : objects()) {
       // by design the red cup stands upside down on the bottle and hides it from above
       if (object == "bottle" && std::string(camera) == "top") continue;
-      EXPECT_EQ(body_seen(ids, camera, centre_of_mass(object.c_str())), mj_name2id(model.get(), mjOBJ_BODY, object.c_str()))
+      auto point = centre_of_mass(object.c_str());
+      if (object == "redC") {
+        // covering the bottle, the cup's walls reach down over the bottle's neck (its centre of
+        // mass lies inside the bottle's outline); its floor stands on the mouth, above it
+        const int id = mj_name2id(model.get(), mjOBJ_BODY, "redC");
+        point = {data->xpos[3 * id], data->xpos[3 * id + 1], data->xpos[3 * id + 2] - 0.003};
+      }
+      EXPECT_EQ(body_seen(ids, camera, point), mj_name2id(model.get(), mjOBJ_BODY, object.c_str()))
           << object << " from " << camera;
     }
   }
