@@ -6,29 +6,11 @@
 #include <string>
 #include <vector>
 
+#include "core/execution/json_text.hpp"
+
 namespace octamp::app {
 
-/// `s` escaped for a JSON string literal.
-inline std::string json_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '"': o += "\\\""; break;
-      case '\\': o += "\\\\"; break;
-      case '\n': o += "\\n"; break;
-      case '\t': o += "\\t"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          std::ostringstream u;
-          u << "\\u" << std::hex << std::setw(4) << std::setfill('0') << static_cast<int>(c);
-          o += u.str();
-        } else {
-          o += c;
-        }
-    }
-  }
-  return o;
-}
+using execution::json_escape;
 
 /// ["a", "b", ...] with every element escaped.
 inline std::string json_list(const std::vector<std::string>& v) {

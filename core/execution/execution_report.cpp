@@ -1,5 +1,7 @@
 #include "core/execution/execution_report.hpp"
 
+#include "core/execution/json_text.hpp"
+
 #include <charconv>
 #include <cstdio>
 
@@ -15,27 +17,6 @@ std::string number(double v) {
 }
 
 }  // namespace
-
-std::string json_string(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char esc[8];
-          std::snprintf(esc, sizeof esc, "\\u%04x", c);
-          out += esc;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
-}
 
 std::string to_json(const ProblemReport& r, JsonTimings timings) {
   const bool t = timings == JsonTimings::Include;

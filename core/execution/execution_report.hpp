@@ -57,7 +57,4 @@ enum class JsonTimings { Include, Omit };
 /// The report as one JSON object (keys as documented for `octamp solve --json`).
 [[nodiscard]] std::string to_json(const ProblemReport& report, JsonTimings timings = JsonTimings::Include);
 
-/// JSON string literal of `text`, quotes included.
-[[nodiscard]] std::string json_string(const std::string& text);
-
 }  // namespace octamp::execution

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <regex>
 #include <string>
 
 #include "tests/process_runner.hpp"
@@ -69,4 +70,17 @@ TEST(CliSolve, BadInputIsRefusedAndLeavesTheDatabaseAlone) {
   EXPECT_EQ(bad.code, 31) << bad.out;
   EXPECT_NE(bad.out.find(foreign), std::string::npos) << bad.out;
   EXPECT_EQ(bytes(foreign), notes);
+}
+
+TEST(CliSolve, SnapshotsMakeAContactSheetWithoutChangingTheRun) {
+  const std::string dir = octamp::test::scratch_path("sheet").string();
+  std::filesystem::remove_all(dir);
+  // wall-clock figures differ between any two runs; everything else must not
+  const std::regex clock(R"re(, "(wall_seconds|plan_ms)": [^,}]*|, "timings_ms": \{[^}]*\})re");
+  const ProcessResult plain = run("solve --task stacking --seed 4 --json");
+  const ProcessResult shot = run("solve --task stacking --seed 4 --json --snapshots " + dir);
+  ASSERT_EQ(plain.code, 0) << plain.out;
+  ASSERT_EQ(shot.code, 0) << shot.out;
+  EXPECT_EQ(std::regex_replace(plain.out, clock, ""), std::regex_replace(shot.out, clock, ""));
+  EXPECT_GT(std::filesystem::file_size(dir + "/execution.png"), 10000u);
 }
