@@ -1,0 +1,67 @@
+// The anti-overshoot strategy per segment (GroundingOptions::plain_dmp_outside_area): a shaped
+// segment that starts inside the surveillance sphere reaches its demonstrated start first and
+// replays the shape unscaled, whether the robot now starts beyond the demonstrated start or
+// short of it; one that starts outside runs its DMP from wherever the robot is.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/schema/schema_builder.hpp"
+
+namespace {
+
+using namespace octamp;
+
+// an arc from (0.15, 0, 0.1) over to (0, 0, 0.02) in the object frame, bulging up: shaped
+demonstration::Segment arc(bool inside) {
+  demonstration::Segment s;
+  s.inside_area = inside;
+  for (int i = 0; i <= 200; ++i) {
+    const double t = i / 200.0;
+    s.times.push_back(2.0 * t);
+    const Eigen::Vector3d p(0.15 * (1.0 - t), 0.0, 0.1 - 0.08 * t + 0.08 * std::sin(M_PI * t));
+    s.poses.push_back({p, Eigen::Quaterniond::Identity()});
+  }
+  return s;
+}
+
+double highestZ(const motion::Trajectory& t) {
+  double z = -1e9;
+  for (const auto& p : t) z = std::max(z, p.pose.position.z());
+  return z;
+}
+
+}  // namespace
+
+TEST(ReachStrategy, InsideSegmentsReachTheDemonstratedStartOutsideOnesDoNot) {
+  const schema::Schema abstract = schema::make_abstract_schema("m", "cup", {});
+  const schema::Schema s = schema::ground_schema(abstract, {arc(true), arc(false)});
+  const auto* inside = s.root.children[0].primitive->shaped();
+  const auto* outside = s.root.children[1].primitive->shaped();
+  ASSERT_NE(inside, nullptr);
+  ASSERT_NE(outside, nullptr);
+  EXPECT_TRUE(inside->reach_first);
+  EXPECT_FALSE(outside->reach_first);
+  schema::GroundingOptions both;
+  both.plain_dmp_outside_area = false;
+  EXPECT_TRUE(schema::ground_schema(abstract, {arc(false)}, both).root.children[0].primitive->shaped()->reach_first);
+}
+
+TEST(ReachStrategy, ReachFirstKeepsTheShapeFromStartsOnEitherSide) {
+  const schema::Schema s = schema::ground_schema(schema::make_abstract_schema("m", "cup", {}), {arc(true)});
+  const motion::MotionPrimitive& p = *s.root.children[0].primitive;
+  const double demonstrated_peak = highestZ(p.generate({Eigen::Vector3d(0.15, 0, 0.1), Eigen::Quaterniond::Identity()}, 0.01));
+  // the robot beyond the demonstrated start (farther from the goal) and short of it: the motion
+  // first comes to the demonstrated start, then draws the demonstrated arc unscaled
+  const Eigen::Vector3d start(0.15, 0, 0.1);
+  for (const Eigen::Vector3d from : {Eigen::Vector3d(0.30, 0.05, 0.16), Eigen::Vector3d(0.05, -0.03, 0.06)}) {
+    const motion::Trajectory t = p.generate({from, Eigen::Quaterniond::Identity()}, 0.01);
+    std::size_t at = t.size();
+    for (std::size_t i = 0; i < t.size() && at == t.size(); ++i)
+      if ((t[i].pose.position - start).norm() < 0.003) at = i;
+    ASSERT_LT(at, t.size()) << "never passes the demonstrated start from " << from.transpose();
+    const motion::Trajectory after(t.begin() + static_cast<std::ptrdiff_t>(at), t.end());
+    EXPECT_NEAR(highestZ(after), demonstrated_peak, 0.005) << "from " << from.transpose();
+    EXPECT_LT((t.back().pose.position - Eigen::Vector3d(0, 0, 0.02)).norm(), 0.003) << "from " << from.transpose();
+  }
+}
