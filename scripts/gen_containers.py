@@ -15,7 +15,11 @@ import os
 N_WALLS = 12
 FLOOR = 0.006   # bottom plate thickness
 LIFT = 0.003    # walls start this far above the body origin
-NECK = 0.030    # height of the bottle's conical neck
+NECK = 0.050    # height of the bottle's conical neck
+# The neck narrows to a mouth whose outside (mouth radius + wall) is well inside a cup's opening:
+# a cup turned upside down over the bottle then goes down over the neck, so the bottle's top is
+# inside the cup (the pouring domain's (in cup bottle)), and the cup's wall stands clear of the
+# bottle over the top centimetres of the neck, where a hand can take the cup off again
 
 
 def geoms(name, outer_r, wall, height, mouth_r, density, rgba):
@@ -34,7 +38,9 @@ def geoms(name, outer_r, wall, height, mouth_r, density, rgba):
     # the rim plate stands in for the ring of walls and shoulders wherever the container touches the
     # table or another object by its top; water passes through it (see defaults.xml)
     rim_t = 0.003
-    out.append(f'<geom name="{name}_rim" class="container_rim" type="box" size="{plate:.5f} {plate:.5f} {rim_t / 2:.5f}" '
+    # a bottle's plate spans its mouth only: wider, its corners would stand out of the neck
+    rim = plate if mouth_r is None else (mouth_r + wall) / math.sqrt(2.0) - 0.0005
+    out.append(f'<geom name="{name}_rim" class="container_rim" type="box" size="{rim:.5f} {rim:.5f} {rim_t / 2:.5f}" '
                f'pos="0 0 {height - rim_t / 2:.5f}" density="{density}"/>')
     for i in range(N_WALLS):
         a = 2.0 * math.pi * i / N_WALLS
@@ -52,6 +58,10 @@ def geoms(name, outer_r, wall, height, mouth_r, density, rgba):
         psi = math.atan2(r1 - r0, z1n - z0n)                 # tilt of the plate about its tangent
         rc = (r0 + r1) / 2.0 + half_t * nr
         zc = (z0n + z1n) / 2.0 + half_t * nz
+        # the tilted plates' top corners would stand above the mouth, and a cup upside down on
+        # the bottle would rest on them instead of on the rim plate: keep them half a millimetre under
+        top_corner = zc + (length / 2.0) * math.cos(psi) + half_t * abs(math.sin(psi))
+        zc -= max(0.0, top_corner - (height - 0.0005))
         neck_len = rc * math.tan(math.pi / N_WALLS) + 0.001
         for i in range(N_WALLS):
             a = 2.0 * math.pi * i / N_WALLS
@@ -70,7 +80,7 @@ def geoms(name, outer_r, wall, height, mouth_r, density, rgba):
 
 OBJECTS = [
     # name, outer radius, wall, height, mouth radius (None: open top), density, colour
-    ("bottle", 0.040, 0.005, 0.200, 0.030, 450, "0.55 0.8 0.6 0.6"),
+    ("bottle", 0.040, 0.005, 0.200, 0.020, 450, "0.55 0.8 0.6 0.6"),
     ("whiteC", 0.037, 0.005, 0.090, None, 600, "0.95 0.95 0.92 1"),
     ("redC", 0.037, 0.005, 0.090, None, 600, "0.85 0.12 0.1 1"),
 ]

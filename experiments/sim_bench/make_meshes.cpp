@@ -15,9 +15,9 @@ int main(int argc, char** argv) {
   const std::filesystem::path out = argc > 1 ? std::filesystem::path(argv[1]) : dataDir() / "models" / "meshes";
   try {
     std::filesystem::create_directories(out);
-    // bottle: 4 cm radius, walls to 17 cm, conical neck to a 3 cm mouth at 20 cm, 5 mm walls
-    const TriangleMesh bottle = revolve({P(0, 0), P(0.04, 0), P(0.04, 0.17), P(0.035, 0.2), P(0.03, 0.2),
-                                         P(0.035, 0.17), P(0.035, 0.006), P(0, 0.006)});
+    // bottle: 4 cm radius, walls to 15 cm, conical neck to a 2 cm mouth at 20 cm, 5 mm walls
+    const TriangleMesh bottle = revolve({P(0, 0), P(0.04, 0), P(0.04, 0.15), P(0.025, 0.2), P(0.02, 0.2),
+                                         P(0.035, 0.15), P(0.035, 0.006), P(0, 0.006)});
     // cup: 3.7 cm radius, 9 cm tall, open top, 5 mm walls, 6 mm bottom
     const TriangleMesh cup = revolve({P(0, 0), P(0.037, 0), P(0.037, 0.09), P(0.032, 0.09), P(0.032, 0.006),
                                       P(0, 0.006)});

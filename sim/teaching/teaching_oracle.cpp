@@ -19,11 +19,12 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kMinPadHeight = 0.06;
 // half the height of a finger pad: a top grasp reaches this far below the tool centre point
 constexpr double kPadHalfHeight = 0.0225;
-// a covering cup's floor plate (6 mm) rests on the bottle's mouth; its walls reach down over the
-// bottle's neck, which stays narrower than the cup (outer radius 0.035-0.037 m against the
-// cup's 0.037 m) for 2 cm below the mouth and widens to the bottle's 0.040 m below that. Fingers
-// closing on the cup lower down would stop on the bottle instead
-constexpr double kCoverBand = 0.006 + 0.015;
+// a covering cup's floor plate (6 mm) rests on the bottle's mouth and its wall reaches down over
+// the neck, which widens from 0.025 m at the mouth to the bottle's 0.040 m 5 cm lower: the cup's
+// wall (0.037 m) is the outermost thing for the top 3.5 cm of the neck. Fingers closing on the
+// cup lower down would stop on the bottle, so a covering cup is held with the pads' lower edges
+// at most this far below its top
+constexpr double kCoverBand = 0.006 + 0.035;
 
 double toolYaw(const Pose& tcp) {
   // the pinch direction of a top-down tool, as an angle about the vertical
@@ -218,15 +219,33 @@ class Lesson {
     const Eigen::Vector3d grasp = Eigen::Vector3d(pose.position.x(), pose.position.y(), box.min().z() + height_above_table) +
                                   Eigen::Vector3d(0, 0, jitter(0.002));
     robot_.release(world_);
-    // in beside the object, fingers level and 10 cm short of it, a little above its top; then
-    // down beside it and straight in, so the open fingers never sweep across its top
-    const Eigen::Vector3d pre = grasp - (0.10 + jitter(0.005)) * dir;
-    const Eigen::Vector3d pre_high(pre.x(), pre.y(), std::max(box.max().z() + 0.06, grasp.z() + 0.03));
-    if (auto e = go({pre_high + jitterXY(config_.position_noise), side}, "approach")) return e;
-    if (auto e = go({pre, side}, "align")) return e;
+    if (std::abs(std::remainder(face, 2.0 * kPi)) < kPi / 4.0) {
+      // the corridor from the robot's own side (both neighbouring parts occupied): a level hand
+      // there brings the wrist towards the shoulder, and 10 cm short of an object on the middle
+      // part no height above the table leaves the elbow (A4, 2.06 rad) enough reach. So the hand
+      // comes down over the object's own part, turning level on the way, to 6 cm short of it and
+      // 2 cm above the grasp, and goes in from there
+      const Pose now = tcp();
+      const Eigen::Vector3d over(pose.position.x(), pose.position.y(), std::max(now.position.z(), config_.free_height));
+      if (auto e = go({over, now.orientation}, "over")) return e;
+      const Eigen::Vector3d near = grasp - (0.06 + jitter(0.003)) * dir + Eigen::Vector3d(0, 0, 0.02);
+      if (auto e = go({near, side}, "approach")) return e;
+    } else {
+      // in beside the object, fingers level and 10 cm short of it, a little above its top; then
+      // down beside it and straight in, so the open fingers never sweep across its top
+      const Eigen::Vector3d pre = grasp - (0.10 + jitter(0.005)) * dir;
+      const Eigen::Vector3d pre_high(pre.x(), pre.y(), std::max(box.max().z() + 0.06, grasp.z() + 0.03));
+      if (auto e = go({pre_high + jitterXY(config_.position_noise), side}, "approach")) return e;
+      if (auto e = go({pre, side}, "align")) return e;
+    }
     if (auto e = go({grasp, side}, "enter")) return e;
     if (auto e = closeOn(object)) return e;
-    const Eigen::Vector3d lifted = grasp + Eigen::Vector3d(0, 0, 0.15 + jitter(config_.height_noise));
+    // from the robot's side the lift also leans away from the robot, keeping the wrist off the
+    // shoulder; 10 cm up is enough for a cup to be turned over in the hand without touching
+    const bool robot_side = std::abs(std::remainder(face, 2.0 * kPi)) < kPi / 4.0;
+    const Eigen::Vector3d lifted =
+        robot_side ? Eigen::Vector3d(grasp + Eigen::Vector3d(0, 0, 0.10 + jitter(config_.height_noise)) + 0.04 * dir)
+                   : Eigen::Vector3d(grasp + Eigen::Vector3d(0, 0, 0.15 + jitter(config_.height_noise)));
     if (auto e = go({lifted, side}, "lift")) return e;
     return checkHeld(object, "lift");
   }
@@ -240,7 +259,10 @@ class Lesson {
     if (auto e = checkHeld(object, "carry")) return e;
     if (turn) {
       const Pose hand = tcp();
-      const Eigen::Vector3d up(hand.position.x(), hand.position.y(), std::max(hand.position.z(), config_.carry_height));
+      // the vessel turns about the pads: its far end, at most 6 cm from them, must clear the
+      // table, so 12 cm of pad height over the part is enough; higher only if the hand is already
+      const Eigen::Vector3d up(hand.position.x(), hand.position.y(),
+                               std::max(hand.position.z(), supportTop(part).z() + 0.12));
       if (auto e = go({up, hand.orientation}, "lift to turn")) return e;
       // two quarter turns, in the sense that brings A7 back towards its centre: one half turn
       // has no shortest way round and A7 has too little travel left for the wrong one
@@ -268,6 +290,15 @@ class Lesson {
     if (auto e = go({goal, hand.orientation}, "lower")) return e;
     robot_.release(world_);
     const Eigen::Vector3d dir = hand.orientation * Eigen::Vector3d::UnitZ();
+    if (std::abs(std::atan2(dir.y(), dir.x())) < kPi / 4.0) {
+      // placed from the robot's side: backing off towards the robot folds the elbow past its
+      // limit, so the open fingers (11 cm apart round a 7.4 cm cup) rise straight off it, and
+      // the hand turns down again over the part
+      const Pose now = tcp();
+      if (auto e = go({now.position + Eigen::Vector3d(0, 0, 0.06), now.orientation}, "retreat")) return e;
+      const Eigen::Vector3d over(now.position.x() + 0.06 * dir.x(), now.position.y() + 0.06 * dir.y(), config_.free_height);
+      return go({over, topDownOrientation(centredWristYaw())}, "clear");
+    }
     const Eigen::Vector3d back = tcp().position - (0.10 + jitter(0.01)) * dir;
     if (auto e = go({back, hand.orientation}, "retreat")) return e;
     return go({Eigen::Vector3d(back.x(), back.y(), std::max(back.z() + 0.08, config_.free_height)), hand.orientation},
@@ -356,8 +387,25 @@ TeacherOutcome TeachingOracle::demonstrate(World& world, Robot& robot, const Tea
     const bool want_upright = op == "place-side";
     failure = lesson.placeBySide(object, arg(request.now, 1), upright_now != want_upright);
   } else if (op == "pour") {
-    const ScriptResult r = pourInto(world, robot, scene_->spec().object(arg(request.now, 0)).body);
-    if (!r.ok) failure = r.failure;
+    // carry the bottle high over whatever stands between (the pour's own transfer is a straight
+    // line at pouring height, which from the far part sweeps the bottle through the middle one)
+    // to beside the cup, on the side the hand faces it from, then pour
+    const std::string& cup = arg(request.now, 0);
+    const Pose hand = robot.arm().tcpPose(world);
+    Eigen::Vector3d ahead = hand.orientation * Eigen::Vector3d::UnitZ();
+    ahead.z() = 0.0;
+    ahead.normalize();
+    const Eigen::Vector3d c = world.bodyPose(scene_->objectBody(cup)).position;
+    const Eigen::Vector3d b = world.bodyPose(scene_->objectBody(arg(request.now, 1))).position;
+    const double towards = ahead.dot(c - b) >= 0.0 ? 1.0 : -1.0;
+    const Eigen::Vector3d beside = c - towards * 0.13 * ahead;
+    const double high = std::max(hand.position.z(), config_.carry_height);
+    failure = lesson.go({Eigen::Vector3d(hand.position.x(), hand.position.y(), high), hand.orientation}, "carry up");
+    if (!failure) failure = lesson.go({Eigen::Vector3d(beside.x(), beside.y(), high), hand.orientation}, "carry over");
+    if (!failure) {
+      const ScriptResult r = pourInto(world, robot, scene_->spec().object(cup).body);
+      if (!r.ok) failure = r.failure;
+    }
   } else {
     robot.arm().setSpeedLimits(normal.max_linear_speed, normal.max_angular_speed);
     throw std::invalid_argument("teacher: no demonstration known for operator '" + op + "'");
