@@ -78,11 +78,33 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
         return out;
       }
     }
-    const MotionResult settled = robot.moveTo(world, base * trajectory.back().pose, config_.settle_timeout);
-    if (settled.status != MotionStatus::Reached) {
-      out.failure = "segment " + leaf_label + ": end pose " +
-                    (settled.status == MotionStatus::Moving ? std::string("not reached in time") : toString(settled.status));
-      return out;
+    const Pose end = base * trajectory.back().pose;
+    if (command != motion::GripperCommand::None) {
+      // the fingers open or close here: the hand must be at rest where the teacher's was
+      const MotionResult settled = robot.moveTo(world, end, config_.settle_timeout);
+      if (settled.status != MotionStatus::Reached) {
+        out.failure = "segment " + leaf_label + ": end pose " +
+                      (settled.status == MotionStatus::Moving ? std::string("not reached in time") : toString(settled.status));
+        return out;
+      }
+    } else {
+      // a boundary the hand crossed without stopping (entering or leaving the surveillance
+      // sphere): the next segment takes over once the hand is near it, as the teacher's did
+      robot.arm().setTarget(end);
+      const double since = world.time();
+      while (true) {
+        const Pose now = robot.arm().tcpPose(world);
+        if ((now.position - end.position).norm() < config_.pass_distance &&
+            now.orientation.angularDistance(end.orientation) < config_.pass_angle)
+          break;
+        const MotionStatus s = robot.arm().status();
+        if (s == MotionStatus::Blocked || s == MotionStatus::NotReachable || world.time() - since > config_.settle_timeout) {
+          out.failure = "segment " + leaf_label + ": end pose " +
+                        (s == MotionStatus::Moving || s == MotionStatus::Reached ? std::string("not reached in time") : toString(s));
+          return out;
+        }
+        robot.step(world);
+      }
     }
     if (command == motion::GripperCommand::Close) (void)robot.grasp(world);
     if (command == motion::GripperCommand::Open) robot.release(world);

@@ -24,8 +24,10 @@ struct PlayOutcome {
 
 /// Limits of schema execution.
 struct PlayerConfig {
-  double settle_timeout = 3.0;  ///< s to come to rest at a leaf's final pose
+  double settle_timeout = 8.0;  ///< s to come to rest at a leaf's final pose (the teacher's limit per motion)
   double leaf_timeout = 30.0;   ///< s for one leaf, trajectory included
+  double pass_distance = 0.02;  ///< m from a pass-through boundary at which the next segment starts
+  double pass_angle = 0.25;     ///< rad, the same for the orientation
 };
 
 /// Plays grounded schemata in one World.

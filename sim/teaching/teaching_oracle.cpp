@@ -60,6 +60,32 @@ class Lesson {
     q[6] = 0.0;
     return toolYaw(robot_.arm().forwardKinematics(q));
   }
+  /// The lowest hand height at which the held object passes over everything standing on the
+  /// table with 3 cm to spare, given how far the hand is above the held object's lowest point.
+  double safeHeight(int held, double hand_above_bottom) const {
+    double top = 0.0;
+    for (const auto& o : scene_.spec().objects) {
+      const int ob = scene_.objectBody(o.name);
+      if (ob != held) top = std::max(top, world_.worldBoundingBox(ob).max().z());
+    }
+    for (const auto& p : scene_.spec().table_parts) top = std::max(top, scene_.partTop(p));
+    return top + 0.03 + hand_above_bottom;
+  }
+
+  /// Carries the held object to `above` (then the caller lowers it): straight when that line
+  /// passes over everything, else up to the safe height first and across at it. A person lifts
+  /// a bottle over a stack of cups rather than through it.
+  std::optional<std::string> carryTo(int held, const Eigen::Vector3d& hand_from_bottom, const Pose& above) {
+    const Pose now = tcp();
+    const double safe = safeHeight(held, hand_from_bottom.z());
+    if (std::min(now.position.z(), above.position.z()) >= safe) return go(above, "transfer");
+    const double z = std::max({safe, now.position.z(), above.position.z()});
+    if (now.position.z() < z - 0.005)
+      if (auto e = go({Eigen::Vector3d(now.position.x(), now.position.y(), z), now.orientation}, "lift over")) return e;
+    if (auto e = go({Eigen::Vector3d(above.position.x(), above.position.y(), z), above.orientation}, "carry over")) return e;
+    return go(above, "transfer");
+  }
+
   double approachAbove() { return config_.approach_height + jitter(config_.height_noise); }
 
   /// The free top surface a held object is set down on: a part's centre, or the top of an
@@ -171,7 +197,7 @@ class Lesson {
     }
     // the held object hangs below the hand: turning the hand about the vertical through the hand
     // keeps it over the same place
-    if (auto e = go({above + jitterXY(config_.position_noise), orientation}, "transfer")) return e;
+    if (auto e = carryTo(b, hand_from_bottom, {above + jitterXY(config_.position_noise), orientation})) return e;
     if (auto e = go({goal, orientation}, "lower")) return e;
     robot_.release(world_);
     const Pose now = tcp();
@@ -399,7 +425,9 @@ TeacherOutcome TeachingOracle::demonstrate(World& world, Robot& robot, const Tea
     const Eigen::Vector3d b = world.bodyPose(scene_->objectBody(arg(request.now, 1))).position;
     const double towards = ahead.dot(c - b) >= 0.0 ? 1.0 : -1.0;
     const Eigen::Vector3d beside = c - towards * 0.13 * ahead;
-    const double high = std::max(hand.position.z(), config_.carry_height);
+    const int bottle = scene_->objectBody(arg(request.now, 1));
+    const double high = std::max(hand.position.z(),
+                                 lesson.safeHeight(bottle, hand.position.z() - world.worldBoundingBox(bottle).min().z()));
     failure = lesson.go({Eigen::Vector3d(hand.position.x(), hand.position.y(), high), hand.orientation}, "carry up");
     if (!failure) failure = lesson.go({Eigen::Vector3d(beside.x(), beside.y(), high), hand.orientation}, "carry over");
     if (!failure) {
