@@ -121,7 +121,10 @@ execution::ProblemReport ExecutionLoop::solve(std::uint64_t seed, const std::vec
           rec.timings = played.timings;
           if (!played.completed) failure = played.failure;
         } else {
-          if (!teacher_) throw MissingDemonstration(rec.key, rec.step);
+          if (!teacher_)
+            throw MissingDemonstration(rec.key, rec.step, report.actions.empty() || report.actions.back().ok
+                                                              ? std::string()
+                                                              : report.actions.back().action + ": " + report.actions.back().cause);
           rec.demonstrated = true;
           ++report.demonstrations;
           recorder = std::make_unique<DemonstrationRecorder>(*scene_, robot, target, "oracle");

@@ -27,9 +27,10 @@ namespace octamp::sim {
 /// A context the database does not hold, met with the teacher switched off.
 class MissingDemonstration : public std::runtime_error {
  public:
-  MissingDemonstration(const std::string& key, int step)
+  /// `after` names the failure whose replan led to this context, when there was one.
+  MissingDemonstration(const std::string& key, int step, const std::string& after = "")
       : std::runtime_error("no schema stored for action context '" + key + "' (plan step " + std::to_string(step) +
-                           ") and the teacher is off"),
+                           ") and the teacher is off" + (after.empty() ? "" : "; it comes after a replan following: " + after)),
         key_(key) {}
   [[nodiscard]] const std::string& key() const noexcept { return key_; }
 

@@ -157,3 +157,47 @@ TEST(ExecutionLoop, SingleActionKeysShareOneSchemaPerAction) {
   EXPECT_LE(db.size(), 8);
   EXPECT_LT(r.demonstrations, r.plan_length);
 }
+
+TEST(ExecutionLoop, APouringProblemIsSolvedInThePhysicsFromAnEmptyDatabase) {
+  // seed 4: a cup turned upright in the hand, the bottle poured into it, the other cup taken by
+  // its bottom and put over the bottle's neck; every effect read off the settled physics
+  static const sim::TaskScene pouring(scenario::load_task_scenario("pouring", OCTAMP_SOURCE_DIR));
+  auto db = scratchDb(test::scratch_path("pouring.sqlite").string());
+  sim::TeachingOracle teacher(pouring, 4);
+  sim::ExecutionLoop loop(pouring, db, &teacher);
+  const auto r = loop.solve(4);
+  EXPECT_TRUE(r.solved) << execution::to_json(r);
+  EXPECT_EQ(r.failures, 0) << execution::to_json(r);
+  std::string ops;
+  for (const auto& a : r.actions) ops += a.action.substr(0, a.action.find(' ')) + " ";
+  for (const char* op : {"pick-side-inverted ", "place-side ", "pour ", "cover "})
+    EXPECT_NE(ops.find(op), std::string::npos) << op << "in " << ops;
+}
+
+TEST(ExecutionLoop, FigureEightPairSingleActionReusesAWrongBottleGraspContextsDoNot) {
+  // pouring seed 4 then seed 3 on one database. SA keys the bottle's side grasp by the action
+  // alone, so problem 3 reuses the grasp demonstrated in problem 4's context, and the hand
+  // strikes the bottle; AC keys it by its neighbours in the plan, demonstrates anew where the
+  // context differs, and solves problem 3 without a failure (paper Fig. 8)
+  static const sim::TaskScene pouring(scenario::load_task_scenario("pouring", OCTAMP_SOURCE_DIR));
+  auto run = [&](schema::KeyKind mode, const std::string& file) {
+    auto db = scratchDb(test::scratch_path(file).string());
+    sim::LoopConfig config;
+    config.mode = mode;
+    sim::TeachingOracle first(pouring, 4);
+    (void)sim::ExecutionLoop(pouring, db, &first, config).solve(4);
+    sim::TeachingOracle second(pouring, 3);
+    return sim::ExecutionLoop(pouring, db, &second, config).solve(3);
+  };
+  const auto sa = run(schema::KeyKind::SingleAction, "fig8-sa.sqlite");
+  const execution::ActionRecord* reused_failure = nullptr;
+  for (const auto& a : sa.actions)
+    if (!a.demonstrated && !a.ok && !reused_failure) reused_failure = &a;
+  ASSERT_NE(reused_failure, nullptr) << execution::to_json(sa);
+  EXPECT_EQ(reused_failure->action.rfind("pick-side bottle", 0), 0u) << reused_failure->action;
+  EXPECT_NE(reused_failure->cause.find("struck bottle"), std::string::npos) << reused_failure->cause;
+
+  const auto ac = run(schema::KeyKind::Context, "fig8-ac.sqlite");
+  EXPECT_TRUE(ac.solved) << execution::to_json(ac);
+  EXPECT_EQ(ac.failures, 0) << execution::to_json(ac);
+}
