@@ -23,7 +23,11 @@ Pose targetFrame(const TaskScene& scene, const World& world, const std::string& 
   const double yaw = std::atan2(axis.y(), axis.x());
   const double symmetry = yawSymmetry(object.type);
   const double nearest = yaw - symmetry * std::round(yaw / symmetry);
-  return {pose.position, Eigen::Quaterniond(Eigen::AngleAxisd(nearest, Eigen::Vector3d::UnitZ()))};
+  // the origin is the object's centre, not its body origin (a container's is the middle of its
+  // bottom): the surveillance sphere then surrounds the whole object, so a hand coming in over a
+  // 20 cm bottle's top enters the sphere before it turns down beside the bottle
+  const Eigen::Vector3d centre = world.worldBoundingBox(scene.objectBody(name)).center();
+  return {centre, Eigen::Quaterniond(Eigen::AngleAxisd(nearest, Eigen::Vector3d::UnitZ()))};
 }
 
 Pose robotBase(const World& world) { return world.bodyPose("lwr_base"); }

@@ -1,5 +1,5 @@
 #pragma once
-// The frame a motion is learned and replayed in: the target object's position with an
+// The frame a motion is learned and replayed in: the target object's centre with an
 // orientation that carries only what the object's shape makes meaningful. A box looks the
 // same every quarter turn and a 12-sided container every 30 degrees, so a frame taken from the
 // raw yaw would turn a learned approach direction by a random multiple of the symmetry between

@@ -257,9 +257,10 @@ class Lesson {
       const Eigen::Vector3d near = grasp - (0.06 + jitter(0.003)) * dir + Eigen::Vector3d(0, 0, 0.02);
       if (auto e = go({near, side}, "approach")) return e;
     } else {
-      // in beside the object, fingers level and 10 cm short of it, a little above its top; then
-      // down beside it and straight in, so the open fingers never sweep across its top
-      const Eigen::Vector3d pre = grasp - (0.10 + jitter(0.005)) * dir;
+      // in beside the object, fingers level and 8 cm short of it, a little above its top (inside
+      // its surveillance sphere, so the transit there is one straight segment); then down beside
+      // it and straight in, so the open fingers never sweep across its top
+      const Eigen::Vector3d pre = grasp - (0.08 + jitter(0.003)) * dir;
       const Eigen::Vector3d pre_high(pre.x(), pre.y(), std::max(box.max().z() + 0.06, grasp.z() + 0.03));
       if (auto e = go({pre_high + jitterXY(config_.position_noise), side}, "approach")) return e;
       if (auto e = go({pre, side}, "align")) return e;
