@@ -19,6 +19,7 @@ PrimitiveKind classify_motion(std::span<const Pose> poses, const ClassifyOptions
   const Eigen::Quaterniond& q0 = poses.front().orientation;
   const Eigen::Quaterniond& qT = poses.back().orientation;
   const double direct_angle = geometry::angle_between(q0, qT);
+  if (direct_angle > options.max_linear_angle) return PrimitiveKind::Shaped;
   double best_progress = 0.0;
   for (const auto& pose : poses) {
     const Eigen::Vector3d d = pose.position - p0;

@@ -46,6 +46,10 @@ struct ClassifyOptions {
   double path_tolerance = 0.01;       ///< max distance from the start–goal chord
   double backtrack_tolerance = 0.005; ///< max retreat of progress along the chord
   double angle_tolerance = 0.08;      ///< max geodesic detour of the orientation path
+  /// Turns larger than this are shaped: near a half turn the geodesic's sense is ill-defined, so
+  /// a point-to-point decay may turn the other way round (into a wrist limit) from a slightly
+  /// different start; the demonstrated rotation is kept as a shape instead.
+  double max_linear_angle = 2.6;
 };
 
 /// What fit_primitive() needs beyond the samples.

@@ -106,9 +106,15 @@ TEST(TaskPlanner, PredictsTheOperatorsEffectsOnTheObservedState) {
 
 TEST(BindTarget, RenamesTheObjectAndKeepsTheSegmentChain) {
   schema::Schema s = schema::make_abstract_schema("m", "whiteb", {"on(whiteb, air)"});
-  schema::Behaviour s1{.label = "m_s1", .object = "whiteb", .post_conditions = {"m_s1(whiteb).done"}};
-  schema::Behaviour s2{.label = "m_s2", .object = "whiteb", .releasers = {"m_s1(whiteb).done"},
-                       .post_conditions = {"m_s2(whiteb).done", "on(whiteb, air)"}};
+  schema::Behaviour s1;
+  s1.label = "m_s1";
+  s1.object = "whiteb";
+  s1.post_conditions = {"m_s1(whiteb).done"};
+  schema::Behaviour s2;
+  s2.label = "m_s2";
+  s2.object = "whiteb";
+  s2.releasers = {"m_s1(whiteb).done"};
+  s2.post_conditions = {"m_s2(whiteb).done", "on(whiteb, air)"};
   s.root.children = {s1, s2};
   const schema::Schema b = schema::bind_target(s, "blueb");
   EXPECT_EQ(b.root.object, "blueb");

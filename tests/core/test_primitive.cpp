@@ -238,3 +238,17 @@ TEST(PrimitiveText, NamesTheBrokenField) {
 
 }  // namespace
 }  // namespace octamp::motion
+
+TEST(ClassifyMotion, NearlyAHalfTurnIsShapedBecauseItsSenseIsAmbiguous) {
+  // the same straight position path with a turn about z of 90 and of 170 degrees
+  auto turn = [](double total) {
+    std::vector<octamp::Pose> poses;
+    for (int i = 0; i <= 100; ++i) {
+      const double t = i / 100.0;
+      poses.push_back({Eigen::Vector3d(0.1 * t, 0, 0), Eigen::Quaterniond(Eigen::AngleAxisd(total * t, Eigen::Vector3d::UnitZ()))});
+    }
+    return poses;
+  };
+  EXPECT_EQ(octamp::motion::classify_motion(turn(M_PI / 2.0)), octamp::motion::PrimitiveKind::Linear);
+  EXPECT_EQ(octamp::motion::classify_motion(turn(170.0 * M_PI / 180.0)), octamp::motion::PrimitiveKind::Shaped);
+}

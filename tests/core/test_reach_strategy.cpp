@@ -54,7 +54,7 @@ TEST(ReachStrategy, ReachFirstKeepsTheShapeFromStartsOnEitherSide) {
   // the robot beyond the demonstrated start (farther from the goal) and short of it: the motion
   // first comes to the demonstrated start, then draws the demonstrated arc unscaled
   const Eigen::Vector3d start(0.15, 0, 0.1);
-  for (const Eigen::Vector3d from : {Eigen::Vector3d(0.30, 0.05, 0.16), Eigen::Vector3d(0.05, -0.03, 0.06)}) {
+  for (const Eigen::Vector3d& from : {Eigen::Vector3d(0.30, 0.05, 0.16), Eigen::Vector3d(0.05, -0.03, 0.06)}) {
     const motion::Trajectory t = p.generate({from, Eigen::Quaterniond::Identity()}, 0.01);
     std::size_t at = t.size();
     for (std::size_t i = 0; i < t.size() && at == t.size(); ++i)
