@@ -7,6 +7,7 @@
 #include "app/commands.hpp"
 #include "app/seed_option.hpp"
 #include "app/json_text.hpp"
+#include "app/sim_command_errors.hpp"
 #include "core/pddl/pddl_error.hpp"
 #include "core/predicates/predicate_reader.hpp"
 #include "core/scenario/scenario_spec.hpp"
@@ -77,21 +78,14 @@ void add_scene_commands(CLI::App& app, int& exit_code) {
         return;
       }
       exit_code = kSuccess;
-    } catch (const scenario::ScenarioError& e) {
-      std::cerr << e.what() << "\n";
-      exit_code = kBadInput;
-    } catch (const pddl::PddlError& e) {
-      std::cerr << e.what() << "\n";
-      exit_code = kBadInput;
     } catch (const std::invalid_argument& e) {  // e.g. a scenario for a task with no state space
       std::cerr << "octamp scene: " << e.what() << "\n";
       exit_code = kBadInput;
     } catch (const predicates::PredicateError& e) {
       std::cerr << "octamp scene: cannot read the settled state: " << e.what() << "\n";
       exit_code = kSceneMismatch;
-    } catch (const sim::DivergenceError& e) {
-      std::cerr << "octamp scene: the simulation diverged: " << e.what() << "\n";
-      exit_code = kSimulationFailure;
+    } catch (...) {
+      exit_code = report_sim_command_error("scene", std::current_exception());
     }
   });
 }

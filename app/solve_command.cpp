@@ -8,6 +8,7 @@
 
 #include "app/commands.hpp"
 #include "app/seed_option.hpp"
+#include "app/sim_command_errors.hpp"
 #include "core/execution/context_keyer.hpp"
 #include "core/pddl/pddl_error.hpp"
 #include "core/scenario/scenario_spec.hpp"
@@ -121,18 +122,11 @@ void add_solve_command(CLI::App& app, int& exit_code) {
     } catch (const sim::MissingDemonstration& e) {
       std::cerr << "octamp solve: " << e.what() << "\n";
       exit_code = kMissingDemonstration;
-    } catch (const scenario::ScenarioError& e) {
-      std::cerr << e.what() << "\n";
-      exit_code = kBadInput;
-    } catch (const pddl::PddlError& e) {
-      std::cerr << e.what() << "\n";
-      exit_code = kBadInput;
     } catch (const schemadb::SchemaDatabaseError& e) {
       std::cerr << "octamp solve: " << e.what() << "\n";
       exit_code = kBadInput;
-    } catch (const sim::DivergenceError& e) {
-      std::cerr << "octamp solve: the simulation diverged: " << e.what() << "\n";
-      exit_code = kSimulationFailure;
+    } catch (...) {
+      exit_code = report_sim_command_error("solve", std::current_exception());
     }
   });
 }
