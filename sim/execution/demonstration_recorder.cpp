@@ -20,7 +20,8 @@ DemonstrationRecorder::DemonstrationRecorder(const TaskScene& scene, const Robot
 }
 
 void DemonstrationRecorder::sample(const World& world) {
-  const Pose base_inv = robotBase(world).inverse();
+  if (!base_inv_) base_inv_ = robotBase(world).inverse();  // a fixed body: read once
+  const Pose& base_inv = *base_inv_;
   demonstration::DemonstrationSample s;
   s.time = world.time();
   s.end_effector = base_inv * robot_->arm().tcpPose(world);

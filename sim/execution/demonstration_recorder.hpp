@@ -4,6 +4,7 @@
 // the base frame, the gripper commands as the finger drive sees them, the other objects).
 // The recorder knows nothing of how the teacher decides; the teacher knows nothing of it.
 
+#include <optional>
 #include <string>
 
 #include "core/demonstration/demonstration_record.hpp"
@@ -27,6 +28,7 @@ class DemonstrationRecorder {
   const Robot* robot_;
   demonstration::DemonstrationRecord record_;
   bool was_closing_ = false;
+  std::optional<Pose> base_inv_;
 };
 
 }  // namespace octamp::sim

@@ -22,15 +22,8 @@ double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(
 
 // "(on tablem whiteb)" -> "on(tablem, whiteb)": the planner's effects as schema conditions
 schema::Condition conditionOf(const std::string& atom) {
-  std::string inner = atom.substr(1, atom.size() - 2);
-  std::vector<std::string> words;
-  for (std::size_t i = 0; i < inner.size();) {
-    const std::size_t j = std::min(inner.find(' ', i), inner.size());
-    if (j > i) words.push_back(inner.substr(i, j - i));
-    i = j + 1;
-  }
-  const std::vector<std::string> args(words.begin() + 1, words.end());
-  return schema::condition_from_atom(words.front(), args);
+  const schema::SymbolicAction a = schema::SymbolicAction::parse(atom);
+  return schema::condition_from_atom(a.name, a.args);
 }
 
 std::string factDifference(const std::vector<std::string>& expected, const std::vector<std::string>& observed) {
@@ -50,7 +43,8 @@ std::string factDifference(const std::vector<std::string>& expected, const std::
 ExecutionLoop::ExecutionLoop(const TaskScene& scene, schemadb::SchemaDatabase& database, TeachingOracle* teacher,
                              LoopConfig config)
     : scene_(&scene), database_(&database), teacher_(teacher), config_(std::move(config)),
-      keyer_(scene.spec(), config_.mode), planner_(scene.spec()), segmenter_(config_.segmenter) {}
+      keyer_(scene.spec(), config_.mode), planner_(scene.spec()), segmenter_(config_.segmenter),
+      states_(statespace::enumerate_states(scene.spec().task)) {}
 
 execution::ProblemReport ExecutionLoop::solve(std::uint64_t seed, const std::vector<Perturbation>& pushes,
                                               const StepObserver& observer) {
@@ -64,8 +58,7 @@ execution::ProblemReport ExecutionLoop::solve(std::uint64_t seed, const std::vec
   for (const auto& p : pushes) push_bodies.push_back(scene_->objectBody(p.object));  // unknown object: throws
 
   World world(scene_->model());
-  const auto states = statespace::enumerate_states(report.task);
-  const RealisedState realised = ScenarioRealiser(*scene_).realise(world, statespace::draw_state(states, seed), seed);
+  const RealisedState realised = ScenarioRealiser(*scene_).realise(world, statespace::draw_state(states_, seed), seed);
   report.initial_state = realised.observed;
   std::vector<std::string> atoms = realised.observed;
 
@@ -76,7 +69,7 @@ execution::ProblemReport ExecutionLoop::solve(std::uint64_t seed, const std::vec
   robot.setObserver([&](const World&) {
     monitor.sample(world);
     if (recorder) recorder->sample(world);
-    schedule.update(world, robot.arm().tcpPose(world).position);
+    if (!pushes.empty()) schedule.update(world, robot.arm().tcpPose(world).position);
   });
   const SchemaPlayer player(*scene_, config_.player);
   const std::int64_t acs_before = database_->size();

@@ -18,6 +18,7 @@
 #include "core/execution/task_planner.hpp"
 #include "core/schema/schema_builder.hpp"
 #include "core/schemadb/schema_database.hpp"
+#include "core/statespace/initial_states.hpp"
 #include "sim/execution/perturbation.hpp"
 #include "sim/execution/schema_player.hpp"
 #include "sim/teaching/teaching_oracle.hpp"
@@ -72,6 +73,7 @@ class ExecutionLoop {
   execution::ContextKeyer keyer_;
   execution::TaskPlanner planner_;
   demonstration::Segmenter segmenter_;
+  std::vector<statespace::SymbolicState> states_;  ///< the task's initial states, drawn from by seed
 };
 
 }  // namespace octamp::sim

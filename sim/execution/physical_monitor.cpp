@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 namespace octamp::sim {
 
@@ -88,7 +89,7 @@ std::string PhysicalMonitor::explain(const World& world) const {
     if (peak_force_[i] > 2.0) add("the robot struck " + objects[i].name + " (peak " + newtons(peak_force_[i]) + ")");
     if (p.position.z() < table_top - 0.05) add(objects[i].name + " fell off the table");
     else if (tiltOf(p) > start_tilt_[i] + 0.5 && robot_->gripper().graspedBody(world) != scene_->objectBody(objects[i].name))
-      add(objects[i].name + " was knocked over (tilted " + std::to_string(static_cast<int>(tiltOf(p) * 180.0 / 3.14159265)) + " deg)");
+      add(objects[i].name + " was knocked over (tilted " + std::to_string(static_cast<int>(tiltOf(p) * 180.0 / std::numbers::pi)) + " deg)");
   }
   const int now = spilled(*scene_, world);
   if (now > spilled_at_start_) add(std::to_string(now - spilled_at_start_) + " water beads spilled outside the containers");

@@ -24,10 +24,12 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
   // one object the emphasis and the preemption check need to see each tick
   std::array<schema::ObjectObservation, 1> seen{};
   const std::string target = schema.root.object;
+  // the base is a fixed body: its frame is read once, not every control step
+  const Pose base = robotBase(world);
+  const Pose base_inv = base.inverse();
 
   auto tick = [&]() {
     const auto t0 = Clock::now();
-    const Pose base_inv = robotBase(world).inverse();
     seen[0] = {target, base_inv * targetFrame(*scene_, world, target)};
     const auto status = run.tick(base_inv * robot.arm().tcpPose(world), seen);
     out.timings.traversal_ms += msSince(t0);
@@ -38,7 +40,7 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
     const auto status = tick();
     if (status == schema::ExecutionStatus::Succeeded) break;
     if (status == schema::ExecutionStatus::Preempted) {
-      out.failure = std::string("schema preempted: ") + schema::to_string(run.cause()) + " (" + schema.root.object + ")";
+      out.failure = std::string("schema preempted: ") + schema::to_string(run.cause()) + " (" + target + ")";
       return out;
     }
     if (status == schema::ExecutionStatus::Blocked) {
@@ -54,10 +56,8 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
     const motion::GripperCommand command = leaf->gripper_at_end;
     // the segment starts from the target's pose now: a pushed object is followed (Fig. 9)
     const auto t0 = Clock::now();
-    const Pose base = robotBase(world);
-    const Pose base_inv = base.inverse();
     const motion::Trajectory trajectory = leaf->primitive->generate_in_world(
-        base_inv * robot.arm().tcpPose(world), base_inv * targetFrame(*scene_, world, schema.root.object), dt);
+        base_inv * robot.arm().tcpPose(world), base_inv * targetFrame(*scene_, world, target), dt);
     out.timings.trajectory_ms += msSince(t0);
 
     const double start = world.time();
