@@ -16,6 +16,7 @@ enum ExitCode : int {
   kSimulationFailure = 4,  ///< the physics diverged
   kExecutionFailed = 5,    ///< a plan was found but its execution did not reach the goal
   kMissingDemonstration = 6,  ///< an unknown action context with the teacher switched off
+  kOutputError = 7,           ///< results could not be written (disk full, unwritable folder)
   kNoPlan = 12,        ///< the problem is proved unsolvable
   kLimitReached = 23,  ///< a node or time limit ended the search
   kBadInput = 31,      ///< malformed or inconsistent input file
@@ -34,6 +35,8 @@ void add_scene_commands(CLI::App& app, int& exit_code);
 void add_render_commands(CLI::App& app, int& exit_code);
 /// Adds solve (the execution loop through action contexts).
 void add_solve_command(CLI::App& app, int& exit_code);
+/// Adds run, compare, timing and plot (the experiment batches and their figures).
+void add_batch_commands(CLI::App& app, int& exit_code);
 #endif
 
 }  // namespace octamp::app

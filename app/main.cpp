@@ -22,7 +22,7 @@ std::string data_dir() {
 namespace {
 
 #if defined(OCTAMP_SIM_SIBLING)
-constexpr std::array<std::string_view, 3> kSimCommands = {"scene", "render", "solve"};
+constexpr std::array<std::string_view, 7> kSimCommands = {"scene", "render", "solve", "run", "compare", "timing", "plot"};
 
 /// Runs the MuJoCo subcommand in octamp-sim, the sibling executable, in this process's place.
 [[noreturn]] void exec_sim(char** argv) {
@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
   CLI::App app{"octamp — object-centered task and motion planning testbed (MuJoCo reproduction of\n"
                "\"Manipulation Planning Using Object-Centered Predicates and Hierarchical Decomposition\n"
                "of Contextual Actions\"). Exit codes: 0 ok, 2 usage, 3 scene differs from the intended state,\n"
-               "4 simulation diverged, 5 execution failed, 6 missing demonstration (teacher off), 12 no plan exists, 23 limit reached, 31 bad input, 1 internal error."};
+               "4 simulation diverged, 5 execution failed, 6 missing demonstration (teacher off), 7 results could not be written, 12 no plan exists, 23 limit reached, 31 bad input, 1 internal error."};
   app.name("octamp");  // also when run as octamp-sim, which octamp hands its MuJoCo subcommands to
   app.require_subcommand(1);
   int exit_code = kSuccess;
@@ -59,6 +59,7 @@ int main(int argc, char** argv) {
   add_scene_commands(app, exit_code);
   add_render_commands(app, exit_code);
   add_solve_command(app, exit_code);
+  add_batch_commands(app, exit_code);
 #elif defined(OCTAMP_SIM_SIBLING)
   // listed for --help; the arguments never reach here (exec_sim above)
   app.add_subcommand("scene", "Realise a seeded random initial state in MuJoCo and print the state read back (octamp scene --help)")
@@ -67,6 +68,10 @@ int main(int argc, char** argv) {
       ->allow_extras();
   app.add_subcommand("solve", "Realise, plan and execute a seeded problem through action contexts (octamp solve --help)")
       ->allow_extras();
+  app.add_subcommand("run", "Run an experiment batch: runs × problems from empty databases (octamp run --help)")->allow_extras();
+  app.add_subcommand("compare", "SA vs AC on the same problems, paper Table III (octamp compare --help)")->allow_extras();
+  app.add_subcommand("timing", "Fig. 7 and grounding timings from batch folders (octamp timing --help)")->allow_extras();
+  app.add_subcommand("plot", "Redraw a batch folder's figures (octamp plot --help)")->allow_extras();
 #endif
   try {
     app.parse(argc, argv);

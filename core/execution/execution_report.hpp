@@ -30,6 +30,13 @@ struct ActionRecord {
   double wall_seconds = 0.0;
 };
 
+/// One call of the planner inside a problem (the first plan or a replan): for Fig. 7.
+struct PlanRecord {
+  int length = 0;            ///< actions in the plan found
+  double milliseconds = 0.0; ///< planner wall time
+  bool solved = false;       ///< false: no plan from the observed state
+};
+
 /// One problem: realise, plan, execute (with replanning).
 struct ProblemReport {
   std::string task;
@@ -48,6 +55,7 @@ struct ProblemReport {
   double wall_seconds = 0.0;
   std::string end;                          ///< why the problem ended, e.g. "goal reached"
   std::vector<std::string> events;          ///< scenario events that happened (pushes and their effect)
+  std::vector<PlanRecord> plans;            ///< every planner call, in order
   std::vector<ActionRecord> actions;
 };
 

@@ -401,4 +401,15 @@ std::int64_t SchemaDatabase::size() const {
   return n;
 }
 
+void SchemaDatabase::copy_to(const std::string& path) const {
+  std::string quoted = "'";
+  for (const char c : path) quoted += c == '\'' ? std::string("''") : std::string(1, c);
+  quoted += "'";
+  try {
+    impl_->db.exec(("VACUUM INTO " + quoted).c_str());
+  } catch (const SchemaDatabaseError& e) {
+    throw SchemaDatabaseError(e.kind(), this->path(), "cannot copy the database to " + path + ": " + e.cause());
+  }
+}
+
 }  // namespace octamp::schemadb

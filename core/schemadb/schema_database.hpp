@@ -90,6 +90,10 @@ class SchemaDatabase {
   /// Every stored key whose a_now is `now`, in insertion order.
   [[nodiscard]] std::vector<schema::ActionContextKey> keys_for_action(const schema::SymbolicAction& now) const;
   [[nodiscard]] std::int64_t size() const;
+  /// Writes a consistent copy of the whole database to `path` (SQLite's VACUUM INTO), e.g. a
+  /// batch's checkpoint after each problem. `path` must not exist.
+  /// @throws SchemaDatabaseError naming both files.
+  void copy_to(const std::string& path) const;
 
   [[nodiscard]] const std::string& path() const;
   /// Layout version of the file as opened (after any migration).

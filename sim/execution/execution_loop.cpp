@@ -79,6 +79,7 @@ execution::ProblemReport ExecutionLoop::solve(std::uint64_t seed, const std::vec
   for (int plan_index = 0; !finished; ++plan_index) {
     const execution::PlanResult pr = planner_.plan(atoms);
     report.plan_ms += pr.milliseconds;
+    report.plans.push_back({static_cast<int>(pr.plan.size()), pr.milliseconds, pr.status == planning::SearchStatus::Solved});
     if (plan_index == 0) report.plan_length = static_cast<int>(pr.plan.size());
     if (pr.status != planning::SearchStatus::Solved) {
       report.end = "no plan from the observed state (" + planning::to_string(pr.status) + ")";

@@ -282,21 +282,32 @@ class Lesson {
   /// vessel over. The hand goes no lower than kMinPadHeight above the part: below it the wrist
   /// meets the table, so a vessel held higher on its wall than that is let go just above the
   /// part and drops the rest of the way onto its flat rim or bottom.
-  std::optional<std::string> placeBySide(const std::string& object, const std::string& part, bool turn) {
+  std::optional<std::string> placeBySide(const std::string& object, const std::string& part, bool want_upright) {
     if (auto e = checkHeld(object, "carry")) return e;
-    if (turn) {
-      const Pose hand = tcp();
+    // the roll about the approach axis (horizontal in a side grasp) that brings the vessel's
+    // axis up (or down): a half turn when it is held the other way up, less when a motion that
+    // went wrong left it on its side — a person finishes the turn before setting it down
+    const Pose held_hand = tcp();
+    const Eigen::Vector3d a = held_hand.orientation * Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d v = world_.bodyPose(body(object)).orientation * Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d w(0.0, 0.0, want_upright ? 1.0 : -1.0);
+    const Eigen::Vector3d vp = v - v.dot(a) * a, wp = w - w.dot(a) * a;
+    const double roll = std::atan2(a.dot(vp.cross(wp)), vp.dot(wp));
+    if (std::abs(roll) > 0.35) {
+      const Pose hand = held_hand;
       // the vessel turns about the pads: its far end, at most 6 cm from them, must clear the
       // table, so 12 cm of pad height over the part is enough; higher only if the hand is already
       const Eigen::Vector3d up(hand.position.x(), hand.position.y(),
                                std::max(hand.position.z(), supportTop(part).z() + 0.12));
       if (auto e = go({up, hand.orientation}, "lift to turn")) return e;
-      // two quarter turns, in the sense that brings A7 back towards its centre: one half turn
-      // has no shortest way round and A7 has too little travel left for the wrong one
-      const double sense = robot_.arm().referenceJoints()[6] > 0.0 ? -1.0 : 1.0;
-      for (int quarter = 1; quarter <= 2; ++quarter) {
+      // at most a quarter turn per motion; a half turn goes the way that brings A7 back towards
+      // its centre: it has no shortest way round and A7 has too little travel for the wrong one
+      double turn = roll;
+      if (std::abs(roll) > 2.6) turn = (robot_.arm().referenceJoints()[6] > 0.0 ? -1.0 : 1.0) * kPi;
+      const int steps = std::abs(turn) > kPi / 2.0 + 0.05 ? 2 : 1;
+      for (int k = 1; k <= steps; ++k) {
         const Eigen::Quaterniond rolled =
-            hand.orientation * Eigen::Quaterniond(Eigen::AngleAxisd(sense * quarter * kPi / 2.0, Eigen::Vector3d::UnitZ()));
+            hand.orientation * Eigen::Quaterniond(Eigen::AngleAxisd(turn * k / steps, Eigen::Vector3d::UnitZ()));
         if (auto e = go({up, rolled}, "turn over")) return e;
       }
       if (auto e = checkHeld(object, "turn over")) return e;
@@ -339,6 +350,22 @@ class Lesson {
   std::mt19937_64& rng_;
 };
 
+// FNV-1a then a splitmix64 finaliser: a hash fixed by this code, not by the standard library,
+// so a seed gives the same demonstrations on every platform
+std::uint64_t requestSeed(std::uint64_t seed, const TeachingRequest& request) {
+  std::uint64_t h = 14695981039346656037ULL ^ seed;
+  for (const auto* a : {&request.previous, &request.now, &request.next}) {
+    for (const unsigned char c : a->str() + "|") {
+      h ^= c;
+      h *= 1099511628211ULL;
+    }
+  }
+  h += 0x9E3779B97F4A7C15ULL;
+  h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  h = (h ^ (h >> 27)) * 0x94D049BB133111EBULL;
+  return h ^ (h >> 31);
+}
+
 const std::string& arg(const schema::SymbolicAction& a, std::size_t i) {
   if (i >= a.args.size()) throw std::invalid_argument("teacher: '" + a.str() + "' lacks argument " + std::to_string(i + 1));
   return a.args[i];
@@ -347,10 +374,11 @@ const std::string& arg(const schema::SymbolicAction& a, std::size_t i) {
 }  // namespace
 
 TeachingOracle::TeachingOracle(const TaskScene& scene, std::uint64_t seed, OracleConfig config)
-    : scene_(&scene), config_(config), rng_(seed) {}
+    : scene_(&scene), config_(config), seed_(seed) {}
 
 TeacherOutcome TeachingOracle::demonstrate(World& world, Robot& robot, const TeachingRequest& request) {
-  Lesson lesson(*scene_, world, robot, config_, rng_);
+  std::mt19937_64 rng(requestSeed(seed_, request));
+  Lesson lesson(*scene_, world, robot, config_, rng);
   const ControllerConfig normal = robot.arm().config();
   // a person's pace varies from one demonstration to the next
   const double pace = 1.0 + lesson.jitter(config_.speed_noise);
@@ -408,11 +436,7 @@ TeacherOutcome TeachingOracle::demonstrate(World& world, Robot& robot, const Tea
   } else if (op == "place-side" || op == "place-side-inverted") {
     // place-side sets a vessel down upright, place-side-inverted upside down: the teacher turns
     // it over in the hand when it is held the other way up
-    const std::string& object = arg(request.now, 0);
-    const Pose held = world.bodyPose(scene_->objectBody(object));
-    const bool upright_now = (held.orientation * Eigen::Vector3d::UnitZ()).z() > 0.0;
-    const bool want_upright = op == "place-side";
-    failure = lesson.placeBySide(object, arg(request.now, 1), upright_now != want_upright);
+    failure = lesson.placeBySide(arg(request.now, 0), arg(request.now, 1), op == "place-side");
   } else if (op == "pour") {
     // carry the bottle high over whatever stands between (the pour's own transfer is a straight
     // line at pouring height, which from the far part sweeps the bottle through the middle one)

@@ -43,8 +43,10 @@ struct OracleConfig {
   double timeout = 8.0;            ///< s per guided motion
 };
 
-/// The teacher. Deterministic: the same seed and the same requests on the same scenes give
-/// the same motions.
+/// The teacher. Deterministic: the same seed and the same request on the same scene give the
+/// same motion. Each demonstration draws its variation from (seed, request) alone, so what the
+/// teacher does in one context never depends on how many demonstrations the learner asked for
+/// before: AC and SA learners asking for the same action in the same scene see the same motion.
 class TeachingOracle {
  public:
   TeachingOracle(const TaskScene& scene, std::uint64_t seed, OracleConfig config = {});
@@ -56,7 +58,7 @@ class TeachingOracle {
  private:
   const TaskScene* scene_;
   OracleConfig config_;
-  std::mt19937_64 rng_;
+  std::uint64_t seed_;
 };
 
 }  // namespace octamp::sim

@@ -25,3 +25,4 @@ octamp_add_test(test_learning_pipeline test_learning_pipeline.cpp LIBS octamp::c
 octamp_add_test(test_planner_independence test_planner_independence.cpp LIBS octamp::core)
 octamp_add_test(test_context_keyer test_context_keyer.cpp LIBS octamp::core)
 octamp_add_test(test_reach_strategy test_reach_strategy.cpp LIBS octamp::core)
+octamp_add_test(test_batch_tables test_batch_tables.cpp LIBS octamp::core)

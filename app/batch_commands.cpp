@@ -1,0 +1,479 @@
+// run, compare, timing, plot: the experiments of paper Sec. IV as batches of `solve`s, spread
+// over processes, resumable, and turned into the paper's figures and tables.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <thread>
+
+#include "app/commands.hpp"
+#include "app/figure_plotter.hpp"
+#include "app/process_pool.hpp"
+#include "app/seed_option.hpp"
+#include "core/experiments/batch_summary.hpp"
+#include "core/experiments/batch_tables.hpp"
+#include "core/experiments/comparison.hpp"
+#include "core/experiments/durable_file.hpp"
+#include "core/experiments/timing_tables.hpp"
+#include "core/pddl/pddl_error.hpp"
+#include "core/scenario/scenario_spec.hpp"
+#include "core/schemadb/schema_database.hpp"
+#include "sim/experiments/batch_run.hpp"
+
+namespace octamp::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace octamp::experiments;
+using Clock = std::chrono::steady_clock;
+
+/// A batch and the folder it is written to.
+struct BatchSpec {
+  BatchConfig config;
+  fs::path dir;
+  [[nodiscard]] sim::RunFolder run(int r) const {
+    char name[32];
+    std::snprintf(name, sizeof name, "run_%03d", r);
+    return {dir / "runs" / name};
+  }
+};
+
+int default_jobs() {
+  const unsigned n = std::thread::hardware_concurrency();
+  return n == 0 ? 1 : static_cast<int>(n);
+}
+
+/// Checks that `spec.dir` may receive this batch; "" when it may, else why not. Writes nothing.
+std::string check_folder(const BatchSpec& spec, bool resume) {
+  if (!fs::exists(spec.dir)) return "";
+  if (!fs::is_directory(spec.dir)) return spec.dir.string() + " is a file, not a folder";
+  const fs::path stored = spec.dir / "batch.json";
+  if (fs::exists(stored)) {
+    const std::string text = read_text_file(stored.string());
+    if (!resume)
+      return spec.dir.string() + " holds a batch already (" + batch_json_field(text, "task") + ", " +
+             batch_json_field(text, "mode") + ", seed " + batch_json_field(text, "seed") +
+             "): --resume continues it; choose another --out for a new batch";
+    const std::string diff = config_difference(text, to_json(spec.config));
+    if (!diff.empty())
+      return spec.dir.string() + " holds a different batch; --resume continues only the same one:\n" + diff;
+    return "";
+  }
+  if (!fs::is_empty(spec.dir))
+    return spec.dir.string() + " holds files that are not an octamp batch (no batch.json); choose an empty or new folder";
+  return "";
+}
+
+/// Progress on a terminal (one rewritten line) or as plain lines when stdout is a file or pipe.
+class ProgressDisplay {
+ public:
+  ProgressDisplay(std::vector<BatchSpec> batches, int total)
+      : batches_(std::move(batches)), total_(total), tty_(::isatty(1) != 0), start_(Clock::now()) {}
+
+  void update() {
+    int done = 0, failures = 0;
+    for (const auto& b : batches_)
+      for (int r = 0; r < b.config.runs; ++r) {
+        const fs::path p = b.run(r).problems();
+        if (!fs::exists(p)) continue;
+        try {
+          const CsvTable t = read_csv(p.string(), true);
+          done += static_cast<int>(t.rows.size());
+          const std::size_t f = t.column("failures");
+          for (std::size_t i = 0; i < t.rows.size(); ++i) failures += static_cast<int>(t.integer(i, f));
+        } catch (const std::exception&) {
+          // a table being written; the next poll reads it
+        }
+      }
+    if (first_ < 0) first_ = done;
+    if (done == last_) return;
+    last_ = done;
+    const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
+    const int fresh = done - first_;
+    std::string eta = fresh > 0 && done < total_ ? ", ETA " + duration_text(elapsed / fresh * (total_ - done)) : "";
+    const std::string line = std::to_string(done) + "/" + std::to_string(total_) + " problems, " +
+                             std::to_string(failures) + " failures, " + duration_text(elapsed) + eta;
+    if (tty_) {
+      const int width = 30;
+      const int filled = total_ > 0 ? width * done / total_ : width;
+      std::cout << "\r[" << std::string(static_cast<std::size_t>(filled), '#')
+                << std::string(static_cast<std::size_t>(width - filled), '.') << "] " << line << "    " << std::flush;
+    } else if (done == total_ || done - printed_ >= std::max(1, total_ / 20)) {
+      printed_ = done;
+      std::cout << "progress: " << line << "\n" << std::flush;
+    }
+  }
+
+  void close() {
+    if (tty_ && last_ >= 0) std::cout << "\n";
+  }
+
+ private:
+  std::vector<BatchSpec> batches_;
+  int total_;
+  bool tty_;
+  Clock::time_point start_;
+  int first_ = -1;
+  int last_ = -1;
+  int printed_ = 0;
+};
+
+/// Concatenates one table of every run (header once, runs in order), written atomically.
+void merge_table(const BatchSpec& spec, const char* name) {
+  std::string out;
+  for (int r = 0; r < spec.config.runs; ++r) {
+    const std::string text = read_text_file((spec.run(r).dir / name).string());
+    const auto eol = text.find('\n');
+    if (r == 0) out += text.substr(0, eol + 1);
+    out += text.substr(eol + 1);
+  }
+  write_atomically((spec.dir / name).string(), out);
+}
+
+/// The batch's summary, from the merged problems.csv.
+BatchSummary summarise_folder(const BatchSpec& spec) {
+  return summarise(read_problem_rows(read_csv((spec.dir / "problems.csv").string())), spec.config.problems);
+}
+
+/// Runs every batch's runs over `jobs` processes and merges each batch's tables. Returns the
+/// exit code; on success the summaries are written.
+int execute(const std::vector<BatchSpec>& batches, int jobs, bool resume, const char* command) {
+  for (const auto& b : batches)
+    if (const std::string why = check_folder(b, resume); !why.empty()) {
+      std::cerr << "octamp " << command << ": " << why << "\n";
+      return kUsageError;
+    }
+  try {
+    for (const auto& b : batches) {
+      fs::create_directories(b.dir / "runs");
+      if (!fs::exists(b.dir / "batch.json")) write_atomically((b.dir / "batch.json").string(), to_json(b.config));
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "octamp " << command << ": " << e.what() << "\n";
+    return kOutputError;
+  }
+  std::vector<std::pair<std::size_t, int>> units;  // (batch, run)
+  int total = 0;
+  for (std::size_t i = 0; i < batches.size(); ++i) {
+    for (int r = 0; r < batches[i].config.runs; ++r) units.emplace_back(i, r);
+    total += batches[i].config.runs * batches[i].config.problems;
+  }
+  ProgressDisplay progress(batches, total);
+  const auto codes = run_in_processes(
+      static_cast<int>(units.size()), jobs,
+      [&](int u) {
+        const auto& [bi, r] = units[static_cast<std::size_t>(u)];
+        const BatchSpec& b = batches[bi];
+        const std::string who = "octamp " + std::string(command) + ": " + b.config.task + " " + b.config.mode + " run " + std::to_string(r) + ": ";
+        try {
+          const sim::TaskScene scene(scenario::load_task_scenario(b.config.task, data_dir()));
+          sim::BatchRun run(scene, b.config, r, b.run(r));
+          (void)run.prepare();
+          run.finish();
+          return static_cast<int>(kSuccess);
+        } catch (const FileError& e) {
+          std::cerr << who << e.what() << "\n";
+          return static_cast<int>(kOutputError);
+        } catch (const fs::filesystem_error& e) {
+          std::cerr << who << e.what() << "\n";
+          return static_cast<int>(kOutputError);
+        } catch (const schemadb::SchemaDatabaseError& e) {
+          std::cerr << who << e.what() << "\n";
+          return static_cast<int>(e.kind() == schemadb::SchemaDatabaseError::Kind::Io ? kOutputError : kBadInput);
+        } catch (const CsvError& e) {
+          std::cerr << who << e.what() << "\n";
+          return static_cast<int>(kBadInput);
+        } catch (const scenario::ScenarioError& e) {
+          std::cerr << who << e.what() << "\n";
+          return static_cast<int>(kBadInput);
+        } catch (const pddl::PddlError& e) {
+          std::cerr << who << e.what() << "\n";
+          return static_cast<int>(kBadInput);
+        }
+      },
+      [&] { progress.update(); });
+  progress.close();
+  int failed = 0, code = kSuccess;
+  for (std::size_t u = 0; u < codes.size(); ++u)
+    if (codes[u] != 0) {
+      ++failed;
+      if (code == kSuccess) code = codes[u] > 127 ? kInternalError : codes[u];
+    }
+  if (failed > 0) {
+    std::cerr << "octamp " << command << ": " << failed << " of " << codes.size()
+              << " runs did not finish; every problem finished so far is stored, --resume continues from there\n";
+    return code;
+  }
+  try {
+    for (const auto& b : batches) {
+      for (const char* t : {"problems.csv", "actions.csv", "plans.csv"}) merge_table(b, t);
+      const BatchSummary s = summarise_folder(b);
+      write_atomically((b.dir / "per_problem.csv").string(), per_problem_csv(s));
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "octamp " << command << ": " << e.what() << "\n";
+    return kOutputError;
+  }
+  return kSuccess;
+}
+
+struct RunOptions {
+  std::string task;
+  int runs = 10;
+  int problems = 50;
+  std::string seed = "1";
+  std::string mode = "ac";
+  int jobs = 0;
+  std::string out;
+  bool resume = false;
+  int max_replans = 3;
+};
+
+struct CompareOptions {
+  std::string task = "pouring";
+  int problems = 30;
+  std::string seed = "1";
+  int jobs = 0;
+  std::string out;
+  bool resume = false;
+  int max_replans = 3;
+};
+
+struct FigureOptions {
+  std::vector<std::string> dirs;
+  std::string out;
+};
+
+/// Draws fig3/fig4 of `batches` into `out`; prints where they are or why not.
+void draw_batch_figures(const std::vector<BatchSpec>& batches, const fs::path& out) {
+  std::vector<std::pair<std::string, fs::path>> series;
+  for (const auto& b : batches) series.emplace_back(b.config.task + " (" + b.config.mode + ")", b.dir / "per_problem.csv");
+  const PlotResult r = draw_curves(out, series);
+  if (r.drawn) std::cout << "figures: " << (out / "fig3_acs.png").string() << ", " << (out / "fig4_demo_ratio.png").string() << "\n";
+  else std::cout << r.message << "\n";
+}
+
+/// A batch folder given to timing or plot: its configuration read back.
+std::optional<BatchSpec> read_batch_folder(const std::string& dir, const char* command) {
+  const fs::path stored = fs::path(dir) / "batch.json";
+  if (!fs::exists(stored)) {
+    std::cerr << "octamp " << command << ": " << dir << " is no batch folder (no batch.json)\n";
+    return std::nullopt;
+  }
+  const std::string text = read_text_file(stored.string());
+  BatchSpec b;
+  b.dir = dir;
+  b.config.task = batch_json_field(text, "task");
+  b.config.mode = batch_json_field(text, "mode");
+  try {
+    b.config.runs = std::stoi(batch_json_field(text, "runs"));
+    b.config.problems = std::stoi(batch_json_field(text, "problems"));
+  } catch (const std::exception&) {
+    std::cerr << "octamp " << command << ": " << stored.string() << ": runs or problems missing\n";
+    return std::nullopt;
+  }
+  if (!fs::exists(b.dir / "problems.csv")) {
+    std::cerr << "octamp " << command << ": " << dir << " holds an unfinished batch (no problems.csv): finish it with --resume\n";
+    return std::nullopt;
+  }
+  return b;
+}
+
+}  // namespace
+
+void add_batch_commands(CLI::App& app, int& exit_code) {
+  {
+    auto* cmd = app.add_subcommand("run",
+                                   "Run the experiment batch of paper Sec. IV: runs of seeded random problems, each run\n"
+                                   "from an empty schema database, spread over processes, resumable");
+    auto o = std::make_shared<RunOptions>();
+    cmd->add_option("--task", o->task, "stacking or pouring")->required()->check(CLI::IsMember({"stacking", "pouring"}));
+    cmd->add_option("--runs", o->runs, "independent runs (default 10)")->check(CLI::Range(1, 100000));
+    cmd->add_option("--problems", o->problems, "problems per run, in order on one database (default 50)")
+        ->check(CLI::Range(1, 100000));
+    cmd->add_option("--seed", o->seed, "batch seed: every problem and every demonstration follows from it (default 1)");
+    cmd->add_option("--mode", o->mode, "ac: key schemata by action context; sa: by the action alone")
+        ->check(CLI::IsMember({"ac", "sa"}));
+    cmd->add_option("--jobs", o->jobs, "processes (default: the number of cores)")->check(CLI::Range(1, 1024));
+    cmd->add_option("--out", o->out, "output folder (default results/<task>-<mode>)");
+    cmd->add_flag("--resume", o->resume, "continue the batch in --out after a kill");
+    cmd->add_option("--max-replans", o->max_replans, "replans allowed per problem (default 3)")->check(CLI::Range(0, 100));
+    cmd->callback([o, &exit_code] {
+      const auto seed = parse_seed(o->seed);
+      if (!seed) {
+        std::cerr << "octamp run: --seed takes a non-negative integer below 2^64, got '" << o->seed << "'\n";
+        exit_code = kUsageError;
+        return;
+      }
+      BatchSpec b;
+      b.config = {o->task, o->runs, o->problems, *seed, o->mode, o->max_replans, build_version()};
+      b.dir = o->out.empty() ? fs::path("results") / (o->task + "-" + o->mode) : fs::path(o->out);
+      const int jobs = o->jobs > 0 ? o->jobs : default_jobs();
+      const auto start = Clock::now();
+      exit_code = execute({b}, jobs, o->resume, "run");
+      if (exit_code != kSuccess) return;
+      try {
+        const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+        const BatchSummary s = summarise_folder(b);
+        write_atomically((b.dir / "summary.json").string(), summary_json(b.config, s, elapsed, jobs));
+        std::cout << summary_text(b.config, s, elapsed, jobs) << "\n";
+        std::cout << "tables: " << (b.dir / "problems.csv").string() << ", " << (b.dir / "actions.csv").string() << ", "
+                  << (b.dir / "plans.csv").string() << ", " << (b.dir / "summary.json").string() << "\n";
+        draw_batch_figures({b}, b.dir);
+      } catch (const std::exception& e) {
+        std::cerr << "octamp run: " << e.what() << "\n";
+        exit_code = kOutputError;
+      }
+    });
+  }
+  {
+    auto* cmd = app.add_subcommand("compare",
+                                   "SA against AC on the same seeded problems (paper Table III): demonstrations,\n"
+                                   "failures, plans without failure, and the failures' causes");
+    auto o = std::make_shared<CompareOptions>();
+    cmd->add_option("--task", o->task, "pouring (default) or stacking")->check(CLI::IsMember({"stacking", "pouring"}));
+    cmd->add_option("--problems", o->problems, "problems, in order on one database per mode (default 30)")
+        ->check(CLI::Range(1, 100000));
+    cmd->add_option("--seed", o->seed, "batch seed (default 1): the problems of run 0 of `octamp run --seed`");
+    cmd->add_option("--jobs", o->jobs, "processes (default: the number of cores)")->check(CLI::Range(1, 1024));
+    cmd->add_option("--out", o->out, "output folder (default results/compare-<task>)");
+    cmd->add_flag("--resume", o->resume, "continue the comparison in --out after a kill");
+    cmd->add_option("--max-replans", o->max_replans, "replans allowed per problem (default 3)")->check(CLI::Range(0, 100));
+    cmd->callback([o, &exit_code] {
+      const auto seed = parse_seed(o->seed);
+      if (!seed) {
+        std::cerr << "octamp compare: --seed takes a non-negative integer below 2^64, got '" << o->seed << "'\n";
+        exit_code = kUsageError;
+        return;
+      }
+      const fs::path out = o->out.empty() ? fs::path("results") / ("compare-" + o->task) : fs::path(o->out);
+      if (fs::exists(out) && !fs::is_directory(out)) {
+        std::cerr << "octamp compare: " << out.string() << " is a file, not a folder\n";
+        exit_code = kUsageError;
+        return;
+      }
+      if (fs::exists(out) && !o->resume && !fs::is_empty(out)) {
+        std::cerr << "octamp compare: " << out.string()
+                  << " is not empty: --resume continues a comparison there; choose another --out for a new one\n";
+        exit_code = kUsageError;
+        return;
+      }
+      std::vector<BatchSpec> batches;
+      for (const char* mode : {"sa", "ac"}) {
+        BatchSpec b;
+        b.config = {o->task, 1, o->problems, *seed, mode, o->max_replans, build_version()};
+        b.dir = out / mode;
+        batches.push_back(b);
+      }
+      const int jobs = o->jobs > 0 ? o->jobs : default_jobs();
+      const auto start = Clock::now();
+      exit_code = execute(batches, jobs, o->resume, "compare");
+      if (exit_code != kSuccess) return;
+      try {
+        const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+        Comparison c;
+        c.sa = summarise_folder(batches[0]);
+        c.ac = summarise_folder(batches[1]);
+        c.sa_failures = failed_actions(read_csv((batches[0].dir / "actions.csv").string()));
+        c.ac_failures = failed_actions(read_csv((batches[1].dir / "actions.csv").string()));
+        for (std::size_t i = 0; i < 2; ++i)
+          write_atomically((batches[i].dir / "summary.json").string(),
+                           summary_json(batches[i].config, i == 0 ? c.sa : c.ac, elapsed, jobs));
+        write_atomically((out / "table3.md").string(), table3_markdown(c));
+        write_atomically((out / "table3.csv").string(), table3_csv(c));
+        write_atomically((out / "causes.md").string(), causes_markdown(c));
+        write_atomically((out / "causes.csv").string(), causes_csv(c));
+        std::cout << o->task << ", SA vs AC on the same " << o->problems << " problems (seed " << *seed << "), "
+                  << duration_text(elapsed) << " on " << jobs << (jobs == 1 ? " core" : " cores") << "\n\n"
+                  << table3_markdown(c) << "\nfailure causes:\n\n" << causes_markdown(c) << "\n";
+        std::cout << "tables: " << (out / "table3.md").string() << ", " << (out / "table3.csv").string() << ", "
+                  << (out / "causes.md").string() << ", " << (out / "causes.csv").string() << "\n";
+        draw_batch_figures(batches, out);
+      } catch (const std::exception& e) {
+        std::cerr << "octamp compare: " << e.what() << "\n";
+        exit_code = kOutputError;
+      }
+    });
+  }
+  {
+    auto* cmd = app.add_subcommand("timing",
+                                   "Fig. 7 from batch folders: planning time against plan length for every plan, and\n"
+                                   "the grounding timings per executed action context");
+    auto o = std::make_shared<FigureOptions>();
+    cmd->add_option("dirs", o->dirs, "batch folders (octamp run --out)")->required();
+    cmd->add_option("--out", o->out, "where to write fig7_planning.png and the tables (default: the first folder)");
+    cmd->callback([o, &exit_code] {
+      try {
+        std::vector<PlanTiming> plans;
+        std::vector<GroundingRow> grounding;
+        for (const auto& d : o->dirs) {
+          const auto b = read_batch_folder(d, "timing");
+          if (!b) {
+            exit_code = kUsageError;
+            return;
+          }
+          const auto p = plan_timings(b->config.task, read_csv((b->dir / "plans.csv").string()));
+          plans.insert(plans.end(), p.begin(), p.end());
+          grounding.push_back(grounding_timings(b->config.task + " (" + b->config.mode + ")",
+                                                read_csv((b->dir / "actions.csv").string())));
+        }
+        const fs::path out = o->out.empty() ? fs::path(o->dirs.front()) : fs::path(o->out);
+        fs::create_directories(out);
+        const std::string tables = "planning time per plan length (every planner call, replans included):\n\n" +
+                                   planning_table_markdown(plans) + "\ngrounding per executed action context:\n\n" +
+                                   grounding_table_markdown(grounding);
+        write_atomically((out / "fig7_plans.csv").string(), plan_timings_csv(plans));
+        write_atomically((out / "fig7_timing.md").string(), tables);
+        std::cout << tables << "\n";
+        const PlotResult r = draw_planning(out / "fig7_planning.png", out / "fig7_plans.csv");
+        std::cout << (r.drawn ? "figure: " + (out / "fig7_planning.png").string() : r.message) << "\n";
+        exit_code = kSuccess;
+      } catch (const CsvError& e) {
+        std::cerr << "octamp timing: " << e.what() << "\n";
+        exit_code = kBadInput;
+      } catch (const std::exception& e) {
+        std::cerr << "octamp timing: " << e.what() << "\n";
+        exit_code = kOutputError;
+      }
+    });
+  }
+  {
+    auto* cmd = app.add_subcommand("plot", "Redraw Figs. 3 and 4 of batch folders without rerunning anything; several\n"
+                                           "folders (e.g. stacking and pouring) share one figure");
+    auto o = std::make_shared<FigureOptions>();
+    cmd->add_option("dirs", o->dirs, "batch folders (octamp run --out)")->required();
+    cmd->add_option("--out", o->out, "where to write the figures (default: the first folder)");
+    cmd->callback([o, &exit_code] {
+      try {
+        std::vector<BatchSpec> batches;
+        for (const auto& d : o->dirs) {
+          const auto b = read_batch_folder(d, "plot");
+          if (!b) {
+            exit_code = kUsageError;
+            return;
+          }
+          // per_problem.csv again from the table, so a folder merged or edited by hand is redrawn right
+          write_atomically((b->dir / "per_problem.csv").string(), per_problem_csv(summarise_folder(*b)));
+          batches.push_back(*b);
+        }
+        const fs::path out = o->out.empty() ? fs::path(o->dirs.front()) : fs::path(o->out);
+        fs::create_directories(out);
+        draw_batch_figures(batches, out);
+        exit_code = kSuccess;
+      } catch (const CsvError& e) {
+        std::cerr << "octamp plot: " << e.what() << "\n";
+        exit_code = kBadInput;
+      } catch (const std::exception& e) {
+        std::cerr << "octamp plot: " << e.what() << "\n";
+        exit_code = kOutputError;
+      }
+    });
+  }
+}
+
+}  // namespace octamp::app

@@ -1,0 +1,127 @@
+#include "core/experiments/batch_summary.hpp"
+
+#include <cmath>
+#include <map>
+
+#include "core/execution/json_text.hpp"
+
+namespace octamp::experiments {
+
+namespace {
+
+void mean_std(const std::vector<double>& v, double& mean, double& sd) {
+  mean = sd = 0.0;
+  if (v.empty()) return;
+  for (const double x : v) mean += x;
+  mean /= static_cast<double>(v.size());
+  if (v.size() < 2) return;
+  double ss = 0.0;
+  for (const double x : v) ss += (x - mean) * (x - mean);
+  sd = std::sqrt(ss / static_cast<double>(v.size() - 1));
+}
+
+}  // namespace
+
+PaperValues paper_values(const std::string& task) {
+  // Sec. IV: about 48 stacking and 66 pouring action contexts after 50 problems; a
+  // demonstration is asked for in fewer than 10 % of the actions after about 20 problems
+  if (task == "stacking") return {48.0, 20};
+  if (task == "pouring") return {66.0, 20};
+  return {};
+}
+
+BatchSummary summarise(const std::vector<ProblemRow>& rows, int problems) {
+  BatchSummary s;
+  std::map<int, std::vector<double>> acs, ratio;
+  for (const auto& r : rows) {
+    if (r.problem < 0 || r.problem >= problems) continue;
+    ++s.problems;
+    s.solved += r.solved ? 1 : 0;
+    s.clean += r.failures == 0 ? 1 : 0;
+    s.failures += r.failures;
+    s.demonstrations += r.demonstrations;
+    s.actions += r.actions;
+    s.replans += r.replans;
+    s.sim_seconds += r.sim_s;
+    s.wall_seconds += r.wall_s;
+    acs[r.problem].push_back(static_cast<double>(r.acs_total));
+    ratio[r.problem].push_back(r.actions > 0 ? static_cast<double>(r.demonstrations) / r.actions : 0.0);
+  }
+  for (const auto& [p, values] : acs) {
+    IndexStats st;
+    st.problem = p;
+    st.runs = static_cast<int>(values.size());
+    mean_std(values, st.acs_mean, st.acs_std);
+    mean_std(ratio[p], st.demo_ratio_mean, st.demo_ratio_std);
+    s.per_problem.push_back(st);
+  }
+  for (std::size_t i = s.per_problem.size(); i-- > 0;) {
+    if (s.per_problem[i].demo_ratio_mean >= 0.10) break;
+    s.ratio_below_10_from = s.per_problem[i].problem + 1;
+  }
+  return s;
+}
+
+std::string per_problem_csv(const BatchSummary& s) {
+  std::string out = "problem,runs,acs_mean,acs_std,demo_ratio_mean,demo_ratio_std\n";
+  for (const auto& p : s.per_problem)
+    out += std::to_string(p.problem + 1) + "," + std::to_string(p.runs) + "," + fixed(p.acs_mean, 4) + "," +
+           fixed(p.acs_std, 4) + "," + fixed(p.demo_ratio_mean, 5) + "," + fixed(p.demo_ratio_std, 5) + "\n";
+  return out;
+}
+
+std::string summary_json(const BatchConfig& c, const BatchSummary& s, double elapsed, int jobs) {
+  std::string cfg = to_json(c);
+  // the configuration object re-indented one level
+  std::string nested;
+  for (std::size_t i = 0; i < cfg.size(); ++i) {
+    nested += cfg[i];
+    if (cfg[i] == '\n' && i + 1 < cfg.size()) nested += "  ";
+  }
+  while (!nested.empty() && (nested.back() == '\n' || nested.back() == ' ')) nested.pop_back();
+  std::string o = "{\n  \"config\": " + nested + ",\n";
+  o += "  \"totals\": {\"problems\": " + std::to_string(s.problems) + ", \"solved\": " + std::to_string(s.solved) +
+       ", \"without_failure\": " + std::to_string(s.clean) + ", \"failures\": " + std::to_string(s.failures) +
+       ", \"demonstrations\": " + std::to_string(s.demonstrations) + ", \"actions\": " + std::to_string(s.actions) +
+       ", \"replans\": " + std::to_string(s.replans) + ", \"sim_seconds\": " + fixed(s.sim_seconds, 3) +
+       ", \"problem_wall_seconds\": " + fixed(s.wall_seconds, 3) + "},\n";
+  o += "  \"demo_ratio_below_10_percent_from_problem\": " + std::to_string(s.ratio_below_10_from) + ",\n";
+  o += "  \"elapsed_seconds\": " + fixed(elapsed, 3) + ",\n  \"jobs\": " + std::to_string(jobs) + ",\n";
+  o += "  \"per_problem\": [";
+  for (std::size_t i = 0; i < s.per_problem.size(); ++i) {
+    const auto& p = s.per_problem[i];
+    o += std::string(i ? "," : "") + "\n    {\"problem\": " + std::to_string(p.problem + 1) +
+         ", \"runs\": " + std::to_string(p.runs) + ", \"acs_mean\": " + fixed(p.acs_mean, 4) +
+         ", \"acs_std\": " + fixed(p.acs_std, 4) + ", \"demo_ratio_mean\": " + fixed(p.demo_ratio_mean, 5) +
+         ", \"demo_ratio_std\": " + fixed(p.demo_ratio_std, 5) + "}";
+  }
+  return o + "\n  ]\n}\n";
+}
+
+std::string duration_text(double seconds) {
+  if (seconds < 60.0) return fixed(seconds, 1) + " s";
+  const long total = std::lround(seconds);
+  if (total < 3600) return std::to_string(total / 60) + " min " + std::to_string(total % 60) + " s";
+  return std::to_string(total / 3600) + " h " + std::to_string((total % 3600) / 60) + " min";
+}
+
+std::string summary_text(const BatchConfig& c, const BatchSummary& s, double elapsed, int jobs) {
+  const PaperValues paper = paper_values(c.task);
+  std::string t = c.task + " (" + c.mode + "), " + std::to_string(c.runs) + " runs × " + std::to_string(c.problems) +
+                  " problems: " + std::to_string(s.solved) + "/" + std::to_string(s.problems) + " solved, " +
+                  std::to_string(s.failures) + " failures (" + std::to_string(s.clean) + " problems without failure), " +
+                  std::to_string(s.demonstrations) + " demonstrations in " + std::to_string(s.actions) + " actions";
+  if (!s.per_problem.empty()) {
+    const auto& last = s.per_problem.back();
+    t += ", ACs after " + std::to_string(last.problem + 1) + " problems " + fixed(last.acs_mean, 1) + " ± " +
+         fixed(last.acs_std, 1);
+    if (paper.acs_after_50 > 0) t += " (paper ≈ " + fixed(paper.acs_after_50, 0) + " after 50)";
+    t += s.ratio_below_10_from > 0 ? ", demo ratio < 10 % from problem " + std::to_string(s.ratio_below_10_from)
+                                   : ", demo ratio never stays below 10 %";
+    if (paper.ratio_below_10_after > 0) t += " (paper: after " + std::to_string(paper.ratio_below_10_after) + ")";
+  }
+  t += ", " + duration_text(elapsed) + " on " + std::to_string(jobs) + (jobs == 1 ? " core" : " cores");
+  return t;
+}
+
+}  // namespace octamp::experiments

@@ -1,0 +1,185 @@
+// The batch's tables and what is computed from them: CSV written and read back (quotes, commas,
+// line ends, rows cut short by a kill), durable appends that leave no half row when the disk
+// is full, problem seeds, the per-problem statistics of Figs. 3/4, Table III and its causes.
+#include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <csignal>
+#include <filesystem>
+
+#include "core/experiments/batch_summary.hpp"
+#include "core/experiments/batch_tables.hpp"
+#include "core/experiments/comparison.hpp"
+#include "core/experiments/csv_table.hpp"
+#include "core/experiments/durable_file.hpp"
+#include "core/experiments/timing_tables.hpp"
+#include "tests/scratch_path.hpp"
+
+using namespace octamp;
+using namespace octamp::experiments;
+
+TEST(Csv, FieldsWithCommasQuotesAndLineEndsRoundTrip) {
+  const std::vector<std::string> row{"plain", "a, b", "say \"hi\"", "two\nlines", ""};
+  const std::string text = csv_row({"a", "b", "c", "d", "e"}) + csv_row(row);
+  const CsvTable t = parse_csv(text, "t.csv");
+  ASSERT_EQ(t.rows.size(), 1u);
+  EXPECT_EQ(t.rows[0], row);
+  EXPECT_EQ(t.lines[0], 2);
+}
+
+TEST(Csv, ErrorsNameFileAndLine) {
+  try {
+    (void)parse_csv("a,b\n1,2\n3\n", "x.csv");
+    FAIL();
+  } catch (const CsvError& e) {
+    EXPECT_NE(std::string(e.what()).find("x.csv:3: 1 fields, the header has 2"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW((void)parse_csv("a,b\n1,2", "x.csv"), CsvError);  // cut short
+  const CsvTable t = parse_csv("a,b\n1,2\n3,\"fo", "x.csv", true);
+  EXPECT_EQ(t.rows.size(), 1u);
+  try {
+    (void)t.integer(0, t.column("a"));
+    (void)parse_csv("a\nz\n", "y.csv").integer(0, 0);
+    FAIL();
+  } catch (const CsvError& e) {
+    EXPECT_NE(std::string(e.what()).find("y.csv:2: column 'a' holds 'z', not an integer"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW((void)t.column("nope"), CsvError);
+}
+
+TEST(DurableFile, AFullDiskLeavesNoHalfRow) {
+  const std::string path = test::scratch_path("rows.csv").string();
+  std::filesystem::remove(path);
+  append_durably(path, "header\n");
+  // a child with a 100-byte file size limit stands in for a full disk
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    std::signal(SIGXFSZ, SIG_IGN);
+    rlimit limit{100, 100};
+    setrlimit(RLIMIT_FSIZE, &limit);
+    try {
+      append_durably(path, std::string(500, 'x') + "\n");
+    } catch (const FileError& e) {
+      _exit(std::string(e.what()).find(path) != std::string::npos ? 7 : 8);
+    }
+    _exit(0);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  EXPECT_EQ(WEXITSTATUS(status), 7) << "the write must fail with the file named";
+  EXPECT_EQ(read_text_file(path), "header\n");
+  write_atomically(path, "new\n");
+  EXPECT_EQ(read_text_file(path), "new\n");
+  EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+  EXPECT_THROW(append_durably("/nonexistent-folder/x.csv", "a"), FileError);
+}
+
+TEST(BatchConfig, ProblemSeedsDependOnRunAndProblemNotOnMode) {
+  EXPECT_NE(problem_seed(1, 0, 0), problem_seed(1, 0, 1));
+  EXPECT_NE(problem_seed(1, 0, 0), problem_seed(1, 1, 0));
+  EXPECT_NE(problem_seed(1, 0, 0), problem_seed(2, 0, 0));
+  EXPECT_EQ(problem_seed(1, 3, 7), problem_seed(1, 3, 7));
+  EXPECT_LT(problem_seed(99, 9, 49), 1ULL << 53);
+  BatchConfig a{"stacking", 10, 50, 1, "ac", 3, "v"};
+  BatchConfig b = a;
+  EXPECT_EQ(config_difference(to_json(a), to_json(b)), "");
+  b.seed = 2;
+  EXPECT_NE(config_difference(to_json(a), to_json(b)).find("\"seed\": 2"), std::string::npos);
+  EXPECT_EQ(batch_json_field(to_json(a), "task"), "stacking");
+  EXPECT_EQ(batch_json_field(to_json(a), "runs"), "10");
+}
+
+namespace {
+
+ProblemRow row(int run, int problem, std::int64_t acs, int demos, int actions, int failures = 0) {
+  ProblemRow r;
+  r.run = run;
+  r.problem = problem;
+  r.acs_total = acs;
+  r.demonstrations = demos;
+  r.actions = actions;
+  r.failures = failures;
+  r.solved = failures == 0;
+  return r;
+}
+
+}  // namespace
+
+TEST(BatchSummary, MeansAndDeviationsPerProblemIndex) {
+  const std::vector<ProblemRow> rows{row(0, 0, 10, 10, 10), row(1, 0, 12, 10, 10), row(0, 1, 14, 1, 10),
+                                     row(1, 1, 14, 0, 10, 2), row(0, 2, 14, 0, 10), row(1, 2, 15, 1, 10)};
+  const BatchSummary s = summarise(rows, 3);
+  ASSERT_EQ(s.per_problem.size(), 3u);
+  EXPECT_DOUBLE_EQ(s.per_problem[0].acs_mean, 11.0);
+  EXPECT_NEAR(s.per_problem[0].acs_std, std::sqrt(2.0), 1e-12);
+  EXPECT_DOUBLE_EQ(s.per_problem[1].demo_ratio_mean, 0.05);
+  EXPECT_EQ(s.ratio_below_10_from, 2);
+  EXPECT_EQ(s.problems, 6);
+  EXPECT_EQ(s.clean, 5);
+  EXPECT_EQ(s.failures, 2);
+  const std::string text = summary_text({"stacking", 2, 3, 1, "ac", 3, "v"}, s, 192.0, 2);
+  EXPECT_NE(text.find("stacking (ac), 2 runs × 3 problems: 5/6 solved, 2 failures"), std::string::npos) << text;
+  EXPECT_NE(text.find("ACs after 3 problems 14.5 ± 0.7 (paper ≈ 48 after 50)"), std::string::npos) << text;
+  EXPECT_NE(text.find("demo ratio < 10 % from problem 2 (paper: after 20)"), std::string::npos) << text;
+  EXPECT_NE(text.find("3 min 12 s on 2 cores"), std::string::npos) << text;
+  EXPECT_NE(per_problem_csv(s).find("1,2,11.0000,1.4142,1.00000,0.00000"), std::string::npos) << per_problem_csv(s);
+}
+
+TEST(BatchTables, ProblemRowsRoundTripThroughTheCsv) {
+  execution::ProblemReport r;
+  r.seed = 123456789;
+  r.initial_state = {"(on tablel redc)", "(in hand air)"};
+  r.plan_length = 4;
+  r.actions.resize(5);
+  r.actions[3].cause = "the robot struck redc (peak 12.5 N), then \"x\"";
+  r.acs_total = 9;
+  r.solved = true;
+  r.end = "goal reached";
+  r.plans = {{4, 0.5, true}, {2, 0.25, true}};
+  const std::string text = csv_row(problems_header()) + to_csv(problem_row(2, 7, r));
+  const auto rows = read_problem_rows(parse_csv(text, "p.csv"));
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].run, 2);
+  EXPECT_EQ(rows[0].problem, 7);
+  EXPECT_EQ(rows[0].seed, 123456789u);
+  EXPECT_EQ(rows[0].initial_state, "(on tablel redc) (in hand air)");
+  EXPECT_EQ(rows[0].actions, 5);
+  EXPECT_TRUE(rows[0].solved);
+  const CsvTable actions = parse_csv(csv_row(actions_header()) + action_rows(2, 7, r), "a.csv");
+  EXPECT_EQ(actions.rows.size(), 5u);
+  EXPECT_EQ(actions.rows[3][actions.column("cause")], r.actions[3].cause);
+  const auto plans = plan_timings("pouring", parse_csv(csv_row(plans_header()) + plan_rows(2, 7, r), "pl.csv"));
+  ASSERT_EQ(plans.size(), 2u);
+  EXPECT_EQ(plans[1].length, 2);
+}
+
+TEST(Comparison, CausesAreCountedByWhatHappenedPhysically) {
+  const FailedAction struck{"place-side whitec tablel",
+                            "the robot struck redc (peak 35.1 N); redc was knocked over (tilted 80 deg) (post-condition not observed)",
+                            false};
+  const FailedAction struck2{"place-side whitec tablem", "the robot struck redc (peak 12 N); redc was knocked over (tilted 91 deg)",
+                             false};
+  const FailedAction verdict{"place-top bottle tabler", "segment sa__place-top_bottle_tabler_s1: end pose not reachable", false};
+  const FailedAction teacher{"place-side whitec tablel", "teacher: lower: blocked", true};
+  EXPECT_EQ(cause_category(struck), "place-side, stored motion: the robot struck redc; redc was knocked over");
+  EXPECT_EQ(cause_category(struck), cause_category(struck2));
+  EXPECT_EQ(cause_category(verdict), "place-top, stored motion: end pose not reachable");
+  EXPECT_EQ(cause_category(teacher), "place-side, teacher: teacher: lower: blocked");
+  Comparison c;
+  c.sa = summarise({row(0, 0, 5, 5, 10, 2), row(0, 1, 6, 1, 10)}, 2);
+  c.ac = summarise({row(0, 0, 8, 8, 10), row(0, 1, 12, 4, 10)}, 2);
+  c.sa_failures = {struck, struck2, verdict};
+  c.ac_failures = {teacher};
+  const std::string t3 = table3_markdown(c);
+  EXPECT_NE(t3.find("| SA, octamp | 2 | 6 | 2 | 50 % (1/2) | 1 |"), std::string::npos) << t3;
+  EXPECT_NE(t3.find("| AC, octamp | 2 | 12 | 0 | 100 % (2/2) | 2 |"), std::string::npos) << t3;
+  EXPECT_NE(t3.find("| AC, paper | 30 | 66 | 0 | 100 % |"), std::string::npos) << t3;
+  const std::string causes = causes_markdown(c);
+  EXPECT_EQ(causes.find("| place-side, stored motion: the robot struck redc; redc was knocked over | 2 | 0 |"),
+            causes.find("|---|---|---|\n") + 14)
+      << "the most frequent cause comes first:\n" << causes;
+}

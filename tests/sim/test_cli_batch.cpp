@@ -1,0 +1,194 @@
+// `octamp run` / `compare` / `timing` / `plot` as a user runs them: identical tables whatever
+// --jobs is, a kill -9 in the middle then --resume gives the tables of an uninterrupted batch,
+// figures written, bad arguments refused with nothing touched.
+#include <gtest/gtest.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <set>
+#include <thread>
+
+#include "core/experiments/csv_table.hpp"
+#include "core/schemadb/schema_database.hpp"
+#include "tests/process_runner.hpp"
+#include "tests/scratch_path.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using octamp::test::ProcessResult;
+
+ProcessResult run(const std::string& args) { return octamp::test::run_octamp(args); }
+
+std::string bytes(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+fs::path fresh(const std::string& name) {
+  const fs::path p = octamp::test::scratch_path(name);
+  fs::remove_all(p);
+  return p;
+}
+
+// A table with the columns the clock measures blanked: everything else is a function of the
+// batch configuration and must match exactly.
+std::string without_clock_columns(const fs::path& path) {
+  const auto t = octamp::experiments::read_csv(path.string());
+  static const std::set<std::string> clock{"plan_ms", "wall_s", "query_ms", "traversal_ms", "trajectory_ms"};
+  std::string out;
+  for (const auto& h : t.header) out += h + ",";
+  out += "\n";
+  for (const auto& r : t.rows) {
+    for (std::size_t i = 0; i < r.size(); ++i) out += (clock.count(t.header[i]) ? std::string("~") : r[i]) + ",";
+    out += "\n";
+  }
+  return out;
+}
+
+void expect_same_tables(const fs::path& a, const fs::path& b) {
+  for (const char* t : {"problems.csv", "actions.csv", "plans.csv"}) {
+    ASSERT_TRUE(fs::exists(a / t) && fs::exists(b / t)) << t;
+    EXPECT_EQ(without_clock_columns(a / t), without_clock_columns(b / t)) << t;
+  }
+  EXPECT_EQ(bytes(a / "per_problem.csv"), bytes(b / "per_problem.csv"));
+}
+
+int rows_in(const fs::path& csv) {
+  if (!fs::exists(csv)) return 0;
+  try {
+    return static_cast<int>(octamp::experiments::read_csv(csv.string(), true).rows.size());
+  } catch (const std::exception&) {
+    return 0;
+  }
+}
+
+}  // namespace
+
+TEST(CliBatch, TablesAreTheSameWithOneOrTwoJobs) {
+  const fs::path one = fresh("jobs1"), two = fresh("jobs2");
+  const ProcessResult a = run("run --task stacking --runs 2 --problems 3 --seed 5 --jobs 1 --out " + one.string());
+  ASSERT_EQ(a.code, 0) << a.out;
+  const ProcessResult b = run("run --task stacking --runs 2 --problems 3 --seed 5 --jobs 2 --out " + two.string());
+  ASSERT_EQ(b.code, 0) << b.out;
+  expect_same_tables(one, two);
+  EXPECT_NE(a.out.find("stacking (ac), 2 runs × 3 problems: 6/6 solved"), std::string::npos) << a.out;
+  EXPECT_EQ(rows_in(one / "problems.csv"), 6);
+  // figures from matplotlib, non-empty PNGs
+  for (const char* f : {"fig3_acs.png", "fig4_demo_ratio.png"}) {
+    ASSERT_TRUE(fs::exists(one / f)) << a.out;
+    EXPECT_GT(fs::file_size(one / f), 1000u);
+    EXPECT_EQ(bytes(one / f).substr(1, 3), "PNG");
+  }
+  const std::string summary = bytes(one / "summary.json");
+  for (const char* field : {"\"task\": \"stacking\"", "\"runs\": 2", "\"seed\": 5", "\"octamp\": \"0.", "\"per_problem\": [",
+                            "\"acs_mean\": "})
+    EXPECT_NE(summary.find(field), std::string::npos) << field << " in " << summary;
+
+  // plot redraws without rerunning; timing writes Fig. 7 and the grounding table
+  fs::remove(one / "fig3_acs.png");
+  const ProcessResult p = run("plot " + one.string());
+  EXPECT_EQ(p.code, 0) << p.out;
+  EXPECT_TRUE(fs::exists(one / "fig3_acs.png")) << p.out;
+  const ProcessResult t = run("timing " + one.string() + " " + two.string());
+  EXPECT_EQ(t.code, 0) << t.out;
+  EXPECT_NE(t.out.find("| stacking | 10 |"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("| paper (Sec. IV) | | 5.7 | 10 | 10.6 |"), std::string::npos) << t.out;
+  EXPECT_GT(fs::file_size(one / "fig7_planning.png"), 1000u);
+}
+
+TEST(CliBatch, AKillInTheMiddleThenResumeGivesTheUninterruptedTables) {
+  const fs::path whole = fresh("whole"), killed = fresh("killed");
+  const std::string args = "run --task stacking --runs 2 --problems 4 --seed 11 --jobs 2 --out ";
+  ASSERT_EQ(run(args + whole.string()).code, 0);
+  // start the batch in a process group of its own and kill the group (parent and children)
+  // with SIGKILL once the first run has finished some problems but not all
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    setpgid(0, 0);
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, 1);
+    dup2(null, 2);
+    execl("/bin/sh", "sh", "-c", (std::string("exec ") + OCTAMP_BINARY + " " + args + killed.string()).c_str(), nullptr);
+    _exit(127);
+  }
+  setpgid(pid, pid);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (rows_in(killed / "runs/run_000/problems.csv") < 2 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_EQ(kill(-pid, SIGKILL), 0);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the batch finished before it could be killed";
+  EXPECT_FALSE(fs::exists(killed / "problems.csv")) << "a killed batch has no merged tables";
+
+  // without --resume the folder is refused and left as it is
+  const std::string before = bytes(killed / "runs/run_000/problems.csv");
+  const ProcessResult again = run(args + killed.string());
+  EXPECT_EQ(again.code, 2) << again.out;
+  EXPECT_NE(again.out.find("--resume continues it"), std::string::npos) << again.out;
+  EXPECT_EQ(bytes(killed / "runs/run_000/problems.csv"), before);
+
+  const ProcessResult resumed = run(args + killed.string() + " --resume");
+  ASSERT_EQ(resumed.code, 0) << resumed.out;
+  expect_same_tables(whole, killed);
+  for (const char* r : {"run_000", "run_001"}) {
+    octamp::schemadb::SchemaDatabase db((killed / "runs" / r / "schemata.sqlite").string());  // integrity checked on open
+    octamp::schemadb::SchemaDatabase ref((whole / "runs" / r / "schemata.sqlite").string());
+    EXPECT_EQ(db.size(), ref.size()) << r;
+  }
+}
+
+TEST(CliBatch, BadArgumentsAreRefusedAndTouchNothing) {
+  const fs::path out = fresh("bad");
+  EXPECT_EQ(run("run --task stacking --runs 0 --out " + out.string()).code, 2);
+  EXPECT_EQ(run("run --task juggling --out " + out.string()).code, 2);
+  EXPECT_EQ(run("run --task stacking --seed -5 --out " + out.string()).code, 2);
+  EXPECT_EQ(run("run --task stacking --problems -1 --out " + out.string()).code, 2);
+  EXPECT_EQ(run("run --task stacking --jobs 0 --out " + out.string()).code, 2);
+  EXPECT_FALSE(fs::exists(out)) << "a refused batch creates nothing";
+
+  // a folder holding another batch
+  ASSERT_EQ(run("run --task stacking --runs 1 --problems 1 --seed 3 --out " + out.string()).code, 0);
+  const std::string problems = bytes(out / "problems.csv"), config = bytes(out / "batch.json");
+  const ProcessResult other = run("run --task stacking --runs 1 --problems 2 --seed 4 --out " + out.string() + " --resume");
+  EXPECT_EQ(other.code, 2) << other.out;
+  EXPECT_NE(other.out.find("holds a different batch"), std::string::npos) << other.out;
+  EXPECT_NE(other.out.find("\"seed\": 4"), std::string::npos) << other.out;
+  EXPECT_EQ(bytes(out / "problems.csv"), problems);
+  EXPECT_EQ(bytes(out / "batch.json"), config);
+  // a folder of someone else's files
+  const fs::path foreign = fresh("foreign");
+  fs::create_directories(foreign);
+  std::ofstream(foreign / "notes.txt") << "mine";
+  const ProcessResult f = run("run --task stacking --out " + foreign.string());
+  EXPECT_EQ(f.code, 2) << f.out;
+  EXPECT_NE(f.out.find("not an octamp batch"), std::string::npos) << f.out;
+  EXPECT_EQ(std::distance(fs::directory_iterator(foreign), fs::directory_iterator()), 1);
+  // timing and plot of a folder that is no batch
+  EXPECT_EQ(run("plot " + foreign.string()).code, 2);
+  EXPECT_EQ(run("timing " + foreign.string()).code, 2);
+}
+
+TEST(CliBatch, CompareWritesTableThreeAndTheCauses) {
+  const fs::path out = fresh("compare");
+  const ProcessResult c = run("compare --task stacking --problems 2 --seed 2 --out " + out.string());
+  ASSERT_EQ(c.code, 0) << c.out;
+  EXPECT_NE(c.out.find("| SA, octamp | 2 |"), std::string::npos) << c.out;
+  EXPECT_NE(c.out.find("| AC, paper | 30 | 66 | 0 | 100 % |"), std::string::npos) << c.out;
+  for (const char* f : {"table3.md", "table3.csv", "causes.md", "causes.csv", "sa/problems.csv", "ac/problems.csv"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  // both modes met the same problems
+  const auto sa = octamp::experiments::read_csv((out / "sa/problems.csv").string());
+  const auto ac = octamp::experiments::read_csv((out / "ac/problems.csv").string());
+  ASSERT_EQ(sa.rows.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i)
+    EXPECT_EQ(sa.rows[i][sa.column("initial_state")], ac.rows[i][ac.column("initial_state")]);
+}

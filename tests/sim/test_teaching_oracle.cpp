@@ -1,0 +1,63 @@
+// The teacher's variation belongs to the request, not to the teacher's history: a learner that
+// asked for more demonstrations before (SA vs AC) must not make the teacher move differently.
+#include <gtest/gtest.h>
+
+#include "core/execution/task_planner.hpp"
+#include "core/statespace/initial_states.hpp"
+#include "sim/scenario/scenario_realiser.hpp"
+#include "sim/teaching/teaching_oracle.hpp"
+#include "sim/world/world.hpp"
+
+namespace {
+
+using namespace octamp;
+
+const sim::TaskScene& stacking() {
+  static const sim::TaskScene scene(scenario::load_task_scenario("stacking", OCTAMP_SOURCE_DIR));
+  return scene;
+}
+
+struct Taught {
+  bool completed = false;
+  std::vector<double> qpos;  // the whole scene after the demonstration: arm, fingers, boxes
+};
+
+// Realises seed `problem` in a fresh world and has `teacher` perform the plan's first action.
+Taught demonstrateFirstAction(sim::TeachingOracle& teacher, std::uint64_t problem) {
+  const auto states = statespace::enumerate_states("stacking");
+  sim::World world(stacking().model());
+  const auto realised = sim::ScenarioRealiser(stacking()).realise(world, statespace::draw_state(states, problem), problem);
+  const auto plan = execution::TaskPlanner(stacking().spec()).plan(realised.observed);
+  EXPECT_FALSE(plan.plan.empty());
+  sim::Robot robot(stacking().model());
+  const sim::TeachingRequest request{{}, plan.plan.at(0), plan.plan.size() > 1 ? plan.plan[1] : schema::SymbolicAction{}};
+  Taught t;
+  t.completed = teacher.demonstrate(world, robot, request).completed;
+  const mjData* d = world.raw();
+  t.qpos.assign(d->qpos, d->qpos + world.rawModel()->nq);
+  return t;
+}
+
+}  // namespace
+
+TEST(TeachingOracle, TheSameRequestGivesTheSameMotionWhateverWasAskedBefore) {
+  sim::TeachingOracle busy(stacking(), 77);
+  const Taught first = demonstrateFirstAction(busy, 3);
+  const Taught again = demonstrateFirstAction(busy, 3);  // a second demonstration, same request
+  sim::TeachingOracle fresh(stacking(), 77);
+  const Taught only = demonstrateFirstAction(fresh, 3);
+  ASSERT_TRUE(first.completed && again.completed && only.completed);
+  EXPECT_EQ(again.qpos, only.qpos);
+  EXPECT_EQ(first.qpos, only.qpos);
+}
+
+TEST(TeachingOracle, AnotherTeacherSeedVariesTheMotion) {
+  sim::TeachingOracle a(stacking(), 77);
+  sim::TeachingOracle b(stacking(), 78);
+  const Taught ta = demonstrateFirstAction(a, 3);
+  const Taught tb = demonstrateFirstAction(b, 3);
+  ASSERT_TRUE(ta.completed && tb.completed);
+  double largest = 0.0;
+  for (std::size_t i = 0; i < ta.qpos.size(); ++i) largest = std::max(largest, std::abs(ta.qpos[i] - tb.qpos[i]));
+  EXPECT_GT(largest, 1e-4) << "the teacher's seeded variation should move the arm differently";
+}
