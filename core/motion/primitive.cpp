@@ -39,8 +39,11 @@ PrimitiveKind classify_motion(std::span<const Pose> poses, const ClassifyOptions
 
 MotionPrimitive MotionPrimitive::fit(std::span<const double> times, std::span<const Pose> poses,
                                      const PrimitiveFitOptions& options) {
-  if (classify_motion(poses, options.classify) == PrimitiveKind::Linear)
-    return MotionPrimitive(LinearPrimitive{Lds::fit(times, poses, options.lds)});
+  if (classify_motion(poses, options.classify) == PrimitiveKind::Linear) {
+    LdsParameters entry = options.reach;
+    entry.goal = poses.front();
+    return MotionPrimitive(LinearPrimitive{Lds::fit(times, poses, options.lds), Lds(entry)});
+  }
   std::vector<Eigen::Vector3d> positions;
   std::vector<Eigen::Quaterniond> orientations;
   positions.reserve(poses.size());
@@ -118,11 +121,32 @@ Trajectory generate_shaped(const ShapedPrimitive& s, const Pose& start, double d
   return out;
 }
 
+Trajectory generate_linear(const LinearPrimitive& l, const Pose& start, double dt, double duration) {
+  if (!l.entry_first || !l.entry) return l.lds.rollout(start, dt, duration);
+  const Pose& entry = l.entry->parameters().goal;
+  const auto far = [&](const Pose& p, double tol, double ang) {
+    return (p.position - entry.position).norm() > tol || geometry::angle_between(p.orientation, entry.orientation) > ang;
+  };
+  if (!far(start, l.entry_tolerance, l.entry_angular_tolerance)) return l.lds.rollout(start, dt, duration);
+  Trajectory out;
+  Pose x{start.position, start.orientation.normalized()};
+  double t = 0.0;
+  out.push_back({t, x});
+  while (far(x, 0.002, 0.02) && t < l.max_entry_duration) {
+    x = l.entry->step(x, dt);
+    t += dt;
+    out.push_back({t, x});
+  }
+  const Trajectory rest = l.lds.rollout(x, dt, duration);
+  for (std::size_t i = 1; i < rest.size(); ++i) out.push_back({t + rest[i].time, rest[i].pose});
+  return out;
+}
+
 }  // namespace
 
 Trajectory MotionPrimitive::generate(const Pose& start, double dt, double duration) const {
   const double d = duration > 0.0 ? duration : nominal_duration();
-  if (const auto* l = linear()) return l->lds.rollout(start, dt, d);
+  if (const auto* l = linear()) return generate_linear(*l, start, dt, d);
   return generate_shaped(std::get<ShapedPrimitive>(impl_), start, dt, d);
 }
 
@@ -138,7 +162,8 @@ Trajectory MotionPrimitive::generate_in_world(const Pose& world_start, const Pos
 namespace {
 
 constexpr std::string_view kMagic = "octamp-primitive";
-constexpr int kFormatVersion = 1;
+// 2: linear primitives carry their entry reach; 1 (no entry) is still read
+constexpr int kFormatVersion = 2;
 
 class Writer {
  public:
@@ -296,6 +321,10 @@ std::string serialize(const MotionPrimitive& primitive) {
   w.key(kMagic).num(kFormatVersion).word(to_string(primitive.kind())).newline();
   if (const auto* l = primitive.linear()) {
     write_lds(w, l->lds.parameters());
+    w.key("entry_first").num(l->entry_first ? 1 : 0).key("entry_tolerance").num(l->entry_tolerance);
+    w.key("entry_angular_tolerance").num(l->entry_angular_tolerance).key("max_entry_duration").num(l->max_entry_duration);
+    w.key("entry").num(l->entry ? 1 : 0);
+    if (l->entry) write_lds(w, l->entry->parameters());
     return w.take();
   }
   const ShapedPrimitive& s = *primitive.shaped();
@@ -320,14 +349,27 @@ MotionPrimitive deserialize_primitive(std::string_view text) {
   Reader r(text);
   r.expect(kMagic);
   const double version = r.num();
-  if (version != kFormatVersion)
-    r.fail("format version " + std::to_string(version) + " is not supported (this build reads " +
+  if (version != kFormatVersion && version != 1)
+    r.fail("format version " + std::to_string(version) + " is not supported (this build reads 1 and " +
            std::to_string(kFormatVersion) + ")");
   const auto kind = r.token();
   if (kind == "linear") {
     const LdsParameters p = read_lds(r);
+    LinearPrimitive l{Lds(p), std::nullopt};
+    std::optional<LdsParameters> entry;
+    if (version >= 2) {
+      l.entry_first = r.number("entry_first") != 0.0;
+      l.entry_tolerance = r.number("entry_tolerance");
+      l.entry_angular_tolerance = r.number("entry_angular_tolerance");
+      l.max_entry_duration = r.number("max_entry_duration");
+      if (r.number("entry") != 0.0) entry = read_lds(r);
+    }
     r.end();
-    return rethrow_as_text_error([&] { return MotionPrimitive(LinearPrimitive{Lds(p)}); });
+    return rethrow_as_text_error([&] {
+      if (entry) l.entry = Lds(*entry);
+      l.lds = Lds(p);
+      return MotionPrimitive(l);
+    });
   }
   if (kind != "shaped") r.fail("unknown primitive kind '" + std::string(kind) + "' (expected linear or shaped)");
   DmpConfig c;

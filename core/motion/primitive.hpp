@@ -6,6 +6,7 @@
 // Primitives live in the target object's frame; generate_in_world() maps them with the object's
 // current pose.
 
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -27,6 +28,16 @@ enum class PrimitiveKind { Linear, Shaped };
 /// Point-to-point primitive.
 struct LinearPrimitive {
   Lds lds;
+  /// A reach to the demonstrated start (goal = first sample), taken first when `entry_first`
+  /// and the robot starts farther than `entry_tolerance` from it. For motions learned inside
+  /// the surveillance sphere: their object-relative part then comes in from the demonstrated
+  /// side, where a straight line from a far start (a tower on another part of the table) cuts
+  /// down through the object's side.
+  std::optional<Lds> entry;
+  bool entry_first = false;
+  double entry_tolerance = 0.03;        ///< m; a start this close runs the decay directly
+  double entry_angular_tolerance = 0.3; ///< rad
+  double max_entry_duration = 30.0;     ///< s
 };
 
 /// Shaped primitive: DMPs for position and orientation plus the linear reach that brings the

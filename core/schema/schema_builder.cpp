@@ -42,6 +42,12 @@ Schema ground_schema(const Schema& abstract, const std::vector<demonstration::Se
       plain.reach_first = false;
       leaf.primitive = motion::MotionPrimitive(std::move(plain));
     }
+    if (const motion::LinearPrimitive* linear = leaf.primitive->linear();
+        linear && seg.inside_area && options.entry_inside_area) {
+      motion::LinearPrimitive entering = *linear;
+      entering.entry_first = true;
+      leaf.primitive = motion::MotionPrimitive(std::move(entering));
+    }
     leaf.gripper_at_end = seg.gripper_at_end;
     s.root.children.push_back(std::move(leaf));
   }

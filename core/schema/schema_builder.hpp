@@ -31,6 +31,11 @@ struct GroundingOptions {
   /// the hand to where it happened to be during the demonstration, so its DMP runs from the
   /// actual start instead (true, the default) or also reaches first (false).
   bool plain_dmp_outside_area = true;
+  /// A point-to-point segment learned inside the sphere first reaches its demonstrated start
+  /// (object frame) when the hand starts more than a few centimetres from it — e.g. the hand
+  /// already inside the sphere of a tower on another part of the table, where the decay's
+  /// straight line would cut through the tower's side. Transits outside the sphere never do.
+  bool entry_inside_area = true;
 };
 
 /// Attaches the demonstrated segments as the leaves of `abstract`'s root. The abstract schema

@@ -188,7 +188,7 @@ void BM_LdsTrajectory(benchmark::State& state) {
   params.gain = 2.0;
   params.max_speed = 0.5;
   params.duration = kDuration;
-  const motion::MotionPrimitive primitive(motion::LinearPrimitive{motion::Lds(params)});
+  const motion::MotionPrimitive primitive(motion::LinearPrimitive{motion::Lds(params), std::nullopt});
   const Pose object = Pose::from({0.6, 0.1, 0.8}, Eigen::Quaterniond::Identity());
   const Pose start = Pose::from({0.9, -0.2, 1.1}, Eigen::Quaterniond::Identity());
   std::size_t samples = 0;

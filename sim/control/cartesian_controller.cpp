@@ -39,7 +39,7 @@ CartesianController::CartesianController(const Model& model, ControllerConfig co
     : model_(&model),
       config_(config),
       layout_(ArmLayout::find(model)),
-      scratch_(mj_makeData(model.raw())),
+      scratch_(model.raw()),
       jacp_(3, model.raw()->nv),
       jacr_(3, model.raw()->nv) {
   if (!scratch_) {

@@ -56,6 +56,29 @@ struct ControllerConfig {
   double detour_clearance = 0.002;       // m of penetration a detour's path may show (touching is fine)
 };
 
+/// The controller's IK scratch mjData. Copyable (mj_copyData), so that a copy of a controller
+/// — the teacher trying a motion on a copy of the scene — behaves bit for bit like the original.
+class ScratchData {
+ public:
+  explicit ScratchData(const mjModel* model) : model_(model), data_(mj_makeData(model)) {}
+  ScratchData(const ScratchData& other) : model_(other.model_), data_(mj_makeData(other.model_)) {
+    if (data_) mj_copyData(data_.get(), model_, other.data_.get());
+  }
+  ScratchData& operator=(const ScratchData& other) {
+    if (this != &other) *this = ScratchData(other);
+    return *this;
+  }
+  ScratchData(ScratchData&&) noexcept = default;
+  ScratchData& operator=(ScratchData&&) noexcept = default;
+  ~ScratchData() = default;
+  [[nodiscard]] mjData* get() const noexcept { return data_.get(); }
+  explicit operator bool() const noexcept { return static_cast<bool>(data_); }
+
+ private:
+  const mjModel* model_;
+  MjDataPtr data_;
+};
+
 /// Cartesian controller of the LWR IV. One per World; it owns a scratch mjData for IK, so the
 /// reference trajectory never depends on how well the arm tracks it (impedance behaviour).
 /// The reference moves in a straight line; when that line stalls short of the target (a joint
@@ -122,7 +145,7 @@ class CartesianController {
   std::vector<bool> on_robot_;  // per body: part of the arm or gripper
   JointVector lower_{};  // working range: mechanical limits narrowed by self_contact_range
   JointVector upper_{};
-  MjDataPtr scratch_;
+  ScratchData scratch_;
   // MuJoCo writes Jacobians row-major, 3 x nv; allocated once so the loop does not allocate
   Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> jacp_;
   Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> jacr_;

@@ -1,8 +1,9 @@
 #include "sim/teaching/teaching_oracle.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
+#include <functional>
 #include <numbers>
 #include <optional>
 #include <stdexcept>
@@ -232,14 +233,54 @@ class Lesson {
     return std::nullopt;
   }
 
+  /// What the teacher will do next with what it picks (pick2place, pick2pour), rehearsed with
+  /// the pick so that the grasp suits it.
+  using FollowUp = std::function<std::optional<std::string>(Lesson&)>;
+
+  /// Tries `act` on a copy of the scene — nothing recorded, the same hand-shake — and says
+  /// whether it got through: a person feels whether the wrist will go a way before going it.
+  template <typename Act>
+  bool rehearse(Act&& act) {
+    World imagined = world_.clone();
+    Robot hand = robot_;
+    hand.setObserver({});
+    std::mt19937_64 same_rng = rng_;
+    Lesson rehearsal(scene_, imagined, hand, config_, same_rng);
+    return !act(rehearsal).has_value();
+  }
+
+  /// Side pick: the first free corridor (in the order of `preferred`) and wrist roll (the
+  /// fingers either way up: the gripper is symmetric, but A7 is not, and a vessel that is to be
+  /// turned next needs half a turn of travel left) with which the pick — and what follows it,
+  /// when the teacher knows — goes through in rehearsal; the first free one otherwise.
   std::optional<std::string> pickBySide(const std::string& object, const std::vector<double>& preferred,
-                                        double height_above_table) {
-    const auto yaw = freeApproach(object, preferred);
-    if (!yaw) return "approach: every side corridor to " + object + " is blocked by a neighbour";
+                                        double height_above_table, const FollowUp& then = {}) {
+    std::vector<std::pair<double, double>> ways;  // (corridor yaw, wrist roll)
+    for (const double yaw : preferred)
+      if (freeApproach(object, {yaw}))
+        for (const double roll : {0.0, kPi}) ways.emplace_back(yaw, roll);
+    if (ways.empty()) return "approach: every side corridor to " + object + " is blocked by a neighbour";
+    std::optional<std::pair<double, double>> pick_alone;  // the first way whose pick goes through
+    for (const auto& [yaw, roll] : ways) {
+      bool picked = false;
+      const bool through = rehearse([&](Lesson& l) {
+        auto e = l.pickBySideWith(object, yaw, roll, height_above_table);
+        picked = !e;
+        if (!e && then) e = then(l);
+        return e;
+      });
+      if (through) return pickBySideWith(object, yaw, roll, height_above_table);
+      if (picked && !pick_alone) pick_alone = std::make_pair(yaw, roll);
+    }
+    const auto way = pick_alone.value_or(ways.front());
+    return pickBySideWith(object, way.first, way.second, height_above_table);
+  }
+
+  std::optional<std::string> pickBySideWith(const std::string& object, double yaw, double roll, double height_above_table) {
     const int b = body(object);
     const Pose pose = world_.bodyPose(b);
-    const double face = nearestSymmetricYaw(pose, *yaw, kPi / 6.0);
-    const Eigen::Quaterniond side = sideOrientation(face);
+    const double face = nearestSymmetricYaw(pose, yaw, kPi / 6.0);
+    const Eigen::Quaterniond side = sideOrientation(face) * Eigen::Quaterniond(Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ()));
     const Eigen::Vector3d dir(std::cos(face), std::sin(face), 0.0);
     const AlignedBox box = world_.worldBoundingBox(b);
     const Eigen::Vector3d grasp = Eigen::Vector3d(pose.position.x(), pose.position.y(), box.min().z() + height_above_table) +
@@ -277,11 +318,18 @@ class Lesson {
     return checkHeld(object, "lift");
   }
 
-  /// Sets a side-held vessel down on the part, then backs off along the approach and rises.
-  /// `turn` first rolls the wrist half a turn about the (horizontal) approach, which turns the
-  /// vessel over. The hand goes no lower than kMinPadHeight above the part: below it the wrist
-  /// meets the table, so a vessel held higher on its wall than that is let go just above the
-  /// part and drops the rest of the way onto its flat rim or bottom.
+  /// How a vessel is turned in the hand before it is set down.
+  struct Turn {
+    double angle = 0.0;  ///< roll about the approach axis, rad (0: no turn)
+    double lift = 0.12;  ///< pad height over the part while turning, m
+  };
+
+  /// Sets a side-held vessel down on the part, upright or upside down, then backs off along
+  /// the approach and rises. A vessel held the other way up (or left on its side) is first
+  /// turned about the (horizontal) approach. The hand goes no lower than kMinPadHeight above
+  /// the part: below it the wrist meets the table, so a vessel held higher on its wall than
+  /// that is let go just above the part and drops the rest of the way onto its rim or bottom.
+
   std::optional<std::string> placeBySide(const std::string& object, const std::string& part, bool want_upright) {
     if (auto e = checkHeld(object, "carry")) return e;
     // the roll about the approach axis (horizontal in a side grasp) that brings the vessel's
@@ -293,21 +341,40 @@ class Lesson {
     const Eigen::Vector3d w(0.0, 0.0, want_upright ? 1.0 : -1.0);
     const Eigen::Vector3d vp = v - v.dot(a) * a, wp = w - w.dot(a) * a;
     const double roll = std::atan2(a.dot(vp.cross(wp)), vp.dot(wp));
-    if (std::abs(roll) > 0.35) {
-      const Pose hand = held_hand;
-      // the vessel turns about the pads: its far end, at most 6 cm from them, must clear the
-      // table, so 12 cm of pad height over the part is enough; higher only if the hand is already
+    if (std::abs(roll) <= 0.35) return placeBySideWith(object, part, Turn{});
+    // a half turn has no shortest way round: first the way that brings A7 back towards its
+    // centre (it has too little travel left for the other), then the other; the vessel turns
+    // about the pads, its far end at most 6 cm from them, so 12 cm of pad height over the part
+    // clears the table, more clears what stands on the neighbouring parts
+    std::vector<Turn> ways;
+    if (std::abs(roll) > 2.6) {
+      const double centring = robot_.arm().referenceJoints()[6] > 0.0 ? -kPi : kPi;
+      for (const double lift : {0.12, 0.20}) {
+        ways.push_back({centring, lift});
+        ways.push_back({-centring, lift});
+      }
+    } else {
+      ways = {{roll, 0.12}, {roll, 0.20}};
+    }
+    // a person feels whether the wrist will go round before going: each way is tried on a copy
+    // of the scene (nothing recorded, the same hand-shake), the first that sets the vessel down
+    // is performed; when none does, the first is, and fails where the physics says
+    for (const Turn& way : ways)
+      if (rehearse([&](Lesson& l) { return l.placeBySideWith(object, part, way); })) return placeBySideWith(object, part, way);
+    return placeBySideWith(object, part, ways.front());
+  }
+
+  std::optional<std::string> placeBySideWith(const std::string& object, const std::string& part, const Turn& turn) {
+    if (turn.angle != 0.0) {
+      const Pose hand = tcp();
       const Eigen::Vector3d up(hand.position.x(), hand.position.y(),
-                               std::max(hand.position.z(), supportTop(part).z() + 0.12));
+                               std::max(hand.position.z(), supportTop(part).z() + turn.lift));
       if (auto e = go({up, hand.orientation}, "lift to turn")) return e;
-      // at most a quarter turn per motion; a half turn goes the way that brings A7 back towards
-      // its centre: it has no shortest way round and A7 has too little travel for the wrong one
-      double turn = roll;
-      if (std::abs(roll) > 2.6) turn = (robot_.arm().referenceJoints()[6] > 0.0 ? -1.0 : 1.0) * kPi;
-      const int steps = std::abs(turn) > kPi / 2.0 + 0.05 ? 2 : 1;
+      // at most a quarter turn per motion, so the controller turns the way it is told
+      const int steps = std::abs(turn.angle) > kPi / 2.0 + 0.05 ? 2 : 1;
       for (int k = 1; k <= steps; ++k) {
         const Eigen::Quaterniond rolled =
-            hand.orientation * Eigen::Quaterniond(Eigen::AngleAxisd(turn * k / steps, Eigen::Vector3d::UnitZ()));
+            hand.orientation * Eigen::Quaterniond(Eigen::AngleAxisd(turn.angle * k / steps, Eigen::Vector3d::UnitZ()));
         if (auto e = go({up, rolled}, "turn over")) return e;
       }
       if (auto e = checkHeld(object, "turn over")) return e;
@@ -341,6 +408,57 @@ class Lesson {
     if (auto e = go({back, hand.orientation}, "retreat")) return e;
     return go({Eigen::Vector3d(back.x(), back.y(), std::max(back.z() + 0.08, config_.free_height)), hand.orientation},
               "clear");
+  }
+
+  /// Where the bottle is brought beside the cup and how high its mouth ends over the rim.
+  struct PourWay {
+    double beside = 0.13;     ///< m from the cup's axis to the hand, back along the approach
+    double clearance = 0.03;  ///< m from the rim up to the mouth at full tilt
+  };
+
+  /// Pours the held bottle into the cup: the first way that, in rehearsal, gets the water into
+  /// the cup (a person sees where the stream goes and corrects the next try), the usual one
+  /// when none does.
+  std::optional<std::string> pour(const std::string& cup, const std::string& bottle) {
+    const std::vector<PourWay> ways{{0.13, 0.03}, {0.16, 0.03}, {0.13, 0.05}, {0.10, 0.03}, {0.16, 0.05}};
+    for (const PourWay& way : ways) {
+      const bool through = rehearse([&](Lesson& l) -> std::optional<std::string> {
+        if (auto e = l.pourWith(cup, bottle, way)) return e;
+        l.robot_.wait(l.world_, 0.4);
+        try {
+          const auto facts = l.scene_.readFacts(l.world_);
+          if (std::find(facts.begin(), facts.end(), "(in " + cup + " water)") == facts.end()) return "the water missed";
+        } catch (const std::exception& e) {
+          return std::string(e.what());
+        }
+        return std::nullopt;
+      });
+      if (through) return pourWith(cup, bottle, way);
+    }
+    return pourWith(cup, bottle, ways.front());
+  }
+
+  std::optional<std::string> pourWith(const std::string& cup, const std::string& bottle_name, const PourWay& way) {
+    // carry the bottle high over whatever stands between (the pour's own transfer is a straight
+    // line at pouring height, which from the far part sweeps the bottle through the middle one)
+    // to beside the cup, on the side the hand faces it from, then pour
+    const Pose hand = tcp();
+    Eigen::Vector3d ahead = hand.orientation * Eigen::Vector3d::UnitZ();
+    ahead.z() = 0.0;
+    ahead.normalize();
+    const int bottle = body(bottle_name);
+    const Eigen::Vector3d c = world_.bodyPose(body(cup)).position;
+    const Eigen::Vector3d b = world_.bodyPose(bottle).position;
+    const double towards = ahead.dot(c - b) >= 0.0 ? 1.0 : -1.0;
+    const Eigen::Vector3d beside = c - towards * way.beside * ahead;
+    const double high = std::max(hand.position.z(), safeHeight(bottle, hand.position.z() - world_.worldBoundingBox(bottle).min().z()));
+    if (auto e = go({Eigen::Vector3d(hand.position.x(), hand.position.y(), high), hand.orientation}, "carry up")) return e;
+    if (auto e = go({Eigen::Vector3d(beside.x(), beside.y(), high), hand.orientation}, "carry over")) return e;
+    PourConfig config;
+    config.mouth_clearance = way.clearance;
+    const ScriptResult r = pourInto(world_, robot_, scene_.spec().object(cup).body, config);
+    if (!r.ok) return r.failure;
+    return std::nullopt;
   }
 
   const TaskScene& scene_;
@@ -432,33 +550,23 @@ TeacherOutcome TeachingOracle::demonstrate(World& world, Robot& robot, const Tea
       const std::string& to = request.next.args[1];
       if (lesson.isPart(to) && lesson.supportTop(to).y() > b.y()) std::swap(preferred[0], preferred[1]);
     }
-    failure = lesson.pickBySide(object, preferred, height);
+    Lesson::FollowUp then;
+    if ((next == "place-side" || next == "place-side-inverted") && request.next.args.size() >= 2) {
+      const std::string part = request.next.args[1];
+      const bool upright = next == "place-side";
+      then = [object, part, upright](Lesson& l) { return l.placeBySide(object, part, upright); };
+    } else if (next == "pour" && request.next.args.size() >= 2) {
+      const std::string cup = request.next.args[0];
+      // the usual pour only: the pour's own alternatives are the pour's to choose, later
+      then = [cup, object](Lesson& l) { return l.pourWith(cup, object, Lesson::PourWay{}); };
+    }
+    failure = lesson.pickBySide(object, preferred, height, then);
   } else if (op == "place-side" || op == "place-side-inverted") {
     // place-side sets a vessel down upright, place-side-inverted upside down: the teacher turns
     // it over in the hand when it is held the other way up
     failure = lesson.placeBySide(arg(request.now, 0), arg(request.now, 1), op == "place-side");
   } else if (op == "pour") {
-    // carry the bottle high over whatever stands between (the pour's own transfer is a straight
-    // line at pouring height, which from the far part sweeps the bottle through the middle one)
-    // to beside the cup, on the side the hand faces it from, then pour
-    const std::string& cup = arg(request.now, 0);
-    const Pose hand = robot.arm().tcpPose(world);
-    Eigen::Vector3d ahead = hand.orientation * Eigen::Vector3d::UnitZ();
-    ahead.z() = 0.0;
-    ahead.normalize();
-    const Eigen::Vector3d c = world.bodyPose(scene_->objectBody(cup)).position;
-    const Eigen::Vector3d b = world.bodyPose(scene_->objectBody(arg(request.now, 1))).position;
-    const double towards = ahead.dot(c - b) >= 0.0 ? 1.0 : -1.0;
-    const Eigen::Vector3d beside = c - towards * 0.13 * ahead;
-    const int bottle = scene_->objectBody(arg(request.now, 1));
-    const double high = std::max(hand.position.z(),
-                                 lesson.safeHeight(bottle, hand.position.z() - world.worldBoundingBox(bottle).min().z()));
-    failure = lesson.go({Eigen::Vector3d(hand.position.x(), hand.position.y(), high), hand.orientation}, "carry up");
-    if (!failure) failure = lesson.go({Eigen::Vector3d(beside.x(), beside.y(), high), hand.orientation}, "carry over");
-    if (!failure) {
-      const ScriptResult r = pourInto(world, robot, scene_->spec().object(cup).body);
-      if (!r.ok) failure = r.failure;
-    }
+    failure = lesson.pour(arg(request.now, 0), arg(request.now, 1));
   } else {
     robot.arm().setSpeedLimits(normal.max_linear_speed, normal.max_angular_speed);
     throw std::invalid_argument("teacher: no demonstration known for operator '" + op + "'");

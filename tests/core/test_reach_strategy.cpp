@@ -65,3 +65,53 @@ TEST(ReachStrategy, ReachFirstKeepsTheShapeFromStartsOnEitherSide) {
     EXPECT_LT((t.back().pose.position - Eigen::Vector3d(0, 0, 0.02)).norm(), 0.003) << "from " << from.transpose();
   }
 }
+
+namespace {
+
+// straight down from 19 cm above the object to the grasp: point-to-point
+demonstration::Segment descent(bool inside) {
+  demonstration::Segment s;
+  s.inside_area = inside;
+  for (int i = 0; i <= 200; ++i) {
+    const double t = i / 200.0;
+    s.times.push_back(1.5 * t);
+    s.poses.push_back({Eigen::Vector3d(0.0, 0.0, 0.19 - 0.17 * t), Eigen::Quaterniond::Identity()});
+  }
+  return s;
+}
+
+}  // namespace
+
+TEST(ReachStrategy, ALinearDescentLearnedInsideTheSphereComesInFromItsDemonstratedStart) {
+  // the stacking failure this guards against: a descent onto a tower learned with the hand
+  // straight above it, replayed with the hand 18 cm to the side (a tower on another part): the
+  // decay's straight line cut down through the top box's side and knocked the tower over
+  const schema::Schema s = schema::ground_schema(schema::make_abstract_schema("m", "box", {}), {descent(true), descent(false)});
+  const motion::MotionPrimitive& inside = *s.root.children[0].primitive;
+  ASSERT_NE(inside.linear(), nullptr);
+  EXPECT_TRUE(inside.linear()->entry_first);
+  EXPECT_FALSE(s.root.children[1].primitive->linear()->entry_first) << "a transit has no demonstrated start that matters";
+  const motion::Trajectory t = inside.generate({Eigen::Vector3d(0.0, 0.18, 0.19), Eigen::Quaterniond::Identity()}, 0.01);
+  // until the hand is within 2 cm of the object's axis it stays up at the demonstrated height
+  for (const auto& p : t)
+    if (p.pose.position.head<2>().norm() > 0.02) EXPECT_GT(p.pose.position.z(), 0.17) << p.time;
+  EXPECT_NEAR((t.back().pose.position - Eigen::Vector3d(0.0, 0.0, 0.02)).norm(), 0.0, 0.01);
+  // from near the demonstrated start it is the plain decay, sample for sample
+  const Pose near{Eigen::Vector3d(0.01, 0.0, 0.185), Eigen::Quaterniond::Identity()};
+  const motion::Trajectory direct = inside.generate(near, 0.01);
+  const motion::Trajectory plain = s.root.children[1].primitive->generate(near, 0.01);
+  ASSERT_EQ(direct.size(), plain.size());
+  EXPECT_TRUE(direct.back().pose.position.isApprox(plain.back().pose.position));
+  // the entry survives the database's text format; version-1 text (no entry) still reads
+  const motion::MotionPrimitive back = motion::deserialize_primitive(motion::serialize(inside));
+  ASSERT_NE(back.linear(), nullptr);
+  EXPECT_TRUE(back.linear()->entry_first);
+  ASSERT_TRUE(back.linear()->entry.has_value());
+  EXPECT_TRUE(back.linear()->entry->parameters().goal.position.isApprox(Eigen::Vector3d(0, 0, 0.19)));
+  std::string v1 = motion::serialize(*s.root.children[1].primitive);
+  v1 = v1.substr(0, v1.find("entry_first"));
+  v1.replace(v1.find("octamp-primitive 2"), 18, "octamp-primitive 1");
+  const motion::MotionPrimitive old = motion::deserialize_primitive(v1);
+  ASSERT_NE(old.linear(), nullptr);
+  EXPECT_FALSE(old.linear()->entry_first);
+}

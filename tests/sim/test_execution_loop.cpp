@@ -159,13 +159,13 @@ TEST(ExecutionLoop, SingleActionKeysShareOneSchemaPerAction) {
 }
 
 TEST(ExecutionLoop, APouringProblemIsSolvedInThePhysicsFromAnEmptyDatabase) {
-  // seed 4: a cup turned upright in the hand, the bottle poured into it, the other cup taken by
+  // seed 5: a cup turned upright in the hand, the bottle poured into it, the other cup taken by
   // its bottom and put over the bottle's neck; every effect read off the settled physics
   static const sim::TaskScene pouring(scenario::load_task_scenario("pouring", OCTAMP_SOURCE_DIR));
   auto db = scratchDb(test::scratch_path("pouring.sqlite").string());
-  sim::TeachingOracle teacher(pouring, 4);
+  sim::TeachingOracle teacher(pouring, 5);
   sim::ExecutionLoop loop(pouring, db, &teacher);
-  const auto r = loop.solve(4);
+  const auto r = loop.solve(5);
   EXPECT_TRUE(r.solved) << execution::to_json(r);
   EXPECT_EQ(r.failures, 0) << execution::to_json(r);
   std::string ops;
@@ -174,28 +174,30 @@ TEST(ExecutionLoop, APouringProblemIsSolvedInThePhysicsFromAnEmptyDatabase) {
     EXPECT_NE(ops.find(op), std::string::npos) << op << "in " << ops;
 }
 
-TEST(ExecutionLoop, FigureEightPairSingleActionReusesABottleMotionContextsDoNot) {
-  // pouring seed 4 then seed 15 on one database. SA keys the bottle's motions by the action
-  // alone, so problem 15 reuses the bottle placement demonstrated in problem 4's context, and
-  // the bottle knocks the red cup over; AC keys it by its neighbours in the plan, demonstrates
-  // anew where the context differs, and solves problem 15 without a failure (paper Fig. 8)
+TEST(ExecutionLoop, FigureEightPairSingleActionReusesACupMotionContextsDoNot) {
+  // pouring seed 5 then seed 20 on one database. SA keys the motions by the action alone, so
+  // problem 20 reuses the white cup's placement demonstrated in problem 5's context, and the
+  // cup strikes the bottle, which falls off the table and spills its water; AC keys it by its
+  // neighbours in the plan, demonstrates anew where the context differs, and solves problem 20
+  // without a failure (paper Fig. 8)
   static const sim::TaskScene pouring(scenario::load_task_scenario("pouring", OCTAMP_SOURCE_DIR));
   auto run = [&](schema::KeyKind mode, const std::string& file) {
     auto db = scratchDb(test::scratch_path(file).string());
     sim::LoopConfig config;
     config.mode = mode;
-    sim::TeachingOracle first(pouring, 4);
-    (void)sim::ExecutionLoop(pouring, db, &first, config).solve(4);
-    sim::TeachingOracle second(pouring, 15);
-    return sim::ExecutionLoop(pouring, db, &second, config).solve(15);
+    sim::TeachingOracle first(pouring, 5);
+    (void)sim::ExecutionLoop(pouring, db, &first, config).solve(5);
+    sim::TeachingOracle second(pouring, 20);
+    return sim::ExecutionLoop(pouring, db, &second, config).solve(20);
   };
   const auto sa = run(schema::KeyKind::SingleAction, "fig8-sa.sqlite");
   const execution::ActionRecord* reused_failure = nullptr;
   for (const auto& a : sa.actions)
     if (!a.demonstrated && !a.ok && !reused_failure) reused_failure = &a;
   ASSERT_NE(reused_failure, nullptr) << execution::to_json(sa);
-  EXPECT_NE(reused_failure->action.find(" bottle "), std::string::npos) << reused_failure->action;
-  EXPECT_NE(reused_failure->cause.find("knocked over"), std::string::npos) << reused_failure->cause;
+  EXPECT_NE(reused_failure->action.find("whitec"), std::string::npos) << reused_failure->action;
+  EXPECT_NE(reused_failure->cause.find("struck bottle"), std::string::npos) << reused_failure->cause;
+  EXPECT_NE(reused_failure->cause.find("water beads spilled"), std::string::npos) << reused_failure->cause;
 
   const auto ac = run(schema::KeyKind::Context, "fig8-ac.sqlite");
   EXPECT_TRUE(ac.solved) << execution::to_json(ac);
