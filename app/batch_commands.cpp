@@ -23,6 +23,8 @@
 #include "core/scenario/scenario_spec.hpp"
 #include "core/schemadb/schema_database.hpp"
 #include "sim/experiments/batch_run.hpp"
+#include "sim/render/render_error.hpp"
+#include "sim/render/snapshot_recorder.hpp"
 
 namespace octamp::app {
 
@@ -142,7 +144,7 @@ BatchSummary summarise_folder(const BatchSpec& spec) {
 
 /// Runs every batch's runs over `jobs` processes and merges each batch's tables. Returns the
 /// exit code; on success the summaries are written.
-int execute(const std::vector<BatchSpec>& batches, int jobs, bool resume, const char* command) {
+int execute(const std::vector<BatchSpec>& batches, int jobs, bool resume, const char* command, int snapshots = 0) {
   for (const auto& b : batches)
     if (const std::string why = check_folder(b, resume); !why.empty()) {
       std::cerr << "octamp " << command << ": " << why << "\n";
@@ -174,7 +176,35 @@ int execute(const std::vector<BatchSpec>& batches, int jobs, bool resume, const 
           const sim::TaskScene scene(scenario::load_task_scenario(b.config.task, data_dir()));
           sim::BatchRun run(scene, b.config, r, b.run(r));
           (void)run.prepare();
-          run.finish();
+          // Fig. 5: a contact sheet per problem for the first `snapshots` problems of run 0; the
+          // renderer only reads the scene, so the numbers are those of a run without it
+          std::unique_ptr<sim::OffscreenRenderer> renderer;
+          std::unique_ptr<sim::SnapshotRecorder> sheet;
+          int sheet_problem = -1;
+          auto flush_sheet = [&] {
+            if (sheet && !sheet->snapshots().empty()) {
+              char name[40];
+              std::snprintf(name, sizeof name, "problem_%03d.png", sheet_problem);
+              sheet->write_contact_sheet((b.dir / "snapshots" / name).string());
+            }
+            sheet.reset();
+          };
+          sim::StepObserverFor steps;
+          if (r == 0 && snapshots > 0) {
+            fs::create_directories(b.dir / "snapshots");
+            steps = [&](int p) -> sim::StepObserver {
+              flush_sheet();
+              if (p >= snapshots) return {};
+              if (!renderer) renderer = std::make_unique<sim::OffscreenRenderer>(*scene.model().raw());
+              sheet = std::make_unique<sim::SnapshotRecorder>(*renderer);
+              sheet_problem = p;
+              return [&](const sim::World& w, const execution::ActionRecord& a) {
+                sheet->after_action(*w.raw(), a.action + (a.ok ? "" : " (failed)"));
+              };
+            };
+          }
+          run.finish({}, steps);
+          flush_sheet();
           return static_cast<int>(kSuccess);
         } catch (const FileError& e) {
           std::cerr << who << e.what() << "\n";
@@ -194,6 +224,9 @@ int execute(const std::vector<BatchSpec>& batches, int jobs, bool resume, const 
         } catch (const pddl::PddlError& e) {
           std::cerr << who << e.what() << "\n";
           return static_cast<int>(kBadInput);
+        } catch (const sim::RenderError& e) {
+          std::cerr << who << "snapshots: " << e.what() << "\n";
+          return static_cast<int>(kOutputError);
         }
       },
       [&] { progress.update(); });
@@ -232,6 +265,7 @@ struct RunOptions {
   std::string out;
   bool resume = false;
   int max_replans = 3;
+  int snapshots = 0;
 };
 
 struct CompareOptions {
@@ -303,6 +337,8 @@ void add_batch_commands(CLI::App& app, int& exit_code) {
     cmd->add_option("--out", o->out, "output folder (default results/<task>-<mode>)");
     cmd->add_flag("--resume", o->resume, "continue the batch in --out after a kill");
     cmd->add_option("--max-replans", o->max_replans, "replans allowed per problem (default 3)")->check(CLI::Range(0, 100));
+    cmd->add_option("--snapshots", o->snapshots, "contact sheets (Fig. 5) of the first K problems of run 0, in DIR/snapshots")
+        ->check(CLI::Range(0, 100000));
     cmd->callback([o, &exit_code] {
       const auto seed = parse_seed(o->seed);
       if (!seed) {
@@ -315,7 +351,7 @@ void add_batch_commands(CLI::App& app, int& exit_code) {
       b.dir = o->out.empty() ? fs::path("results") / (o->task + "-" + o->mode) : fs::path(o->out);
       const int jobs = o->jobs > 0 ? o->jobs : default_jobs();
       const auto start = Clock::now();
-      exit_code = execute({b}, jobs, o->resume, "run");
+      exit_code = execute({b}, jobs, o->resume, "run", o->snapshots);
       if (exit_code != kSuccess) return;
       try {
         const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();

@@ -40,12 +40,16 @@ int run_program(const std::vector<std::string>& argv, bool quiet) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-/// A Python that can import matplotlib: $OCTAMP_PYTHON, python3 on the PATH, Debian's own.
+/// A Python that can import matplotlib: $OCTAMP_PYTHON alone when it is set, else python3 on
+/// the PATH, else Debian's own (a pyenv or venv python3 on the PATH may lack the Debian module).
 std::optional<std::string> python_with_matplotlib() {
   std::vector<std::string> candidates;
-  if (const char* env = std::getenv("OCTAMP_PYTHON"); env && *env) candidates.emplace_back(env);
-  candidates.emplace_back("python3");
-  candidates.emplace_back("/usr/bin/python3");
+  if (const char* env = std::getenv("OCTAMP_PYTHON"); env && *env) {
+    candidates.emplace_back(env);
+  } else {
+    candidates.emplace_back("python3");
+    candidates.emplace_back("/usr/bin/python3");
+  }
   for (const auto& py : candidates)
     if (run_program({py, "-c", "import matplotlib"}, true) == 0) return py;
   return std::nullopt;

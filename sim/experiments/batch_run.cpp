@@ -107,7 +107,7 @@ int BatchRun::prepare() {
   return done;
 }
 
-void BatchRun::finish(const ProblemObserver& observer) {
+void BatchRun::finish(const ProblemObserver& observer, const StepObserverFor& steps) {
   if (done_ < 0) (void)prepare();
   schemadb::OpenOptions open;
   open.sync_to_disk = false;  // durability comes from the checkpoints, fsync'd once per problem
@@ -123,7 +123,7 @@ void BatchRun::finish(const ProblemObserver& observer) {
     ExecutionLoop loop(*scene_, db, &teacher, loop_config);
     execution::ProblemReport report;
     try {
-      report = loop.solve(seed);
+      report = loop.solve(seed, {}, steps ? steps(p) : StepObserver{});
     } catch (const DivergenceError& e) {
       report = {};
       report.task = config_.task;

@@ -12,6 +12,7 @@
 
 #include "core/execution/execution_report.hpp"
 #include "core/experiments/batch_config.hpp"
+#include "sim/execution/execution_loop.hpp"
 #include "sim/scenario/task_scene.hpp"
 
 namespace octamp::sim {
@@ -28,6 +29,8 @@ struct RunFolder {
 
 /// Called after each finished problem, e.g. to render its contact sheet.
 using ProblemObserver = std::function<void(int problem, const execution::ProblemReport&)>;
+/// The per-action observer for a problem (empty: none), e.g. snapshots of the first problems.
+using StepObserverFor = std::function<StepObserver(int problem)>;
 
 /// A run: `config.problems` problems of run `run`, written to `folder`.
 class BatchRun {
@@ -41,7 +44,7 @@ class BatchRun {
 
   /// Solves the problems not yet done, each made durable as it finishes.
   /// @throws schemadb::SchemaDatabaseError, experiments::FileError (disk full, unwritable folder).
-  void finish(const ProblemObserver& observer = {});
+  void finish(const ProblemObserver& observer = {}, const StepObserverFor& steps = {});
 
  private:
   const TaskScene* scene_;

@@ -96,6 +96,14 @@ TEST(CliBatch, TablesAreTheSameWithOneOrTwoJobs) {
   const ProcessResult p = run("plot " + one.string());
   EXPECT_EQ(p.code, 0) << p.out;
   EXPECT_TRUE(fs::exists(one / "fig3_acs.png")) << p.out;
+  // no Python with matplotlib: a clear message, the tables untouched, success
+  fs::remove(one / "fig3_acs.png");
+  const std::string table = bytes(one / "problems.csv");
+  const ProcessResult none = octamp::test::run_command("OCTAMP_PYTHON=/bin/false " + std::string(OCTAMP_BINARY) + " plot " + one.string());
+  EXPECT_EQ(none.code, 0) << none.out;
+  EXPECT_NE(none.out.find("no figures: no Python with matplotlib found"), std::string::npos) << none.out;
+  EXPECT_FALSE(fs::exists(one / "fig3_acs.png"));
+  EXPECT_EQ(bytes(one / "problems.csv"), table);
   const ProcessResult t = run("timing " + one.string() + " " + two.string());
   EXPECT_EQ(t.code, 0) << t.out;
   EXPECT_NE(t.out.find("| stacking | 10 |"), std::string::npos) << t.out;
@@ -175,6 +183,16 @@ TEST(CliBatch, BadArgumentsAreRefusedAndTouchNothing) {
   // timing and plot of a folder that is no batch
   EXPECT_EQ(run("plot " + foreign.string()).code, 2);
   EXPECT_EQ(run("timing " + foreign.string()).code, 2);
+}
+
+TEST(CliBatch, SnapshotsOfTheFirstProblemsDoNotChangeTheNumbers) {
+  const fs::path plain = fresh("plain"), shots = fresh("shots");
+  ASSERT_EQ(run("run --task stacking --runs 1 --problems 2 --seed 8 --out " + plain.string()).code, 0);
+  const ProcessResult s = run("run --task stacking --runs 1 --problems 2 --seed 8 --snapshots 1 --out " + shots.string());
+  ASSERT_EQ(s.code, 0) << s.out;
+  EXPECT_GT(fs::file_size(shots / "snapshots/problem_000.png"), 1000u);
+  EXPECT_FALSE(fs::exists(shots / "snapshots/problem_001.png"));
+  expect_same_tables(plain, shots);
 }
 
 TEST(CliBatch, CompareWritesTableThreeAndTheCauses) {
