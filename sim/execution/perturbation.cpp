@@ -58,8 +58,8 @@ Perturbation parse_perturbation(const std::string& text) {
 
 PerturbationSchedule::PerturbationSchedule(std::vector<Perturbation> pushes, std::vector<int> bodies, double start_time)
     : pushes_(std::move(pushes)), bodies_(std::move(bodies)), started_(pushes_.size(), -1.0),
-      done_(pushes_.size(), false), start_time_(start_time), start_position_(pushes_.size()),
-      moved_(pushes_.size(), -1.0) {}
+      done_(pushes_.size(), false), start_position_(pushes_.size()), moved_(pushes_.size(), -1.0),
+      start_time_(start_time) {}
 
 void PerturbationSchedule::update(World& world, const Eigen::Vector3d& tcp) {
   mjData* d = world.rawMutable();

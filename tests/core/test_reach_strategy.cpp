@@ -93,8 +93,11 @@ TEST(ReachStrategy, ALinearDescentLearnedInsideTheSphereComesInFromItsDemonstrat
   EXPECT_FALSE(s.root.children[1].primitive->linear()->entry_first) << "a transit has no demonstrated start that matters";
   const motion::Trajectory t = inside.generate({Eigen::Vector3d(0.0, 0.18, 0.19), Eigen::Quaterniond::Identity()}, 0.01);
   // until the hand is within 2 cm of the object's axis it stays up at the demonstrated height
-  for (const auto& p : t)
-    if (p.pose.position.head<2>().norm() > 0.02) EXPECT_GT(p.pose.position.z(), 0.17) << p.time;
+  for (const auto& p : t) {
+    if (p.pose.position.head<2>().norm() > 0.02) {
+      EXPECT_GT(p.pose.position.z(), 0.17) << p.time;
+    }
+  }
   EXPECT_NEAR((t.back().pose.position - Eigen::Vector3d(0.0, 0.0, 0.02)).norm(), 0.0, 0.01);
   // from near the demonstrated start it is the plain decay, sample for sample
   const Pose near{Eigen::Vector3d(0.01, 0.0, 0.185), Eigen::Quaterniond::Identity()};
