@@ -107,8 +107,8 @@ std::string duration_text(double seconds) {
 
 std::string summary_text(const BatchConfig& c, const BatchSummary& s, double elapsed, int jobs) {
   const PaperValues paper = paper_values(c.task);
-  std::string t = c.task + " (" + c.mode + "), " + std::to_string(c.runs) + " runs × " + std::to_string(c.problems) +
-                  " problems: " + std::to_string(s.solved) + "/" + std::to_string(s.problems) + " solved, " +
+  std::string t = c.task + " (" + c.mode + "), " + std::to_string(c.runs) + (c.runs == 1 ? " run × " : " runs × ") +
+                  std::to_string(c.problems) + (c.problems == 1 ? " problem: " : " problems: ") + std::to_string(s.solved) + "/" + std::to_string(s.problems) + " solved, " +
                   std::to_string(s.failures) + " failures (" + std::to_string(s.clean) + " problems without failure), " +
                   std::to_string(s.demonstrations) + " demonstrations in " + std::to_string(s.actions) + " actions";
   if (!s.per_problem.empty()) {
