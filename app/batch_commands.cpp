@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -14,12 +15,12 @@
 #include "app/figure_plotter.hpp"
 #include "app/process_pool.hpp"
 #include "app/seed_option.hpp"
+#include "app/sim_command_errors.hpp"
 #include "core/experiments/batch_summary.hpp"
 #include "core/experiments/batch_tables.hpp"
 #include "core/experiments/comparison.hpp"
 #include "core/experiments/durable_file.hpp"
 #include "core/experiments/timing_tables.hpp"
-#include "core/pddl/pddl_error.hpp"
 #include "core/scenario/scenario_spec.hpp"
 #include "core/schemadb/schema_database.hpp"
 #include "sim/experiments/batch_run.hpp"
@@ -79,18 +80,27 @@ class ProgressDisplay {
 
   void update() {
     int done = 0, failures = 0;
+    std::size_t k = 0;
     for (const auto& b : batches_)
-      for (int r = 0; r < b.config.runs; ++r) {
+      for (int r = 0; r < b.config.runs; ++r, ++k) {
+        if (counts_.size() <= k) counts_.resize(k + 1);
+        RunCount& c = counts_[k];
         const fs::path p = b.run(r).problems();
-        if (!fs::exists(p)) continue;
-        try {
-          const CsvTable t = read_csv(p.string(), true);
-          done += static_cast<int>(t.rows.size());
-          const std::size_t f = t.column("failures");
-          for (std::size_t i = 0; i < t.rows.size(); ++i) failures += static_cast<int>(t.integer(i, f));
-        } catch (const std::exception&) {
-          // a table being written; the next poll reads it
+        std::error_code ec;
+        const auto size = fs::file_size(p, ec);
+        if (!ec && size != c.bytes) {
+          // read again only when the run appended a row since the last poll
+          try {
+            const CsvTable t = read_csv(p.string(), true);
+            const std::size_t f = t.column("failures");
+            c = {size, static_cast<int>(t.rows.size()), 0};
+            for (std::size_t i = 0; i < t.rows.size(); ++i) c.failures += static_cast<int>(t.integer(i, f));
+          } catch (const std::exception&) {
+            // a table being written; the next poll reads it
+          }
         }
+        done += c.problems;
+        failures += c.failures;
       }
     if (first_ < 0) first_ = done;
     if (done == last_) return;
@@ -120,6 +130,13 @@ class ProgressDisplay {
   int total_;
   bool tty_;
   Clock::time_point start_;
+  /// What a run's problems.csv held when last read.
+  struct RunCount {
+    std::uintmax_t bytes = 0;
+    int problems = 0;
+    int failures = 0;
+  };
+  std::vector<RunCount> counts_;
   int first_ = -1;
   int last_ = -1;
   int printed_ = 0;
@@ -218,15 +235,13 @@ int execute(const std::vector<BatchSpec>& batches, int jobs, bool resume, const 
         } catch (const CsvError& e) {
           std::cerr << who << e.what() << "\n";
           return static_cast<int>(kBadInput);
-        } catch (const scenario::ScenarioError& e) {
-          std::cerr << who << e.what() << "\n";
-          return static_cast<int>(kBadInput);
-        } catch (const pddl::PddlError& e) {
-          std::cerr << who << e.what() << "\n";
-          return static_cast<int>(kBadInput);
         } catch (const sim::RenderError& e) {
           std::cerr << who << "snapshots: " << e.what() << "\n";
           return static_cast<int>(kOutputError);
+        } catch (...) {
+          // a bad scenario or PDDL file, a diverging scene: as `octamp solve` reports them
+          std::cerr << who;
+          return report_sim_command_error(command, std::current_exception());
         }
       },
       [&] { progress.update(); });
@@ -316,6 +331,31 @@ std::optional<BatchSpec> read_batch_folder(const std::string& dir, const char* c
     return std::nullopt;
   }
   return b;
+}
+
+/// Every folder read back, or nullopt (the reason printed) when one is no finished batch.
+std::optional<std::vector<BatchSpec>> read_batch_folders(const std::vector<std::string>& dirs, const char* command) {
+  std::vector<BatchSpec> batches;
+  for (const auto& d : dirs) {
+    auto b = read_batch_folder(d, command);
+    if (!b) return std::nullopt;
+    batches.push_back(std::move(*b));
+  }
+  return batches;
+}
+
+/// Runs a figure command's body: a table that does not parse is bad input, anything else that
+/// goes wrong while writing is an output error.
+int run_figure_command(const char* command, const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const CsvError& e) {
+    std::cerr << "octamp " << command << ": " << e.what() << "\n";
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "octamp " << command << ": " << e.what() << "\n";
+    return kOutputError;
+  }
 }
 
 }  // namespace
@@ -444,19 +484,16 @@ void add_batch_commands(CLI::App& app, int& exit_code) {
     cmd->add_option("dirs", o->dirs, "batch folders (octamp run --out)")->required();
     cmd->add_option("--out", o->out, "where to write fig7_planning.png and the tables (default: the first folder)");
     cmd->callback([o, &exit_code] {
-      try {
+      exit_code = run_figure_command("timing", [&] {
+        const auto batches = read_batch_folders(o->dirs, "timing");
+        if (!batches) return static_cast<int>(kUsageError);
         std::vector<PlanTiming> plans;
         std::vector<GroundingRow> grounding;
-        for (const auto& d : o->dirs) {
-          const auto b = read_batch_folder(d, "timing");
-          if (!b) {
-            exit_code = kUsageError;
-            return;
-          }
-          const auto p = plan_timings(b->config.task, read_csv((b->dir / "plans.csv").string()));
+        for (const auto& b : *batches) {
+          const auto p = plan_timings(b.config.task, read_csv((b.dir / "plans.csv").string()));
           plans.insert(plans.end(), p.begin(), p.end());
-          grounding.push_back(grounding_timings(b->config.task + " (" + b->config.mode + ")",
-                                                read_csv((b->dir / "actions.csv").string())));
+          grounding.push_back(grounding_timings(b.config.task + " (" + b.config.mode + ")",
+                                                read_csv((b.dir / "actions.csv").string())));
         }
         const fs::path out = o->out.empty() ? fs::path(o->dirs.front()) : fs::path(o->out);
         fs::create_directories(out);
@@ -468,14 +505,8 @@ void add_batch_commands(CLI::App& app, int& exit_code) {
         std::cout << tables << "\n";
         const PlotResult r = draw_planning(out / "fig7_planning.png", out / "fig7_plans.csv");
         std::cout << (r.drawn ? "figure: " + (out / "fig7_planning.png").string() : r.message) << "\n";
-        exit_code = kSuccess;
-      } catch (const CsvError& e) {
-        std::cerr << "octamp timing: " << e.what() << "\n";
-        exit_code = kBadInput;
-      } catch (const std::exception& e) {
-        std::cerr << "octamp timing: " << e.what() << "\n";
-        exit_code = kOutputError;
-      }
+        return static_cast<int>(kSuccess);
+      });
     });
   }
   {
@@ -485,29 +516,17 @@ void add_batch_commands(CLI::App& app, int& exit_code) {
     cmd->add_option("dirs", o->dirs, "batch folders (octamp run --out)")->required();
     cmd->add_option("--out", o->out, "where to write the figures (default: the first folder)");
     cmd->callback([o, &exit_code] {
-      try {
-        std::vector<BatchSpec> batches;
-        for (const auto& d : o->dirs) {
-          const auto b = read_batch_folder(d, "plot");
-          if (!b) {
-            exit_code = kUsageError;
-            return;
-          }
-          // per_problem.csv again from the table, so a folder merged or edited by hand is redrawn right
-          write_atomically((b->dir / "per_problem.csv").string(), per_problem_csv(summarise_folder(*b)));
-          batches.push_back(*b);
-        }
+      exit_code = run_figure_command("plot", [&] {
+        const auto batches = read_batch_folders(o->dirs, "plot");
+        if (!batches) return static_cast<int>(kUsageError);
+        // per_problem.csv again from the table, so a folder merged or edited by hand is redrawn right
+        for (const auto& b : *batches)
+          write_atomically((b.dir / "per_problem.csv").string(), per_problem_csv(summarise_folder(b)));
         const fs::path out = o->out.empty() ? fs::path(o->dirs.front()) : fs::path(o->out);
         fs::create_directories(out);
-        draw_batch_figures(batches, out);
-        exit_code = kSuccess;
-      } catch (const CsvError& e) {
-        std::cerr << "octamp plot: " << e.what() << "\n";
-        exit_code = kBadInput;
-      } catch (const std::exception& e) {
-        std::cerr << "octamp plot: " << e.what() << "\n";
-        exit_code = kOutputError;
-      }
+        draw_batch_figures(*batches, out);
+        return static_cast<int>(kSuccess);
+      });
     });
   }
 }

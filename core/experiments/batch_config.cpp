@@ -4,18 +4,12 @@
 #include <vector>
 
 #include "core/execution/json_text.hpp"
+#include "core/statespace/seed_mixing.hpp"
 #include "octamp_build_version.hpp"  // generated at build time (core/experiments/write_version.cmake)
 
 namespace octamp::experiments {
 
 namespace {
-
-std::uint64_t mix(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31);
-}
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> out;
@@ -28,7 +22,8 @@ std::vector<std::string> lines_of(const std::string& text) {
 
 std::uint64_t problem_seed(std::uint64_t batch_seed, int run, int problem) {
   // a seed below 2^53 stays exact when a spreadsheet or JSON reader turns it into a double
-  return mix(mix(mix(batch_seed) ^ static_cast<std::uint64_t>(run)) ^ static_cast<std::uint64_t>(problem)) >> 11;
+  using statespace::splitmix64;
+  return splitmix64(splitmix64(splitmix64(batch_seed) ^ static_cast<std::uint64_t>(run)) ^ static_cast<std::uint64_t>(problem)) >> 11;
 }
 
 std::string to_json(const BatchConfig& c) {

@@ -4,23 +4,9 @@
 #include <map>
 
 #include "core/execution/json_text.hpp"
+#include "core/experiments/sample_statistics.hpp"
 
 namespace octamp::experiments {
-
-namespace {
-
-void mean_std(const std::vector<double>& v, double& mean, double& sd) {
-  mean = sd = 0.0;
-  if (v.empty()) return;
-  for (const double x : v) mean += x;
-  mean /= static_cast<double>(v.size());
-  if (v.size() < 2) return;
-  double ss = 0.0;
-  for (const double x : v) ss += (x - mean) * (x - mean);
-  sd = std::sqrt(ss / static_cast<double>(v.size() - 1));
-}
-
-}  // namespace
 
 PaperValues paper_values(const std::string& task) {
   // Sec. IV: about 48 stacking and 66 pouring action contexts after 50 problems; a
@@ -51,8 +37,11 @@ BatchSummary summarise(const std::vector<ProblemRow>& rows, int problems) {
     IndexStats st;
     st.problem = p;
     st.runs = static_cast<int>(values.size());
-    mean_std(values, st.acs_mean, st.acs_std);
-    mean_std(ratio[p], st.demo_ratio_mean, st.demo_ratio_std);
+    const MeanStd acs_stats = mean_std(values), ratio_stats = mean_std(ratio[p]);
+    st.acs_mean = acs_stats.mean;
+    st.acs_std = acs_stats.sd;
+    st.demo_ratio_mean = ratio_stats.mean;
+    st.demo_ratio_std = ratio_stats.sd;
     s.per_problem.push_back(st);
   }
   for (std::size_t i = s.per_problem.size(); i-- > 0;) {

@@ -1,26 +1,11 @@
 #include "core/experiments/timing_tables.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <map>
 
 #include "core/experiments/batch_tables.hpp"
 
 namespace octamp::experiments {
-
-namespace {
-
-void mean_std(const std::vector<double>& v, double& m, double& s) {
-  m = s = 0;
-  if (v.empty()) return;
-  for (const double x : v) m += x;
-  m /= static_cast<double>(v.size());
-  if (v.size() < 2) return;
-  for (const double x : v) s += (x - m) * (x - m);
-  s = std::sqrt(s / static_cast<double>(v.size() - 1));
-}
-
-}  // namespace
 
 std::vector<PlanTiming> plan_timings(const std::string& task, const CsvTable& t) {
   const std::size_t length = t.column("length"), solved = t.column("solved"), ms = t.column("plan_ms");
@@ -62,18 +47,18 @@ GroundingRow grounding_timings(const std::string& task, const CsvTable& t) {
   GroundingRow r;
   r.task = task;
   r.acs = static_cast<int>(qs.size());
-  mean_std(qs, r.query_mean, r.query_std);
-  mean_std(trs, r.traversal_mean, r.traversal_std);
-  mean_std(tjs, r.trajectory_mean, r.trajectory_std);
+  r.query_ms = mean_std(qs);
+  r.traversal_ms = mean_std(trs);
+  r.trajectory_ms = mean_std(tjs);
   return r;
 }
 
 std::string grounding_table_markdown(const std::vector<GroundingRow>& rows) {
   std::string t = "| task | stored schemata executed | query ms | traversal ms | trajectory ms |\n|---|---|---|---|---|\n";
-  auto ms = [](double m, double s) { return fixed(m, 3) + " ± " + fixed(s, 3); };
+  auto ms = [](const MeanStd& v) { return fixed(v.mean, 3) + " ± " + fixed(v.sd, 3); };
   for (const auto& r : rows)
-    t += "| " + r.task + " | " + std::to_string(r.acs) + " | " + ms(r.query_mean, r.query_std) + " | " +
-         ms(r.traversal_mean, r.traversal_std) + " | " + ms(r.trajectory_mean, r.trajectory_std) + " |\n";
+    t += "| " + r.task + " | " + std::to_string(r.acs) + " | " + ms(r.query_ms) + " | " + ms(r.traversal_ms) + " | " +
+         ms(r.trajectory_ms) + " |\n";
   t += "| paper (Sec. IV) | | 5.7 | 10 | 10.6 |\n";
   return t;
 }

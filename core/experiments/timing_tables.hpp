@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/experiments/csv_table.hpp"
+#include "core/experiments/sample_statistics.hpp"
 
 namespace octamp::experiments {
 
@@ -30,7 +31,7 @@ struct PlanTiming {
 struct GroundingRow {
   std::string task;
   int acs = 0;  ///< stored schemata executed (demonstrated actions have no grounding)
-  double query_mean = 0, query_std = 0, traversal_mean = 0, traversal_std = 0, trajectory_mean = 0, trajectory_std = 0;
+  MeanStd query_ms, traversal_ms, trajectory_ms;
 };
 [[nodiscard]] GroundingRow grounding_timings(const std::string& task, const CsvTable& actions);
 [[nodiscard]] std::string grounding_table_markdown(const std::vector<GroundingRow>& rows);

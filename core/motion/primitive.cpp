@@ -76,6 +76,24 @@ double MotionPrimitive::nominal_duration() const {
 
 namespace {
 
+bool farFrom(const Pose& p, const Pose& goal, double tolerance, double angular_tolerance) {
+  return (p.position - goal.position).norm() > tolerance ||
+         geometry::angle_between(p.orientation, goal.orientation) > angular_tolerance;
+}
+
+/// Steps `reach` from x until within the tolerances of its goal (or max_duration), appending
+/// the samples: the anti-overshoot reach of shaped primitives and the entry of linear ones.
+void append_reach(const Lds& reach, double tolerance, double angular_tolerance, double max_duration, double dt, Pose& x,
+                  double& t, Trajectory& out) {
+  const Pose& goal = reach.parameters().goal;
+  const double end = t + max_duration;
+  while (farFrom(x, goal, tolerance, angular_tolerance) && t < end) {
+    x = reach.step(x, dt);
+    t += dt;
+    out.push_back({t, x});
+  }
+}
+
 Trajectory generate_shaped(const ShapedPrimitive& s, const Pose& start, double dt, double tau) {
   const std::size_t n = sample_count(dt, tau);
   Trajectory out;
@@ -85,18 +103,7 @@ Trajectory generate_shaped(const ShapedPrimitive& s, const Pose& start, double d
   out.push_back({t, x});
 
   // linear reach to the demonstrated start, so the DMP runs with the amplitude it was fitted on
-  const Pose& entry = s.reach.parameters().goal;
-  const auto far = [&](const Pose& p) {
-    return (p.position - entry.position).norm() > s.reach_tolerance ||
-           geometry::angle_between(p.orientation, entry.orientation) > s.reach_angular_tolerance;
-  };
-  if (s.reach_first) {
-    while (far(x) && t < s.max_reach_duration) {
-      x = s.reach.step(x, dt);
-      t += dt;
-      out.push_back({t, x});
-    }
-  }
+  if (s.reach_first) append_reach(s.reach, s.reach_tolerance, s.reach_angular_tolerance, s.max_reach_duration, dt, x, t, out);
 
   // position and orientation DMPs share one phase and one basis evaluation per step
   const Eigen::Vector3d& goal_p = s.position.demo_goal();
@@ -122,21 +129,14 @@ Trajectory generate_shaped(const ShapedPrimitive& s, const Pose& start, double d
 }
 
 Trajectory generate_linear(const LinearPrimitive& l, const Pose& start, double dt, double duration) {
-  if (!l.entry_first || !l.entry) return l.lds.rollout(start, dt, duration);
-  const Pose& entry = l.entry->parameters().goal;
-  const auto far = [&](const Pose& p, double tol, double ang) {
-    return (p.position - entry.position).norm() > tol || geometry::angle_between(p.orientation, entry.orientation) > ang;
-  };
-  if (!far(start, l.entry_tolerance, l.entry_angular_tolerance)) return l.lds.rollout(start, dt, duration);
+  if (!l.entry_first || !l.entry ||
+      !farFrom(start, l.entry->parameters().goal, l.entry_tolerance, l.entry_angular_tolerance))
+    return l.lds.rollout(start, dt, duration);
   Trajectory out;
   Pose x{start.position, start.orientation.normalized()};
   double t = 0.0;
   out.push_back({t, x});
-  while (far(x, 0.002, 0.02) && t < l.max_entry_duration) {
-    x = l.entry->step(x, dt);
-    t += dt;
-    out.push_back({t, x});
-  }
+  append_reach(*l.entry, 0.002, 0.02, l.max_entry_duration, dt, x, t, out);
   const Trajectory rest = l.lds.rollout(x, dt, duration);
   for (std::size_t i = 1; i < rest.size(); ++i) out.push_back({t + rest[i].time, rest[i].pose});
   return out;
@@ -355,20 +355,21 @@ MotionPrimitive deserialize_primitive(std::string_view text) {
   const auto kind = r.token();
   if (kind == "linear") {
     const LdsParameters p = read_lds(r);
-    LinearPrimitive l{Lds(p), std::nullopt};
+    // format 1 has no entry: the struct's defaults, entry off
+    bool entry_first = false;
+    double tolerance = 0.03, angular_tolerance = 0.3, max_duration = 30.0;
     std::optional<LdsParameters> entry;
     if (version >= 2) {
-      l.entry_first = r.number("entry_first") != 0.0;
-      l.entry_tolerance = r.number("entry_tolerance");
-      l.entry_angular_tolerance = r.number("entry_angular_tolerance");
-      l.max_entry_duration = r.number("max_entry_duration");
+      entry_first = r.number("entry_first") != 0.0;
+      tolerance = r.number("entry_tolerance");
+      angular_tolerance = r.number("entry_angular_tolerance");
+      max_duration = r.number("max_entry_duration");
       if (r.number("entry") != 0.0) entry = read_lds(r);
     }
     r.end();
     return rethrow_as_text_error([&] {
-      if (entry) l.entry = Lds(*entry);
-      l.lds = Lds(p);
-      return MotionPrimitive(l);
+      return MotionPrimitive(LinearPrimitive{Lds(p), entry ? std::optional<Lds>(Lds(*entry)) : std::nullopt, entry_first,
+                                             tolerance, angular_tolerance, max_duration});
     });
   }
   if (kind != "shaped") r.fail("unknown primitive kind '" + std::string(kind) + "' (expected linear or shaped)");

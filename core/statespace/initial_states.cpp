@@ -4,6 +4,8 @@
 #include <array>
 #include <stdexcept>
 
+#include "core/statespace/seed_mixing.hpp"
+
 namespace octamp::statespace {
 
 namespace {
@@ -18,13 +20,6 @@ SymbolicState finish(std::vector<std::string> atoms) {
   std::sort(atoms.begin(), atoms.end());
   atoms.erase(std::unique(atoms.begin(), atoms.end()), atoms.end());
   return {std::move(atoms)};
-}
-
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31);
 }
 
 }  // namespace

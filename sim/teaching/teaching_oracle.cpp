@@ -8,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "core/statespace/seed_mixing.hpp"
 #include "sim/control/scripted.hpp"
 
 namespace octamp::sim {
@@ -468,20 +469,12 @@ class Lesson {
   std::mt19937_64& rng_;
 };
 
-// FNV-1a then a splitmix64 finaliser: a hash fixed by this code, not by the standard library,
-// so a seed gives the same demonstrations on every platform
+// the request's text hashed from the teacher's seed: a demonstration's variation depends on
+// them alone, on every platform
 std::uint64_t requestSeed(std::uint64_t seed, const TeachingRequest& request) {
-  std::uint64_t h = 14695981039346656037ULL ^ seed;
-  for (const auto* a : {&request.previous, &request.now, &request.next}) {
-    for (const unsigned char c : a->str() + "|") {
-      h ^= c;
-      h *= 1099511628211ULL;
-    }
-  }
-  h += 0x9E3779B97F4A7C15ULL;
-  h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  h = (h ^ (h >> 27)) * 0x94D049BB133111EBULL;
-  return h ^ (h >> 31);
+  std::uint64_t h = statespace::kFnvOffsetBasis ^ seed;
+  for (const auto* a : {&request.previous, &request.now, &request.next}) h = statespace::fnv1a(a->str() + "|", h);
+  return statespace::splitmix64(h);
 }
 
 const std::string& arg(const schema::SymbolicAction& a, std::size_t i) {

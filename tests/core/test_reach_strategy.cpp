@@ -12,17 +12,29 @@ namespace {
 
 using namespace octamp;
 
-// an arc from (0.15, 0, 0.1) over to (0, 0, 0.02) in the object frame, bulging up: shaped
-demonstration::Segment arc(bool inside) {
+// a demonstrated segment of `seconds`, 201 samples of path(t) for t in [0, 1], level hand
+template <typename Path>
+demonstration::Segment segment(bool inside, double seconds, Path path) {
   demonstration::Segment s;
   s.inside_area = inside;
   for (int i = 0; i <= 200; ++i) {
     const double t = i / 200.0;
-    s.times.push_back(2.0 * t);
-    const Eigen::Vector3d p(0.15 * (1.0 - t), 0.0, 0.1 - 0.08 * t + 0.08 * std::sin(M_PI * t));
-    s.poses.push_back({p, Eigen::Quaterniond::Identity()});
+    s.times.push_back(seconds * t);
+    s.poses.push_back({path(t), Eigen::Quaterniond::Identity()});
   }
   return s;
+}
+
+// an arc from (0.15, 0, 0.1) over to (0, 0, 0.02) in the object frame, bulging up: shaped
+demonstration::Segment arc(bool inside) {
+  return segment(inside, 2.0, [](double t) {
+    return Eigen::Vector3d(0.15 * (1.0 - t), 0.0, 0.1 - 0.08 * t + 0.08 * std::sin(M_PI * t));
+  });
+}
+
+// straight down from 19 cm above the object to the grasp: point-to-point
+demonstration::Segment descent(bool inside) {
+  return segment(inside, 1.5, [](double t) { return Eigen::Vector3d(0.0, 0.0, 0.19 - 0.17 * t); });
 }
 
 double highestZ(const motion::Trajectory& t) {
@@ -66,21 +78,6 @@ TEST(ReachStrategy, ReachFirstKeepsTheShapeFromStartsOnEitherSide) {
   }
 }
 
-namespace {
-
-// straight down from 19 cm above the object to the grasp: point-to-point
-demonstration::Segment descent(bool inside) {
-  demonstration::Segment s;
-  s.inside_area = inside;
-  for (int i = 0; i <= 200; ++i) {
-    const double t = i / 200.0;
-    s.times.push_back(1.5 * t);
-    s.poses.push_back({Eigen::Vector3d(0.0, 0.0, 0.19 - 0.17 * t), Eigen::Quaterniond::Identity()});
-  }
-  return s;
-}
-
-}  // namespace
 
 TEST(ReachStrategy, ALinearDescentLearnedInsideTheSphereComesInFromItsDemonstratedStart) {
   // the stacking failure this guards against: a descent onto a tower learned with the hand
