@@ -22,8 +22,18 @@ target_compile_options(octamp_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshad
 
 # Source root: headers are included as "core/pddl/parser.hpp", "sim/world/model.hpp", ...
 set(OCTAMP_SOURCE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
-# Data folders resolved at run time relative to this root unless OCTAMP_DATA_DIR is set.
-set(OCTAMP_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR} CACHE PATH "Folder holding models/ and scenarios/")
+include(GNUInstallDirs)
+
+# Data (models/, scenarios/, the figure script) is found at run time as share/octamp beside the
+# executable (core/installation/data_location.hpp). In the build tree that folder links to the
+# source's, so programs run from the build read the checkout and installed ones their prefix.
+set(_octamp_build_data ${CMAKE_BINARY_DIR}/share/octamp)
+file(MAKE_DIRECTORY ${_octamp_build_data}/scripts)
+foreach(_entry models scenarios scripts/plot_figures.py)
+  if(NOT EXISTS ${_octamp_build_data}/${_entry})
+    file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${_entry} ${_octamp_build_data}/${_entry} SYMBOLIC)
+  endif()
+endforeach()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(SQLite3 REQUIRED)
@@ -37,6 +47,54 @@ endif()
 
 add_subdirectory(experiments)
 add_subdirectory(app)
+
+# ---- install tree, package config, Debian package ----
+set_target_properties(octamp_planning PROPERTIES EXPORT_NAME planning)
+set_target_properties(octamp_core PROPERTIES EXPORT_NAME core)
+set(_octamp_libraries octamp_planning octamp_core)
+if(TARGET octamp_sim)
+  set_target_properties(octamp_sim PROPERTIES EXPORT_NAME sim)
+  list(APPEND _octamp_libraries octamp_sim)
+endif()
+install(TARGETS ${_octamp_libraries} EXPORT octampTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/octamp)
+install(TARGETS octamp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(TARGET octamp-sim)
+  install(TARGETS octamp-sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+# headers keep their source paths, as consumers include them: "core/pddl/parser.hpp"
+install(DIRECTORY core DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/octamp FILES_MATCHING PATTERN "*.hpp")
+if(TARGET octamp_sim)
+  install(DIRECTORY sim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/octamp FILES_MATCHING PATTERN "*.hpp")
+endif()
+install(DIRECTORY models scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/octamp)
+install(FILES scripts/plot_figures.py DESTINATION ${CMAKE_INSTALL_DATADIR}/octamp/scripts)
+
+include(CMakePackageConfigHelpers)
+set(OCTAMP_CONFIG_WITH_SIM ${OCTAMP_BUILD_SIM})
+configure_package_config_file(scripts/cmake/octampConfig.cmake.in ${CMAKE_BINARY_DIR}/octampConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/octamp
+                              PATH_VARS CMAKE_INSTALL_DATADIR)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/octampConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(EXPORT octampTargets NAMESPACE octamp:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/octamp)
+install(FILES ${CMAKE_BINARY_DIR}/octampConfig.cmake ${CMAKE_BINARY_DIR}/octampConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/octamp)
+
+# `cpack -G DEB` in the build folder: octamp_<version>_<arch>.deb. The libraries' dependencies
+# come from dpkg-shlibdeps; libOSMesa is loaded at run time (the renderer), so it is named.
+set(CPACK_PACKAGE_NAME octamp)
+set(CPACK_PACKAGE_VENDOR "octamp developers")
+set(CPACK_PACKAGE_CONTACT "octamp developers <octamp@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Object-centered task and motion planning testbed in MuJoCo")
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libosmesa6")
+# building against the installed package (find_package(octamp)) needs the headers these give
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3-matplotlib")
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "libeigen3-dev, libsqlite3-dev, libmujoco-dev, libyaml-cpp-dev, libassimp-dev, liburdfdom-dev, libpng-dev")
+include(CPack)
 
 if(OCTAMP_BUILD_TESTS)
   enable_testing()

@@ -11,6 +11,8 @@
 #include <optional>
 #include <thread>
 
+#include "core/installation/build_version.hpp"
+#include "core/installation/data_location.hpp"
 #include "app/commands.hpp"
 #include "app/figure_plotter.hpp"
 #include "app/process_pool.hpp"
@@ -190,7 +192,7 @@ int execute(const std::vector<BatchSpec>& batches, int jobs, bool resume, const 
         const BatchSpec& b = batches[bi];
         const std::string who = "octamp " + std::string(command) + ": " + b.config.task + " " + b.config.mode + " run " + std::to_string(r) + ": ";
         try {
-          const sim::TaskScene scene(scenario::load_task_scenario(b.config.task, data_dir()));
+          const sim::TaskScene scene(scenario::load_task_scenario(b.config.task, installation::data_dir()));
           sim::BatchRun run(scene, b.config, r, b.run(r));
           (void)run.prepare();
           // Fig. 5: a contact sheet per problem for the first `snapshots` problems of run 0; the
@@ -387,7 +389,7 @@ void add_batch_commands(CLI::App& app, int& exit_code) {
         return;
       }
       BatchSpec b;
-      b.config = {o->task, o->runs, o->problems, *seed, o->mode, o->max_replans, build_version()};
+      b.config = {o->task, o->runs, o->problems, *seed, o->mode, o->max_replans, installation::build_version()};
       b.dir = o->out.empty() ? fs::path("results") / (o->task + "-" + o->mode) : fs::path(o->out);
       const int jobs = o->jobs > 0 ? o->jobs : default_jobs();
       const auto start = Clock::now();
@@ -442,7 +444,7 @@ void add_batch_commands(CLI::App& app, int& exit_code) {
       std::vector<BatchSpec> batches;
       for (const char* mode : {"sa", "ac"}) {
         BatchSpec b;
-        b.config = {o->task, 1, o->problems, *seed, mode, o->max_replans, build_version()};
+        b.config = {o->task, 1, o->problems, *seed, mode, o->max_replans, installation::build_version()};
         b.dir = out / mode;
         batches.push_back(b);
       }

@@ -22,9 +22,6 @@ enum ExitCode : int {
   kBadInput = 31,      ///< malformed or inconsistent input file
 };
 
-/// Folder holding models/ and scenarios/: $OCTAMP_DATA_DIR, else the source tree it was built from.
-[[nodiscard]] std::string data_dir();
-
 /// Adds plan, validate, states and examples. `exit_code` receives the command's result.
 void add_planning_commands(CLI::App& app, int& exit_code);
 

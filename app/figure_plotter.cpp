@@ -1,3 +1,4 @@
+#include "core/installation/data_location.hpp"
 #include "app/figure_plotter.hpp"
 
 #include <fcntl.h>
@@ -60,7 +61,7 @@ PlotResult run_script(const std::vector<std::string>& args) {
   if (!py)
     return {false, "no figures: no Python with matplotlib found (install Debian's python3-matplotlib, or point "
                    "OCTAMP_PYTHON at one); the CSV tables are complete, `octamp plot` draws them later"};
-  const fs::path script = fs::path(data_dir()) / "scripts" / "plot_figures.py";
+  const fs::path script = installation::data_dir() / "scripts" / "plot_figures.py";
   if (!fs::exists(script)) return {false, "no figures: " + script.string() + " is missing"};
   std::vector<std::string> argv{*py, script.string()};
   argv.insert(argv.end(), args.begin(), args.end());

@@ -11,27 +11,55 @@
 #include <string_view>
 
 #include "app/commands.hpp"
+#include "core/installation/build_version.hpp"
+#include "core/installation/data_location.hpp"
 
 namespace octamp::app {
 
-std::string data_dir() {
-  if (const char* env = std::getenv("OCTAMP_DATA_DIR"); env && *env) return env;
-  return OCTAMP_DATA_DIR;
+namespace {
+
+/// The argument `--data-dir DIR` (or `--data-dir=DIR`) names, applied before anything reads a
+/// scene; and the index of the first argument that is neither it nor its value (the subcommand).
+int apply_data_dir(int argc, char** argv) {
+  int i = 1;
+  while (i < argc) {
+    const std::string_view a = argv[i];
+    if (a == "--data-dir" && i + 1 < argc) {
+      installation::set_data_dir(argv[i + 1]);
+      i += 2;
+    } else if (a.starts_with("--data-dir=")) {
+      installation::set_data_dir(std::string(a.substr(11)));
+      i += 1;
+    } else {
+      break;
+    }
+  }
+  return i;
 }
 
-namespace {
+std::string version_text() {
+  std::string text = "octamp " + installation::project_version();
+  if (const std::string commit = installation::git_commit(); !commit.empty()) text += "\ncommit " + commit;
+  try {
+    const installation::DataLocation data = installation::locate_data();
+    text += "\ndata " + data.root.string() + " (" + data.found_by + ")";
+  } catch (const octamp::installation::DataNotFound& e) {
+    text += "\ndata not found: " + std::string(e.what());
+  }
+  return text;
+}
 
 #if defined(OCTAMP_SIM_SIBLING)
 constexpr std::array<std::string_view, 7> kSimCommands = {"scene", "render", "solve", "run", "compare", "timing", "plot"};
 
 /// Runs the MuJoCo subcommand in octamp-sim, the sibling executable, in this process's place.
-[[noreturn]] void exec_sim(char** argv) {
+[[noreturn]] void exec_sim(char** argv, std::string_view command) {
   std::error_code ec;
   const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
   const std::string sibling = (ec ? std::filesystem::path(argv[0]) : self).parent_path() / "octamp-sim";
   argv[0] = const_cast<char*>(sibling.c_str());
   execv(sibling.c_str(), argv);
-  std::cerr << "octamp: cannot run " << sibling << " for '" << argv[1] << "': " << std::strerror(errno) << "\n";
+  std::cerr << "octamp: cannot run " << sibling << " for '" << command << "': " << std::strerror(errno) << "\n";
   std::exit(kInternalError);
 }
 #endif
@@ -42,10 +70,11 @@ constexpr std::array<std::string_view, 7> kSimCommands = {"scene", "render", "so
 
 int main(int argc, char** argv) {
   using namespace octamp::app;
+  [[maybe_unused]] const int command = apply_data_dir(argc, argv);
 #if defined(OCTAMP_SIM_SIBLING)
-  if (argc > 1)
+  if (command < argc)
     for (std::string_view c : kSimCommands)
-      if (c == argv[1]) exec_sim(argv);
+      if (c == argv[command]) exec_sim(argv, c);
 #endif
   CLI::App app{"octamp — object-centered task and motion planning testbed (MuJoCo reproduction of\n"
                "\"Manipulation Planning Using Object-Centered Predicates and Hierarchical Decomposition\n"
@@ -53,6 +82,13 @@ int main(int argc, char** argv) {
                "4 simulation diverged, 5 execution failed, 6 missing demonstration (teacher off), 7 results could not be written, 12 no plan exists, 23 limit reached, 31 bad input, 1 internal error."};
   app.name("octamp");  // also when run as octamp-sim, which octamp hands its MuJoCo subcommands to
   app.require_subcommand(1);
+  // read by apply_data_dir before parsing, so that it holds for every subcommand and for
+  // octamp-sim, which receives the same arguments; declared here for --help and validation
+  static std::string data_dir_argument;
+  app.add_option("--data-dir", data_dir_argument, "folder holding models/ and scenarios/ (default: $OCTAMP_DATA_DIR, else share/octamp "
+                               "beside the executable)")
+      ->type_name("DIR");
+  app.set_version_flag("--version", version_text, "print the version, the git commit and where data is read from");
   int exit_code = kSuccess;
   add_planning_commands(app, exit_code);
 #if defined(OCTAMP_WITH_SIM)
@@ -79,9 +115,14 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return kUsageError;
+  } catch (const octamp::installation::DataNotFound& e) {
+    std::cerr << "octamp: " << e.what() << "\n";
+    return kBadInput;
   } catch (const std::exception& e) {
     std::cerr << "octamp: internal error: " << e.what() << "\n";
     return kInternalError;

@@ -5,6 +5,7 @@
 #include <memory>
 #include <sstream>
 
+#include "core/installation/data_location.hpp"
 #include "app/commands.hpp"
 #include "app/seed_option.hpp"
 #include "app/json_text.hpp"
@@ -185,7 +186,7 @@ void add_planning_commands(CLI::App& app, int& exit_code) {
       try {
         const auto states = statespace::enumerate_states(*task);
         const auto& objects = statespace::task_objects(*task);
-        const std::string goal_file = data_dir() + "/scenarios/" + *task + "/goal.pddl";
+        const std::string goal_file = installation::data_dir().string() + "/scenarios/" + *task + "/goal.pddl";
         const std::string goal = pddl::read_text_file(goal_file);
         if (*count) {
           std::cout << states.size() << "\n";
@@ -211,7 +212,7 @@ void add_planning_commands(CLI::App& app, int& exit_code) {
     cmd->callback([=, &exit_code] {
       exit_code = kSuccess;
       for (const std::string task : {"stacking", "pouring"}) {
-        const std::string dir = data_dir() + "/scenarios/" + task;
+        const std::string dir = installation::data_dir().string() + "/scenarios/" + task;
         try {
           const auto config = opts->config();
           const auto o = planning::plan_texts(pddl::read_text_file(dir + "/domain.pddl"), dir + "/domain.pddl",

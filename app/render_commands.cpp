@@ -2,6 +2,7 @@
 #include <iostream>
 #include <memory>
 
+#include "core/installation/data_location.hpp"
 #include "app/commands.hpp"
 #include "core/scenario/scenario_spec.hpp"
 #include "core/statespace/initial_states.hpp"
@@ -44,7 +45,7 @@ void add_render_commands(CLI::App& app, int& exit_code) {
   cmd->add_option("-o,--output", o->output, "PNG file to write")->required();
   cmd->callback([o, lookat, &exit_code] {
     try {
-      const sim::TaskScene scene(scenario::load_task_scenario(o->task, data_dir()));
+      const sim::TaskScene scene(scenario::load_task_scenario(o->task, installation::data_dir()));
       sim::World world(scene.model());
       const auto states = statespace::enumerate_states(o->task);
       const auto r = sim::ScenarioRealiser(scene).realise(world, statespace::draw_state(states, o->seed), o->seed);

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 
+#include "core/installation/data_location.hpp"
 #include "app/commands.hpp"
 #include "app/seed_option.hpp"
 #include "app/json_text.hpp"
@@ -47,8 +48,8 @@ void add_scene_commands(CLI::App& app, int& exit_code) {
         return;
       }
       const auto t0 = Clock::now();
-      auto spec = scenario_file->empty() ? scenario::load_task_scenario(*task, data_dir())
-                                         : scenario::load_scenario(*scenario_file, data_dir());
+      auto spec = scenario_file->empty() ? scenario::load_task_scenario(*task, installation::data_dir())
+                                         : scenario::load_scenario(*scenario_file, installation::data_dir());
       const std::string name = spec.task;
       const sim::TaskScene scene(std::move(spec));
       sim::World world(scene.model());

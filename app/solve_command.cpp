@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 
+#include "core/installation/data_location.hpp"
 #include "app/commands.hpp"
 #include "app/seed_option.hpp"
 #include "app/sim_command_errors.hpp"
@@ -89,7 +90,7 @@ void add_solve_command(CLI::App& app, int& exit_code) {
       return;
     }
     try {
-      const sim::TaskScene scene(scenario::load_task_scenario(o->task, data_dir()));
+      const sim::TaskScene scene(scenario::load_task_scenario(o->task, installation::data_dir()));
       for (const auto& p : pushes) (void)scene.spec().object(p.object);  // unknown object: bad input
       schemadb::OpenOptions open;
       if (o->db.empty()) open.sync_to_disk = false;

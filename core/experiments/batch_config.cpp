@@ -5,7 +5,6 @@
 
 #include "core/execution/json_text.hpp"
 #include "core/statespace/seed_mixing.hpp"
-#include "octamp_build_version.hpp"  // generated at build time (core/experiments/write_version.cmake)
 
 namespace octamp::experiments {
 
@@ -63,11 +62,6 @@ std::string batch_json_field(const std::string& text, const std::string& key) {
   std::size_t e = p;
   while (e < text.size() && text[e] != ',' && text[e] != '\n' && text[e] != '}') ++e;
   return text.substr(p, e - p);
-}
-
-std::string build_version() {
-  const std::string commit = OCTAMP_GIT_COMMIT;
-  return commit.empty() ? std::string(OCTAMP_VERSION) : std::string(OCTAMP_VERSION) + " (" + commit + ")";
 }
 
 }  // namespace octamp::experiments

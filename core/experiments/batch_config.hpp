@@ -36,7 +36,4 @@ struct BatchConfig {
 /// or a number's digits; "" when absent.
 [[nodiscard]] std::string batch_json_field(const std::string& text, const std::string& key);
 
-/// The running build's version: "0.1.0" and the git commit when built from a checkout.
-[[nodiscard]] std::string build_version();
-
 }  // namespace octamp::experiments

@@ -15,7 +15,7 @@ using namespace octamp;
 
 namespace {
 
-const std::string kData = OCTAMP_DATA_DIR;
+const std::string kData = OCTAMP_SOURCE_DIR;  // a benchmark of this checkout: its scenarios and test data
 
 struct Problem {
   std::string domain_text;

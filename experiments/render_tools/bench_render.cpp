@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 
+#include "core/installation/data_location.hpp"
 #include "sim/render/contact_sheet.hpp"
 #include "sim/render/offscreen_renderer.hpp"
 
@@ -47,7 +48,7 @@ std::unique_ptr<mjModel, void (*)(mjModel*)> load(const std::string& which) {
     mj_deleteVFS(&vfs);
     return {m, mj_deleteModel};
   }
-  const std::string path = std::string(OCTAMP_DATA_DIR) + "/models/scenes/" + which + ".xml";
+  const std::string path = octamp::installation::data_dir().string() + "/models/scenes/" + which + ".xml";
   return {std::filesystem::exists(path) ? mj_loadXML(path.c_str(), nullptr, error, sizeof error) : nullptr,
           mj_deleteModel};
 }

@@ -4,6 +4,7 @@
 
 #include <memory>
 
+#include "core/installation/data_location.hpp"
 #include "core/predicates/predicate_reader.hpp"
 #include "core/statespace/initial_states.hpp"
 #include "sim/scenario/scenario_realiser.hpp"
@@ -16,7 +17,7 @@ namespace {
 const sim::TaskScene& scene(const std::string& task) {
   static std::map<std::string, std::unique_ptr<sim::TaskScene>> scenes;
   auto& s = scenes[task];
-  if (!s) s = std::make_unique<sim::TaskScene>(scenario::load_task_scenario(task, sim::dataDir()));
+  if (!s) s = std::make_unique<sim::TaskScene>(scenario::load_task_scenario(task, installation::data_dir()));
   return *s;
 }
 
@@ -66,7 +67,7 @@ void BM_Realise(benchmark::State& state, const std::string& task) {
 
 void BM_LoadScene(benchmark::State& state, const std::string& task) {
   for (auto _ : state) {
-    sim::TaskScene s(scenario::load_task_scenario(task, sim::dataDir()));
+    sim::TaskScene s(scenario::load_task_scenario(task, installation::data_dir()));
     benchmark::DoNotOptimize(s.model().raw());
   }
 }

@@ -6,13 +6,14 @@
 #include <cstdio>
 #include <string>
 
+#include "core/installation/data_location.hpp"
 #include "sim/assets/mesh.hpp"
 #include "sim/world/model.hpp"
 
 int main(int argc, char** argv) {
   using namespace octamp::sim;
   using P = Eigen::Vector2d;
-  const std::filesystem::path out = argc > 1 ? std::filesystem::path(argv[1]) : dataDir() / "models" / "meshes";
+  const std::filesystem::path out = argc > 1 ? std::filesystem::path(argv[1]) : octamp::installation::data_dir() / "models" / "meshes";
   try {
     std::filesystem::create_directories(out);
     // bottle: 4 cm radius, walls to 15 cm, conical neck to a 2 cm mouth at 20 cm, 5 mm walls

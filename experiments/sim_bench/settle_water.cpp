@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "core/installation/data_location.hpp"
 #include "sim/control/robot.hpp"
 #include "sim/world/error.hpp"
 #include "sim/world/water.hpp"
@@ -25,7 +26,7 @@ int main(int argc, char** argv) {
       std::cerr << "settle_water: beads escaped the bottle\n";
       return 1;
     }
-    const std::string path = argc > 1 ? argv[1] : (dataDir() / "models/objects/water.xml").string();
+    const std::string path = argc > 1 ? argv[1] : (octamp::installation::data_dir() / "models/objects/water.xml").string();
     std::ofstream out(path);
     out << "<!-- " << water.count() << " water beads of radius " << water.beadRadius()
         << " m (1000 kg/m^3) at rest in the bottle at its\n"

@@ -1,5 +1,7 @@
 #include "sim/world/model.hpp"
 
+#include "core/installation/data_location.hpp"
+
 #include <array>
 #include <cstdlib>
 #include <cstring>
@@ -60,7 +62,7 @@ Model Model::fromXmlString(std::string_view xml, const std::string& name) {
 }
 
 Model Model::scene(const std::string& name) {
-  return fromFile(dataDir() / "models" / "scenes" / (name + ".xml"));
+  return fromFile(installation::data_dir() / "models" / "scenes" / (name + ".xml"));
 }
 
 int Model::findId(mjtObj type, std::string_view name) const noexcept {
@@ -87,13 +89,6 @@ int Model::geomId(std::string_view name) const { return requireId(mjOBJ_GEOM, na
 int Model::siteId(std::string_view name) const { return requireId(mjOBJ_SITE, name, "site"); }
 int Model::actuatorId(std::string_view name) const {
   return requireId(mjOBJ_ACTUATOR, name, "actuator");
-}
-
-std::filesystem::path dataDir() {
-  if (const char* env = std::getenv("OCTAMP_DATA_DIR"); env != nullptr && env[0] != '\0') {
-    return env;
-  }
-  return OCTAMP_DATA_DIR;
 }
 
 }  // namespace octamp::sim

@@ -27,7 +27,7 @@ class Model {
   [[nodiscard]] static Model fromFile(const std::filesystem::path& path);
   /// Compiles MJCF text; `name` labels it in error messages. Includes are not resolved.
   [[nodiscard]] static Model fromXmlString(std::string_view xml, const std::string& name = "inline.xml");
-  /// Loads a scene by name from OCTAMP_DATA_DIR/models/scenes/<name>.xml (e.g. "stacking").
+  /// Loads a scene by name from <data>/models/scenes/<name>.xml (installation::data_dir()) (e.g. "stacking").
   [[nodiscard]] static Model scene(const std::string& name);
 
   Model(Model&&) noexcept = default;
@@ -60,9 +60,5 @@ class Model {
   MjModelPtr model_;
   std::string source_;
 };
-
-/// Root holding models/ and scenarios/ (OCTAMP_DATA_DIR at build time, overridable by the
-/// environment variable of the same name).
-[[nodiscard]] std::filesystem::path dataDir();
 
 }  // namespace octamp::sim

@@ -26,3 +26,4 @@ octamp_add_test(test_planner_independence test_planner_independence.cpp LIBS oct
 octamp_add_test(test_context_keyer test_context_keyer.cpp LIBS octamp::core)
 octamp_add_test(test_reach_strategy test_reach_strategy.cpp LIBS octamp::core)
 octamp_add_test(test_batch_tables test_batch_tables.cpp LIBS octamp::core)
+octamp_add_test(test_data_location test_data_location.cpp LIBS octamp::planning)

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/installation/data_location.hpp"
 #include "sim/assets/mesh.hpp"
 #include "sim/world/world.hpp"
 #include "tests/scratch_path.hpp"
@@ -17,7 +18,7 @@ namespace {
 
 using Assets = testing::MujocoWarningsFail;
 
-std::filesystem::path meshPath(const char* name) { return dataDir() / "models" / "meshes" / name; }
+std::filesystem::path meshPath(const char* name) { return octamp::installation::data_dir() / "models" / "meshes" / name; }
 
 TEST_F(Assets, GeneratedContainerMeshesBoundTheCollisionGeoms) {
   const Model model = Model::scene("pouring");

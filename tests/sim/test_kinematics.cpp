@@ -4,6 +4,7 @@
 #include <numbers>
 #include <random>
 
+#include "core/installation/data_location.hpp"
 #include "sim/assets/urdf_kinematics.hpp"
 #include "sim/control/arm_layout.hpp"
 #include "sim/world/world.hpp"
@@ -14,7 +15,7 @@ namespace {
 
 using Kinematics = testing::MujocoWarningsFail;
 
-std::filesystem::path urdfPath() { return dataDir() / "models" / "robot" / "lwr4.urdf"; }
+std::filesystem::path urdfPath() { return octamp::installation::data_dir() / "models" / "robot" / "lwr4.urdf"; }
 
 Eigen::Isometry3d frameOf(const mjtNum* pos, const mjtNum* mat) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
