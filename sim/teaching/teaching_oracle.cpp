@@ -240,13 +240,19 @@ class Lesson {
 
   /// Tries `act` on a copy of the scene — nothing recorded, the same hand-shake — and says
   /// whether it got through: a person feels whether the wrist will go a way before going it.
+  /// Inside a rehearsal nothing is rehearsed again: the imagined follow-up of a pick goes its
+  /// usual (first) way. Nesting multiplied the cost of a pick by the follow-up's alternatives
+  /// (up to 10 picks x 5 placements, 55 % of a pouring batch's wall time) for the rare pick that
+  /// only a second-choice turn would have saved.
   template <typename Act>
   bool rehearse(Act&& act) {
+    if (imagining_) return true;
     World imagined = world_.clone();
     Robot hand = robot_;
     hand.setObserver({});
     std::mt19937_64 same_rng = rng_;
     Lesson rehearsal(scene_, imagined, hand, config_, same_rng);
+    rehearsal.imagining_ = true;
     return !act(rehearsal).has_value();
   }
 
@@ -394,6 +400,9 @@ class Lesson {
       return e;
     if (auto e = go({above, hand.orientation}, "approach")) return e;
     if (auto e = go({goal, hand.orientation}, "lower")) return e;
+    // imagined, a placing ends with the vessel set down in the hand: the ways being weighed
+    // differ in the turn and the lowering, and letting go and backing off are what they are
+    if (imagining_) return std::nullopt;
     robot_.release(world_);
     const Eigen::Vector3d dir = hand.orientation * Eigen::Vector3d::UnitZ();
     if (std::abs(std::atan2(dir.y(), dir.x())) < kPi / 4.0) {
@@ -467,6 +476,7 @@ class Lesson {
   Robot& robot_;
   const OracleConfig& config_;
   std::mt19937_64& rng_;
+  bool imagining_ = false;  ///< this lesson is a rehearsal on a copy of the scene
 };
 
 // the request's text hashed from the teacher's seed: a demonstration's variation depends on
