@@ -9,6 +9,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <tuple>
 #include <thread>
 
 #include "core/installation/build_version.hpp"
@@ -26,6 +27,7 @@
 #include "core/scenario/scenario_spec.hpp"
 #include "core/schemadb/schema_database.hpp"
 #include "sim/experiments/batch_run.hpp"
+#include "sim/experiments/sweep_parameters.hpp"
 #include "sim/render/render_error.hpp"
 #include "sim/render/snapshot_recorder.hpp"
 
@@ -45,6 +47,13 @@ struct BatchSpec {
     char name[32];
     std::snprintf(name, sizeof name, "run_%03d", r);
     return {dir / "runs" / name};
+  }
+  /// The runs this folder holds: all of them, or the shard's (run % shards == shard).
+  [[nodiscard]] std::vector<int> runs() const {
+    std::vector<int> out;
+    for (int r = 0; r < config.runs; ++r)
+      if (config.runs_here(r)) out.push_back(r);
+    return out;
   }
 };
 
@@ -84,9 +93,9 @@ class ProgressDisplay {
     int done = 0, failures = 0;
     std::size_t k = 0;
     for (const auto& b : batches_)
-      for (int r = 0; r < b.config.runs; ++r, ++k) {
+      for (const int r : b.runs()) {
         if (counts_.size() <= k) counts_.resize(k + 1);
-        RunCount& c = counts_[k];
+        RunCount& c = counts_[k++];
         const fs::path p = b.run(r).problems();
         std::error_code ec;
         const auto size = fs::file_size(p, ec);
@@ -144,13 +153,16 @@ class ProgressDisplay {
   int printed_ = 0;
 };
 
-/// Concatenates one table of every run (header once, runs in order), written atomically.
+/// Concatenates one table of every run of the folder (header once, runs in order), written
+/// atomically.
 void merge_table(const BatchSpec& spec, const char* name) {
   std::string out;
-  for (int r = 0; r < spec.config.runs; ++r) {
+  bool first = true;
+  for (const int r : spec.runs()) {
     const std::string text = read_text_file((spec.run(r).dir / name).string());
     const auto eol = text.find('\n');
-    if (r == 0) out += text.substr(0, eol + 1);
+    if (first) out += text.substr(0, eol + 1);
+    first = false;
     out += text.substr(eol + 1);
   }
   write_atomically((spec.dir / name).string(), out);
@@ -159,6 +171,12 @@ void merge_table(const BatchSpec& spec, const char* name) {
 /// The batch's summary, from the merged problems.csv.
 BatchSummary summarise_folder(const BatchSpec& spec) {
   return summarise(read_problem_rows(read_csv((spec.dir / "problems.csv").string())), spec.config.problems);
+}
+
+/// The merged tables and per_problem.csv of a folder whose runs are all finished.
+void merge_tables(const BatchSpec& b) {
+  for (const char* t : {"problems.csv", "actions.csv", "plans.csv"}) merge_table(b, t);
+  write_atomically((b.dir / "per_problem.csv").string(), per_problem_csv(summarise_folder(b)));
 }
 
 /// Runs every batch's runs over `jobs` processes and merges each batch's tables. Returns the
@@ -180,10 +198,11 @@ int execute(const std::vector<BatchSpec>& batches, int jobs, bool resume, const 
   }
   std::vector<std::pair<std::size_t, int>> units;  // (batch, run)
   int total = 0;
-  for (std::size_t i = 0; i < batches.size(); ++i) {
-    for (int r = 0; r < batches[i].config.runs; ++r) units.emplace_back(i, r);
-    total += batches[i].config.runs * batches[i].config.problems;
-  }
+  for (std::size_t i = 0; i < batches.size(); ++i)
+    for (const int r : batches[i].runs()) {
+      units.emplace_back(i, r);
+      total += batches[i].config.problems;
+    }
   ProgressDisplay progress(batches, total);
   const auto codes = run_in_processes(
       static_cast<int>(units.size()), jobs,
@@ -260,11 +279,7 @@ int execute(const std::vector<BatchSpec>& batches, int jobs, bool resume, const 
     return code;
   }
   try {
-    for (const auto& b : batches) {
-      for (const char* t : {"problems.csv", "actions.csv", "plans.csv"}) merge_table(b, t);
-      const BatchSummary s = summarise_folder(b);
-      write_atomically((b.dir / "per_problem.csv").string(), per_problem_csv(s));
-    }
+    for (const auto& b : batches) merge_tables(b);
   } catch (const std::exception& e) {
     std::cerr << "octamp " << command << ": " << e.what() << "\n";
     return kOutputError;
@@ -283,6 +298,13 @@ struct RunOptions {
   bool resume = false;
   int max_replans = 3;
   int snapshots = 0;
+  std::string shard;              ///< "I/N", empty: the whole batch
+  std::vector<std::string> sets;  ///< key=value
+};
+
+struct MergeOptions {
+  std::string out;
+  std::vector<std::string> dirs;
 };
 
 struct CompareOptions {
@@ -346,6 +368,133 @@ std::optional<std::vector<BatchSpec>> read_batch_folders(const std::vector<std::
   return batches;
 }
 
+/// What a finished shard records for the merged summary: its wall time and processes.
+std::string shard_json(double elapsed, int jobs) {
+  char text[96];
+  std::snprintf(text, sizeof text, "{\n  \"elapsed_seconds\": %.3f,\n  \"jobs\": %d\n}\n", elapsed, jobs);
+  return text;
+}
+
+/// "0, 4, 8" — the runs of a shard.
+std::string runs_text(const std::vector<int>& runs) {
+  std::string t;
+  for (const int r : runs) t += (t.empty() ? "" : ", ") + std::to_string(r);
+  return t;
+}
+
+/// Hard links (the same file system) or copies `from` into `to`, recursively.
+void link_or_copy(const fs::path& from, const fs::path& to) {
+  std::error_code ec;
+  fs::copy(from, to, fs::copy_options::recursive | fs::copy_options::create_hard_links, ec);
+  if (ec) {
+    fs::remove_all(to);
+    fs::copy(from, to, fs::copy_options::recursive);
+  }
+}
+
+/// `octamp merge OUT DIR…`: the shard folders of one batch joined into its batch folder. Every
+/// shard must come from the same batch (batch.json equal but for its shard line), all N shards
+/// present once and finished. The runs are linked (or copied) in, and the tables, summary and
+/// figures made as `octamp run` makes them on one machine, in run order, so they are identical.
+int merge_shards(const MergeOptions& o) {
+  const fs::path out(o.out);
+  if (fs::exists(out) && (!fs::is_directory(out) || !fs::is_empty(out))) {
+    std::cerr << "octamp merge: " << out.string() << " exists and is not an empty folder; choose a new one\n";
+    return kUsageError;
+  }
+  std::string common;
+  BatchConfig config;
+  std::vector<std::string> shard_of;  // folder of each shard index
+  double elapsed = 0.0;
+  int jobs = 0;
+  for (const auto& d : o.dirs) {
+    const fs::path stored = fs::path(d) / "batch.json";
+    if (!fs::exists(stored)) {
+      std::cerr << "octamp merge: " << d << " is no shard folder (no batch.json)\n";
+      return kBadInput;
+    }
+    const std::string text = read_text_file(stored.string());
+    BatchConfig c;
+    try {
+      c = read_batch_json(text, stored.string());
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "octamp merge: " << e.what() << "\n";
+      return kBadInput;
+    }
+    if (common.empty()) {
+      common = without_shard(text);
+      config = c;
+      shard_of.assign(static_cast<std::size_t>(c.shards), "");
+    } else if (const std::string diff = config_difference(common, without_shard(text)); !diff.empty()) {
+      std::cerr << "octamp merge: " << d << " is a shard of another batch than " << shard_of[static_cast<std::size_t>(config.shard)]
+                << " (task, seed, settings or octamp version differ):\n" << diff;
+      return kBadInput;
+    } else if (c.shards != config.shards) {
+      std::cerr << "octamp merge: " << d << " is shard " << c.shard << "/" << c.shards << ", the others are of "
+                << config.shards << " shards\n";
+      return kBadInput;
+    }
+    std::string& slot = shard_of[static_cast<std::size_t>(c.shard)];
+    if (!slot.empty()) {
+      std::cerr << "octamp merge: " << slot << " and " << d << " are both shard " << c.shard << "/" << c.shards << "\n";
+      return kBadInput;
+    }
+    slot = d;
+    const fs::path done = fs::path(d) / (c.shards > 1 ? "shard.json" : "summary.json");
+    if (!fs::exists(done) || !fs::exists(fs::path(d) / "problems.csv")) {
+      std::cerr << "octamp merge: " << d << " holds an unfinished shard " << c.shard << "/" << c.shards
+                << ": finish it with the same `octamp run … --shard " << c.shard << "/" << c.shards << " --resume`\n";
+      return kBadInput;
+    }
+    if (c.shards > 1) {
+      const std::string t = read_text_file(done.string());
+      try {
+        elapsed = std::max(elapsed, std::stod(batch_json_field(t, "elapsed_seconds")));
+        jobs += std::stoi(batch_json_field(t, "jobs"));
+      } catch (const std::exception&) {
+        std::cerr << "octamp merge: " << done.string() << ": no elapsed_seconds and jobs\n";
+        return kBadInput;
+      }
+    }
+  }
+  for (std::size_t i = 0; i < shard_of.size(); ++i)
+    if (shard_of[i].empty()) {
+      std::cerr << "octamp merge: shard " << i << "/" << shard_of.size() << " is missing\n";
+      return kBadInput;
+    }
+  BatchSpec b;
+  b.config = config;
+  b.config.shard = 0;
+  b.config.shards = 1;
+  b.dir = out;
+  try {
+    fs::create_directories(out / "runs");
+    for (std::size_t i = 0; i < shard_of.size(); ++i) {
+      BatchSpec shard;
+      shard.config = config;
+      shard.config.shard = static_cast<int>(i);
+      shard.dir = shard_of[i];
+      for (const int r : shard.runs()) link_or_copy(shard.run(r).dir, b.run(r).dir);
+    }
+    write_atomically((out / "batch.json").string(), to_json(b.config));
+    merge_tables(b);
+    const BatchSummary s = summarise_folder(b);
+    // the shards ran side by side: the batch took as long as the slowest, on all their cores
+    write_atomically((out / "summary.json").string(), summary_json(b.config, s, elapsed, std::max(jobs, 1)));
+    std::cout << summary_text(b.config, s, elapsed, std::max(jobs, 1)) << " (" << shard_of.size() << " shards)\n";
+    std::cout << "tables: " << (out / "problems.csv").string() << ", " << (out / "actions.csv").string() << ", "
+              << (out / "plans.csv").string() << ", " << (out / "summary.json").string() << "\n";
+    draw_batch_figures({b}, out);
+  } catch (const CsvError& e) {
+    std::cerr << "octamp merge: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "octamp merge: " << e.what() << "\n";
+    return kOutputError;
+  }
+  return kSuccess;
+}
+
 /// Runs a figure command's body: a table that does not parse is bad input, anything else that
 /// goes wrong while writing is an output error.
 int run_figure_command(const char* command, const std::function<int()>& body) {
@@ -381,6 +530,13 @@ void add_batch_commands(CLI::App& app, int& exit_code) {
     cmd->add_option("--max-replans", o->max_replans, "replans allowed per problem (default 3)")->check(CLI::Range(0, 100));
     cmd->add_option("--snapshots", o->snapshots, "contact sheets (Fig. 5) of the first K problems of run 0, in DIR/snapshots")
         ->check(CLI::Range(0, 100000));
+    cmd->add_option("--shard", o->shard,
+                    "I/N: only the runs r with r % N == I, into a folder of their own; `octamp merge` joins the N "
+                    "shard folders into the batch (Slurm array jobs: scripts/slurm/)");
+    cmd->add_option("--set", o->sets, "KEY=VALUE: an experiment parameter for the whole batch (repeatable), recorded in "
+                                      "batch.json and summary.json:\n" + sim::sweep_parameter_help())
+        ->take_all()
+        ->allow_extra_args(false);
     cmd->callback([o, &exit_code] {
       const auto seed = parse_seed(o->seed);
       if (!seed) {
@@ -389,7 +545,29 @@ void add_batch_commands(CLI::App& app, int& exit_code) {
         return;
       }
       BatchSpec b;
-      b.config = {o->task, o->runs, o->problems, *seed, o->mode, o->max_replans, installation::build_version()};
+      b.config = {o->task, o->runs, o->problems, *seed, o->mode, o->max_replans, installation::build_version(), {}, 0, 1};
+      try {
+        std::vector<Setting> settings;
+        for (const auto& text : o->sets) settings.push_back(parse_setting(text));
+        b.config.settings = sim::checked_settings(std::move(settings));
+      } catch (const std::invalid_argument& e) {
+        std::cerr << "octamp run: --set " << e.what() << "\n";
+        exit_code = kUsageError;
+        return;
+      }
+      try {
+        if (!o->shard.empty()) std::tie(b.config.shard, b.config.shards) = parse_shard(o->shard);
+      } catch (const std::invalid_argument& e) {
+        std::cerr << "octamp run: --shard " << e.what() << "\n";
+        exit_code = kUsageError;
+        return;
+      }
+      if (b.config.shards > b.config.runs) {
+        std::cerr << "octamp run: --shard " << o->shard << ": " << b.config.runs << " runs make at most "
+                  << b.config.runs << " shards\n";
+        exit_code = kUsageError;
+        return;
+      }
       b.dir = o->out.empty() ? fs::path("results") / (o->task + "-" + o->mode) : fs::path(o->out);
       const int jobs = o->jobs > 0 ? o->jobs : default_jobs();
       const auto start = Clock::now();
@@ -397,6 +575,14 @@ void add_batch_commands(CLI::App& app, int& exit_code) {
       if (exit_code != kSuccess) return;
       try {
         const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+        if (b.config.shards > 1) {
+          // a shard is no batch: its summary and figures come from `octamp merge` of all shards
+          write_atomically((b.dir / "shard.json").string(), shard_json(elapsed, jobs));
+          std::cout << "shard " << b.config.shard << "/" << b.config.shards << " of " << o->task << " (" << o->mode
+                    << "): runs " << runs_text(b.runs()) << " done in " << duration_text(elapsed) << "; join the "
+                    << b.config.shards << " shard folders with `octamp merge OUT DIR…`\n";
+          return;
+        }
         const BatchSummary s = summarise_folder(b);
         write_atomically((b.dir / "summary.json").string(), summary_json(b.config, s, elapsed, jobs));
         std::cout << summary_text(b.config, s, elapsed, jobs) << "\n";
@@ -444,7 +630,7 @@ void add_batch_commands(CLI::App& app, int& exit_code) {
       std::vector<BatchSpec> batches;
       for (const char* mode : {"sa", "ac"}) {
         BatchSpec b;
-        b.config = {o->task, 1, o->problems, *seed, mode, o->max_replans, installation::build_version()};
+        b.config = {o->task, 1, o->problems, *seed, mode, o->max_replans, installation::build_version(), {}, 0, 1};
         b.dir = out / mode;
         batches.push_back(b);
       }
@@ -477,6 +663,14 @@ void add_batch_commands(CLI::App& app, int& exit_code) {
         exit_code = kOutputError;
       }
     });
+  }
+  {
+    auto* cmd = app.add_subcommand("merge", "Join the shard folders of one batch (octamp run --shard I/N) into its batch folder:\n"
+                                            "the tables, summary and figures of the whole batch, as one machine makes them");
+    auto o = std::make_shared<MergeOptions>();
+    cmd->add_option("out", o->out, "the batch folder to write (new or empty)")->required();
+    cmd->add_option("dirs", o->dirs, "the shard folders, all N of them, in any order")->required();
+    cmd->callback([o, &exit_code] { exit_code = merge_shards(*o); });
   }
   {
     auto* cmd = app.add_subcommand("timing",

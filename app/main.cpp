@@ -50,7 +50,7 @@ std::string version_text() {
 }
 
 #if defined(OCTAMP_SIM_SIBLING)
-constexpr std::array<std::string_view, 7> kSimCommands = {"scene", "render", "solve", "run", "compare", "timing", "plot"};
+constexpr std::array<std::string_view, 8> kSimCommands = {"scene", "render", "solve", "run", "compare", "merge", "timing", "plot"};
 
 /// Runs the MuJoCo subcommand in octamp-sim, the sibling executable, in this process's place.
 [[noreturn]] void exec_sim(char** argv, std::string_view command) {
@@ -106,6 +106,7 @@ int main(int argc, char** argv) {
       ->allow_extras();
   app.add_subcommand("run", "Run an experiment batch: runs × problems from empty databases (octamp run --help)")->allow_extras();
   app.add_subcommand("compare", "SA vs AC on the same problems, paper Table III (octamp compare --help)")->allow_extras();
+  app.add_subcommand("merge", "Join the shard folders of a batch run with --shard I/N (octamp merge --help)")->allow_extras();
   app.add_subcommand("timing", "Fig. 7 and grounding timings from batch folders (octamp timing --help)")->allow_extras();
   app.add_subcommand("plot", "Redraw a batch folder's figures (octamp plot --help)")->allow_extras();
 #endif

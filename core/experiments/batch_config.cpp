@@ -1,6 +1,10 @@
 #include "core/experiments/batch_config.hpp"
 
+#include <charconv>
+#include <cmath>
 #include <sstream>
+#include <stdexcept>
+#include <tuple>
 #include <vector>
 
 #include "core/execution/json_text.hpp"
@@ -17,7 +21,97 @@ std::vector<std::string> lines_of(const std::string& text) {
   return out;
 }
 
+// the shortest text that reads back as the same double
+std::string number_text(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
 }  // namespace
+
+Setting parse_setting(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
+    throw std::invalid_argument("'" + text + "' is not key=value");
+  Setting s{text.substr(0, eq), 0.0};
+  const std::string value = text.substr(eq + 1);
+  const auto r = std::from_chars(value.data(), value.data() + value.size(), s.value);
+  if (r.ec != std::errc() || r.ptr != value.data() + value.size() || !std::isfinite(s.value))
+    throw std::invalid_argument("'" + text + "': the value '" + value + "' is not a finite number");
+  return s;
+}
+
+std::pair<int, int> parse_shard(const std::string& text) {
+  int i = -1, n = -1;
+  const auto slash = text.find('/');
+  const auto whole = [](const std::string& t, int& out) {
+    const auto r = std::from_chars(t.data(), t.data() + t.size(), out);
+    return !t.empty() && r.ec == std::errc() && r.ptr == t.data() + t.size();
+  };
+  if (slash == std::string::npos || !whole(text.substr(0, slash), i) || !whole(text.substr(slash + 1), n) || n < 1 ||
+      i < 0 || i >= n)
+    throw std::invalid_argument("'" + text + "' is not I/N with 0 <= I < N (e.g. 0/4 … 3/4)");
+  return {i, n};
+}
+
+BatchConfig read_batch_json(const std::string& text, const std::string& file) {
+  BatchConfig c;
+  c.task.clear();
+  const auto lines = lines_of(text);
+  const auto bad = [&](std::size_t i, const std::string& why) {
+    return std::invalid_argument(file + ":" + std::to_string(i + 1) + ": " + why);
+  };
+  const auto whole = [](const std::string& v, auto& out) {
+    const auto r = std::from_chars(v.data(), v.data() + v.size(), out);
+    return !v.empty() && r.ec == std::errc() && r.ptr == v.data() + v.size();
+  };
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const std::string& l = lines[i];
+    if (l == "{" || l == "}") continue;
+    const auto colon = l.find("\": ");
+    if (l.rfind("  \"", 0) != 0 || colon == std::string::npos) throw bad(i, "not a line of a batch.json");
+    const std::string key = l.substr(3, colon - 3);
+    std::string value = l.substr(colon + 3);
+    if (!value.empty() && value.back() == ',') value.pop_back();
+    const bool quoted = value.size() >= 2 && value.front() == '"' && value.back() == '"';
+    const std::string str = quoted ? value.substr(1, value.size() - 2) : value;
+    bool ok = true;
+    if (key == "task") c.task = str;
+    else if (key == "runs") ok = whole(value, c.runs);
+    else if (key == "problems") ok = whole(value, c.problems);
+    else if (key == "seed") ok = whole(value, c.seed);
+    else if (key == "mode") c.mode = str;
+    else if (key == "max_replans") ok = whole(value, c.max_replans);
+    else if (key == "octamp") c.version = str;
+    else if (key.rfind("set ", 0) == 0) {
+      try {
+        c.settings.push_back(parse_setting(key.substr(4) + "=" + value));
+      } catch (const std::invalid_argument& e) {
+        throw bad(i, e.what());
+      }
+    } else if (key == "shard") {
+      try {
+        std::tie(c.shard, c.shards) = parse_shard(str);
+      } catch (const std::invalid_argument& e) {
+        throw bad(i, e.what());
+      }
+    } else {
+      throw bad(i, "unknown key '" + key + "'");
+    }
+    if (!ok) throw bad(i, "'" + value + "' is not a whole number for " + key);
+  }
+  if (c.task.empty() || to_json(c) != text)
+    throw std::invalid_argument(file + ": not a batch.json as this octamp writes it (edited by hand, or another version's)");
+  return c;
+}
+
+std::string without_shard(const std::string& batch_json) {
+  std::string out;
+  for (const auto& l : lines_of(batch_json))
+    if (l.find("\"shard\": ") == std::string::npos) out += l + "\n";
+  return out;
+}
 
 std::uint64_t problem_seed(std::uint64_t batch_seed, int run, int problem) {
   // a seed below 2^53 stays exact when a spreadsheet or JSON reader turns it into a double
@@ -34,6 +128,8 @@ std::string to_json(const BatchConfig& c) {
   o += "  \"seed\": " + std::to_string(c.seed) + ",\n";
   o += "  \"mode\": " + json_string(c.mode) + ",\n";
   o += "  \"max_replans\": " + std::to_string(c.max_replans) + ",\n";
+  for (const Setting& set : c.settings) o += "  \"set " + set.key + "\": " + number_text(set.value) + ",\n";
+  if (c.shards > 1) o += "  \"shard\": \"" + std::to_string(c.shard) + "/" + std::to_string(c.shards) + "\",\n";
   o += "  \"octamp\": " + json_string(c.version) + "\n";
   return o + "}\n";
 }

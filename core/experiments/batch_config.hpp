@@ -6,8 +6,17 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace octamp::experiments {
+
+/// One `--set key=value` of a parameter sweep: a setting of the loop or the teacher.
+struct Setting {
+  std::string key;
+  double value = 0.0;
+  friend bool operator==(const Setting&, const Setting&) = default;
+};
 
 /// A batch's configuration, as written to batch.json and summary.json.
 struct BatchConfig {
@@ -18,7 +27,19 @@ struct BatchConfig {
   std::string mode = "ac";    ///< "ac" or "sa"
   int max_replans = 3;
   std::string version;        ///< octamp version and git commit that ran it
+  std::vector<Setting> settings;  ///< sweep settings, sorted by key (empty: the defaults)
+  int shard = 0;              ///< this folder's part of the runs: those with run % shards == shard
+  int shards = 1;
+
+  /// Whether run `run` belongs to this shard.
+  [[nodiscard]] bool runs_here(int run) const { return run % shards == shard; }
 };
+
+/// Parses "key=value" (value a finite number). @throws std::invalid_argument saying why not.
+[[nodiscard]] Setting parse_setting(const std::string& text);
+
+/// Parses "I/N" with 0 <= I < N. @throws std::invalid_argument saying why not.
+[[nodiscard]] std::pair<int, int> parse_shard(const std::string& text);
 
 /// The seed of problem `problem` of run `run`: its initial state and its teacher's variation.
 /// Independent of the key mode, so SA and AC meet the same problems; run 0 of a batch with
@@ -26,11 +47,21 @@ struct BatchConfig {
 [[nodiscard]] std::uint64_t problem_seed(std::uint64_t batch_seed, int run, int problem);
 
 /// The configuration as a JSON object, one key per line (batch.json is compared line by line
-/// when a batch is resumed).
+/// when a batch is resumed or shards are merged). Settings are written as "set <key>" lines
+/// and the shard as "shard": "I/N", both only when present, so a plain batch's file is as
+/// it always was.
 [[nodiscard]] std::string to_json(const BatchConfig& config);
 
 /// Lines in which two batch.json texts differ, "" when they are the same batch.
 [[nodiscard]] std::string config_difference(const std::string& stored, const std::string& requested);
+
+/// The configuration a batch.json holds. Accepts only what to_json() writes (it reads the
+/// text back and compares), so a hand-edited or foreign file is refused, not half understood.
+/// @throws std::invalid_argument naming `file` and the first line that is not this format.
+[[nodiscard]] BatchConfig read_batch_json(const std::string& text, const std::string& file);
+
+/// The batch.json text without its shard line: what every shard of one batch has in common.
+[[nodiscard]] std::string without_shard(const std::string& batch_json);
 
 /// A field of a batch.json this octamp wrote ("task", "mode", "runs" ...): a string's content
 /// or a number's digits; "" when absent.

@@ -7,6 +7,7 @@
 #include "core/experiments/durable_file.hpp"
 #include "core/schemadb/schema_database.hpp"
 #include "sim/execution/execution_loop.hpp"
+#include "sim/experiments/sweep_parameters.hpp"
 #include "sim/world/error.hpp"
 
 namespace octamp::sim {
@@ -112,14 +113,15 @@ void BatchRun::finish(const ProblemObserver& observer, const StepObserverFor& st
   schemadb::OpenOptions open;
   open.sync_to_disk = false;  // durability comes from the checkpoints, fsync'd once per problem
   schemadb::SchemaDatabase db(folder_.database().string(), open);
-  LoopConfig loop_config;
+  const RunSettings settings = run_settings(config_.settings);
+  LoopConfig loop_config = settings.loop;
   loop_config.mode = execution::key_kind_from_string(config_.mode);
   loop_config.max_replans = config_.max_replans;
   for (int p = done_; p < config_.problems; ++p) {
     const std::uint64_t seed = problem_seed(config_.seed, run_, p);
     // a new teacher per problem, seeded by the problem: its variation depends on the problem
     // and the request alone, never on the learner
-    TeachingOracle teacher(*scene_, seed);
+    TeachingOracle teacher(*scene_, seed, settings.teacher);
     ExecutionLoop loop(*scene_, db, &teacher, loop_config);
     execution::ProblemReport report;
     try {

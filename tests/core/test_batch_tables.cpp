@@ -84,13 +84,54 @@ TEST(BatchConfig, ProblemSeedsDependOnRunAndProblemNotOnMode) {
   EXPECT_NE(problem_seed(1, 0, 0), problem_seed(2, 0, 0));
   EXPECT_EQ(problem_seed(1, 3, 7), problem_seed(1, 3, 7));
   EXPECT_LT(problem_seed(99, 9, 49), 1ULL << 53);
-  BatchConfig a{"stacking", 10, 50, 1, "ac", 3, "v"};
+  BatchConfig a{"stacking", 10, 50, 1, "ac", 3, "v", {}, 0, 1};
   BatchConfig b = a;
   EXPECT_EQ(config_difference(to_json(a), to_json(b)), "");
   b.seed = 2;
   EXPECT_NE(config_difference(to_json(a), to_json(b)).find("\"seed\": 2"), std::string::npos);
   EXPECT_EQ(batch_json_field(to_json(a), "task"), "stacking");
   EXPECT_EQ(batch_json_field(to_json(a), "runs"), "10");
+}
+
+TEST(BatchConfig, SettingsAndShardsRoundTripThroughBatchJson) {
+  BatchConfig a{"pouring", 100, 50, 9, "sa", 2, "0.1.0 (abc)", {{"segmentation.radius", 0.25}, {"teacher.speed_noise", 0.1}}, 3, 4};
+  const std::string text = to_json(a);
+  EXPECT_NE(text.find("  \"set segmentation.radius\": 0.25,\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("  \"shard\": \"3/4\",\n"), std::string::npos) << text;
+  const BatchConfig b = read_batch_json(text, "batch.json");
+  EXPECT_EQ(to_json(b), text);
+  EXPECT_EQ(b.settings, a.settings);
+  EXPECT_EQ(b.shard, 3);
+  EXPECT_EQ(b.shards, 4);
+  EXPECT_TRUE(b.runs_here(7));
+  EXPECT_FALSE(b.runs_here(8));
+  // the shards of one batch differ in the shard line only
+  BatchConfig c = a;
+  c.shard = 0;
+  EXPECT_EQ(without_shard(to_json(c)), without_shard(text));
+  EXPECT_EQ(without_shard(text).find("shard"), std::string::npos);
+  // a plain batch's file is as before: no settings, no shard lines
+  EXPECT_EQ(to_json(BatchConfig{"stacking", 10, 50, 1, "ac", 3, "v", {}, 0, 1}).find("set "), std::string::npos);
+  // what this octamp did not write is refused with file and line
+  std::string edited = text;
+  edited.replace(edited.find("\"seed\": 9"), 9, "\"seed\": 9x");
+  try {
+    (void)read_batch_json(edited, "dir/batch.json");
+    FAIL() << "an edited batch.json was read";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("dir/batch.json:5: '9x' is not a whole number for seed"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW((void)read_batch_json(text + "\n", "b.json"), std::invalid_argument);
+  EXPECT_THROW((void)read_batch_json("{\n  \"colour\": \"red\"\n}\n", "b.json"), std::invalid_argument);
+}
+
+TEST(BatchConfig, SettingAndShardTextsAreParsedStrictly) {
+  EXPECT_EQ(parse_setting("segmentation.radius=0.3"), (Setting{"segmentation.radius", 0.3}));
+  for (const char* bad : {"radius", "=0.3", "radius=", "radius=0.3m", "radius=nan", "radius=inf"})
+    EXPECT_THROW((void)parse_setting(bad), std::invalid_argument) << bad;
+  EXPECT_EQ(parse_shard("2/5"), std::make_pair(2, 5));
+  for (const char* bad : {"5/5", "-1/5", "1/0", "1", "1/5x", "/5", "a/b"})
+    EXPECT_THROW((void)parse_shard(bad), std::invalid_argument) << bad;
 }
 
 namespace {
@@ -121,7 +162,7 @@ TEST(BatchSummary, MeansAndDeviationsPerProblemIndex) {
   EXPECT_EQ(s.problems, 6);
   EXPECT_EQ(s.clean, 5);
   EXPECT_EQ(s.failures, 2);
-  const std::string text = summary_text({"stacking", 2, 3, 1, "ac", 3, "v"}, s, 192.0, 2);
+  const std::string text = summary_text({"stacking", 2, 3, 1, "ac", 3, "v", {}, 0, 1}, s, 192.0, 2);
   EXPECT_NE(text.find("stacking (ac), 2 runs × 3 problems: 5/6 solved, 2 failures"), std::string::npos) << text;
   EXPECT_NE(text.find("ACs after 3 problems 14.5 ± 0.7 (paper ≈ 48 after 50)"), std::string::npos) << text;
   EXPECT_NE(text.find("demo ratio < 10 % from problem 2 (paper: after 20)"), std::string::npos) << text;

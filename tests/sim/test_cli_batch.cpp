@@ -210,3 +210,73 @@ TEST(CliBatch, CompareWritesTableThreeAndTheCauses) {
   for (std::size_t i = 0; i < 2; ++i)
     EXPECT_EQ(sa.rows[i][sa.column("initial_state")], ac.rows[i][ac.column("initial_state")]);
 }
+
+TEST(CliBatch, ShardsMergedAreTheBatchRunOnOneMachine) {
+  // 3 runs in 2 shards (runs 0 and 2; run 1), merged in the wrong order: the tables, per-problem
+  // figures' data and batch.json of one machine's run of the same batch
+  const fs::path whole = fresh("unsharded"), s0 = fresh("shard0"), s1 = fresh("shard1"), merged = fresh("merged");
+  const std::string batch = "run --task stacking --runs 3 --problems 2 --seed 6 --set segmentation.radius=0.21 ";
+  ASSERT_EQ(run(batch + "--out " + whole.string()).code, 0);
+  const ProcessResult a = run(batch + "--shard 0/2 --out " + s0.string());
+  ASSERT_EQ(a.code, 0) << a.out;
+  EXPECT_NE(a.out.find("shard 0/2 of stacking (ac): runs 0, 2 done"), std::string::npos) << a.out;
+  EXPECT_FALSE(fs::exists(s0 / "summary.json")) << "a shard is no batch";
+  // an unfinished shard set: merging refuses and writes nothing
+  const ProcessResult early = run("merge " + merged.string() + " " + s0.string());
+  EXPECT_EQ(early.code, 31) << early.out;
+  EXPECT_NE(early.out.find("shard 1/2 is missing"), std::string::npos) << early.out;
+  EXPECT_FALSE(fs::exists(merged / "problems.csv"));
+  ASSERT_EQ(run(batch + "--shard 1/2 --out " + s1.string()).code, 0);
+  fs::remove_all(merged);
+  const ProcessResult m = run("merge " + merged.string() + " " + s1.string() + " " + s0.string());
+  ASSERT_EQ(m.code, 0) << m.out;
+  EXPECT_NE(m.out.find("stacking (ac), 3 runs × 2 problems: 6/6 solved"), std::string::npos) << m.out;
+  expect_same_tables(whole, merged);
+  EXPECT_EQ(bytes(whole / "batch.json"), bytes(merged / "batch.json"));
+  EXPECT_NE(bytes(merged / "summary.json").find("\"set segmentation.radius\": 0.21"), std::string::npos);
+  EXPECT_GT(fs::file_size(merged / "fig3_acs.png"), 1000u) << m.out;
+  EXPECT_TRUE(fs::exists(merged / "runs/run_002/schemata.sqlite"));
+
+  // shards of another batch (another seed) are refused with the lines that differ
+  const fs::path other = fresh("othershard"), bad = fresh("badmerge");
+  ASSERT_EQ(run("run --task stacking --runs 3 --problems 2 --seed 7 --set segmentation.radius=0.21 --shard 1/2 --out " +
+                other.string()).code, 0);
+  const ProcessResult mixed = run("merge " + bad.string() + " " + s0.string() + " " + other.string());
+  EXPECT_EQ(mixed.code, 31) << mixed.out;
+  EXPECT_NE(mixed.out.find("is a shard of another batch"), std::string::npos) << mixed.out;
+  EXPECT_NE(mixed.out.find("\"seed\": 7"), std::string::npos) << mixed.out;
+  const ProcessResult twice = run("merge " + bad.string() + " " + s0.string() + " " + s0.string());
+  EXPECT_EQ(twice.code, 31) << twice.out;
+  EXPECT_NE(twice.out.find("are both shard 0/2"), std::string::npos) << twice.out;
+  // a merged folder is not written over
+  const ProcessResult again = run("merge " + merged.string() + " " + s0.string() + " " + s1.string());
+  EXPECT_EQ(again.code, 2) << again.out;
+}
+
+TEST(CliBatch, SweepSettingsAreCheckedAndRecorded) {
+  const fs::path out = fresh("sweep");
+  const ProcessResult unknown = run("run --task stacking --set segmentation.radiuss=0.3 --out " + out.string());
+  EXPECT_EQ(unknown.code, 2) << unknown.out;
+  EXPECT_NE(unknown.out.find("unknown parameter 'segmentation.radiuss'"), std::string::npos) << unknown.out;
+  const ProcessResult range = run("run --task stacking --set teacher.speed_noise=3 --out " + out.string());
+  EXPECT_EQ(range.code, 2) << range.out;
+  EXPECT_NE(range.out.find("out of range [0, 0.5]"), std::string::npos) << range.out;
+  EXPECT_EQ(run("run --task stacking --set segmentation.radius --out " + out.string()).code, 2);
+  EXPECT_EQ(run("run --task stacking --shard 2/2 --out " + out.string()).code, 2);
+  EXPECT_EQ(run("run --task stacking --runs 2 --shard 0/3 --out " + out.string()).code, 2);
+  EXPECT_FALSE(fs::exists(out)) << "a refused batch creates nothing";
+  // a setting changes the motions: the teacher without noise demonstrates another motion, so
+  // the simulated time differs from the default batch's
+  const fs::path plain = fresh("sweep-default"), quiet = fresh("sweep-quiet");
+  ASSERT_EQ(run("run --task stacking --runs 1 --problems 1 --seed 4 --out " + plain.string()).code, 0);
+  ASSERT_EQ(run("run --task stacking --runs 1 --problems 1 --seed 4 --set teacher.position_noise=0 --set "
+                "teacher.speed_noise=0 --out " + quiet.string()).code, 0);
+  const std::string summary = bytes(quiet / "summary.json");
+  EXPECT_NE(summary.find("\"set teacher.position_noise\": 0,"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"set teacher.speed_noise\": 0,"), std::string::npos) << summary;
+  const auto sim_s = [](const fs::path& dir) {
+    const auto t = octamp::experiments::read_csv((dir / "problems.csv").string());
+    return t.rows.at(0).at(t.column("sim_s"));
+  };
+  EXPECT_NE(sim_s(plain), sim_s(quiet));
+}

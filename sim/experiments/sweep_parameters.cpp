@@ -1,0 +1,87 @@
+#include "sim/experiments/sweep_parameters.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <stdexcept>
+
+namespace octamp::sim {
+
+namespace {
+
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+}  // namespace
+
+const std::vector<SweepParameter>& sweep_parameters() {
+  // ranges: beyond them the segmentation has no sphere to speak of, the teacher is no longer a
+  // careful person, or the physics reads a pose it never settles to
+  static const std::vector<SweepParameter> all = {
+      {"segmentation.radius", 0.05, 1.0, "m", "surveillance sphere around the target (paper Sec. III-B)",
+       [](RunSettings& s) -> double& { return s.loop.segmenter.radius; }},
+      {"segmentation.hysteresis", 0.0, 0.1, "m", "the sphere is entered below radius - h and left above radius + h",
+       [](RunSettings& s) -> double& { return s.loop.segmenter.hysteresis; }},
+      {"classify.path_tolerance", 0.0, 0.2, "m", "largest distance from the start-goal chord of a point-to-point motion",
+       [](RunSettings& s) -> double& { return s.loop.grounding.fit.classify.path_tolerance; }},
+      {"classify.angle_tolerance", 0.0, 1.0, "rad", "largest orientation detour of a point-to-point motion",
+       [](RunSettings& s) -> double& { return s.loop.grounding.fit.classify.angle_tolerance; }},
+      {"player.pass_distance", 0.001, 0.2, "m", "distance from a pass-through boundary at which the next segment starts",
+       [](RunSettings& s) -> double& { return s.loop.player.pass_distance; }},
+      {"player.pass_angle", 0.01, 1.0, "rad", "the same for the orientation",
+       [](RunSettings& s) -> double& { return s.loop.player.pass_angle; }},
+      {"player.settle_timeout", 0.5, 60.0, "s", "time a replayed motion has to come to rest at its final pose",
+       [](RunSettings& s) -> double& { return s.loop.player.settle_timeout; }},
+      {"loop.settle_time", 0.0, 10.0, "s", "rest after an action before its predicates are read",
+       [](RunSettings& s) -> double& { return s.loop.settle_time; }},
+      {"teacher.position_noise", 0.0, 0.02, "m", "the teacher's uniform waypoint offset",
+       [](RunSettings& s) -> double& { return s.teacher.position_noise; }},
+      {"teacher.height_noise", 0.0, 0.03, "m", "the teacher's uniform offset of approach and carry heights",
+       [](RunSettings& s) -> double& { return s.teacher.height_noise; }},
+      {"teacher.speed_noise", 0.0, 0.5, "1", "the teacher's uniform pace variation, a fraction of the speed limits",
+       [](RunSettings& s) -> double& { return s.teacher.speed_noise; }},
+  };
+  return all;
+}
+
+std::vector<experiments::Setting> checked_settings(std::vector<experiments::Setting> settings) {
+  const auto& known = sweep_parameters();
+  std::sort(settings.begin(), settings.end(), [](const auto& a, const auto& b) { return a.key < b.key; });
+  for (std::size_t i = 0; i < settings.size(); ++i) {
+    const auto& s = settings[i];
+    if (i > 0 && settings[i - 1].key == s.key) throw std::invalid_argument("--set " + s.key + " is given twice");
+    const auto p = std::find_if(known.begin(), known.end(), [&](const SweepParameter& k) { return k.key == s.key; });
+    if (p == known.end()) {
+      std::string keys;
+      for (const auto& k : known) keys += (keys.empty() ? "" : ", ") + k.key;
+      throw std::invalid_argument("--set: unknown parameter '" + s.key + "'; known: " + keys);
+    }
+    if (s.value < p->min || s.value > p->max)
+      throw std::invalid_argument("--set " + s.key + "=" + number(s.value) + ": out of range [" + number(p->min) + ", " +
+                                  number(p->max) + "] " + p->unit);
+  }
+  return settings;
+}
+
+RunSettings run_settings(const std::vector<experiments::Setting>& settings) {
+  RunSettings r;
+  const auto& known = sweep_parameters();
+  for (const auto& s : checked_settings(settings))
+    for (const auto& k : known)
+      if (k.key == s.key) k.field(r) = s.value;
+  return r;
+}
+
+std::string sweep_parameter_help() {
+  RunSettings defaults;
+  std::string out;
+  for (const auto& k : sweep_parameters()) {
+    out += "  " + k.key + " = " + number(k.field(defaults)) + " " + k.unit + " in [" + number(k.min) + ", " +
+           number(k.max) + "]: " + k.what + "\n";
+  }
+  return out;
+}
+
+}  // namespace octamp::sim
