@@ -41,33 +41,33 @@ int run_program(const std::vector<std::string>& argv, bool quiet) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-/// A Python that can import matplotlib: $OCTAMP_PYTHON alone when it is set, else python3 on
-/// the PATH, else Debian's own (a pyenv or venv python3 on the PATH may lack the Debian module).
-std::optional<std::string> python_with_matplotlib() {
+/// Runs the figure script with the first Python that can import matplotlib: $OCTAMP_PYTHON
+/// alone when it is set, else Debian's own (python3-matplotlib is the documented dependency),
+/// else python3 on the PATH (a pyenv or venv python3 first on the PATH may lack the module). The script itself is the probe (exit 3: no
+/// matplotlib; 127: no such Python), so a Python starts once per figure, not twice; a Python
+/// that fails otherwise is asked whether it has matplotlib before the script is blamed.
+PlotResult run_script(const std::vector<std::string>& args) {
+  const fs::path script = installation::data_dir() / "scripts" / "plot_figures.py";
+  if (!fs::exists(script)) return {false, "no figures: " + script.string() + " is missing"};
   std::vector<std::string> candidates;
   if (const char* env = std::getenv("OCTAMP_PYTHON"); env && *env) {
     candidates.emplace_back(env);
   } else {
-    candidates.emplace_back("python3");
     candidates.emplace_back("/usr/bin/python3");
+    candidates.emplace_back("python3");
   }
-  for (const auto& py : candidates)
-    if (run_program({py, "-c", "import matplotlib"}, true) == 0) return py;
-  return std::nullopt;
-}
-
-PlotResult run_script(const std::vector<std::string>& args) {
-  const auto py = python_with_matplotlib();
-  if (!py)
-    return {false, "no figures: no Python with matplotlib found (install Debian's python3-matplotlib, or point "
-                   "OCTAMP_PYTHON at one); the CSV tables are complete, `octamp plot` draws them later"};
-  const fs::path script = installation::data_dir() / "scripts" / "plot_figures.py";
-  if (!fs::exists(script)) return {false, "no figures: " + script.string() + " is missing"};
-  std::vector<std::string> argv{*py, script.string()};
-  argv.insert(argv.end(), args.begin(), args.end());
-  const int code = run_program(argv, false);
-  if (code != 0) return {false, "no figures: " + script.string() + " exited with " + std::to_string(code)};
-  return {true, ""};
+  ::setenv("OCTAMP_PLOT_QUIET_WITHOUT_MATPLOTLIB", "1", 1);  // octamp says it below, once
+  for (const auto& py : candidates) {
+    std::vector<std::string> argv{py, script.string()};
+    argv.insert(argv.end(), args.begin(), args.end());
+    const int code = run_program(argv, false);
+    if (code == 0) return {true, ""};
+    // another failure is the script's only when this Python has matplotlib
+    if (code != 3 && code != 127 && code != -1 && run_program({py, "-c", "import matplotlib"}, true) == 0)
+      return {false, "no figures: " + script.string() + " exited with " + std::to_string(code)};
+  }
+  return {false, "no figures: no Python with matplotlib found (install Debian's python3-matplotlib, or point "
+                 "OCTAMP_PYTHON at one); the CSV tables are complete, `octamp plot` draws them later"};
 }
 
 }  // namespace

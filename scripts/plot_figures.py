@@ -11,6 +11,7 @@ The numbers come from octamp (per_problem.csv holds the means and deviations); t
 only draws them. Exit code 3 when matplotlib is missing, so octamp can say so clearly.
 """
 import csv
+import os
 import sys
 
 try:
@@ -18,7 +19,8 @@ try:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 except ImportError:
-    sys.stderr.write("matplotlib is not installed (Debian: apt install python3-matplotlib)\n")
+    if not os.environ.get("OCTAMP_PLOT_QUIET_WITHOUT_MATPLOTLIB"):
+        sys.stderr.write("matplotlib is not installed (Debian: apt install python3-matplotlib)\n")
     sys.exit(3)
 
 
