@@ -17,4 +17,4 @@ endif()
 
 # The hooks in a real run: scripted stacking motions snapshotted per action and per step.
 add_executable(render_pick_place render_pick_place.cpp)
-target_link_libraries(render_pick_place PRIVATE octamp::sim octamp_warnings)
+target_link_libraries(render_pick_place PRIVATE octamp::sim CLI11::CLI11 octamp_warnings)

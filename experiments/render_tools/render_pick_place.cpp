@@ -5,6 +5,7 @@
 //
 //   render_pick_place [output_folder]        (default results/render_pick_place)
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
 
@@ -14,7 +15,12 @@
 
 int main(int argc, char** argv) {
   using namespace octamp::sim;
-  const std::filesystem::path out = argc > 1 ? argv[1] : "results/render_pick_place";
+  CLI::App app{"Scripted stacking motions in the stacking scene with the rendering hooks attached: a per-action\n"
+               "contact sheet, the frame sequence and, with ffmpeg, an mp4"};
+  std::string folder = "results/render_pick_place";
+  app.add_option("output_folder", folder, "where the sheet and frames go (default results/render_pick_place)");
+  CLI11_PARSE(app, argc, argv);
+  const std::filesystem::path out = folder;
   try {
     const Model model = Model::scene("stacking");
     World world(model);

@@ -3,6 +3,7 @@
 //   bench_sim [repeats]
 // Targets (issue 3): stacking >= 100x real time, pouring with water >= 20x real time.
 
+#include <CLI/CLI.hpp>
 #include <time.h>
 
 #include <algorithm>
@@ -74,7 +75,10 @@ void report(const char* scene, const Model& model, const char* workload, const M
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
+  CLI::App app{"Speed of the MuJoCo world with the controller in the loop: steps per second and real-time factor"};
+  int repeats = 3;
+  app.add_option("repeats", repeats, "repetitions of each workload (default 3)")->check(CLI::Range(1, 1000));
+  CLI11_PARSE(app, argc, argv);
   try {
     const Model stacking = Model::scene("stacking");
     const Model pouring = Model::scene("pouring");

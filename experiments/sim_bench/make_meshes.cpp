@@ -3,6 +3,7 @@
 // their capsules. Run after changing scripts/gen_containers.py or models/robot/lwr4_arm.xml:
 //   make_meshes [output_dir]
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <string>
 
@@ -13,7 +14,11 @@
 int main(int argc, char** argv) {
   using namespace octamp::sim;
   using P = Eigen::Vector2d;
-  const std::filesystem::path out = argc > 1 ? std::filesystem::path(argv[1]) : octamp::installation::data_dir() / "models" / "meshes";
+  CLI::App app{"Generates the project's visual meshes (binary STL): bottle, cups and arm-link shells"};
+  std::string folder;
+  app.add_option("output_dir", folder, "folder to write (default <data>/models/meshes)");
+  CLI11_PARSE(app, argc, argv);
+  const std::filesystem::path out = !folder.empty() ? std::filesystem::path(folder) : octamp::installation::data_dir() / "models" / "meshes";
   try {
     std::filesystem::create_directories(out);
     // bottle: 4 cm radius, walls to 15 cm, conical neck to a 2 cm mouth at 20 cm, 5 mm walls

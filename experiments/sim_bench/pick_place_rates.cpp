@@ -2,6 +2,7 @@
 // trial), judged from the final physical poses. Single-threaded and deterministic:
 //   pick_place_rates [starts] [first_seed]
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -13,8 +14,13 @@
 
 int main(int argc, char** argv) {
   using namespace octamp::sim;
-  const int starts = argc > 1 ? std::atoi(argv[1]) : 100;
-  const std::uint64_t first = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 1;
+  CLI::App app{"Success rates of the scripted pick-and-place trials over jittered starts, judged from the final\n"
+               "physical poses"};
+  int starts = 100;
+  std::uint64_t first = 1;
+  app.add_option("starts", starts, "jittered starts per trial (default 100)")->check(CLI::Range(1, 1000000));
+  app.add_option("first_seed", first, "seed of the first start (default 1)")->check(CLI::Range(std::uint64_t{0}, std::uint64_t{1} << 53));
+  CLI11_PARSE(app, argc, argv);
   try {
     const Model stacking = Model::scene("stacking");
     const Model pouring = Model::scene("pouring");

@@ -3,6 +3,7 @@
 // The bead count and radius are taken from the current file; run after changing the bottle:
 //   settle_water [path/to/water.xml]
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -14,6 +15,10 @@
 
 int main(int argc, char** argv) {
   using namespace octamp::sim;
+  CLI::App app{"Rewrites the water beads' file with the beads settled at rest in the pouring scene's bottle"};
+  std::string file;
+  app.add_option("water_xml", file, "file to write (default <data>/models/objects/water.xml)");
+  CLI11_PARSE(app, argc, argv);
   try {
     const Model model = Model::scene("pouring");
     World world(model);
@@ -26,7 +31,7 @@ int main(int argc, char** argv) {
       std::cerr << "settle_water: beads escaped the bottle\n";
       return 1;
     }
-    const std::string path = argc > 1 ? argv[1] : (octamp::installation::data_dir() / "models/objects/water.xml").string();
+    const std::string path = !file.empty() ? file : (octamp::installation::data_dir() / "models/objects/water.xml").string();
     std::ofstream out(path);
     out << "<!-- " << water.count() << " water beads of radius " << water.beadRadius()
         << " m (1000 kg/m^3) at rest in the bottle at its\n"
