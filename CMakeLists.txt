@@ -8,16 +8,33 @@ option(OCTAMP_BUILD_SIM "Build the MuJoCo side (sim/, experiments that need it)"
 option(OCTAMP_BUILD_TESTS "Build the GoogleTest suites" ${PROJECT_IS_TOP_LEVEL})
 option(OCTAMP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(OCTAMP_WERROR "Treat warnings as errors" OFF)
+option(OCTAMP_SANITIZE "Build everything with AddressSanitizer and UBSan (scripts/sanitize.sh)" OFF)
+option(OCTAMP_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; implies OCTAMP_SANITIZE)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+if(OCTAMP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "OCTAMP_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  set(OCTAMP_SANITIZE ON)
+  # coverage for libFuzzer in every object; the fuzz targets link the fuzzer itself
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(OCTAMP_SANITIZE)
+  # a report is a failure: no recovery, a readable stack
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+  set(OCTAMP_STATIC_PLANNER OFF CACHE BOOL "" FORCE)  # the sanitizers' runtimes are shared libraries
+endif()
+
 # Warnings are a property of our own targets, never pushed onto consumers.
 add_library(octamp_warnings INTERFACE)
 # -Wno-restrict: GCC 12 false positives inside <string> (GCC bug 105329).
-target_compile_options(octamp_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-restrict
+target_compile_options(octamp_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
                        $<$<BOOL:${OCTAMP_WERROR}>:-Werror>)
 
 # Source root: headers are included as "core/pddl/parser.hpp", "sim/world/model.hpp", ...
@@ -100,4 +117,7 @@ if(OCTAMP_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+if(OCTAMP_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

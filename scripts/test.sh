@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The whole test suite: set up (install + build), check that core builds and tests without
-# MuJoCo, then run every ctest suite. Exits non-zero on any failure.
+# MuJoCo (under sanitizers) and fuzz its readers briefly, then run every ctest suite. Exits
+# non-zero on any failure.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${OCTAMP_BUILD_DIR:-$root/build}"
@@ -14,10 +15,18 @@ if grep -rnE '#include[[:space:]]*[<"](mujoco/|GL/|osmesa)' "$root/core"; then
   exit 1
 fi
 
-echo "test: core builds and tests alone (OCTAMP_BUILD_SIM=OFF)"
-cmake -S "$root" -B "$build_dir-core" -DCMAKE_BUILD_TYPE=Release -DOCTAMP_BUILD_SIM=OFF -DOCTAMP_BUILD_BENCHMARKS=OFF >/dev/null
+# One core-only build serves three checks: core builds and tests without MuJoCo, every core test
+# runs under AddressSanitizer + UBSan (clang-14: a report, a leak or UB fails the test), and the
+# readers' fuzz targets are built there (coverage-instrumented) and fuzzed briefly.
+echo "test: core builds and tests alone (OCTAMP_BUILD_SIM=OFF), under ASan + UBSan"
+cmake -S "$root" -B "$build_dir-core" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
+  -DOCTAMP_BUILD_SIM=OFF -DOCTAMP_BUILD_BENCHMARKS=OFF -DOCTAMP_FUZZ=ON >/dev/null
 cmake --build "$build_dir-core" -j "$jobs"
-ctest --test-dir "$build_dir-core" -j "$jobs" --output-on-failure --timeout 600
+ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
+  ctest --test-dir "$build_dir-core" -j "$jobs" --output-on-failure --timeout 600
+
+echo "test: fuzzing each reader for ${OCTAMP_FUZZ_SECONDS:-10} s (scripts/fuzz.sh 3600 for an hour)"
+OCTAMP_FUZZ_DIR="$build_dir-core" "$root/scripts/fuzz.sh" "${OCTAMP_FUZZ_SECONDS:-10}"
 
 echo "test: full suite"
 ctest --test-dir "$build_dir" -j "$jobs" --output-on-failure --timeout 900

@@ -19,8 +19,6 @@ struct LdsParameters {
   double max_speed = std::numeric_limits<double>::infinity();          ///< m/s
   double max_angular_speed = std::numeric_limits<double>::infinity();  ///< rad/s
   double duration = 2.0;            ///< s, nominal duration (the demonstrated one)
-
-  friend bool operator==(const LdsParameters&, const LdsParameters&) = default;
 };
 
 /// How fit() turns a demonstration into parameters.

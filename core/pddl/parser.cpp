@@ -182,7 +182,7 @@ bool has_requirement(const std::vector<std::string>& reqs, const std::string& r)
 /// Semantic checks shared by domain and problem for one atom.
 class Checker {
  public:
-  Checker(const Domain& d, const std::string& file) : d_(d), file_(file) {}
+  explicit Checker(const Domain& d) : d_(d) {}
 
   /// `type_of` maps an argument (variable or object) to its type, or nullptr if unknown.
   template <typename TypeOf>
@@ -226,7 +226,6 @@ class Checker {
   }
 
   const Domain& d_;
-  const std::string& file_;
 };
 
 void check_type_known(const Domain& d, const TypedName& n) {
@@ -253,8 +252,9 @@ void parse_types(Cursor& c, Domain& d) {
   for (const auto& [name, parent] : d.type_parent)
     if (parent != "object" && !d.type_parent.count(parent)) implicit.push_back(parent);
   for (const auto& p : implicit) d.type_parent[p] = "object";
-  for (const auto& [name, parent] : d.type_parent) {
-    std::string t = parent;
+  for (const auto& entry : d.type_parent) {
+    const std::string& name = entry.first;  // a plain name: clang 14 cannot capture a structured binding
+    std::string t = entry.second;
     for (std::size_t steps = 0; t != "object"; ++steps) {
       if (t == name || steps > d.type_parent.size()) {
         const auto it = std::find_if(types.begin(), types.end(), [&](const TypedName& n) { return n.name == name; });
@@ -318,7 +318,7 @@ ActionSchema parse_action(Cursor& c, const Domain& d, const SourceLocation& wher
     const auto it = table.find(arg);
     return it == table.end() ? nullptr : &it->second;
   };
-  Checker check(d, c.file());
+  Checker check(d);
   const std::string in_pre = "the precondition of '" + a.name + "'";
   const std::string in_eff = "the effect of '" + a.name + "'";
   for (const auto& l : a.precondition) {
@@ -418,7 +418,7 @@ Problem parse_problem(std::string_view text, const std::string& file, const Doma
     const auto it = types.find(arg);
     return it == types.end() ? nullptr : &it->second;
   };
-  Checker check(d, file);
+  Checker check(d);
   while (!c.at_rparen()) {
     if (c.peek().kind == Token::Kind::End) unclosed(c, "problem", opened);
     c.expect_lparen("a problem section such as (:init ...)");
