@@ -18,7 +18,7 @@ endif()
 
 if(TARGET octamp_sim)
   add_executable(octamp-sim main.cpp planning_commands.cpp scene_commands.cpp render_commands.cpp solve_command.cpp
-                           batch_commands.cpp figure_plotter.cpp process_pool.cpp)
+                           batch_commands.cpp figure_plotter.cpp folder_lock.cpp process_pool.cpp)
   target_link_libraries(octamp-sim PRIVATE octamp::sim CLI11::CLI11 octamp_warnings)
   target_include_directories(octamp-sim PRIVATE ${OCTAMP_SOURCE_ROOT})
   target_compile_definitions(octamp-sim PRIVATE OCTAMP_WITH_SIM=1)

@@ -16,6 +16,7 @@
 #include "core/installation/data_location.hpp"
 #include "app/commands.hpp"
 #include "app/figure_plotter.hpp"
+#include "app/folder_lock.hpp"
 #include "app/process_pool.hpp"
 #include "app/seed_option.hpp"
 #include "app/sim_command_errors.hpp"
@@ -78,8 +79,10 @@ std::string check_folder(const BatchSpec& spec, bool resume) {
       return spec.dir.string() + " holds a different batch; --resume continues only the same one:\n" + diff;
     return "";
   }
-  if (!fs::is_empty(spec.dir))
-    return spec.dir.string() + " holds files that are not an octamp batch (no batch.json); choose an empty or new folder";
+  // a batch killed before it wrote batch.json leaves its lock file alone: that folder is empty
+  for (const auto& e : fs::directory_iterator(spec.dir))
+    if (e.path().filename() != ".octamp-lock")
+      return spec.dir.string() + " holds files that are not an octamp batch (no batch.json); choose an empty or new folder";
   return "";
 }
 
@@ -187,11 +190,19 @@ int execute(const std::vector<BatchSpec>& batches, int jobs, bool resume, const 
       std::cerr << "octamp " << command << ": " << why << "\n";
       return kUsageError;
     }
+  std::vector<FolderLock> locks;  // held until every run has ended and the tables are merged
   try {
     for (const auto& b : batches) {
-      fs::create_directories(b.dir / "runs");
+      // batch.json first: a kill at any moment leaves a folder --resume recognises (or one
+      // holding nothing but the lock file, which counts as empty)
+      fs::create_directories(b.dir);
+      locks.emplace_back(b.dir);
       if (!fs::exists(b.dir / "batch.json")) write_atomically((b.dir / "batch.json").string(), to_json(b.config));
+      fs::create_directories(b.dir / "runs");
     }
+  } catch (const FolderBusy& e) {
+    std::cerr << "octamp " << command << ": " << e.what() << "\n";
+    return kUsageError;
   } catch (const std::exception& e) {
     std::cerr << "octamp " << command << ": " << e.what() << "\n";
     return kOutputError;
@@ -251,8 +262,10 @@ int execute(const std::vector<BatchSpec>& batches, int jobs, bool resume, const 
           std::cerr << who << e.what() << "\n";
           return static_cast<int>(kOutputError);
         } catch (const schemadb::SchemaDatabaseError& e) {
-          std::cerr << who << e.what() << "\n";
-          return static_cast<int>(e.kind() == schemadb::SchemaDatabaseError::Kind::Io ? kOutputError : kBadInput);
+          const bool io = e.kind() == schemadb::SchemaDatabaseError::Kind::Io;
+          std::cerr << who << e.what() << (io ? " — is the disk full, a file-size limit reached, or the folder unwritable?" : "")
+                    << "\n";
+          return static_cast<int>(io ? kOutputError : kBadInput);
         } catch (const CsvError& e) {
           std::cerr << who << e.what() << "\n";
           return static_cast<int>(kBadInput);

@@ -2,6 +2,8 @@
 
 #include <sqlite3.h>
 
+#include <cstring>
+
 namespace octamp::schemadb {
 
 SchemaDatabaseError::SchemaDatabaseError(Kind kind, const std::string& path, const std::string& cause)
@@ -50,6 +52,10 @@ void Connection::fail(int code, std::string_view what) const {
   if (kind == SchemaDatabaseError::Kind::Locked) cause += ": the database is locked by another connection";
   cause += " (sqlite: ";
   cause += db_ ? sqlite3_errmsg(db_.get()) : sqlite3_errstr(code);
+  // an I/O error says little by itself; the system's reason ("No space left on device", "File
+  // too large") is what the user can act on
+  if (const int sys = db_ ? sqlite3_system_errno(db_.get()) : 0; sys != 0 && kind == SchemaDatabaseError::Kind::Io)
+    cause += std::string(": ") + std::strerror(sys);
   cause += ")";
   throw SchemaDatabaseError(kind, path_, cause);
 }

@@ -136,8 +136,15 @@ void BatchRun::finish(const ProblemObserver& observer, const StepObserverFor& st
     }
     const fs::path tmp = folder_.checkpoint(p).string() + ".tmp";
     fs::remove(tmp);
-    db.copy_to(tmp.string());
-    sync_file(tmp.string());  // VACUUM INTO leaves the copy in the page cache
+    try {
+      db.copy_to(tmp.string());
+      sync_file(tmp.string());  // VACUUM INTO leaves the copy in the page cache
+    } catch (...) {
+      // a full disk or a write error: no half copy is left behind (resume would remove it too)
+      std::error_code ignored;
+      fs::remove(tmp, ignored);
+      throw;
+    }
     fs::rename(tmp, folder_.checkpoint(p));
     sync_directory((folder_.dir / "checkpoints").string());
     append_durably(folder_.actions().string(), action_rows(run_, p, report));

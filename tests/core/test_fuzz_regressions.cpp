@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include "core/pddl/parser.hpp"
+#include "core/planning/planner.hpp"
 #include "core/scenario/scenario_spec.hpp"
 
 using namespace octamp;
@@ -24,4 +26,21 @@ TEST(FuzzRegression, AMappingWhereAScenarioKeyBelongsIsAScenarioErrorAtItsLine) 
     EXPECT_NE(what.find("scenario-mapping-as-key.yaml:9:"), std::string::npos) << what;
     EXPECT_NE(what.find("must be a name, not a list or mapping"), std::string::npos) << what;
   }
+}
+
+TEST(FuzzRegression, AnOperatorWithoutPreconditionGroundsWideAndTheSearchKeepsItsLimits) {
+  // fuzz_pddl, 2026-12-16 (CI): the mutator commented out gripper's pick precondition, so pick
+  // grounds to every (object, room, gripper) tuple and each state has hundreds of successors;
+  // 2000 expansions took over 1 s under the sanitizers. The planner must stop at its limits
+  const std::string text = pddl::read_text_file(data("pddl-gripper-pick-without-precondition.pddl"));
+  const auto cut = text.find('\0');
+  ASSERT_NE(cut, std::string::npos);
+  const pddl::Domain d = pddl::parse_domain(text.substr(0, cut), "domain.pddl");
+  const pddl::Problem p = pddl::parse_problem(text.substr(cut + 1), "problem.pddl", d);
+  planning::SearchConfig config;
+  config.limits.max_expansions = 500;
+  const auto o = planning::plan_problem(d, p, config);
+  EXPECT_GE(o.num_actions, 8 * 8 * 8) << "pick grounds to every argument tuple";
+  EXPECT_TRUE(o.status == planning::SearchStatus::Solved || o.status == planning::SearchStatus::LimitReached);
+  EXPECT_LE(o.stats.expanded, 500u);
 }

@@ -17,7 +17,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (cut == std::string_view::npos) return 0;
     const pddl::Problem problem = pddl::parse_problem(text.substr(cut + 1), "problem.pddl", domain);
     planning::SearchConfig config;
-    config.limits.max_expansions = 2000;  // a hang is a bug; a hard problem is not
+    // a hang is a bug, a hard problem is not: the search ends at its own limits (and must free
+    // everything when it does). A node limit alone is not enough: an operator whose
+    // precondition the mutator deleted grounds to every argument tuple, and 2000 expansions of
+    // ~600 successors each took over 1 s under the sanitizers (the first CI finding)
+    config.limits.max_expansions = 500;
+    config.limits.max_seconds = 0.2;
     (void)planning::plan_problem(domain, problem, config);
   } catch (const pddl::PddlError&) {
   }

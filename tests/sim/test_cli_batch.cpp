@@ -16,58 +16,18 @@
 
 #include "core/experiments/csv_table.hpp"
 #include "core/schemadb/schema_database.hpp"
-#include "tests/process_runner.hpp"
-#include "tests/scratch_path.hpp"
+#include "tests/sim/batch_test_support.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
+using octamp::test::bytes;
+using octamp::test::expect_same_tables;
+using octamp::test::fresh;
 using octamp::test::ProcessResult;
+using octamp::test::rows_in;
 
 ProcessResult run(const std::string& args) { return octamp::test::run_octamp(args); }
-
-std::string bytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
-fs::path fresh(const std::string& name) {
-  const fs::path p = octamp::test::scratch_path(name);
-  fs::remove_all(p);
-  return p;
-}
-
-// A table with the columns the clock measures blanked: everything else is a function of the
-// batch configuration and must match exactly.
-std::string without_clock_columns(const fs::path& path) {
-  const auto t = octamp::experiments::read_csv(path.string());
-  static const std::set<std::string> clock{"plan_ms", "wall_s", "query_ms", "traversal_ms", "trajectory_ms"};
-  std::string out;
-  for (const auto& h : t.header) out += h + ",";
-  out += "\n";
-  for (const auto& r : t.rows) {
-    for (std::size_t i = 0; i < r.size(); ++i) out += (clock.count(t.header[i]) ? std::string("~") : r[i]) + ",";
-    out += "\n";
-  }
-  return out;
-}
-
-void expect_same_tables(const fs::path& a, const fs::path& b) {
-  for (const char* t : {"problems.csv", "actions.csv", "plans.csv"}) {
-    ASSERT_TRUE(fs::exists(a / t) && fs::exists(b / t)) << t;
-    EXPECT_EQ(without_clock_columns(a / t), without_clock_columns(b / t)) << t;
-  }
-  EXPECT_EQ(bytes(a / "per_problem.csv"), bytes(b / "per_problem.csv"));
-}
-
-int rows_in(const fs::path& csv) {
-  if (!fs::exists(csv)) return 0;
-  try {
-    return static_cast<int>(octamp::experiments::read_csv(csv.string(), true).rows.size());
-  } catch (const std::exception&) {
-    return 0;
-  }
-}
 
 }  // namespace
 
@@ -117,17 +77,8 @@ TEST(CliBatch, AKillInTheMiddleThenResumeGivesTheUninterruptedTables) {
   ASSERT_EQ(run(args + whole.string()).code, 0);
   // start the batch in a process group of its own and kill the group (parent and children)
   // with SIGKILL once the first run has finished some problems but not all
-  const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    setpgid(0, 0);
-    const int null = open("/dev/null", O_WRONLY);
-    dup2(null, 1);
-    dup2(null, 2);
-    execl("/bin/sh", "sh", "-c", (std::string("exec ") + OCTAMP_BINARY + " " + args + killed.string()).c_str(), nullptr);
-    _exit(127);
-  }
-  setpgid(pid, pid);
+  const pid_t pid = octamp::test::start_octamp_group("exec " + std::string(OCTAMP_BINARY) + " " + args + killed.string());
+  ASSERT_GT(pid, 0);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   while (rows_in(killed / "runs/run_000/problems.csv") < 2 && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
