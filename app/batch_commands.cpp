@@ -405,6 +405,20 @@ void link_or_copy(const fs::path& from, const fs::path& to) {
   }
 }
 
+/// Runs a figure command's body: a table that does not parse is bad input, anything else that
+/// goes wrong while writing is an output error.
+int run_figure_command(const char* command, const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const CsvError& e) {
+    std::cerr << "octamp " << command << ": " << e.what() << "\n";
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "octamp " << command << ": " << e.what() << "\n";
+    return kOutputError;
+  }
+}
+
 /// `octamp merge OUT DIR…`: the shard folders of one batch joined into its batch folder. Every
 /// shard must come from the same batch (batch.json equal but for its shard line), all N shards
 /// present once and finished. The runs are linked (or copied) in, and the tables, summary and
@@ -480,7 +494,7 @@ int merge_shards(const MergeOptions& o) {
   b.config.shard = 0;
   b.config.shards = 1;
   b.dir = out;
-  try {
+  return run_figure_command("merge", [&] {
     fs::create_directories(out / "runs");
     for (std::size_t i = 0; i < shard_of.size(); ++i) {
       BatchSpec shard;
@@ -498,29 +512,10 @@ int merge_shards(const MergeOptions& o) {
     std::cout << "tables: " << (out / "problems.csv").string() << ", " << (out / "actions.csv").string() << ", "
               << (out / "plans.csv").string() << ", " << (out / "summary.json").string() << "\n";
     draw_batch_figures({b}, out);
-  } catch (const CsvError& e) {
-    std::cerr << "octamp merge: " << e.what() << "\n";
-    return kBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "octamp merge: " << e.what() << "\n";
-    return kOutputError;
-  }
-  return kSuccess;
+    return static_cast<int>(kSuccess);
+  });
 }
 
-/// Runs a figure command's body: a table that does not parse is bad input, anything else that
-/// goes wrong while writing is an output error.
-int run_figure_command(const char* command, const std::function<int()>& body) {
-  try {
-    return body();
-  } catch (const CsvError& e) {
-    std::cerr << "octamp " << command << ": " << e.what() << "\n";
-    return kBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "octamp " << command << ": " << e.what() << "\n";
-    return kOutputError;
-  }
-}
 
 }  // namespace
 

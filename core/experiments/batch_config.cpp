@@ -21,6 +21,13 @@ std::vector<std::string> lines_of(const std::string& text) {
   return out;
 }
 
+// the whole of `text` as a number of type T (no sign or space tolerated beyond from_chars')
+template <typename T>
+bool parse_whole(const std::string& text, T& out) {
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), out);
+  return !text.empty() && r.ec == std::errc() && r.ptr == text.data() + text.size();
+}
+
 // the shortest text that reads back as the same double
 std::string number_text(double v) {
   char buf[32];
@@ -36,8 +43,7 @@ Setting parse_setting(const std::string& text) {
     throw std::invalid_argument("'" + text + "' is not key=value");
   Setting s{text.substr(0, eq), 0.0};
   const std::string value = text.substr(eq + 1);
-  const auto r = std::from_chars(value.data(), value.data() + value.size(), s.value);
-  if (r.ec != std::errc() || r.ptr != value.data() + value.size() || !std::isfinite(s.value))
+  if (!parse_whole(value, s.value) || !std::isfinite(s.value))
     throw std::invalid_argument("'" + text + "': the value '" + value + "' is not a finite number");
   return s;
 }
@@ -45,11 +51,7 @@ Setting parse_setting(const std::string& text) {
 std::pair<int, int> parse_shard(const std::string& text) {
   int i = -1, n = -1;
   const auto slash = text.find('/');
-  const auto whole = [](const std::string& t, int& out) {
-    const auto r = std::from_chars(t.data(), t.data() + t.size(), out);
-    return !t.empty() && r.ec == std::errc() && r.ptr == t.data() + t.size();
-  };
-  if (slash == std::string::npos || !whole(text.substr(0, slash), i) || !whole(text.substr(slash + 1), n) || n < 1 ||
+  if (slash == std::string::npos || !parse_whole(text.substr(0, slash), i) || !parse_whole(text.substr(slash + 1), n) || n < 1 ||
       i < 0 || i >= n)
     throw std::invalid_argument("'" + text + "' is not I/N with 0 <= I < N (e.g. 0/4 … 3/4)");
   return {i, n};
@@ -61,10 +63,6 @@ BatchConfig read_batch_json(const std::string& text, const std::string& file) {
   const auto lines = lines_of(text);
   const auto bad = [&](std::size_t i, const std::string& why) {
     return std::invalid_argument(file + ":" + std::to_string(i + 1) + ": " + why);
-  };
-  const auto whole = [](const std::string& v, auto& out) {
-    const auto r = std::from_chars(v.data(), v.data() + v.size(), out);
-    return !v.empty() && r.ec == std::errc() && r.ptr == v.data() + v.size();
   };
   for (std::size_t i = 0; i < lines.size(); ++i) {
     const std::string& l = lines[i];
@@ -78,11 +76,11 @@ BatchConfig read_batch_json(const std::string& text, const std::string& file) {
     const std::string str = quoted ? value.substr(1, value.size() - 2) : value;
     bool ok = true;
     if (key == "task") c.task = str;
-    else if (key == "runs") ok = whole(value, c.runs);
-    else if (key == "problems") ok = whole(value, c.problems);
-    else if (key == "seed") ok = whole(value, c.seed);
+    else if (key == "runs") ok = parse_whole(value, c.runs);
+    else if (key == "problems") ok = parse_whole(value, c.problems);
+    else if (key == "seed") ok = parse_whole(value, c.seed);
     else if (key == "mode") c.mode = str;
-    else if (key == "max_replans") ok = whole(value, c.max_replans);
+    else if (key == "max_replans") ok = parse_whole(value, c.max_replans);
     else if (key == "octamp") c.version = str;
     else if (key.rfind("set ", 0) == 0) {
       try {
