@@ -36,11 +36,13 @@ std::string outcome_json(const planning::PlanningOutcome& o, const planning::Sea
     << "\", \"heuristic\": \"" << (c.algorithm == planning::SearchAlgorithm::BreadthFirst ? "none" : to_string(c.heuristic))
     << "\", \"plan\": [";
   for (std::size_t i = 0; i < o.plan.size(); ++i) j << (i ? ", " : "") << "\"" << json_escape(o.plan[i].str()) << "\"";
-  j << "], \"length\": " << o.plan.size() << ", \"cost\": " << o.plan.size() << ", \"expanded\": " << o.stats.expanded
+  j << "], \"length\": " << o.plan.size() << ", \"cost\": " << o.cost
+    << ", \"unit_cost\": " << (o.unit_cost ? "true" : "false") << ", \"expanded\": " << o.stats.expanded
     << ", \"generated\": " << o.stats.generated << ", \"evaluated\": " << o.stats.evaluated
     << ", \"initial_h\": " << o.stats.initial_h << ", \"facts\": " << o.num_facts << ", \"actions\": " << o.num_actions
     << ", \"time_s\": {\"parse\": " << o.times.parse << ", \"ground\": " << o.times.ground
-    << ", \"search\": " << o.times.search << ", \"total\": " << o.times.total() << "}";
+    << ", \"search\": " << o.times.search << ", \"total\": " << o.times.total() << "}"
+    << ", \"search_memory_bytes\": " << o.peak_search_memory_bytes;
   if (!o.limit_hit.empty()) j << ", \"limit\": \"" << o.limit_hit << "\"";
   j << "}\n";
   return j.str();
@@ -52,6 +54,7 @@ struct SearchOptions {
   std::string heuristic;  // default depends on the search
   std::uint64_t max_expansions = 0;
   double time_limit = 0.0;
+  double max_memory_mb = 0.0;
 
   void add_to(CLI::App* cmd) {
     cmd->add_option("--search", search, "astar (optimal, default), gbfs (greedy best-first, satisficing) or bfs (breadth-first, optimal for unit cost)")
@@ -60,6 +63,9 @@ struct SearchOptions {
         ->check(CLI::IsMember({"lmcut", "hmax", "ff", "blind"}));
     cmd->add_option("--max-expansions", max_expansions, "stop with 'limit reached' after N expansions (0: no limit)");
     cmd->add_option("--time-limit", time_limit, "stop with 'limit reached' after S seconds of search (0: no limit)");
+    cmd->add_option("--max-memory", max_memory_mb,
+                    "stop with 'limit reached' when the search's state tables exceed M MiB (0: no limit)")
+        ->check(CLI::NonNegativeNumber);
   }
   [[nodiscard]] planning::SearchConfig config() const {
     planning::SearchConfig c;
@@ -69,6 +75,7 @@ struct SearchOptions {
                                     : planning::heuristic_from_string(heuristic);
     if (max_expansions > 0) c.limits.max_expansions = max_expansions;
     if (time_limit > 0) c.limits.max_seconds = time_limit;
+    if (max_memory_mb > 0) c.limits.max_memory_bytes = static_cast<std::uint64_t>(max_memory_mb * 1024.0 * 1024.0);
     return c;
   }
 };
@@ -86,7 +93,7 @@ void print_outcome(std::ostream& out, const planning::PlanningOutcome& o, bool j
   if (json) {
     out << outcome_json(o, c);
   } else if (o.status == SearchStatus::Solved) {
-    out << planning::format_plan(o.plan);
+    out << planning::format_plan(o.plan, o.cost, o.unit_cost);
   }
 }
 
@@ -155,7 +162,9 @@ void add_planning_commands(CLI::App& app, int& exit_code) {
         const auto p = pddl::load_problem(*problem, d);
         const auto steps = planning::parse_plan(pddl::read_text_file(*plan), *plan);
         const auto v = planning::validate_plan(d, p, steps);
-        std::cout << (v.valid ? "valid: " : "invalid: ") << v.message << "\n";
+        std::cout << (v.valid ? "valid: " : "invalid: ") << v.message;
+        if (v.valid) std::cout << ", cost " << v.cost;
+        std::cout << "\n";
         exit_code = v.valid ? kSuccess : kBadInput;
       } catch (const pddl::PddlError& e) {
         std::cerr << e.what() << "\n";

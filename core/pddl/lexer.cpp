@@ -15,7 +15,8 @@ constexpr std::array<unsigned char, 256> make_classes() {
   for (int c = 'a'; c <= 'z'; ++c) t[static_cast<std::size_t>(c)] = kSymbol;
   for (int c = 'A'; c <= 'Z'; ++c) t[static_cast<std::size_t>(c)] = kSymbol;
   for (int c = '0'; c <= '9'; ++c) t[static_cast<std::size_t>(c)] = kSymbol;
-  for (char c : {'-', '_', '?', ':', '=', '.'}) t[static_cast<unsigned char>(c)] = kSymbol;
+  // '<', '>', '+', '*', '/' only so that numeric PDDL reaches the parser, which names what is unsupported
+  for (char c : {'-', '_', '?', ':', '=', '.', '<', '>', '+', '*', '/'}) t[static_cast<unsigned char>(c)] = kSymbol;
   for (char c : {' ', '\t', '\r', '\f', '\v'}) t[static_cast<unsigned char>(c)] = kSpace;
   return t;
 }
@@ -56,7 +57,8 @@ std::vector<Token> tokenize(std::string_view text, const std::string& file) {
     }
     if (k == kSymbol) {
       std::size_t j = i;
-      while (j < n && class_of(text[j]) == kSymbol) ++j;
+      // A '?' always starts a new symbol, as in Fast Downward: "(aircraft?a)" is "aircraft ?a".
+      while (j < n && class_of(text[j]) == kSymbol && (text[j] != '?' || j == i)) ++j;
       Token t{Token::Kind::Symbol, std::string(text.substr(i, j - i)), line, column(i)};
       for (char& ch : t.text)
         if (ch >= 'A' && ch <= 'Z') ch = static_cast<char>(ch - 'A' + 'a');

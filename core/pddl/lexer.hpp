@@ -1,5 +1,6 @@
 #pragma once
-// Tokenises PDDL text into parentheses and lower-cased symbols; ';' starts a comment.
+// Tokenises PDDL text into parentheses and lower-cased symbols; ';' starts a comment and '?'
+// starts a new symbol even without a space before it.
 
 #include <string>
 #include <string_view>

@@ -1,6 +1,8 @@
 #include "core/pddl/parser.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <charconv>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -13,8 +15,32 @@ namespace octamp::pddl {
 
 namespace {
 
-const std::set<std::string> kSupportedRequirements = {":strips", ":typing", ":negative-preconditions",
-                                                      ":equality"};
+const std::set<std::string> kSupportedRequirements = {
+    ":strips",        ":typing",          ":negative-preconditions", ":equality", ":disjunctive-preconditions",
+    ":existential-preconditions", ":universal-preconditions", ":quantified-preconditions", ":conditional-effects",
+    ":adl",           ":action-costs"};
+
+/// Requirements that name a group of others (PDDL 1.2 / 2.1); :adl also allows negations,
+/// which every ADL domain of the IPC uses.
+const std::map<std::string, std::vector<std::string>> kImpliedRequirements = {
+    {":adl",
+     {":strips", ":typing", ":negative-preconditions", ":disjunctive-preconditions", ":equality",
+      ":existential-preconditions", ":universal-preconditions", ":quantified-preconditions", ":conditional-effects"}},
+    {":quantified-preconditions", {":existential-preconditions", ":universal-preconditions"}},
+};
+
+/// Why a known but unsupported requirement is refused.
+std::string unsupported_requirement_reason(const std::string& r) {
+  if (r == ":numeric-fluents" || r == ":fluents" || r == ":object-fluents")
+    return "numeric fluents other than action costs are not supported (octamp reads :action-costs: "
+           "the total-cost fluent increased by numbers or static functions)";
+  if (r == ":durative-actions" || r == ":duration-inequalities" || r == ":continuous-effects" ||
+      r == ":timed-initial-literals")
+    return "temporal planning is not supported";
+  if (r == ":derived-predicates") return "derived predicates (axioms) are not supported yet";
+  if (r == ":preferences" || r == ":constraints") return "preferences and state-trajectory constraints are not supported";
+  return "unknown requirement";
+}
 
 /// Token cursor with the expectations that produce located messages.
 class Cursor {
@@ -60,6 +86,24 @@ class Cursor {
   [[nodiscard]] bool at_symbol(const std::string& s) const {
     return peek().kind == Token::Kind::Symbol && peek().text == s;
   }
+  /// True at "(head": the head is peek(1).
+  [[nodiscard]] bool at_form(const char* head) const {
+    return peek().kind == Token::Kind::LParen && peek(1).kind == Token::Kind::Symbol && peek(1).text == head;
+  }
+  /// Skips one balanced expression (a symbol or a parenthesised form).
+  void skip_expression() {
+    if (peek().kind != Token::Kind::LParen) {
+      next();
+      return;
+    }
+    int depth = 0;
+    do {
+      if (peek().kind == Token::Kind::End) fail(peek(), "')'");
+      if (peek().kind == Token::Kind::LParen) ++depth;
+      if (peek().kind == Token::Kind::RParen) --depth;
+      next();
+    } while (depth > 0);
+  }
   static std::string describe(const Token& t) {
     switch (t.kind) {
       case Token::Kind::LParen: return "'('";
@@ -79,8 +123,42 @@ class Cursor {
 bool is_variable(const std::string& s) { return !s.empty() && s[0] == '?'; }
 bool is_keyword(const std::string& s) { return !s.empty() && s[0] == ':'; }
 
+/// A non-negative integer, as action costs and function values must be.
+std::optional<int> parse_cost_number(const std::string& s) {
+  int v = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || end != s.data() + s.size() || v < 0) return std::nullopt;
+  return v;
+}
+bool looks_numeric(const std::string& s) { return !s.empty() && (std::isdigit(static_cast<unsigned char>(s[0])) || s[0] == '-' || s[0] == '.'); }
+
+/// Reads the type after '-': a name, or (either a b ...) in its canonical form.
+std::string parse_type_name(Cursor& c, bool either_allowed) {
+  if (c.at_form("either")) {
+    const Token& open = c.peek();
+    if (!either_allowed) c.fail(open, "a type name after '-' (an 'either' type cannot be a parent type)");
+    c.next();
+    c.next();
+    std::set<std::string> members;
+    while (!c.at_rparen()) {
+      const Token& m = c.expect_symbol("a type name in 'either'");
+      if (is_variable(m.text) || is_keyword(m.text)) c.fail(m, "a type name in 'either'");
+      members.insert(m.text);
+    }
+    c.expect_rparen("'either'");
+    if (members.empty()) throw PddlError(c.at(open), "'either' with no types");
+    if (members.size() == 1) return *members.begin();
+    std::string name = "(either";
+    for (const auto& m : members) name += " " + m;
+    return name + ")";
+  }
+  const Token& ty = c.expect_symbol("a type name after '-'");
+  if (is_variable(ty.text) || is_keyword(ty.text)) c.fail(ty, "a type name after '-'");
+  return ty.text;
+}
+
 /// Reads "a b - t c d - u e" up to the closing paren (not consumed).
-std::vector<TypedName> parse_typed_list(Cursor& c, bool variables, const std::string& what) {
+std::vector<TypedName> parse_typed_list(Cursor& c, bool variables, const std::string& what, bool either_allowed = true) {
   std::vector<TypedName> out;
   std::size_t untyped_from = 0;
   while (!c.at_rparen()) {
@@ -89,21 +167,21 @@ std::vector<TypedName> parse_typed_list(Cursor& c, bool variables, const std::st
     if (t.text == "-") {
       c.next();
       if (untyped_from == out.size()) throw PddlError(c.at(t), "'-' with no names before it in " + what);
-      const Token& ty = c.expect_symbol("a type name after '-'");
-      if (is_variable(ty.text) || is_keyword(ty.text)) c.fail(ty, "a type name after '-'");
-      for (std::size_t k = untyped_from; k < out.size(); ++k) out[k].type = ty.text;
+      const std::string type = parse_type_name(c, either_allowed);
+      for (std::size_t k = untyped_from; k < out.size(); ++k) out[k].type = type;
       untyped_from = out.size();
       continue;
     }
     if (variables != is_variable(t.text) || is_keyword(t.text))
       c.fail(t, variables ? "a variable (?name) in " + what : "a name in " + what);
+    if (variables && t.text.size() == 1) c.fail(t, "a variable name after '?' in " + what);
     out.push_back({t.text, "object", c.at(t)});
     c.next();
   }
   return out;
 }
 
-/// Parses "(pred arg...)" (after '(' was consumed? no: from '(') into an Atom; no checks.
+/// Parses "(pred arg...)" into an Atom; no checks.
 Atom parse_atom(Cursor& c, const std::string& what) {
   c.expect_lparen(what);
   const Token& head = c.expect_symbol("a predicate name in ", what);
@@ -119,107 +197,99 @@ Atom parse_atom(Cursor& c, const std::string& what) {
   return a;
 }
 
-/// Parses a literal: (pred ...) or (not (pred ...)).
-Literal parse_literal(Cursor& c, const std::string& what) {
-  if (c.peek().kind == Token::Kind::LParen && c.peek(1).kind == Token::Kind::Symbol && c.peek(1).text == "not") {
-    c.next();
-    c.next();
-    Literal l{parse_atom(c, what), true};
-    c.expect_rparen("'not'");
-    return l;
-  }
-  return {parse_atom(c, what), false};
-}
-
-/// A conjunction of literals: (and l...) or a single literal or (); other connectives rejected.
-std::vector<Literal> parse_conjunction(Cursor& c, const std::string& what) {
-  std::vector<Literal> out;
-  if (c.peek().kind == Token::Kind::LParen && c.peek(1).kind == Token::Kind::RParen) {
-    c.next();
-    c.next();
-    return out;
-  }
-  if (c.peek().kind == Token::Kind::LParen && c.peek(1).kind == Token::Kind::Symbol) {
-    const std::string& head = c.peek(1).text;
-    if (head == "or" || head == "imply" || head == "exists" || head == "forall" || head == "when") {
-      throw PddlError(c.at(c.peek(1)), "'" + head + "' is not supported in " + what +
-                                           " (octamp reads the STRIPS subset: conjunctions of literals)");
-    }
-    if (head == "and") {
-      c.next();
-      c.next();
-      while (!c.at_rparen()) {
-        if (c.peek().kind != Token::Kind::LParen) c.fail(c.peek(), "a literal or ')' in " + what);
-        auto inner = parse_conjunction(c, what);  // nested ands are flattened
-        out.insert(out.end(), inner.begin(), inner.end());
-      }
-      c.expect_rparen("'and'");
-      return out;
-    }
-  }
-  out.push_back(parse_literal(c, what));
-  return out;
-}
-
-/// Checks the declared requirements and remembers which ones were given.
+/// Checks the declared requirements; returns them with the ones they imply.
 std::vector<std::string> parse_requirements(Cursor& c) {
   std::vector<std::string> out;
+  auto add = [&](const std::string& r) {
+    if (std::find(out.begin(), out.end(), r) == out.end()) out.push_back(r);
+  };
   while (!c.at_rparen()) {
     const Token& t = c.expect_symbol("a requirement such as :strips");
     if (!kSupportedRequirements.count(t.text)) {
-      throw PddlError(c.at(t), "unsupported requirement '" + t.text +
-                                   "' (supported: :strips :typing :negative-preconditions :equality)");
+      throw PddlError(c.at(t), "unsupported requirement '" + t.text + "': " + unsupported_requirement_reason(t.text) +
+                                   " (supported: :strips :typing :negative-preconditions :equality "
+                                   ":disjunctive-preconditions :existential-preconditions :universal-preconditions "
+                                   ":quantified-preconditions :conditional-effects :adl :action-costs)");
     }
-    out.push_back(t.text);
+    add(t.text);
+    const auto it = kImpliedRequirements.find(t.text);
+    if (it != kImpliedRequirements.end())
+      for (const auto& r : it->second) add(r);
   }
   return out;
 }
 
-bool has_requirement(const std::vector<std::string>& reqs, const std::string& r) {
-  return std::find(reqs.begin(), reqs.end(), r) != reqs.end();
-}
+/// Variables in scope (innermost last) and the objects a name may denote.
+struct Scope {
+  std::vector<std::pair<std::string, std::string>> vars;  ///< variable -> type
+  const std::map<std::string, std::string>* objects = nullptr;
+  std::string unbound_prefix = "unknown variable";  ///< how messages introduce an unbound variable
+  std::string unbound_suffix = " (not a parameter or quantified variable)";
 
-/// Semantic checks shared by domain and problem for one atom.
+  [[nodiscard]] const std::string* type_of(const std::string& arg) const {
+    if (is_variable(arg)) {
+      for (auto it = vars.rbegin(); it != vars.rend(); ++it)
+        if (it->first == arg) return &it->second;
+      return nullptr;
+    }
+    const auto it = objects->find(arg);
+    return it == objects->end() ? nullptr : &it->second;
+  }
+};
+
+/// Semantic checks of atoms and terms against the domain.
 class Checker {
  public:
   explicit Checker(const Domain& d) : d_(d) {}
 
-  /// `type_of` maps an argument (variable or object) to its type, or nullptr if unknown.
-  template <typename TypeOf>
-  void check_atom(const Atom& a, TypeOf&& type_of, const std::string& where) const {
+  void check_atom(const Atom& a, const Scope& scope, const std::string& where) const {
     if (a.is_equality()) {
-      if (!has_requirement(d_.requirements, ":equality"))
+      if (!d_.has_requirement(":equality"))
         throw PddlError(a.where, "'=' used in " + where + " but the domain does not declare :equality");
       if (a.args.size() != 2)
         throw PddlError(a.where, "'=' takes 2 arguments, " + std::to_string(a.args.size()) + " given");
-      for (const auto& arg : a.args) check_arg(a, arg, type_of);
+      for (const auto& arg : a.args) (void)check_arg(a, arg, scope);
       return;
     }
     const PredicateDecl* p = d_.find_predicate(a.predicate);
-    if (!p) throw PddlError(a.where, "unknown predicate '" + a.predicate + "' in " + where);
-    if (p->params.size() != a.args.size()) {
-      throw PddlError(a.where, "predicate '" + a.predicate + "' takes " + std::to_string(p->params.size()) +
+    if (!p) {
+      if (d_.find_function(a.predicate))
+        throw PddlError(a.where, "'" + a.predicate + "' is a function, not a predicate, in " + where +
+                                     " (numeric conditions are not supported: octamp reads :action-costs only)");
+      throw PddlError(a.where, "unknown predicate '" + a.predicate + "' in " + where);
+    }
+    check_arguments(a, *p, "predicate", scope);
+  }
+
+  void check_function_term(const Atom& a, const Scope& scope) const {
+    const PredicateDecl* f = d_.find_function(a.predicate);
+    if (!f) throw PddlError(a.where, "unknown function '" + a.predicate + "'");
+    check_arguments(a, *f, "function", scope);
+  }
+
+ private:
+  void check_arguments(const Atom& a, const PredicateDecl& p, const char* kind, const Scope& scope) const {
+    if (p.params.size() != a.args.size()) {
+      throw PddlError(a.where, std::string(kind) + " '" + a.predicate + "' takes " + std::to_string(p.params.size()) +
                                    " argument(s), " + std::to_string(a.args.size()) + " given");
     }
     for (std::size_t k = 0; k < a.args.size(); ++k) {
-      const std::string t = check_arg(a, a.args[k], type_of);
-      const std::string& want = p->params[k].type;
+      const std::string t = check_arg(a, a.args[k], scope);
+      const std::string& want = p.params[k].type;
       // Accept either direction of subtyping for variables (the grounder filters by the object);
       // for objects the type must fit the predicate's parameter.
       const bool ok = d_.is_subtype(t, want) || (is_variable(a.args[k]) && d_.is_subtype(want, t));
       if (!ok) {
-        throw PddlError(a.where, "argument " + std::to_string(k + 1) + " of '" + a.predicate + "' is '" +
-                                     a.args[k] + "' of type '" + t + "', expected type '" + want + "'");
+        throw PddlError(a.where, "argument " + std::to_string(k + 1) + " of '" + a.predicate + "' is '" + a.args[k] +
+                                     "' of type '" + t + "', expected type '" + want + "'");
       }
     }
   }
 
- private:
-  template <typename TypeOf>
-  std::string check_arg(const Atom& a, const std::string& arg, TypeOf&& type_of) const {
-    const std::string* t = type_of(arg);
+  std::string check_arg(const Atom& a, const std::string& arg, const Scope& scope) const {
+    const std::string* t = scope.type_of(arg);
     if (!t) {
-      if (is_variable(arg)) throw PddlError(a.where, "unknown variable '" + arg + "' (not a parameter)");
+      if (is_variable(arg)) throw PddlError(a.where, scope.unbound_prefix + " '" + arg + "'" + scope.unbound_suffix);
       throw PddlError(a.where, "unknown object '" + arg + "'");
     }
     return *t;
@@ -229,41 +299,289 @@ class Checker {
 };
 
 void check_type_known(const Domain& d, const TypedName& n) {
-  if (n.type != "object" && !d.type_parent.count(n.type))
-    throw PddlError(n.where, "unknown type '" + n.type + "' of '" + n.name + "'");
+  if (n.type.front() != '(') {
+    if (n.type != "object" && !d.type_parents.count(n.type))
+      throw PddlError(n.where, "unknown type '" + n.type + "' of '" + n.name + "'");
+    return;
+  }
+  for (const auto& t : either_members(n.type))
+    if (t != "object" && !d.type_parents.count(t))
+      throw PddlError(n.where, "unknown type '" + t + "' of '" + n.name + "'");
 }
 
 void check_typing_used(const Domain& d, const std::vector<TypedName>& names) {
-  if (has_requirement(d.requirements, ":typing")) return;
+  if (d.has_requirement(":typing")) return;
   for (const auto& n : names)
     if (n.type != "object")
       throw PddlError(n.where, "'" + n.name + "' is typed but the domain does not declare :typing");
 }
 
 void parse_types(Cursor& c, Domain& d) {
-  const auto types = parse_typed_list(c, false, ":types");
+  const auto types = parse_typed_list(c, false, ":types", /*either_allowed=*/false);
   for (const auto& t : types) {
     if (t.name == "object") continue;
-    if (d.type_parent.count(t.name)) throw PddlError(t.where, "duplicate type '" + t.name + "'");
-    d.type_parent[t.name] = t.type;
+    // A type named in several groups keeps every parent it was given (Fast Downward merges
+    // them the same way; the storage domain of the IPC declares 'area' twice).
+    auto& parents = d.type_parents[t.name];
+    if (std::find(parents.begin(), parents.end(), t.type) == parents.end()) parents.push_back(t.type);
   }
   // Parents named but never declared are implicit subtypes of object, as PDDL allows.
   std::vector<std::string> implicit;
-  for (const auto& [name, parent] : d.type_parent)
-    if (parent != "object" && !d.type_parent.count(parent)) implicit.push_back(parent);
-  for (const auto& p : implicit) d.type_parent[p] = "object";
-  for (const auto& entry : d.type_parent) {
+  for (const auto& [name, parents] : d.type_parents)
+    for (const auto& p : parents)
+      if (p != "object" && !d.type_parents.count(p)) implicit.push_back(p);
+  for (const auto& p : implicit) d.type_parents[p] = {"object"};
+  // A cycle makes a type its own ancestor: depth-first from each type over its parents.
+  for (const auto& entry : d.type_parents) {
     const std::string& name = entry.first;  // a plain name: clang 14 cannot capture a structured binding
-    std::string t = entry.second;
-    for (std::size_t steps = 0; t != "object"; ++steps) {
-      if (t == name || steps > d.type_parent.size()) {
+    std::vector<std::string> todo(entry.second.begin(), entry.second.end());
+    std::set<std::string> seen;
+    while (!todo.empty()) {
+      const std::string t = todo.back();
+      todo.pop_back();
+      if (t == name) {
         const auto it = std::find_if(types.begin(), types.end(), [&](const TypedName& n) { return n.name == name; });
         throw PddlError(it != types.end() ? it->where : c.here(), "type '" + name + "' derives from itself");
       }
-      t = d.type_parent.at(t);
+      if (t == "object" || !seen.insert(t).second) continue;
+      const auto& ps = d.type_parents.at(t);
+      todo.insert(todo.end(), ps.begin(), ps.end());
     }
   }
 }
+
+/// Reads conditions and effects against a domain, checking names, types and requirements.
+class FormulaReader {
+ public:
+  FormulaReader(Cursor& c, const Domain& d, Scope& scope) : c_(c), d_(d), scope_(scope), check_(d) {}
+
+  /// A condition: (and ...), (or ...), (not ...), (imply a b), (exists (vars) c),
+  /// (forall (vars) c), an atom or (); `what` names the context in messages.
+  Condition condition(const std::string& what) {
+    if (c_.peek().kind == Token::Kind::LParen && c_.peek(1).kind == Token::Kind::RParen) {
+      Condition empty;
+      empty.where = c_.here();
+      c_.next();
+      c_.next();
+      return empty;
+    }
+    if (c_.peek().kind != Token::Kind::LParen || c_.peek(1).kind != Token::Kind::Symbol) {
+      Atom a = parse_atom(c_, what);  // fails with the located "expected" message
+      return Condition::of_atom(std::move(a));
+    }
+    const Token& head = c_.peek(1);
+    const SourceLocation at = c_.at(head);
+    const std::string h = head.text;
+    Condition out;
+    out.where = at;
+    if (h == "and" || h == "or") {
+      if (h == "or") need(":disjunctive-preconditions", "'or'", at, what);
+      out.kind = h == "and" ? Condition::Kind::And : Condition::Kind::Or;
+      c_.next();
+      c_.next();
+      while (!c_.at_rparen()) {
+        if (c_.peek().kind != Token::Kind::LParen) c_.fail(c_.peek(), "a condition or ')' in " + what);
+        out.parts.push_back(condition(what));
+      }
+      c_.expect_rparen("'" + h + "'");
+      return out;
+    }
+    if (h == "not") {
+      c_.next();
+      c_.next();
+      out.kind = Condition::Kind::Not;
+      out.parts.push_back(condition(what));
+      c_.expect_rparen("'not'");
+      const Condition& inner = out.parts.front();
+      const bool equality = inner.kind == Condition::Kind::Atom && inner.atom.is_equality();
+      if (!equality && !d_.has_requirement(":negative-preconditions") &&
+          !d_.has_requirement(":disjunctive-preconditions")) {
+        throw PddlError(inner.where, "negative condition in " + what +
+                                         " but the domain does not declare :negative-preconditions");
+      }
+      return out;
+    }
+    if (h == "imply") {
+      need(":disjunctive-preconditions", "'imply'", at, what);
+      c_.next();
+      c_.next();
+      out.kind = Condition::Kind::Imply;
+      out.parts.push_back(condition(what));
+      out.parts.push_back(condition(what));
+      c_.expect_rparen("'imply'");
+      return out;
+    }
+    if (h == "exists" || h == "forall") {
+      need(h == "exists" ? ":existential-preconditions" : ":universal-preconditions", "'" + h + "'", at, what);
+      c_.next();
+      c_.next();
+      out.kind = h == "exists" ? Condition::Kind::Exists : Condition::Kind::Forall;
+      out.vars = quantified_variables("'" + h + "' in " + what);
+      const std::size_t depth = scope_.vars.size();
+      for (const auto& v : out.vars) scope_.vars.emplace_back(v.name, v.type);
+      out.parts.push_back(condition(what));
+      scope_.vars.resize(depth);
+      c_.expect_rparen("'" + h + "'");
+      return out;
+    }
+    if (h == "<" || h == ">" || h == "<=" || h == ">=") {
+      throw PddlError(at, "numeric comparison '" + h + "' in " + what +
+                              " is not supported (requirement :numeric-fluents; octamp reads :action-costs only)");
+    }
+    if (h == "=" && c_.peek(2).kind == Token::Kind::LParen) {
+      throw PddlError(at, "numeric comparison '=' of function terms in " + what +
+                              " is not supported (requirement :numeric-fluents; octamp reads :action-costs only)");
+    }
+    if (h == "when" || h == "increase") c_.fail(head, "a condition in " + what);
+    Atom a = parse_atom(c_, what);
+    check_.check_atom(a, scope_, what);
+    return Condition::of_atom(std::move(a));
+  }
+
+  /// An effect, flattened into literal effects (with their forall variables and when
+  /// conditions) and cost terms.
+  void effect(const std::string& what, std::vector<Effect>& out, std::vector<CostTerm>& cost) {
+    effect_into(what, {}, Condition{}, out, cost);
+  }
+
+ private:
+  void need(const std::string& requirement, const std::string& what_used, const SourceLocation& at,
+            const std::string& where) const {
+    if (!d_.has_requirement(requirement))
+      throw PddlError(at, what_used + " used in " + where + " but the domain does not declare " + requirement +
+                              " (or :adl)");
+  }
+
+  std::vector<TypedName> quantified_variables(const std::string& what) {
+    c_.expect_lparen("the variables of " + what);
+    auto vars = parse_typed_list(c_, true, "the variables of " + what);
+    c_.expect_rparen("the variables of " + what);
+    check_typing_used(d_, vars);
+    for (const auto& v : vars) check_type_known(d_, v);
+    return vars;
+  }
+
+  void effect_into(const std::string& what, const std::vector<TypedName>& vars, const Condition& when,
+                   std::vector<Effect>& out, std::vector<CostTerm>& cost) {
+    if (c_.peek().kind == Token::Kind::LParen && c_.peek(1).kind == Token::Kind::RParen) {
+      c_.next();
+      c_.next();
+      return;
+    }
+    if (c_.peek().kind == Token::Kind::LParen && c_.peek(1).kind == Token::Kind::Symbol) {
+      const Token& head = c_.peek(1);
+      const SourceLocation at = c_.at(head);
+      const std::string h = head.text;
+      if (h == "and") {
+        c_.next();
+        c_.next();
+        while (!c_.at_rparen()) {
+          if (c_.peek().kind != Token::Kind::LParen) c_.fail(c_.peek(), "an effect or ')' in " + what);
+          effect_into(what, vars, when, out, cost);
+        }
+        c_.expect_rparen("'and'");
+        return;
+      }
+      if (h == "forall") {
+        need(":conditional-effects", "'forall' in an effect", at, what);
+        c_.next();
+        c_.next();
+        std::vector<TypedName> inner = vars;
+        const auto more = quantified_variables("'forall' in " + what);
+        inner.insert(inner.end(), more.begin(), more.end());
+        const std::size_t depth = scope_.vars.size();
+        for (const auto& v : more) scope_.vars.emplace_back(v.name, v.type);
+        effect_into(what, inner, when, out, cost);
+        scope_.vars.resize(depth);
+        c_.expect_rparen("'forall'");
+        return;
+      }
+      if (h == "when") {
+        need(":conditional-effects", "'when'", at, what);
+        c_.next();
+        c_.next();
+        Condition cond = condition("the condition of a 'when' in " + what);
+        Condition both = when;
+        if (both.is_empty()) {
+          both = std::move(cond);
+        } else {
+          Condition conj;
+          conj.where = at;
+          conj.parts = {both, std::move(cond)};
+          both = std::move(conj);
+        }
+        effect_into(what, vars, both, out, cost);
+        c_.expect_rparen("'when'");
+        return;
+      }
+      if (h == "increase") {
+        cost.push_back(cost_increase(what, vars, when, at));
+        return;
+      }
+      if (h == "decrease" || h == "assign" || h == "scale-up" || h == "scale-down") {
+        throw PddlError(at, "numeric effect '" + h + "' in " + what +
+                                " is not supported (requirement :numeric-fluents; octamp reads :action-costs: "
+                                "(increase (total-cost) ...))");
+      }
+      if (h == "not") {
+        c_.next();
+        c_.next();
+        Atom a = parse_atom(c_, what);
+        c_.expect_rparen("'not'");
+        literal_effect(std::move(a), true, vars, when, what, out);
+        return;
+      }
+    }
+    literal_effect(parse_atom(c_, what), false, vars, when, what, out);
+  }
+
+  void literal_effect(Atom a, bool negated, const std::vector<TypedName>& vars, const Condition& when,
+                      const std::string& what, std::vector<Effect>& out) const {
+    if (a.is_equality()) throw PddlError(a.where, "'=' cannot be an effect");
+    check_.check_atom(a, scope_, what);
+    Effect e;
+    if (!vars.empty()) e.vars = vars;  // copied only when there is something to copy
+    if (!when.is_empty()) e.condition = when;
+    e.literal = {std::move(a), negated};
+    out.push_back(std::move(e));
+  }
+
+  CostTerm cost_increase(const std::string& what, const std::vector<TypedName>& vars, const Condition& when,
+                         const SourceLocation& at) {
+    c_.next();
+    c_.next();
+    if (!d_.has_requirement(":action-costs"))
+      throw PddlError(at, "'increase' in " + what + " but the domain does not declare :action-costs");
+    Atom target = parse_atom(c_, what);
+    if (target.predicate != "total-cost" || !target.args.empty()) {
+      throw PddlError(target.where, "'increase' of '" + target.predicate + "' in " + what +
+                                        " is not supported (numeric fluents, requirement :numeric-fluents; octamp "
+                                        "reads :action-costs: only (total-cost) may be increased)");
+    }
+    if (!vars.empty() || !when.is_empty())
+      throw PddlError(at, "a cost inside 'forall' or 'when' in " + what + " is not supported (conditional costs)");
+    CostTerm term;
+    term.where = c_.here();
+    if (c_.peek().kind == Token::Kind::Symbol) {
+      const Token& n = c_.next();
+      term.number = parse_cost_number(n.text);
+      if (!term.number)
+        throw PddlError(c_.at(n), "an action cost must be a non-negative integer, found '" + n.text + "'");
+    } else {
+      term.function = parse_atom(c_, "the cost of " + what);
+      if (term.function.predicate == "total-cost")
+        throw PddlError(term.function.where, "(total-cost) cannot be its own increase");
+      check_.check_function_term(term.function, scope_);
+    }
+    c_.expect_rparen("'increase'");
+    return term;
+  }
+
+  Cursor& c_;
+  const Domain& d_;
+  Scope& scope_;
+  Checker check_;
+};
 
 /// End of file inside a definition: the message names the opening paren, not a section.
 [[noreturn]] void unclosed(const Cursor& c, const std::string& what, const SourceLocation& opened) {
@@ -271,65 +589,73 @@ void parse_types(Cursor& c, Domain& d) {
                                 std::to_string(opened.line) + ":" + std::to_string(opened.column));
 }
 
-ActionSchema parse_action(Cursor& c, const Domain& d, const SourceLocation& where) {
+ActionSchema parse_action(Cursor& c, const Domain& d, const std::map<std::string, std::string>& constants,
+                          const SourceLocation& where) {
   ActionSchema a;
   const Token& name = c.expect_symbol("an action name");
   if (is_keyword(name.text) || is_variable(name.text)) c.fail(name, "an action name");
   a.name = name.text;
   a.where = where;
+  Scope scope{{}, &constants};
+  FormulaReader read(c, d, scope);
   bool seen_params = false, seen_pre = false, seen_eff = false;
   while (!c.at_rparen()) {
     const Token& kw = c.expect_symbol(":parameters, :precondition or :effect");
     if (kw.text == ":parameters") {
       if (seen_params) throw PddlError(c.at(kw), "duplicate :parameters in action '" + a.name + "'");
+      if (seen_pre || seen_eff) throw PddlError(c.at(kw), ":parameters must come first in action '" + a.name + "'");
       seen_params = true;
       c.expect_lparen(":parameters");
       a.params = parse_typed_list(c, true, ":parameters of '" + a.name + "'");
       c.expect_rparen(":parameters");
+      check_typing_used(d, a.params);
+      for (const auto& p : a.params) {
+        check_type_known(d, p);
+        for (const auto& [prev, type] : scope.vars)
+          if (prev == p.name)
+            throw PddlError(p.where, "duplicate parameter '" + p.name + "' in action '" + a.name + "'");
+        scope.vars.emplace_back(p.name, p.type);
+      }
     } else if (kw.text == ":precondition") {
       if (seen_pre) throw PddlError(c.at(kw), "duplicate :precondition in action '" + a.name + "'");
       seen_pre = true;
-      a.precondition = parse_conjunction(c, "the precondition of '" + a.name + "'");
+      a.precondition = read.condition("the precondition of '" + a.name + "'");
     } else if (kw.text == ":effect") {
       if (seen_eff) throw PddlError(c.at(kw), "duplicate :effect in action '" + a.name + "'");
       seen_eff = true;
-      for (auto& l : parse_conjunction(c, "the effect of '" + a.name + "'")) {
-        if (l.atom.is_equality()) throw PddlError(l.atom.where, "'=' cannot be an effect");
-        (l.negated ? a.del : a.add).push_back(std::move(l.atom));
-      }
+      read.effect("the effect of '" + a.name + "'", a.effects, a.cost);
     } else {
       c.fail(kw, ":parameters, :precondition or :effect in action '" + a.name + "'");
     }
   }
   c.expect_rparen("the action '" + a.name + "'");
-
-  // Semantic checks.
-  check_typing_used(d, a.params);
-  std::map<std::string, std::string> scope;
-  for (const auto& p : a.params) {
-    check_type_known(d, p);
-    if (!scope.emplace(p.name, p.type).second)
-      throw PddlError(p.where, "duplicate parameter '" + p.name + "' in action '" + a.name + "'");
-  }
-  std::map<std::string, std::string> constants;
-  for (const auto& k : d.constants) constants.emplace(k.name, k.type);
-  auto type_of = [&](const std::string& arg) -> const std::string* {
-    auto& table = is_variable(arg) ? scope : constants;
-    const auto it = table.find(arg);
-    return it == table.end() ? nullptr : &it->second;
-  };
-  Checker check(d);
-  const std::string in_pre = "the precondition of '" + a.name + "'";
-  const std::string in_eff = "the effect of '" + a.name + "'";
-  for (const auto& l : a.precondition) {
-    if (l.negated && !l.atom.is_equality() && !has_requirement(d.requirements, ":negative-preconditions"))
-      throw PddlError(l.atom.where, "negative precondition in '" + a.name +
-                                        "' but the domain does not declare :negative-preconditions");
-    check.check_atom(l.atom, type_of, in_pre);
-  }
-  for (const auto& e : a.add) check.check_atom(e, type_of, in_eff);
-  for (const auto& e : a.del) check.check_atom(e, type_of, in_eff);
   return a;
+}
+
+void parse_functions(Cursor& c, Domain& d, const SourceLocation& at) {
+  if (!d.has_requirement(":action-costs"))
+    throw PddlError(at, "(:functions ...) given but the domain does not declare :action-costs");
+  // "(f ?a) - number": the type only says what PDDL 2.1 leaves implicit, so it is checked and dropped
+  while (!c.at_rparen()) {
+    if (c.at_symbol("-")) {
+      c.next();
+      const Token& ty = c.expect_symbol("'number' after '-' in :functions");
+      if (ty.text != "number")
+        throw PddlError(c.at(ty), "function type '" + ty.text +
+                                      "' is not supported (object fluents; octamp reads numeric cost functions)");
+      continue;
+    }
+    c.expect_lparen("a function declaration");
+    const Token& fn = c.expect_symbol("a function name");
+    if (is_variable(fn.text) || is_keyword(fn.text)) c.fail(fn, "a function name");
+    PredicateDecl f{fn.text, parse_typed_list(c, true, "the parameters of '" + fn.text + "'"), c.at(fn)};
+    c.expect_rparen("the function declaration");
+    if (d.find_function(f.name) || d.find_predicate(f.name))
+      throw PddlError(f.where, "duplicate function '" + f.name + "'");
+    check_typing_used(d, f.params);
+    for (const auto& prm : f.params) check_type_known(d, prm);
+    d.functions.push_back(std::move(f));
+  }
 }
 
 }  // namespace
@@ -347,6 +673,7 @@ Domain parse_domain(std::string_view text, const std::string& file) {
   c.expect_rparen("the domain name");
 
   std::set<std::string> seen_sections;
+  std::map<std::string, std::string> constants;  // name -> type, for checking action bodies
   while (!c.at_rparen()) {
     if (c.peek().kind == Token::Kind::End) unclosed(c, "domain", opened);
     c.expect_lparen("a domain section such as (:predicates ...)");
@@ -358,7 +685,7 @@ Domain parse_domain(std::string_view text, const std::string& file) {
     if (section == ":requirements") {
       d.requirements = parse_requirements(c);
     } else if (section == ":types") {
-      if (!has_requirement(d.requirements, ":typing"))
+      if (!d.has_requirement(":typing"))
         throw PddlError(kw_at, ":types given but the domain does not declare :typing");
       parse_types(c, d);
     } else if (section == ":constants") {
@@ -366,8 +693,7 @@ Domain parse_domain(std::string_view text, const std::string& file) {
       check_typing_used(d, ks);
       for (auto& k : ks) {
         check_type_known(d, k);
-        for (const auto& prev : d.constants)
-          if (prev.name == k.name) throw PddlError(k.where, "duplicate constant '" + k.name + "'");
+        if (!constants.emplace(k.name, k.type).second) throw PddlError(k.where, "duplicate constant '" + k.name + "'");
         d.constants.push_back(std::move(k));
       }
     } else if (section == ":predicates") {
@@ -382,13 +708,19 @@ Domain parse_domain(std::string_view text, const std::string& file) {
         for (const auto& prm : p.params) check_type_known(d, prm);
         d.predicates.push_back(std::move(p));
       }
+    } else if (section == ":functions") {
+      parse_functions(c, d, kw_at);
     } else if (section == ":action") {
-      auto a = parse_action(c, d, kw_at);
+      auto a = parse_action(c, d, constants, kw_at);
       if (d.find_action(a.name)) throw PddlError(kw_at, "duplicate action '" + a.name + "'");
       d.actions.push_back(std::move(a));
       continue;  // parse_action consumed the closing paren
+    } else if (section == ":derived") {
+      throw PddlError(kw_at, "derived predicates (:derived, requirement :derived-predicates) are not supported yet");
+    } else if (section == ":durative-action") {
+      throw PddlError(kw_at, "durative actions (requirement :durative-actions) are not supported");
     } else {
-      c.fail(kw, "a domain section (:requirements, :types, :constants, :predicates, :action)");
+      c.fail(kw, "a domain section (:requirements, :types, :constants, :predicates, :functions, :action)");
     }
     c.expect_rparen("the section '" + section + "'");
   }
@@ -414,10 +746,7 @@ Problem parse_problem(std::string_view text, const std::string& file, const Doma
   bool have_goal = false;
   std::map<std::string, std::string> types;
   for (const auto& k : d.constants) types.emplace(k.name, k.type);
-  auto type_of = [&](const std::string& arg) -> const std::string* {
-    const auto it = types.find(arg);
-    return it == types.end() ? nullptr : &it->second;
-  };
+  Scope scope{{}, &types};
   Checker check(d);
   while (!c.at_rparen()) {
     if (c.peek().kind == Token::Kind::End) unclosed(c, "problem", opened);
@@ -432,44 +761,75 @@ Problem parse_problem(std::string_view text, const std::string& file, const Doma
         throw PddlError(c.at(dn), "problem is for domain '" + dn.text + "' but the domain is '" + d.name + "'");
       p.domain_name = dn.text;
     } else if (section == ":requirements") {
-      parse_requirements(c);
+      (void)parse_requirements(c);
     } else if (section == ":objects") {
       auto objs = parse_typed_list(c, false, ":objects");
       check_typing_used(d, objs);
       for (auto& o : objs) {
         check_type_known(d, o);
-        if (types.count(o.name)) {
+        const auto known = types.find(o.name);
+        if (known != types.end()) {
           const bool constant = std::any_of(d.constants.begin(), d.constants.end(),
                                             [&](const TypedName& k) { return k.name == o.name; });
+          // A problem may list a domain constant again (IPC problems do); it stays one object.
+          if (constant && known->second == o.type) continue;
           throw PddlError(o.where, "duplicate object '" + o.name + "'" +
-                                       (constant ? " (already a constant of domain '" + d.name + "')" : ""));
+                                       (constant ? " (already a constant of domain '" + d.name + "' of type '" +
+                                                       known->second + "', here of type '" + o.type + "')"
+                                                 : ""));
         }
         types.emplace(o.name, o.type);
         p.objects.push_back(std::move(o));
       }
     } else if (section == ":init") {
       while (!c.at_rparen()) {
-        if (c.peek().kind == Token::Kind::LParen && c.peek(1).kind == Token::Kind::Symbol &&
-            c.peek(1).text == "not")
+        if (c.at_form("not"))
           throw PddlError(c.at(c.peek(1)), "negative literal in :init (the initial state lists true atoms only)");
+        if (c.at_form("at") && c.peek(2).kind == Token::Kind::Symbol && looks_numeric(c.peek(2).text))
+          throw PddlError(c.at(c.peek(1)), "timed initial literals (requirement :timed-initial-literals) are not supported");
+        if (c.at_form("=") && c.peek(2).kind == Token::Kind::LParen) {
+          // (= (f a b) 5): the value of a cost function
+          c.next();
+          c.next();
+          Atom term = parse_atom(c, ":init");
+          check.check_function_term(term, scope);
+          const Token& v = c.expect_symbol("a number after the function term in :init");
+          const auto value = parse_cost_number(v.text);
+          if (!value)
+            throw PddlError(c.at(v), "the value of " + term.str() +
+                                         " must be a non-negative integer (action costs), found '" + v.text + "'");
+          c.expect_rparen("'='");
+          if (!p.function_values.emplace(term.str(), *value).second)
+            throw PddlError(term.where, "duplicate value of " + term.str() + " in :init");
+          continue;
+        }
         Atom a = parse_atom(c, ":init");
         if (a.is_equality()) throw PddlError(a.where, "'=' cannot appear in :init");
         for (const auto& arg : a.args)
           if (is_variable(arg)) throw PddlError(a.where, "variable '" + arg + "' in :init");
-        check.check_atom(a, type_of, ":init");
+        check.check_atom(a, scope, ":init");
         // duplicates are legal and dropped; a set keeps this linear for large initial states
         if (init_seen.insert(a.str()).second) p.init.push_back(std::move(a));
       }
     } else if (section == ":goal") {
       have_goal = true;
-      p.goal = parse_conjunction(c, ":goal");
-      for (const auto& l : p.goal) {
-        for (const auto& arg : l.atom.args)
-          if (is_variable(arg)) throw PddlError(l.atom.where, "variable '" + arg + "' in :goal");
-        check.check_atom(l.atom, type_of, ":goal");
-      }
+      Scope goal_scope{{}, &types, "variable", " in :goal is not bound by exists or forall"};
+      FormulaReader read(c, d, goal_scope);
+      p.goal = read.condition(":goal");
+    } else if (section == ":metric") {
+      const Token& dir = c.expect_symbol("'minimize' in :metric");
+      if (dir.text != "minimize")
+        throw PddlError(c.at(dir), "metric '" + dir.text + "' is not supported (octamp minimises (total-cost))");
+      const SourceLocation term_at = c.here();
+      if (c.peek().kind != Token::Kind::LParen) c.fail(c.peek(), "(total-cost) after 'minimize'");
+      const Atom term = parse_atom(c, ":metric");
+      if (term.predicate != "total-cost" || !term.args.empty())
+        throw PddlError(term_at, "metric " + term.str() + " is not supported (octamp minimises (total-cost))");
+      if (!d.find_function("total-cost"))
+        throw PddlError(term_at, "(:metric minimize (total-cost)) but the domain declares no (total-cost) function");
+      p.minimize_total_cost = true;
     } else {
-      c.fail(kw, "a problem section (:domain, :requirements, :objects, :init, :goal)");
+      c.fail(kw, "a problem section (:domain, :requirements, :objects, :init, :goal, :metric)");
     }
     c.expect_rparen("the section '" + section + "'");
   }

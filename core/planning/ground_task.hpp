@@ -1,22 +1,35 @@
 #pragma once
-// The grounded STRIPS task the search runs on: facts are dense indices, actions are
-// index lists, states are bitsets. Immutable once built; search never sees names.
+// The grounded task the search runs on: facts are dense indices, actions are index lists,
+// states are bitsets. Immutable once built; search never sees names. Actions may have
+// conditional effects; their conditions are evaluated in the state the action is applied to.
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 namespace octamp::planning {
 
-/// A grounded action (operator instance) over fact indices. Unit cost unless stated.
-struct GroundAction {
-  std::string name;               ///< operator name, lower-case
-  std::vector<std::string> args;  ///< object names
-  std::vector<int> pre;           ///< facts that must be true
-  std::vector<int> pre_neg;       ///< facts that must be false
+/// Effects that happen only when `pre` holds and `pre_neg` is false in the state before the action.
+struct ConditionalEffect {
+  std::vector<int> pre;
+  std::vector<int> pre_neg;
   std::vector<int> add;
   std::vector<int> del;
+};
+
+/// A grounded action (operator instance) over fact indices.
+struct GroundAction {
+  std::string name;               ///< operator name, lower-case
+  std::vector<std::string> args;  ///< object names (the operator's parameters)
+  std::vector<int> pre;           ///< facts that must be true
+  std::vector<int> pre_neg;       ///< facts that must be false
+  std::vector<int> add;           ///< unconditional effects
+  std::vector<int> del;
+  std::vector<ConditionalEffect> conditional;
   int cost = 1;
+  /// compiled from a disjunctive goal (adds the goal fact); never part of a printed plan
+  bool internal = false;
 
   /// "(name arg ...)": the plan-file form VAL and Fast Downward read.
   [[nodiscard]] std::string str() const;
@@ -36,6 +49,9 @@ struct GroundTask {
   [[nodiscard]] int num_actions() const { return static_cast<int>(actions.size()); }
   /// Index of the fact named "(pred a b)", or -1.
   [[nodiscard]] int find_fact(const std::string& name) const;
+  /// True when every action costs 1 (what Fast Downward prints as "unit cost").
+  [[nodiscard]] bool is_unit_cost() const;
+  [[nodiscard]] bool has_conditional_effects() const;
 };
 
 /// A state as a packed bitset over the task's facts; `words` 64-bit words per state.
@@ -53,7 +69,13 @@ class StateLayout {
 
 /// True when every precondition of `a` holds in packed state `s`.
 [[nodiscard]] bool is_applicable(const GroundAction& a, const std::uint64_t* s);
-/// Applies `a` to `s` in place (delete, then add: PDDL's add-after-delete semantics).
+/// True when the condition of `e` holds in `s`.
+[[nodiscard]] bool triggers(const ConditionalEffect& e, const std::uint64_t* s);
+/// Writes the successor of `before` under `a` to `after`, which must hold a copy of `before`:
+/// conditions are read from `before`; all deletes happen, then all adds (PDDL semantics).
+void apply(const GroundAction& a, const std::uint64_t* before, std::uint64_t* after);
+/// Applies `a` to `s` in place, with the same semantics (the conditions that trigger are
+/// decided before anything changes).
 void apply(const GroundAction& a, std::uint64_t* s);
 /// True when the goal holds in `s`.
 [[nodiscard]] bool is_goal(const GroundTask& t, const std::uint64_t* s);

@@ -7,16 +7,19 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "core/pddl/pddl_error.hpp"
+#include "core/planning/normalizer.hpp"
+
 namespace octamp::planning {
 
 namespace {
 
 using AtomKey = std::uint64_t;
 
-/// A lifted argument: a parameter index (>= 0) or a fixed object (encoded as -1 - object).
+/// A lifted argument: a variable index (>= 0) or a fixed object (encoded as -1 - object).
 using Arg = int;
 
-/// A precompiled literal of an action schema.
+/// A precompiled literal over a rule's variables.
 struct CompiledLiteral {
   int predicate = -1;  ///< -1 for equality
   std::vector<Arg> args;
@@ -24,92 +27,119 @@ struct CompiledLiteral {
   bool is_static = false;
 };
 
-struct CompiledAction {
-  const pddl::ActionSchema* schema = nullptr;
-  std::vector<std::vector<int>> candidates;       ///< objects allowed per parameter (by type)
-  std::vector<std::vector<CompiledLiteral>> checks;  ///< literals fully bound after binding param k (k+1), index 0 = no params
-  std::vector<CompiledLiteral> add;
-  std::vector<CompiledLiteral> del;
-  std::vector<CompiledLiteral> fluent_pre;  ///< for building the ground action
+/// What relaxed reachability enumerates: an action (its parameters), or one of its
+/// non-simple effects (the action's parameters followed by the effect's variables).
+struct Rule {
+  std::size_t action = 0;
+  int effect = -1;                                   ///< -1: the action itself
+  std::vector<std::vector<int>> candidates;          ///< objects allowed per variable (by type)
+  std::vector<std::vector<CompiledLiteral>> checks;  ///< literals fully bound once variable k-1 is (index 0: none)
+  std::vector<CompiledLiteral> adds;                 ///< an effect rule's atom when it adds (an action's are its simple adds)
 };
+
+/// A non-simple effect of an action: quantified, conditional or both.
+struct CompiledEffect {
+  std::vector<CompiledLiteral> fluent_condition;
+  CompiledLiteral literal;
+};
+
+struct CompiledAction {
+  const NormalAction* normal = nullptr;
+  std::size_t rule = 0;
+  std::vector<CompiledLiteral> fluent_pre;  ///< for building the ground action
+  std::vector<CompiledLiteral> add;         ///< simple effects
+  std::vector<CompiledLiteral> del;
+  std::vector<CompiledEffect> effects;
+};
+
+/// The fact that a compiled disjunctive goal adds; not an atom any domain can name.
+const char* const kGoalFact = "<goal reached>";
 
 class Grounder {
  public:
-  Grounder(const pddl::Domain& d, const pddl::Problem& p) : d_(d), p_(p) {
+  Grounder(const pddl::Domain& d, const pddl::Problem& p) : d_(d), p_(p), normal_(normalize(d, p)) {
     for (std::size_t i = 0; i < p.objects.size(); ++i) object_index_[p.objects[i].name] = static_cast<int>(i);
     for (std::size_t i = 0; i < d.predicates.size(); ++i) predicate_index_[d.predicates[i].name] = static_cast<int>(i);
     num_objects_ = std::max<std::uint64_t>(1, p.objects.size());
     fluent_.assign(d.predicates.size(), false);
-    for (const auto& a : d.actions) {
-      for (const auto& e : a.add) fluent_[static_cast<std::size_t>(predicate_index_.at(e.predicate))] = true;
-      for (const auto& e : a.del) fluent_[static_cast<std::size_t>(predicate_index_.at(e.predicate))] = true;
-    }
+    for (const auto& a : d.actions)
+      for (const auto& e : a.effects) fluent_[static_cast<std::size_t>(predicate_index_.at(e.literal.atom.predicate))] = true;
     // The key packs predicate and arguments in base num_objects; make sure it fits 64 bits.
     for (const auto& pr : d.predicates) {
-      long double range = static_cast<long double>(d.predicates.size());
+      long double range = static_cast<long double>(std::max<std::size_t>(1, d.predicates.size()));
       for (std::size_t k = 0; k < pr.params.size(); ++k) range *= static_cast<long double>(num_objects_);
       if (range > 1.8e19L)
         throw std::invalid_argument("predicate '" + pr.name + "' has too many arguments to ground over " +
-                                    std::to_string(p.objects.size()) + " objects");
-    }
-    for (const auto& a : d.actions) {
-      long double range = static_cast<long double>(std::max<std::size_t>(1, d.actions.size()));
-      for (std::size_t k = 0; k < a.params.size(); ++k) range *= static_cast<long double>(num_objects_);
-      if (range > 1.8e19L)
-        throw std::invalid_argument("action '" + a.name + "' has too many parameters to ground over " +
                                     std::to_string(p.objects.size()) + " objects");
     }
     for (const auto& a : p.init) init_.insert(key_of_ground(a));
   }
 
   GroundTask run() {
-    compile_actions();
+    compile();
+    for (const auto& r : rules_) {
+      long double range = static_cast<long double>(std::max<std::size_t>(1, rules_.size()));
+      for (std::size_t k = 0; k < r.candidates.size(); ++k) range *= static_cast<long double>(num_objects_);
+      if (range > 1.8e19L)
+        throw std::invalid_argument("action '" + actions_[r.action].normal->schema->name +
+                                    "' has too many parameters and quantified variables to ground over " +
+                                    std::to_string(p_.objects.size()) + " objects");
+    }
     std::unordered_set<AtomKey> reached(4 * init_.size() + 64);
     for (AtomKey k : init_)
       if (fluent_[predicate_of(k)]) reached.insert(k);
 
-    // Relaxed reachability fixpoint; each round enumerates bindings against the facts reached so far.
+    // Relaxed reachability fixpoint; each round enumerates the bindings of every rule that can
+    // add something against the facts reached so far.
     std::unordered_set<AtomKey> found(256);
-    std::vector<std::pair<std::size_t, std::vector<int>>> order;  // deterministic action order
+    std::vector<std::pair<std::size_t, std::vector<int>>> order;  // (rule, binding), deterministic order
+    auto enumerate_rule = [&](std::size_t ri) {
+      bool added = false;
+      std::vector<int> binding(rules_[ri].candidates.size(), -1);
+      enumerate(rules_[ri], 0, binding, reached, [&](const std::vector<int>& b) {
+        if (!found.insert(binding_key(ri, b)).second) return;
+        order.emplace_back(ri, b);
+        const Rule& r = rules_[ri];
+        for (const auto& e : r.effect < 0 ? actions_[r.action].add : r.adds)
+          if (reached.insert(key_of(e, b)).second) added = true;
+      });
+      return added;
+    };
     bool changed = true;
     while (changed) {
       changed = false;
-      for (std::size_t ai = 0; ai < actions_.size(); ++ai) {
-        std::vector<int> binding(actions_[ai].schema->params.size(), -1);
-        enumerate(actions_[ai], 0, binding, reached, [&](const std::vector<int>& b) {
-          if (!found.insert(binding_key(ai, b)).second) return;
-          order.emplace_back(ai, b);
-          for (const auto& e : actions_[ai].add)
-            if (reached.insert(key_of(e, b)).second) changed = true;
-        });
-      }
+      for (std::size_t ri = 0; ri < rules_.size(); ++ri)
+        if (rules_[ri].effect < 0 || !rules_[ri].adds.empty()) changed = enumerate_rule(ri) || changed;
     }
+    // delete-only effects add nothing: their instances are enumerated once, against the fixpoint
+    for (std::size_t ri = 0; ri < rules_.size(); ++ri)
+      if (rules_[ri].effect >= 0 && rules_[ri].adds.empty()) (void)enumerate_rule(ri);
 
     // Dense fact indices over reachable fluent atoms, ordered by key for determinism.
     std::vector<AtomKey> keys(reached.begin(), reached.end());
     std::sort(keys.begin(), keys.end());
-    std::unordered_map<AtomKey, int> index;
     GroundTask task;
     for (AtomKey k : keys) {
-      index[k] = static_cast<int>(task.facts.size());
+      index_[k] = static_cast<int>(task.facts.size());
       task.facts.push_back(name_of(k));
     }
-    auto lookup = [&](AtomKey k) {
-      const auto it = index.find(k);
-      return it == index.end() ? -1 : it->second;
-    };
     for (AtomKey k : init_) {
       const int f = lookup(k);
       if (f >= 0) task.init.push_back(f);
     }
     std::sort(task.init.begin(), task.init.end());
 
+    const bool unit_cost = !p_.minimize_total_cost;
+    std::unordered_map<AtomKey, int> action_of_binding;  // action rule binding -> ground action index
     task.actions.reserve(order.size());
-    for (const auto& [ai, b] : order) {
-      const CompiledAction& ca = actions_[ai];
+    for (const auto& [ri, b] : order) {
+      const Rule& rule = rules_[ri];
+      if (rule.effect >= 0) continue;
+      const CompiledAction& ca = actions_[rule.action];
       GroundAction g;
-      g.name = ca.schema->name;
-      for (int o : b) g.args.push_back(p_.objects[static_cast<std::size_t>(o)].name);
+      g.name = ca.normal->schema->name;
+      for (std::size_t k = 0; k < ca.normal->schema->params.size(); ++k)
+        g.args.push_back(p_.objects[static_cast<std::size_t>(b[k])].name);
       for (const auto& l : ca.fluent_pre) {
         const int f = lookup(key_of(l, b));
         if (!l.negated) {
@@ -125,41 +155,17 @@ class Grounder {
       }
       normalise(g.pre);
       normalise(g.pre_neg);
-      normalise(g.add);
-      normalise(g.del);
-      // add-after-delete: an atom both added and deleted ends up true
-      std::vector<int> del;
-      std::set_difference(g.del.begin(), g.del.end(), g.add.begin(), g.add.end(), std::back_inserter(del));
-      g.del = std::move(del);
       // contradictory preconditions can never hold
       std::vector<int> both;
       std::set_intersection(g.pre.begin(), g.pre.end(), g.pre_neg.begin(), g.pre_neg.end(), std::back_inserter(both));
       if (!both.empty()) continue;
+      g.cost = unit_cost ? 1 : cost_of(*ca.normal, g);
+      if (!ca.effects.empty()) action_of_binding.emplace(binding_key(ri, b), static_cast<int>(task.actions.size()));
       task.actions.push_back(std::move(g));
     }
-
-    for (const auto& l : p_.goal) {
-      if (l.atom.is_equality()) {
-        const bool same = l.atom.args[0] == l.atom.args[1];
-        if (same == l.negated) task.unreachable_goal = true;
-        continue;
-      }
-      const AtomKey k = key_of_ground(l.atom);
-      const int pi = predicate_of(k);
-      if (!fluent_[pi]) {  // static: decided by the initial state
-        if (init_.count(k) == l.negated) task.unreachable_goal = true;
-        continue;
-      }
-      const int f = lookup(k);
-      if (!l.negated) {
-        if (f < 0) task.unreachable_goal = true;
-        else task.goal_pos.push_back(f);
-      } else if (f >= 0) {
-        task.goal_neg.push_back(f);
-      }
-    }
-    normalise(task.goal_pos);
-    normalise(task.goal_neg);
+    if (!action_of_binding.empty()) attach_effects(order, action_of_binding, task);
+    for (auto& g : task.actions) finish_effects(g);
+    ground_goal(task);
     return task;
   }
 
@@ -167,6 +173,147 @@ class Grounder {
   static void normalise(std::vector<int>& v) {
     std::sort(v.begin(), v.end());
     v.erase(std::unique(v.begin(), v.end()), v.end());
+  }
+
+  [[nodiscard]] int lookup(AtomKey k) const {
+    const auto it = index_.find(k);
+    return it == index_.end() ? -1 : it->second;
+  }
+
+  /// Adds every instance of a non-simple effect to the ground action it belongs to: as a
+  /// simple effect when its condition is empty or implied by the precondition, else as a
+  /// conditional effect (instances with the same condition share one).
+  void attach_effects(const std::vector<std::pair<std::size_t, std::vector<int>>>& order,
+                      const std::unordered_map<AtomKey, int>& action_of_binding, GroundTask& task) const {
+    for (const auto& [ri, b] : order) {
+      const Rule& rule = rules_[ri];
+      if (rule.effect < 0) continue;
+      const CompiledAction& ca = actions_[rule.action];
+      const std::vector<int> prefix(b.begin(), b.begin() + static_cast<std::ptrdiff_t>(rules_[ca.rule].candidates.size()));
+      const auto it = action_of_binding.find(binding_key(ca.rule, prefix));
+      if (it == action_of_binding.end()) continue;  // the action was dropped (contradictory precondition)
+      GroundAction& g = task.actions[static_cast<std::size_t>(it->second)];
+      const CompiledEffect& ce = ca.effects[static_cast<std::size_t>(rule.effect)];
+      ConditionalEffect e;
+      bool never = false;
+      for (const auto& l : ce.fluent_condition) {
+        const int f = lookup(key_of(l, b));
+        if (!l.negated) {
+          if (std::binary_search(g.pre_neg.begin(), g.pre_neg.end(), f)) never = true;
+          else if (!std::binary_search(g.pre.begin(), g.pre.end(), f)) e.pre.push_back(f);
+        } else if (f >= 0) {
+          if (std::binary_search(g.pre.begin(), g.pre.end(), f)) never = true;
+          else if (!std::binary_search(g.pre_neg.begin(), g.pre_neg.end(), f)) e.pre_neg.push_back(f);
+        }
+      }
+      const int fact = lookup(key_of(ce.literal, b));
+      if (never || fact < 0) continue;  // never fires, or deletes an atom that is never true
+      normalise(e.pre);
+      normalise(e.pre_neg);
+      std::vector<int> both;
+      std::set_intersection(e.pre.begin(), e.pre.end(), e.pre_neg.begin(), e.pre_neg.end(), std::back_inserter(both));
+      if (!both.empty()) continue;
+      if (e.pre.empty() && e.pre_neg.empty()) {
+        (ce.literal.negated ? g.del : g.add).push_back(fact);
+        continue;
+      }
+      auto same = std::find_if(g.conditional.begin(), g.conditional.end(), [&](const ConditionalEffect& x) {
+        return x.pre == e.pre && x.pre_neg == e.pre_neg;
+      });
+      if (same == g.conditional.end()) {
+        g.conditional.push_back(std::move(e));
+        same = g.conditional.end() - 1;
+      }
+      (ce.literal.negated ? same->del : same->add).push_back(fact);
+    }
+  }
+
+  /// Sorted, unique effect lists; an atom both added and deleted by the same effect stays true.
+  static void finish_effects(GroundAction& g) {
+    auto add_wins = [](std::vector<int>& add, std::vector<int>& del) {
+      normalise(add);
+      normalise(del);
+      std::vector<int> rest;
+      std::set_difference(del.begin(), del.end(), add.begin(), add.end(), std::back_inserter(rest));
+      del = std::move(rest);
+    };
+    add_wins(g.add, g.del);
+    for (auto& e : g.conditional) add_wins(e.add, e.del);
+  }
+
+  /// The action's cost under (:metric minimize (total-cost)): the sum of its increases.
+  int cost_of(const NormalAction& na, const GroundAction& g) const {
+    long long total = 0;
+    for (const auto& term : na.schema->cost) {
+      if (term.number) {
+        total += *term.number;
+        continue;
+      }
+      std::string name = "(" + term.function.predicate;
+      for (const auto& x : term.function.args) {
+        std::string v = x;
+        for (std::size_t k = 0; k < na.schema->params.size(); ++k)
+          if (na.schema->params[k].name == x) v = g.args[k];
+        name += " " + v;
+      }
+      name += ")";
+      const auto it = p_.function_values.find(name);
+      if (it == p_.function_values.end())
+        throw pddl::PddlError(term.where, "the cost of " + g.str() + " needs " + name + ", which the :init of '" +
+                                              p_.file + "' does not give");
+      total += it->second;
+    }
+    if (total > 1000000000LL) throw pddl::PddlError(na.schema->where, "the cost of " + g.str() + " exceeds 10^9");
+    return static_cast<int>(total);
+  }
+
+  /// The goal disjuncts over reachable facts; several are compiled into zero-cost internal
+  /// actions that add one goal fact, so the search and heuristics see a conjunctive goal.
+  void ground_goal(GroundTask& task) const {
+    std::vector<std::pair<std::vector<int>, std::vector<int>>> cases;
+    for (const auto& disjunct : normal_.goal) {
+      std::vector<int> pos, neg;
+      bool possible = true;
+      for (const auto& l : disjunct) {
+        const int f = lookup(key_of_ground(l.atom));
+        if (!l.negated) {
+          if (f < 0) possible = false;
+          else pos.push_back(f);
+        } else if (f >= 0) {
+          neg.push_back(f);
+        }
+      }
+      if (!possible) continue;
+      normalise(pos);
+      normalise(neg);
+      if (pos.empty() && neg.empty()) {  // a disjunct that always holds: so does the goal
+        cases.assign(1, {});
+        break;
+      }
+      cases.emplace_back(std::move(pos), std::move(neg));
+    }
+    if (cases.empty()) {
+      task.unreachable_goal = true;
+      return;
+    }
+    if (cases.size() == 1) {
+      task.goal_pos = std::move(cases.front().first);
+      task.goal_neg = std::move(cases.front().second);
+      return;
+    }
+    const int goal = task.num_facts();
+    task.facts.emplace_back(kGoalFact);
+    for (auto& [pos, neg] : cases) {
+      GroundAction g;
+      g.name = "reach-goal";
+      g.internal = true;
+      g.cost = 0;
+      g.pre = std::move(pos);
+      g.pre_neg = std::move(neg);
+      g.add = {goal};
+      task.actions.push_back(std::move(g));
+    }
+    task.goal_pos = {goal};
   }
 
   [[nodiscard]] std::size_t predicate_of(AtomKey k) const {
@@ -209,50 +356,91 @@ class Grounder {
     return k * d_.predicates.size() + static_cast<AtomKey>(l.predicate);
   }
 
-  /// A binding of action `ai` as one number (parameters in base N, action as lowest digit).
-  [[nodiscard]] AtomKey binding_key(std::size_t ai, const std::vector<int>& b) const {
+  /// A binding of rule `ri` as one number (variables in base N, rule as lowest digit).
+  [[nodiscard]] AtomKey binding_key(std::size_t ri, const std::vector<int>& b) const {
     AtomKey k = 0;
     for (int o : b) k = k * num_objects_ + static_cast<AtomKey>(o);
-    return k * actions_.size() + ai;
+    return k * rules_.size() + ri;
   }
 
-  CompiledLiteral compile(const pddl::Atom& atom, bool negated, const pddl::ActionSchema& a) const {
+  CompiledLiteral compile(const pddl::Atom& atom, bool negated, const std::vector<pddl::TypedName>& vars) const {
     CompiledLiteral l;
     l.negated = negated;
     l.predicate = atom.is_equality() ? -1 : predicate_index_.at(atom.predicate);
     l.is_static = atom.is_equality() || !fluent_[static_cast<std::size_t>(l.predicate)];
     for (const auto& arg : atom.args) {
-      const auto it = std::find_if(a.params.begin(), a.params.end(), [&](const pddl::TypedName& t) { return t.name == arg; });
-      l.args.push_back(it != a.params.end() ? static_cast<int>(it - a.params.begin()) : -1 - object_index_.at(arg));
+      // innermost binding wins: search from the back (effect variables may shadow parameters)
+      const auto it = std::find_if(vars.rbegin(), vars.rend(), [&](const pddl::TypedName& t) { return t.name == arg; });
+      l.args.push_back(it != vars.rend() ? static_cast<int>(vars.rend() - it) - 1 : -1 - object_index_.at(arg));
     }
     return l;
   }
 
-  void compile_actions() {
-    std::unordered_map<std::string, std::vector<int>> objects_of_type;  // each type resolved once
-    for (const auto& a : d_.actions) {
+  /// Files `l` under the depth at which its last variable is bound, when it can prune a
+  /// relaxed enumeration (static literals, positive fluent ones).
+  static void add_check(Rule& r, const CompiledLiteral& l) {
+    if (!l.is_static && l.negated) return;
+    int last = 0;
+    for (Arg arg : l.args)
+      if (arg >= 0) last = std::max(last, arg + 1);
+    r.checks[static_cast<std::size_t>(last)].push_back(l);
+  }
+
+  const std::vector<int>& objects_of(const std::string& type) {
+    auto [it, fresh] = objects_of_type_.try_emplace(type);
+    if (fresh) {
+      for (std::size_t o = 0; o < p_.objects.size(); ++o)
+        if (d_.is_subtype(p_.objects[o].type, type)) it->second.push_back(static_cast<int>(o));
+    }
+    return it->second;
+  }
+
+  void compile() {
+    actions_.reserve(normal_.actions.size());
+    for (const auto& na : normal_.actions) {
       CompiledAction ca;
-      ca.schema = &a;
-      for (const auto& prm : a.params) {
-        auto [it, fresh] = objects_of_type.try_emplace(prm.type);
-        if (fresh) {
-          for (std::size_t o = 0; o < p_.objects.size(); ++o)
-            if (d_.is_subtype(p_.objects[o].type, prm.type)) it->second.push_back(static_cast<int>(o));
+      ca.normal = &na;
+      ca.rule = rules_.size();
+      Rule rule;
+      rule.action = actions_.size();
+      for (const auto& prm : na.params) rule.candidates.push_back(objects_of(prm.type));
+      rule.checks.resize(na.params.size() + 1);
+      na.for_each_precondition([&](const pddl::Atom& atom, bool negated) {
+        CompiledLiteral l = compile(atom, negated, na.params);
+        add_check(rule, l);
+        if (!l.is_static) ca.fluent_pre.push_back(std::move(l));
+      });
+      std::vector<Rule> effect_rules;
+      for (const auto& e : na.effects) {
+        const pddl::Literal& lit = e.literal();
+        if (e.vars.empty() && e.condition.empty()) {
+          (lit.negated ? ca.del : ca.add).push_back(compile(lit.atom, false, na.params));
+          continue;
         }
-        ca.candidates.push_back(it->second);
+        std::vector<pddl::TypedName> vars = na.params;
+        vars.insert(vars.end(), e.vars.begin(), e.vars.end());
+        Rule er;
+        er.action = actions_.size();
+        er.effect = static_cast<int>(ca.effects.size());
+        er.candidates = rule.candidates;
+        for (const auto& v : e.vars) er.candidates.push_back(objects_of(v.type));
+        er.checks.resize(vars.size() + 1);
+        // the action's own checks come first (same variable indices), then the condition's
+        for (std::size_t k = 0; k < rule.checks.size(); ++k) er.checks[k] = rule.checks[k];
+        CompiledEffect ce;
+        for (const auto& c : e.condition) {
+          CompiledLiteral l = compile(c.atom, c.negated, vars);
+          add_check(er, l);
+          if (!l.is_static) ce.fluent_condition.push_back(std::move(l));
+        }
+        ce.literal = compile(lit.atom, false, vars);
+        ce.literal.negated = lit.negated;
+        if (!lit.negated) er.adds.push_back(ce.literal);
+        ca.effects.push_back(std::move(ce));
+        effect_rules.push_back(std::move(er));
       }
-      ca.checks.resize(a.params.size() + 1);
-      for (const auto& lit : a.precondition) {
-        CompiledLiteral l = compile(lit.atom, lit.negated, a);
-        int last = 0;
-        for (Arg arg : l.args)
-          if (arg >= 0) last = std::max(last, arg + 1);
-        // negative fluent literals cannot prune a relaxed enumeration; they go to the action only
-        if (l.is_static || !l.negated) ca.checks[static_cast<std::size_t>(last)].push_back(l);
-        if (!l.is_static) ca.fluent_pre.push_back(l);
-      }
-      for (const auto& e : a.add) ca.add.push_back(compile(e, false, a));
-      for (const auto& e : a.del) ca.del.push_back(compile(e, false, a));
+      rules_.push_back(std::move(rule));
+      for (auto& er : effect_rules) rules_.push_back(std::move(er));
       actions_.push_back(std::move(ca));
     }
   }
@@ -269,29 +457,33 @@ class Grounder {
   }
 
   template <typename Emit>
-  void enumerate(const CompiledAction& ca, std::size_t depth, std::vector<int>& b,
-                 const std::unordered_set<AtomKey>& reached, Emit&& emit) const {
-    for (const auto& l : ca.checks[depth])
+  void enumerate(const Rule& r, std::size_t depth, std::vector<int>& b, const std::unordered_set<AtomKey>& reached,
+                 Emit&& emit) const {
+    for (const auto& l : r.checks[depth])
       if (!holds(l, b, reached)) return;
     if (depth == b.size()) {
       emit(b);
       return;
     }
-    for (int o : ca.candidates[depth]) {
+    for (int o : r.candidates[depth]) {
       b[depth] = o;
-      enumerate(ca, depth + 1, b, reached, emit);
+      enumerate(r, depth + 1, b, reached, emit);
     }
     b[depth] = -1;
   }
 
   const pddl::Domain& d_;
   const pddl::Problem& p_;
+  NormalTask normal_;
   std::unordered_map<std::string, int> object_index_;
   std::unordered_map<std::string, int> predicate_index_;
   AtomKey num_objects_ = 1;
   std::vector<bool> fluent_;
   std::unordered_set<AtomKey> init_;
+  std::unordered_map<std::string, std::vector<int>> objects_of_type_;
+  std::vector<Rule> rules_;
   std::vector<CompiledAction> actions_;
+  std::unordered_map<AtomKey, int> index_;
 };
 
 }  // namespace

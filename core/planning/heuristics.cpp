@@ -27,42 +27,63 @@ HeuristicKind heuristic_from_string(const std::string& s) {
 namespace {
 
 constexpr int kInf = Heuristic::kInfinity;
+constexpr int kMaxBucketCost = 1000;
 
-/// The delete relaxation as unary-effect-free operator lists, with two artificial facts:
-/// `true_fact` (precondition of actions that have none) and `goal_fact` (added by an
-/// artificial zero-cost goal action whose preconditions are the positive goal atoms).
+/// The delete relaxation as operator lists, with two artificial facts: `true_fact`
+/// (precondition of operators that have none) and `goal_fact` (added by an artificial
+/// zero-cost goal operator whose preconditions are the positive goal atoms). An action with
+/// conditional effects gives one operator for its unconditional adds and one per conditional
+/// effect (precondition and condition together); they share the action as their `owner`, so
+/// that LM-cut charges a landmark once per action (Röger, Pommerening & Helmert 2014).
 struct RelaxedTask {
   struct Op {
     std::vector<int> pre;
     std::vector<int> add;
     int cost = 1;
+    int owner = 0;
   };
   std::vector<Op> ops;
   std::vector<std::vector<int>> pre_of;     ///< fact -> ops having it as precondition
   std::vector<std::vector<int>> achievers;  ///< fact -> ops adding it
+  std::vector<std::vector<int>> ops_of_owner;
   int num_facts = 0;
   int true_fact = 0;
   int goal_fact = 0;
   int goal_op = 0;
+  int max_cost = 0;
 
   explicit RelaxedTask(const GroundTask& t) {
     true_fact = t.num_facts();
     goal_fact = t.num_facts() + 1;
     num_facts = t.num_facts() + 2;
-    for (const auto& a : t.actions) {
-      Op op{a.pre, a.add, a.cost};
-      if (op.pre.empty()) op.pre.push_back(true_fact);
-      ops.push_back(std::move(op));
+    auto add_op = [&](std::vector<int> pre, std::vector<int> add, int cost, int owner) {
+      if (pre.empty()) pre.push_back(true_fact);
+      max_cost = std::max(max_cost, cost);
+      ops.push_back({std::move(pre), std::move(add), cost, owner});
+    };
+    for (int i = 0; i < t.num_actions(); ++i) {
+      const auto& a = t.actions[static_cast<std::size_t>(i)];
+      // an action with only conditional adds still gets its own op: it keeps owners dense
+      add_op(a.pre, a.add, a.cost, i);
+      for (const auto& e : a.conditional) {
+        if (e.add.empty()) continue;
+        std::vector<int> pre = a.pre;
+        pre.insert(pre.end(), e.pre.begin(), e.pre.end());
+        std::sort(pre.begin(), pre.end());
+        pre.erase(std::unique(pre.begin(), pre.end()), pre.end());
+        add_op(std::move(pre), e.add, a.cost, i);
+      }
     }
     goal_op = static_cast<int>(ops.size());
-    Op g{t.goal_pos, {goal_fact}, 0};
-    if (g.pre.empty()) g.pre.push_back(true_fact);
-    ops.push_back(std::move(g));
+    add_op(t.goal_pos, {goal_fact}, 0, t.num_actions());
     pre_of.resize(static_cast<std::size_t>(num_facts));
     achievers.resize(static_cast<std::size_t>(num_facts));
+    ops_of_owner.resize(static_cast<std::size_t>(t.num_actions()) + 1);
     for (int i = 0; i < static_cast<int>(ops.size()); ++i) {
-      for (int f : ops[static_cast<std::size_t>(i)].pre) pre_of[static_cast<std::size_t>(f)].push_back(i);
-      for (int f : ops[static_cast<std::size_t>(i)].add) achievers[static_cast<std::size_t>(f)].push_back(i);
+      const Op& op = ops[static_cast<std::size_t>(i)];
+      for (int f : op.pre) pre_of[static_cast<std::size_t>(f)].push_back(i);
+      for (int f : op.add) achievers[static_cast<std::size_t>(f)].push_back(i);
+      ops_of_owner[static_cast<std::size_t>(op.owner)].push_back(i);
     }
   }
 };
@@ -88,6 +109,24 @@ class RelaxedExploration {
     std::copy(pre_count_.begin(), pre_count_.end(), unsat_.begin());
     std::fill(op_value_.begin(), op_value_.end(), 0);
     std::fill(op_pcf_.begin(), op_pcf_.end(), -1);
+    // Small costs (unit-cost tasks, most cost tasks) use a bucket queue; a task whose actions
+    // cost more than kMaxBucketCost would need as many buckets as its largest h value, so it
+    // uses a binary heap instead.
+    if (rt_.max_cost <= kMaxBucketCost) {
+      run_with_buckets(s, num_task_facts, op_cost, agg);
+    } else {
+      run_with_heap(s, num_task_facts, op_cost, agg);
+    }
+  }
+
+  [[nodiscard]] int cost(int f) const { return fact_cost_[static_cast<std::size_t>(f)]; }
+  [[nodiscard]] int supporter(int f) const { return supporter_[static_cast<std::size_t>(f)]; }
+  [[nodiscard]] bool op_reached(int o) const { return unsat_[static_cast<std::size_t>(o)] == 0; }
+  /// Precondition of `o` with maximal h^max (valid after a Max run, for reached ops).
+  [[nodiscard]] int pcf(int o) const { return op_pcf_[static_cast<std::size_t>(o)]; }
+
+ private:
+  void run_with_buckets(const std::uint64_t* s, int num_task_facts, const std::vector<int>& op_cost, Aggregation agg) {
     for (auto& b : buckets_) b.clear();
     auto reach = [&](int f, int c, int by) {
       if (c < fact_cost_[static_cast<std::size_t>(f)]) {
@@ -124,13 +163,43 @@ class RelaxedExploration {
     }
   }
 
-  [[nodiscard]] int cost(int f) const { return fact_cost_[static_cast<std::size_t>(f)]; }
-  [[nodiscard]] int supporter(int f) const { return supporter_[static_cast<std::size_t>(f)]; }
-  [[nodiscard]] bool op_reached(int o) const { return unsat_[static_cast<std::size_t>(o)] == 0; }
-  /// Precondition of `o` with maximal h^max (valid after a Max run, for reached ops).
-  [[nodiscard]] int pcf(int o) const { return op_pcf_[static_cast<std::size_t>(o)]; }
+  // The same exploration with a binary heap; sums saturate below kInf.
+  void run_with_heap(const std::uint64_t* s, int num_task_facts, const std::vector<int>& op_cost, Aggregation agg) {
+    heap_.clear();
+    auto reach = [&](int f, int c, int by) {
+      if (c < fact_cost_[static_cast<std::size_t>(f)]) {
+        fact_cost_[static_cast<std::size_t>(f)] = c;
+        supporter_[static_cast<std::size_t>(f)] = by;
+        heap_.emplace_back(c, f);
+        std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+      }
+    };
+    for (int w = 0; w * 64 < num_task_facts; ++w) {
+      for (std::uint64_t bits = s[w]; bits; bits &= bits - 1) reach(w * 64 + std::countr_zero(bits), 0, -1);
+    }
+    reach(rt_.true_fact, 0, -1);
+    while (!heap_.empty()) {
+      std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
+      const auto [cost, f] = heap_.back();
+      heap_.pop_back();
+      if (cost > fact_cost_[static_cast<std::size_t>(f)]) continue;
+      for (int o : rt_.pre_of[static_cast<std::size_t>(f)]) {
+        auto& v = op_value_[static_cast<std::size_t>(o)];
+        if (agg == Aggregation::Max) {
+          v = cost;
+          op_pcf_[static_cast<std::size_t>(o)] = f;
+        } else {
+          v = static_cast<int>(std::min<long long>(static_cast<long long>(v) + cost, kInf - 1));
+        }
+        if (--unsat_[static_cast<std::size_t>(o)] == 0) {
+          const int total = static_cast<int>(
+              std::min<long long>(static_cast<long long>(v) + op_cost[static_cast<std::size_t>(o)], kInf - 1));
+          for (int e : rt_.ops[static_cast<std::size_t>(o)].add) reach(e, total, o);
+        }
+      }
+    }
+  }
 
- private:
   const RelaxedTask& rt_;
   std::vector<int> fact_cost_;
   std::vector<int> supporter_;
@@ -139,16 +208,23 @@ class RelaxedExploration {
   std::vector<int> op_value_;
   std::vector<int> op_pcf_;
   std::vector<std::vector<int>> buckets_;
+  std::vector<std::pair<int, int>> heap_;  ///< (cost, fact), a min-heap
 };
 
+/// 0 in goal states, else the cheapest action's cost (as in Fast Downward: 1 for unit-cost
+/// tasks, 0 when some action is free, so it stays admissible with zero-cost actions).
 class BlindHeuristic final : public Heuristic {
  public:
-  explicit BlindHeuristic(const GroundTask& t) : t_(t) {}
-  int compute(const std::uint64_t* s) override { return is_goal(t_, s) ? 0 : 1; }
+  explicit BlindHeuristic(const GroundTask& t) : t_(t) {
+    for (const auto& a : t.actions) min_cost_ = std::min(min_cost_, a.cost);
+    if (t.actions.empty()) min_cost_ = 1;
+  }
+  int compute(const std::uint64_t* s) override { return is_goal(t_, s) ? 0 : min_cost_; }
   [[nodiscard]] bool admissible() const override { return true; }
 
  private:
   const GroundTask& t_;
+  int min_cost_ = kInf;
 };
 
 /// What the delete-relaxation heuristics share: the relaxed task, its exploration and the
@@ -183,7 +259,8 @@ class LmCutHeuristic final : public RelaxationHeuristic {
   explicit LmCutHeuristic(const GroundTask& t)
       : RelaxationHeuristic(t), h_(static_cast<std::size_t>(rt_.num_facts)), maxpre_(rt_.ops.size()),
         pcf_(rt_.ops.size()), in_zone_(static_cast<std::size_t>(rt_.num_facts)),
-        in_v0_(static_cast<std::size_t>(rt_.num_facts)), in_cut_(rt_.ops.size()) {}
+        in_v0_(static_cast<std::size_t>(rt_.num_facts)), in_cut_(rt_.ops.size()),
+        owner_seen_(rt_.ops_of_owner.size(), 0) {}
 
   int compute(const std::uint64_t* s) override {
     cost_ = base_cost_;
@@ -203,7 +280,19 @@ class LmCutHeuristic final : public RelaxationHeuristic {
       const int m = find_cut(s);
       if (m <= 0 || cut_.empty()) break;  // cannot happen for a consistent justification graph
       h += m;
-      for (int o : cut_) cost_[static_cast<std::size_t>(o)] -= m;
+      // The landmark is a set of actions: an action whose several operators (conditional
+      // effects) are in the cut pays once, and all its operators get the lowered cost.
+      lowered_.clear();
+      for (int o : cut_) {
+        const int owner = rt_.ops[static_cast<std::size_t>(o)].owner;
+        if (owner_seen_[static_cast<std::size_t>(owner)]) continue;
+        owner_seen_[static_cast<std::size_t>(owner)] = 1;
+        for (int x : rt_.ops_of_owner[static_cast<std::size_t>(owner)]) {
+          cost_[static_cast<std::size_t>(x)] -= m;
+          if (reached_[static_cast<std::size_t>(x)]) lowered_.push_back(x);
+        }
+      }
+      for (int o : cut_) owner_seen_[static_cast<std::size_t>(rt_.ops[static_cast<std::size_t>(o)].owner)] = 0;
       lower_hmax();
     }
     return h;
@@ -257,7 +346,7 @@ class LmCutHeuristic final : public RelaxationHeuristic {
       stack_.pop_back();
       for (int o : rt_.pre_of[static_cast<std::size_t>(f)]) {
         if (!reached_[static_cast<std::size_t>(o)] || pcf_[static_cast<std::size_t>(o)] != f) continue;
-        bool crosses = false;
+        bool crosses = false;  // m is the same for all operators of an owner: they share its cost
         for (int e : rt_.ops[static_cast<std::size_t>(o)].add) {
           if (in_zone_[static_cast<std::size_t>(e)]) crosses = true;
           else visit(e);
@@ -284,7 +373,7 @@ class LmCutHeuristic final : public RelaxationHeuristic {
         }
       }
     };
-    for (int o : cut_) offer(o);
+    for (int o : lowered_) offer(o);
     while (!stack_.empty()) {
       const int f = stack_.back();
       stack_.pop_back();
@@ -325,16 +414,20 @@ class LmCutHeuristic final : public RelaxationHeuristic {
   std::vector<char> in_cut_;
   std::vector<int> stack_;
   std::vector<int> cut_;
+  std::vector<int> lowered_;       // reached operators whose cost the last cut lowered
+  std::vector<char> owner_seen_;   // per action, while a cut is charged
 };
 
 class FFHeuristic final : public RelaxationHeuristic {
  public:
   explicit FFHeuristic(const GroundTask& t)
-      : RelaxationHeuristic(t), marked_(rt_.ops.size()), seen_(static_cast<std::size_t>(rt_.num_facts)) {}
+      : RelaxationHeuristic(t), marked_(rt_.ops_of_owner.size()), marked_op_(rt_.ops.size()),
+        seen_(static_cast<std::size_t>(rt_.num_facts)) {}
   int compute(const std::uint64_t* s) override {
     ex_.run(s, t_.num_facts(), base_cost_, RelaxedExploration::Aggregation::Sum);
     if (ex_.cost(rt_.goal_fact) == kInf) return kInf;
     std::fill(marked_.begin(), marked_.end(), false);
+    std::fill(marked_op_.begin(), marked_op_.end(), false);
     std::fill(seen_.begin(), seen_.end(), false);
     int h = 0;
     stack_.assign(1, rt_.goal_fact);
@@ -344,17 +437,22 @@ class FFHeuristic final : public RelaxationHeuristic {
       if (seen_[static_cast<std::size_t>(f)]) continue;
       seen_[static_cast<std::size_t>(f)] = true;
       const int o = ex_.supporter(f);
-      if (o < 0 || marked_[static_cast<std::size_t>(o)]) continue;
-      marked_[static_cast<std::size_t>(o)] = true;
-      h += base_cost_[static_cast<std::size_t>(o)];
+      if (o < 0 || marked_op_[static_cast<std::size_t>(o)]) continue;
+      marked_op_[static_cast<std::size_t>(o)] = true;
       for (int p : rt_.ops[static_cast<std::size_t>(o)].pre) stack_.push_back(p);
+      // an action is counted once, however many of its effects the relaxed plan uses
+      const int owner = rt_.ops[static_cast<std::size_t>(o)].owner;
+      if (marked_[static_cast<std::size_t>(owner)]) continue;
+      marked_[static_cast<std::size_t>(owner)] = true;
+      h += base_cost_[static_cast<std::size_t>(o)];
     }
     return h;
   }
   [[nodiscard]] bool admissible() const override { return false; }
 
  private:
-  std::vector<char> marked_;
+  std::vector<char> marked_;     // per action
+  std::vector<char> marked_op_;  // per relaxed operator
   std::vector<char> seen_;
   std::vector<int> stack_;
 };

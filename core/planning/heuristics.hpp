@@ -1,10 +1,13 @@
 #pragma once
 // Delete-relaxation heuristics. All ignore negative preconditions and delete effects, which
 // only relaxes the task, so "infinite" (relaxed goal unreachable) is a proof of a dead end.
-//   blind  — 0 for non-goal states; admissible.
+// All use the actions' costs (zero-cost actions included). A conditional effect is a relaxed
+// operator of its own with the action's precondition and the effect's condition.
+//   blind  — 0 for goal states, else the cheapest action's cost; admissible.
 //   h^max  — cost of the most expensive goal atom in the relaxation; admissible, consistent.
 //   LM-cut — sum of disjunctive action landmarks (Helmert & Domshlak 2009); admissible,
-//            dominates h^max; fewer expansions, dearer evaluations.
+//            dominates h^max; fewer expansions, dearer evaluations. With conditional effects
+//            a landmark is charged once per action (Röger, Pommerening & Helmert 2014).
 //   h^FF   — cost of a relaxed plan from h^add best supporters; inadmissible, for GBFS.
 
 #include <cstdint>

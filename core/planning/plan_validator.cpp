@@ -1,7 +1,8 @@
 #include "core/planning/plan_validator.hpp"
 
 #include <algorithm>
-#include <set>
+#include <map>
+#include <optional>
 #include <sstream>
 
 #include "core/pddl/lexer.hpp"
@@ -17,65 +18,203 @@ std::string PlanStep::str() const {
 
 namespace {
 
-std::string ground_atom(const pddl::Atom& a, const pddl::ActionSchema& s, const std::vector<std::string>& args) {
+using Binding = std::map<std::string, std::string>;
+using pddl::Condition;
+using Kind = pddl::Condition::Kind;
+
+std::string ground_atom(const pddl::Atom& a, const Binding& b) {
   std::string out = "(" + a.predicate;
   for (const auto& x : a.args) {
-    std::string v = x;
-    for (std::size_t k = 0; k < s.params.size(); ++k)
-      if (s.params[k].name == x) v = args[k];
-    out += " " + v;
+    const auto it = b.find(x);
+    out += " " + (it == b.end() ? x : it->second);
   }
   return out + ")";
 }
 
-std::string atom_text(const pddl::Atom& a) { return a.str(); }
+/// The condition as text with the bound variables replaced, for messages.
+std::string ground_text(const Condition& c, const Binding& b) {
+  if (c.kind == Kind::Atom) return ground_atom(c.atom, b);
+  Condition copy = c;
+  std::vector<Condition*> todo{&copy};
+  while (!todo.empty()) {
+    Condition* x = todo.back();
+    todo.pop_back();
+    if (x->kind == Kind::Atom) {
+      for (auto& arg : x->atom.args) {
+        const auto it = b.find(arg);
+        if (it != b.end()) arg = it->second;
+      }
+    }
+    for (auto& p : x->parts) todo.push_back(&p);
+  }
+  return copy.str();
+}
+
+std::vector<std::string> objects_of(const pddl::Domain& d, const pddl::Problem& p, const std::string& type) {
+  std::vector<std::string> out;
+  for (const auto& o : p.objects)
+    if (d.is_subtype(o.type, type) && std::find(out.begin(), out.end(), o.name) == out.end()) out.push_back(o.name);
+  return out;
+}
+
+/// Calls `f` with `b` extended by every binding of `vars` from index k on; stops early when
+/// `f` returns false and returns false then.
+template <typename F>
+bool for_each_binding(const pddl::Domain& d, const pddl::Problem& p, const std::vector<pddl::TypedName>& vars,
+                      std::size_t k, Binding& b, F&& f) {
+  if (k == vars.size()) return f(b);
+  const std::string& name = vars[k].name;
+  const auto saved = b.find(name) == b.end() ? std::optional<std::string>() : std::optional<std::string>(b[name]);
+  bool go_on = true;
+  for (const auto& o : objects_of(d, p, vars[k].type)) {
+    b[name] = o;
+    if (!for_each_binding(d, p, vars, k + 1, b, f)) {
+      go_on = false;
+      break;
+    }
+  }
+  if (saved) b[name] = *saved;
+  else b.erase(name);
+  return go_on;
+}
+
+bool holds(const pddl::Domain& d, const pddl::Problem& p, const Condition& c, Binding& b,
+           const LiftedModel::State& s) {
+  switch (c.kind) {
+    case Kind::Atom:
+      if (c.atom.is_equality()) {
+        auto val = [&](const std::string& x) {
+          const auto it = b.find(x);
+          return it == b.end() ? x : it->second;
+        };
+        return val(c.atom.args[0]) == val(c.atom.args[1]);
+      }
+      return s.count(ground_atom(c.atom, b)) > 0;
+    case Kind::Not: return !holds(d, p, c.parts.front(), b, s);
+    case Kind::And:
+      return std::all_of(c.parts.begin(), c.parts.end(), [&](const Condition& x) { return holds(d, p, x, b, s); });
+    case Kind::Or:
+      return std::any_of(c.parts.begin(), c.parts.end(), [&](const Condition& x) { return holds(d, p, x, b, s); });
+    case Kind::Imply: return !holds(d, p, c.parts[0], b, s) || holds(d, p, c.parts[1], b, s);
+    case Kind::Forall:
+      return for_each_binding(d, p, c.vars, 0, b, [&](Binding& inner) { return holds(d, p, c.parts.front(), inner, s); });
+    case Kind::Exists:
+      return !for_each_binding(d, p, c.vars, 0, b, [&](Binding& inner) { return !holds(d, p, c.parts.front(), inner, s); });
+  }
+  return false;
+}
 
 }  // namespace
 
+LiftedModel::LiftedModel(const pddl::Domain& d, const pddl::Problem& p) : d_(d), p_(p) {}
+
+LiftedModel::State LiftedModel::initial_state() const {
+  State s;
+  for (const auto& a : p_.init) s.insert(a.str());
+  return s;
+}
+
+std::string LiftedModel::why_not_applicable(const PlanStep& step, const State& s) const {
+  const pddl::ActionSchema* a = d_.find_action(step.action);
+  if (!a) return "unknown action '" + step.action + "'";
+  if (a->params.size() != step.args.size())
+    return "'" + step.action + "' takes " + std::to_string(a->params.size()) + " argument(s)";
+  Binding b;
+  for (std::size_t k = 0; k < step.args.size(); ++k) {
+    const pddl::TypedName* o = p_.find_object(step.args[k]);
+    if (!o) return "unknown object '" + step.args[k] + "'";
+    if (!d_.is_subtype(o->type, a->params[k].type)) return "'" + step.args[k] + "' is not of type '" + a->params[k].type + "'";
+    b[a->params[k].name] = step.args[k];
+  }
+  // a conjunction names its first false part, which is what a reader looks for
+  const std::vector<Condition> whole{a->precondition};
+  const auto& parts = a->precondition.kind == Kind::And ? a->precondition.parts : whole;
+  for (const auto& part : parts)
+    if (!holds(d_, p_, part, b, s)) return "precondition " + ground_text(part, b) + " does not hold";
+  return {};
+}
+
+LiftedModel::State LiftedModel::apply(const PlanStep& step, const State& s) const {
+  const pddl::ActionSchema* a = d_.find_action(step.action);
+  Binding b;
+  for (std::size_t k = 0; k < step.args.size(); ++k) b[a->params[k].name] = step.args[k];
+  std::vector<std::string> adds, dels;
+  for (const auto& e : a->effects) {
+    (void)for_each_binding(d_, p_, e.vars, 0, b, [&](Binding& inner) {
+      if (holds(d_, p_, e.condition, inner, s))  // decided in the state before the step
+        (e.literal.negated ? dels : adds).push_back(ground_atom(e.literal.atom, inner));
+      return true;
+    });
+  }
+  State next = s;
+  for (const auto& f : dels) next.erase(f);
+  for (const auto& f : adds) next.insert(f);  // an atom both deleted and added stays true
+  return next;
+}
+
+std::int64_t LiftedModel::cost(const PlanStep& step) const {
+  if (!p_.minimize_total_cost) return 1;
+  const pddl::ActionSchema* a = d_.find_action(step.action);
+  Binding b;
+  for (std::size_t k = 0; k < step.args.size(); ++k) b[a->params[k].name] = step.args[k];
+  std::int64_t total = 0;
+  for (const auto& term : a->cost) {
+    if (term.number) {
+      total += *term.number;
+      continue;
+    }
+    const std::string name = ground_atom(term.function, b);
+    const auto it = p_.function_values.find(name);
+    if (it == p_.function_values.end())
+      throw pddl::PddlError(term.where, "the cost of " + step.str() + " needs " + name + ", which :init does not give");
+    total += it->second;
+  }
+  return total;
+}
+
+bool LiftedModel::goal_holds(const State& s) const {
+  Binding b;
+  return holds(d_, p_, p_.goal, b, s);
+}
+
+std::vector<PlanStep> LiftedModel::all_steps() const {
+  std::vector<PlanStep> out;
+  for (const auto& a : d_.actions) {
+    Binding b;
+    (void)for_each_binding(d_, p_, a.params, 0, b, [&](Binding& full) {
+      PlanStep step{a.name, {}};
+      for (const auto& prm : a.params) step.args.push_back(full.at(prm.name));
+      out.push_back(std::move(step));
+      return true;
+    });
+  }
+  return out;
+}
+
 ValidationResult validate_plan(const pddl::Domain& d, const pddl::Problem& p, const std::vector<PlanStep>& plan) {
-  std::set<std::string> state;
-  for (const auto& a : p.init) state.insert(atom_text(a));
+  const LiftedModel model(d, p);
+  LiftedModel::State state = model.initial_state();
+  std::int64_t cost = 0;
   for (std::size_t i = 0; i < plan.size(); ++i) {
     const PlanStep& step = plan[i];
-    const int si = static_cast<int>(i);
-    const pddl::ActionSchema* s = d.find_action(step.action);
-    if (!s) return {false, si, "step " + std::to_string(i + 1) + ": unknown action '" + step.action + "'"};
-    if (s->params.size() != step.args.size())
-      return {false, si, "step " + std::to_string(i + 1) + ": '" + step.action + "' takes " +
-                             std::to_string(s->params.size()) + " argument(s)"};
-    for (std::size_t k = 0; k < step.args.size(); ++k) {
-      const pddl::TypedName* o = p.find_object(step.args[k]);
-      if (!o) return {false, si, "step " + std::to_string(i + 1) + ": unknown object '" + step.args[k] + "'"};
-      if (!d.is_subtype(o->type, s->params[k].type))
-        return {false, si, "step " + std::to_string(i + 1) + ": '" + step.args[k] + "' is not of type '" +
-                               s->params[k].type + "'"};
+    const std::string why = model.why_not_applicable(step, state);
+    if (!why.empty()) {
+      const bool precondition = why.rfind("precondition", 0) == 0;
+      return {false, static_cast<int>(i),
+              "step " + std::to_string(i + 1) + (precondition ? " " + step.str() : std::string()) + ": " + why, cost};
     }
-    for (const auto& l : s->precondition) {
-      bool holds;
-      if (l.atom.is_equality()) {
-        const std::string a = ground_atom({"x", {l.atom.args[0]}, {}}, *s, step.args);
-        const std::string b = ground_atom({"x", {l.atom.args[1]}, {}}, *s, step.args);
-        holds = (a == b) != l.negated;
-      } else {
-        holds = state.count(ground_atom(l.atom, *s, step.args)) != static_cast<std::size_t>(l.negated);
-      }
-      if (!holds) {
-        return {false, si, "step " + std::to_string(i + 1) + " " + step.str() + ": precondition " +
-                               (l.negated ? "(not " + ground_atom(l.atom, *s, step.args) + ")"
-                                          : ground_atom(l.atom, *s, step.args)) +
-                               " does not hold"};
-      }
-    }
-    for (const auto& e : s->del) state.erase(ground_atom(e, *s, step.args));
-    for (const auto& e : s->add) state.insert(ground_atom(e, *s, step.args));
+    cost += model.cost(step);
+    state = model.apply(step, state);
   }
-  for (const auto& g : p.goal) {
-    bool holds;
-    if (g.atom.is_equality()) holds = (g.atom.args[0] == g.atom.args[1]) != g.negated;
-    else holds = state.count(atom_text(g.atom)) != static_cast<std::size_t>(g.negated);
-    if (!holds) return {false, -1, "goal " + g.str() + " does not hold after the plan"};
+  if (!model.goal_holds(state)) {
+    Binding b;
+    const std::vector<Condition> whole{p.goal};
+    const auto& parts = p.goal.kind == Kind::And ? p.goal.parts : whole;
+    for (const auto& part : parts)
+      if (!holds(d, p, part, b, state)) return {false, -1, "goal " + ground_text(part, b) + " does not hold after the plan", cost};
+    return {false, -1, "goal does not hold after the plan", cost};
   }
-  return {true, -1, "plan valid"};
+  return {true, -1, "plan valid", cost};
 }
 
 std::vector<PlanStep> parse_plan(const std::string& text, const std::string& file) {
@@ -97,11 +236,15 @@ std::vector<PlanStep> parse_plan(const std::string& text, const std::string& fil
   return plan;
 }
 
-std::string format_plan(const std::vector<PlanStep>& plan) {
+std::string format_plan(const std::vector<PlanStep>& plan, std::int64_t cost, bool unit_cost) {
   std::ostringstream out;
   for (const auto& s : plan) out << s.str() << "\n";
-  out << "; cost = " << plan.size() << " (unit cost)\n";
+  out << "; cost = " << cost << (unit_cost ? " (unit cost)\n" : " (general cost)\n");
   return out.str();
+}
+
+std::string format_plan(const std::vector<PlanStep>& plan) {
+  return format_plan(plan, static_cast<std::int64_t>(plan.size()), true);
 }
 
 }  // namespace octamp::planning

@@ -2,6 +2,7 @@
 // The planner as one call: parse -> ground -> search, timed per phase. This is what the
 // `octamp plan` command and the experiments call.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,9 @@ struct PhaseTimes {
 struct PlanningOutcome {
   SearchStatus status = SearchStatus::LimitReached;
   std::vector<PlanStep> plan;
+  std::int64_t cost = 0;   ///< sum of the plan's action costs
+  bool unit_cost = true;   ///< every action of the task costs 1 (how the plan file names its cost)
+  std::uint64_t peak_search_memory_bytes = 0;
   SearchStatistics stats;
   PhaseTimes times;
   int num_facts = 0;

@@ -43,7 +43,7 @@ using Clock = std::chrono::steady_clock;
 
 /// Per-state search bookkeeping, indexed by registry id.
 struct Node {
-  int g = 0;
+  std::int64_t g = 0;
   int h = 0;
   int parent = -1;
   int action = -1;
@@ -97,9 +97,17 @@ class Search {
     return true;
   }
 
-  bool out_of_limits(SearchResult& r) {
+  bool out_of_limits(SearchResult& r, std::size_t open_bytes) {
     if (stats_.expanded >= c_.limits.max_expansions) {
       r.limit_hit = "expansions";
+      return true;
+    }
+    // What the search itself holds grows with every state; counted exactly, not sampled from
+    // the process, so a limit gives the same result on every machine.
+    const std::uint64_t bytes = registry_.memory_bytes() + nodes_.capacity() * sizeof(Node) + open_bytes;
+    peak_memory_ = std::max<std::uint64_t>(peak_memory_, bytes);
+    if (bytes > c_.limits.max_memory_bytes) {
+      r.limit_hit = "memory";
       return true;
     }
     // Checked on every expansion: an expansion of a large task (many successors, each
@@ -119,7 +127,7 @@ class Search {
     ++stats_.generated;
     const std::uint64_t* s = registry_.get(parent);
     std::copy(s, s + layout_.words(), scratch_.begin());
-    apply(t_.actions[static_cast<std::size_t>(action)], scratch_.data());
+    apply(t_.actions[static_cast<std::size_t>(action)], s, scratch_.data());
     const auto [id, is_new] = registry_.insert(scratch_.data());
     if (is_new) nodes_.push_back({});
     return {id, is_new};
@@ -129,7 +137,7 @@ class Search {
     std::deque<int> open{root};
     nodes_[static_cast<std::size_t>(root)].closed = true;  // "seen"
     while (!open.empty()) {
-      if (out_of_limits(r)) return limit(r);
+      if (out_of_limits(r, open.size() * sizeof(int))) return limit(r);
       const int id = open.front();
       open.pop_front();
       ++stats_.expanded;
@@ -150,10 +158,10 @@ class Search {
   // A* (f = g + h, ties to lower h) or greedy best-first (h only). Insertion order breaks
   // remaining ties, so the search is deterministic.
   SearchResult best_first(SearchResult& r, int root, bool astar) {
-    using Entry = std::tuple<int, int, std::uint64_t, int>;  // key, h, order, id
+    using Entry = std::tuple<std::int64_t, int, std::uint64_t, int>;  // key, h, order, id
     std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
     std::uint64_t order = 0;
-    auto key = [&](const Node& n) { return astar ? n.g + n.h : n.h; };
+    auto key = [&](const Node& n) -> std::int64_t { return astar ? n.g + n.h : n.h; };
     open.emplace(key(nodes_[0]), nodes_[0].h, order++, root);
     while (!open.empty()) {
       const auto [k, h, o, id] = open.top();
@@ -161,13 +169,13 @@ class Search {
       Node& n = nodes_[static_cast<std::size_t>(id)];
       if (n.closed || k != key(n)) continue;  // stale entry
       if (astar && is_goal(t_, registry_.get(id))) return solved(r, id);
-      if (out_of_limits(r)) return limit(r);
+      if (out_of_limits(r, open.size() * sizeof(Entry))) return limit(r);
       n.closed = true;
       ++stats_.expanded;
       succ_.applicable(registry_.get(id), ops_);
-      const int g = n.g;
+      const std::int64_t g = n.g;
       for (int a : ops_) {
-        const int g_new = g + t_.actions[static_cast<std::size_t>(a)].cost;
+        const std::int64_t g_new = g + t_.actions[static_cast<std::size_t>(a)].cost;
         const auto [child, is_new] = generate(id, a);
         Node& c = nodes_[static_cast<std::size_t>(child)];
         if (is_new) {
@@ -210,6 +218,7 @@ class Search {
   }
 
   SearchResult finish(SearchResult& r) {
+    r.peak_memory_bytes = peak_memory_;
     r.stats = stats_;
     r.stats.initial_h = initial_h_;
     r.seconds = std::chrono::duration<double>(Clock::now() - start_).count();
@@ -227,6 +236,7 @@ class Search {
   std::vector<int> ops_;
   SearchStatistics stats_;
   int initial_h_ = 0;
+  std::uint64_t peak_memory_ = 0;
   Clock::time_point start_;
 };
 

@@ -1,7 +1,8 @@
 #pragma once
-// Forward state-space search over a GroundTask: A* (optimal with an admissible heuristic),
-// greedy best-first (satisficing) and breadth-first (optimal for unit costs, used as the
-// reference in tests). Runs under node and time limits and reports a typed outcome.
+// Forward state-space search over a GroundTask: A* (cost-optimal with an admissible
+// heuristic, zero-cost actions included), greedy best-first (satisficing) and breadth-first
+// (optimal for unit costs, used as the reference in tests). Runs under node, time and memory
+// limits and reports a typed outcome.
 
 #include <cstdint>
 #include <limits>
@@ -28,6 +29,9 @@ enum class SearchStatus { Solved, Unsolvable, LimitReached };
 struct SearchLimits {
   std::uint64_t max_expansions = std::numeric_limits<std::uint64_t>::max();
   double max_seconds = std::numeric_limits<double>::infinity();
+  /// bytes of the search's own tables (stored states, their hash slots, node records, open
+  /// list); the ground task and the heuristic's fixed buffers are not counted
+  std::uint64_t max_memory_bytes = std::numeric_limits<std::uint64_t>::max();
 };
 
 /// What to run. The default, A* with h^max, is optimal; h^max is the default rather than
@@ -52,10 +56,11 @@ struct SearchStatistics {
 struct SearchResult {
   SearchStatus status = SearchStatus::LimitReached;
   std::vector<int> plan;
-  int cost = 0;
+  std::int64_t cost = 0;  ///< sum of the plan's action costs
   SearchStatistics stats;
   double seconds = 0.0;
-  std::string limit_hit;  ///< "expansions" or "time" when LimitReached
+  std::string limit_hit;  ///< "expansions", "time" or "memory" when LimitReached
+  std::uint64_t peak_memory_bytes = 0;  ///< of the tables SearchLimits::max_memory_bytes counts
 };
 
 /// Searches `task` from its initial state.

@@ -30,6 +30,10 @@ class StateRegistry {
 
   [[nodiscard]] const std::uint64_t* get(int id) const { return data_.data() + static_cast<std::size_t>(id) * words_; }
   [[nodiscard]] std::size_t size() const { return data_.size() / static_cast<std::size_t>(words_); }
+  /// Bytes held: the stored states and the hash slots (capacity, not just what is used).
+  [[nodiscard]] std::size_t memory_bytes() const {
+    return data_.capacity() * sizeof(std::uint64_t) + slots_.capacity() * sizeof(int);
+  }
 
  private:
   [[nodiscard]] std::size_t bytes() const { return static_cast<std::size_t>(words_) * sizeof(std::uint64_t); }

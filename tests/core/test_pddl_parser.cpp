@@ -64,7 +64,7 @@ TEST(PddlParser, AcceptsTheProjectDomains) {
     EXPECT_TRUE(d.find_action("pick-top"));
     EXPECT_TRUE(d.find_predicate("on"));
     const auto p = octamp::pddl::load_problem(kDir + "/scenarios/" + task + "/problems/table2.pddl", d);
-    EXPECT_FALSE(p.goal.empty());
+    EXPECT_FALSE(p.goal.is_empty());
   }
 }
 
@@ -77,7 +77,8 @@ TEST(PddlParser, NamesAreCaseInsensitiveAndCommentsIgnored) {
                                 "case.pddl");
   EXPECT_EQ(d.name, "mini");
   ASSERT_TRUE(d.find_action("a"));
-  EXPECT_EQ(d.find_action("a")->del.size(), 1U);
+  ASSERT_EQ(d.find_action("a")->effects.size(), 1U);
+  EXPECT_TRUE(d.find_action("a")->effects[0].literal.negated);
 }
 
 TEST(PddlParser, ParsesTypesConstantsAndLiterals) {
@@ -86,11 +87,15 @@ TEST(PddlParser, ParsesTypesConstantsAndLiterals) {
   EXPECT_FALSE(d.is_subtype("box", "place"));
   const auto* put = d.find_action("put");
   ASSERT_TRUE(put);
-  ASSERT_EQ(put->precondition.size(), 3U);
-  EXPECT_TRUE(put->precondition[1].negated);
-  EXPECT_TRUE(put->precondition[2].atom.is_equality());
-  EXPECT_EQ(put->add.size(), 1U);
-  EXPECT_EQ(put->del.size(), 1U);
+  const auto pre = put->precondition.as_literals();
+  ASSERT_TRUE(pre);
+  ASSERT_EQ(pre->size(), 3U);
+  EXPECT_TRUE((*pre)[1].negated);
+  EXPECT_TRUE((*pre)[2].atom.is_equality());
+  ASSERT_EQ(put->effects.size(), 2U);
+  EXPECT_FALSE(put->effects[0].literal.negated);
+  EXPECT_TRUE(put->effects[1].literal.negated);
+  EXPECT_TRUE(put->effects[0].is_simple());
 }
 
 TEST(PddlParser, RejectsSyntaxErrorsWithLineAndColumn) {
@@ -101,7 +106,7 @@ TEST(PddlParser, RejectsSyntaxErrorsWithLineAndColumn) {
   bad_domain("(define (domain x) (:predicates (p ?x)) # )", "unexpected character '#'", 1, 41);
   bad_domain("(define (domain x)\n (:predicates (p x)))", "expected a variable (?name)", 2, 18);
   bad_domain("(define (domain x) (:predicates (p ?x))\n (:action a :parameters (?x) :precondition (or (p ?x) (p ?x)) :effect (p ?x)))",
-             "'or' is not supported", 2);
+             "'or' used in the precondition of 'a' but the domain does not declare :disjunctive-preconditions", 2);
   bad_domain("(define (domain x) (:predicates (p ?x)) (:action a :parameter (?x)))", "expected :parameters, :precondition or :effect");
   bad_domain("(define (domain x) (:predicates (p ?x))) extra", "expected end of file");
   bad_domain("(define (domain x) (:frobnicate))", "expected a domain section");
@@ -120,9 +125,9 @@ TEST(PddlParser, RejectsSemanticErrors) {
              "duplicate action 'a'", 3);
   bad_domain(head + " (:action a :parameters (?x) :effect (p k)))", "unknown object 'k'", 3);
   bad_domain("(define (domain x) (:predicates (p ?a) (p ?b)))", "duplicate predicate 'p'");
-  bad_domain("(define (domain x) (:requirements :typing) (:types t t))", "duplicate type 't'");
   bad_domain("(define (domain x) (:requirements :typing) (:types a - b b - a))", "derives from itself");
   bad_domain("(define (domain x) (:requirements :strips :fluents))", "unsupported requirement ':fluents'");
+  bad_domain("(define (domain x) (:requirements :strips :fluents))", "numeric fluents other than action costs are not supported");
   bad_domain("(define (domain x) (:requirements :strips) (:types t))", ":types given but the domain does not declare :typing");
   bad_domain("(define (domain x) (:requirements :strips) (:predicates (p ?a))\n (:action a :parameters (?x) :precondition (not (p ?x)) :effect (p ?x)))",
              "does not declare :negative-preconditions", 2);
@@ -146,7 +151,7 @@ TEST(PddlParser, RejectsBrokenProblems) {
   bad_problem(head + " (:init (free l1)) (:goal (free ?x)))", "variable '?x' in :goal", 2);
   bad_problem(head + " (:init (free l1)))", "problem has no (:goal ...) section");
   bad_problem("(define (problem p) (:domain mini) (:objects b1 b1 - box) (:goal (free air)))", "duplicate object 'b1'");
-  bad_problem("(define (problem p) (:domain mini) (:objects air - place) (:goal (free air)))", "duplicate object 'air'");
+  bad_problem("(define (problem p) (:domain mini) (:objects air - box) (:goal (free air)))", "duplicate object 'air'");
   bad_problem("(define (problem p) (:domain mini) (:objects x - crate) (:goal (free air)))", "unknown type 'crate'");
   bad_problem("(define (problem p) (:objects b1 - box) (:goal (free air)))", "problem has no (:domain ...) section");
   bad_problem(head + " (:init (free l1)) (:goal (free l1)) (:goal (free l1)))", "duplicate section ':goal'", 2);
@@ -167,6 +172,147 @@ TEST(PddlParser, UnclosedDefinitionsAndConstantClashesHaveSpecificMessages) {
              "unexpected end of file: missing ')' to close the domain definition opened at 1:1", 3);
   bad_problem("(define (problem p) (:domain mini)\n (:objects b1 - box) (:goal (free air))",
               "missing ')' to close the problem definition opened at 1:1", 2);
-  bad_problem("(define (problem p) (:domain mini) (:objects air - place) (:goal (free air)))",
-              "duplicate object 'air' (already a constant of domain 'mini')");
+  bad_problem("(define (problem p) (:domain mini) (:objects air - box) (:goal (free air)))",
+              "duplicate object 'air' (already a constant of domain 'mini' of type 'place', here of type 'box')");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Quirks Fast Downward accepts, ADL, action costs, and what stays unsupported.
+
+TEST(PddlParser, AQuestionMarkStartsAVariableWithoutASpace) {
+  const Domain d = parse_domain(R"((define (domain q) (:requirements :strips)
+    (:predicates (at?a) (road?a ?b))
+    (:action go :parameters (?a?b) :precondition (and (at?a) (road?a?b)) :effect (at?b))))",
+                                "q.pddl");
+  const auto* go = d.find_action("go");
+  ASSERT_TRUE(go);
+  ASSERT_EQ(go->params.size(), 2U);
+  EXPECT_EQ(go->params[1].name, "?b");
+  EXPECT_EQ(d.find_predicate("road")->params.size(), 2U);
+  bad_domain("(define (domain q) (:predicates (p ?)))", "a variable name after '?'");
+}
+
+TEST(PddlParser, ATypeDeclaredInSeveralGroupsKeepsEveryParent) {
+  const Domain d = parse_domain(R"((define (domain s) (:requirements :typing)
+    (:types surface area - object storearea - area area crate - surface area - object)))",
+                                "s.pddl");
+  EXPECT_TRUE(d.is_subtype("storearea", "surface"));
+  EXPECT_TRUE(d.is_subtype("storearea", "area"));
+  EXPECT_FALSE(d.is_subtype("surface", "area"));
+  EXPECT_EQ(d.type_parents.at("area").size(), 2U);  // object and surface, the repeat merged
+  bad_domain("(define (domain s) (:requirements :typing) (:types a - b b - c c - a))", "derives from itself");
+}
+
+TEST(PddlParser, EitherTypesForParametersPredicatesConstantsAndObjects) {
+  const Domain d = parse_domain(R"((define (domain e) (:requirements :strips :typing)
+    (:types cat dog fish) (:constants rex - (either dog))
+    (:predicates (fed ?a - (either dog cat)))
+    (:action feed :parameters (?a - (either cat dog)) :precondition () :effect (fed ?a))))",
+                                "e.pddl");
+  EXPECT_EQ(d.find_action("feed")->params[0].type, "(either cat dog)");
+  EXPECT_EQ(d.constants[0].type, "dog");  // a one-member either is that type
+  EXPECT_TRUE(d.is_subtype("cat", "(either cat dog)"));
+  EXPECT_FALSE(d.is_subtype("fish", "(either cat dog)"));
+  EXPECT_TRUE(d.is_subtype("(either cat fish)", "cat"));  // an object of an either type is of each member
+  const auto p = parse_problem("(define (problem e1) (:domain e) (:objects x - (either fish cat)) (:init) (:goal (fed x)))",
+                               "e1.pddl", d);
+  EXPECT_EQ(p.objects[0].type, "(either cat fish)");
+  expect_error([&] { (void)parse_problem("(define (problem e2) (:domain e) (:objects n - fish) (:goal (fed n)))", "e2.pddl", d); },
+               "expected type '(either cat dog)'");
+  bad_domain("(define (domain e) (:requirements :typing) (:types a - (either b c)))", "an 'either' type cannot be a parent");
+  bad_domain("(define (domain e) (:requirements :typing) (:types a) (:constants k - (either a zebra)))", "unknown type 'zebra'");
+}
+
+TEST(PddlParser, AProblemMayListADomainConstantAgainWithItsType) {
+  const auto p = parse_problem("(define (problem p) (:domain mini) (:objects air - place b1 - box) (:init) (:goal (free air)))",
+                               "p.pddl", mini());
+  EXPECT_EQ(std::count_if(p.objects.begin(), p.objects.end(), [](const auto& o) { return o.name == "air"; }), 1);
+}
+
+TEST(PddlParser, ReadsAdlConditionsAndEffects) {
+  const Domain d = parse_domain(R"((define (domain adl) (:requirements :adl)
+    (:types t) (:predicates (p ?x - t) (q ?x - t) (r))
+    (:action a :parameters (?x - t)
+      :precondition (and (or (p ?x) (imply (r) (q ?x))) (exists (?y - t) (p ?y)) (forall (?y - t) (not (q ?y))))
+      :effect (and (r) (forall (?y - t) (when (and (p ?y) (not (r))) (and (q ?y) (not (p ?y)))))))))",
+                                "adl.pddl");
+  const auto& a = *d.find_action("a");
+  EXPECT_FALSE(a.precondition.as_literals());
+  ASSERT_EQ(a.precondition.parts.size(), 3U);
+  EXPECT_EQ(a.precondition.parts[0].kind, octamp::pddl::Condition::Kind::Or);
+  EXPECT_EQ(a.precondition.parts[1].kind, octamp::pddl::Condition::Kind::Exists);
+  EXPECT_EQ(a.precondition.parts[2].kind, octamp::pddl::Condition::Kind::Forall);
+  ASSERT_EQ(a.effects.size(), 3U);  // (r), and the two literals of the forall-when
+  EXPECT_TRUE(a.effects[0].is_simple());
+  EXPECT_EQ(a.effects[1].vars.size(), 1U);
+  EXPECT_FALSE(a.effects[1].condition.is_empty());
+  EXPECT_TRUE(a.effects[2].literal.negated);
+}
+
+TEST(PddlParser, AdlPartsNeedTheirRequirements) {
+  const std::string head = "(define (domain x) (:requirements :strips :typing) (:types t) (:predicates (p ?a - t))\n";
+  bad_domain(head + " (:action a :parameters (?x - t) :precondition (exists (?y - t) (p ?y)) :effect (p ?x)))",
+             "'exists' used in the precondition of 'a' but the domain does not declare :existential-preconditions", 2);
+  bad_domain(head + " (:action a :parameters (?x - t) :precondition (forall (?y - t) (p ?y)) :effect (p ?x)))",
+             "does not declare :universal-preconditions", 2);
+  bad_domain(head + " (:action a :parameters (?x - t) :precondition (imply (p ?x) (p ?x)) :effect (p ?x)))",
+             "does not declare :disjunctive-preconditions", 2);
+  bad_domain(head + " (:action a :parameters (?x - t) :effect (when (p ?x) (p ?x))))", "does not declare :conditional-effects", 2);
+  bad_domain(head + " (:action a :parameters (?x - t) :effect (forall (?y - t) (p ?y))))", "does not declare :conditional-effects", 2);
+  bad_domain("(define (domain x) (:requirements :adl) (:types t) (:predicates (p ?a - t))\n"
+             " (:action a :parameters (?x - t) :precondition (exists (?y - t) (p ?z)) :effect (p ?x)))",
+             "unknown variable '?z' (not a parameter or quantified variable)", 2);
+}
+
+TEST(PddlParser, ReadsActionCostsFunctionsAndTheMetric) {
+  const Domain d = parse_domain(R"((define (domain c) (:requirements :strips :typing :action-costs)
+    (:types place) (:predicates (at ?p - place))
+    (:functions (total-cost) - number (len ?a ?b - place) - number)
+    (:action go :parameters (?a ?b - place) :precondition (at ?a)
+      :effect (and (at ?b) (not (at ?a)) (increase (total-cost) (len ?a ?b)) (increase (total-cost) 2)))))",
+                                "c.pddl");
+  const auto& go = *d.find_action("go");
+  ASSERT_EQ(go.cost.size(), 2U);
+  EXPECT_EQ(go.cost[0].function.str(), "(len ?a ?b)");
+  EXPECT_EQ(go.cost[1].number, 2);
+  EXPECT_EQ(go.effects.size(), 2U);  // the increases are costs, not effects
+  const auto p = parse_problem(R"((define (problem c1) (:domain c) (:objects x y - place)
+    (:init (at x) (= (len x y) 7) (= (total-cost) 0)) (:goal (at y)) (:metric minimize (total-cost))))",
+                               "c1.pddl", d);
+  EXPECT_TRUE(p.minimize_total_cost);
+  EXPECT_EQ(p.function_values.at("(len x y)"), 7);
+  EXPECT_EQ(p.function_values.size(), 2U);
+  auto bad_c1 = [&](const std::string& text, const std::string& cause, int line) {
+    expect_error([&] { (void)parse_problem(text, "c2.pddl", d); }, cause, line);
+  };
+  bad_c1("(define (problem c2) (:domain c) (:objects x y - place)\n (:init (= (len x y) 2.5)) (:goal (at y)))",
+         "must be a non-negative integer", 2);
+  bad_c1("(define (problem c2) (:domain c) (:objects x y - place)\n (:init (= (len x y) -1)) (:goal (at y)))",
+         "must be a non-negative integer", 2);
+  bad_c1("(define (problem c2) (:domain c) (:objects x - place)\n (:init) (:goal (at x)) (:metric maximize (total-cost)))",
+         "metric 'maximize' is not supported", 2);
+  bad_c1("(define (problem c2) (:domain c) (:objects x - place)\n (:init (= (width x) 2)) (:goal (at x)))",
+         "unknown function 'width'", 2);
+}
+
+TEST(PddlParser, NumericFluentsBeyondActionCostsAreRefusedWithFileLineAndRequirement) {
+  const std::string head =
+      "(define (domain n) (:requirements :strips :typing :action-costs) (:types t) (:predicates (p ?a - t))\n"
+      " (:functions (total-cost) - number (fuel ?a - t) - number)\n";
+  bad_domain(head + " (:action a :parameters (?x - t) :precondition (>= (fuel ?x) 1) :effect (p ?x)))",
+             "bad.pddl:3:49: error: numeric comparison '>=' in the precondition of 'a' is not supported (requirement :numeric-fluents");
+  bad_domain(head + " (:action a :parameters (?x - t) :effect (decrease (fuel ?x) 1)))",
+             "numeric effect 'decrease' in the effect of 'a' is not supported (requirement :numeric-fluents", 3);
+  bad_domain(head + " (:action a :parameters (?x - t) :effect (increase (fuel ?x) 1)))",
+             "'increase' of 'fuel' in the effect of 'a' is not supported (numeric fluents, requirement :numeric-fluents", 3);
+  bad_domain(head + " (:action a :parameters (?x - t) :effect (forall (?y - t) (increase (total-cost) 1))))",
+             "does not declare :conditional-effects", 3);
+  bad_domain("(define (domain n) (:requirements :numeric-fluents))",
+             "bad.pddl:1:35: error: unsupported requirement ':numeric-fluents': numeric fluents other than action costs");
+  bad_domain("(define (domain n) (:requirements :strips) (:functions (total-cost)))",
+             "(:functions ...) given but the domain does not declare :action-costs");
+  bad_domain("(define (domain n) (:requirements :strips) (:predicates (p))\n (:action a :parameters () :effect (increase (total-cost) 1)))",
+             "does not declare :action-costs", 2);
+  bad_domain("(define (domain n) (:requirements :durative-actions))", "temporal planning is not supported");
+  bad_domain("(define (domain n) (:requirements :derived-predicates))", "derived predicates (axioms) are not supported");
 }

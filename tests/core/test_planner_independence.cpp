@@ -89,7 +89,9 @@ std::vector<RefAction> naive_ground(const pddl::Domain& d, const pddl::Problem& 
       RefAction a;
       a.name = schema.name;
       for (const auto& prm : schema.params) a.args.push_back(bind.at(prm.name));
-      for (const auto& lit : schema.precondition) {
+      const auto pre = schema.precondition.as_literals();
+      EXPECT_TRUE(pre) << "the reference reads STRIPS preconditions only: " << schema.name;
+      for (const auto& lit : pre.value_or(std::vector<pddl::Literal>{})) {
         const auto args = subst(lit.atom.args);
         if (lit.atom.is_equality()) {
           (lit.negated ? a.neq : a.eq).emplace_back(args.at(0), args.at(1));
@@ -97,8 +99,10 @@ std::vector<RefAction> naive_ground(const pddl::Domain& d, const pddl::Problem& 
           (lit.negated ? a.pre_neg : a.pre).push_back(atom_name(lit.atom.predicate, args));
         }
       }
-      for (const auto& e : schema.add) a.add.push_back(atom_name(e.predicate, subst(e.args)));
-      for (const auto& e : schema.del) a.del.push_back(atom_name(e.predicate, subst(e.args)));
+      for (const auto& e : schema.effects) {
+        EXPECT_TRUE(e.is_simple()) << "the reference reads STRIPS effects only: " << schema.name;
+        (e.literal.negated ? a.del : a.add).push_back(atom_name(e.literal.atom.predicate, subst(e.literal.atom.args)));
+      }
       out.push_back(std::move(a));
       std::size_t k = 0;
       while (k < pos.size() && ++pos[k] == candidates[k].size()) pos[k++] = 0;
@@ -129,7 +133,9 @@ AtomSet ref_apply(const RefAction& a, const AtomSet& s) {
 }
 
 bool ref_goal(const pddl::Problem& p, const AtomSet& s) {
-  for (const auto& l : p.goal) {
+  const auto goal = p.goal.as_literals();
+  EXPECT_TRUE(goal) << "the reference reads conjunctive goals only";
+  for (const auto& l : goal.value_or(std::vector<pddl::Literal>{})) {
     bool holds = false;
     if (l.atom.is_equality()) holds = l.atom.args.at(0) == l.atom.args.at(1);
     else holds = s.count(l.atom.str()) != 0;
@@ -283,8 +289,7 @@ bool direct_goal(const planning::GroundTask& t, const Bits& s) {
 std::set<std::string> effect_predicates(const pddl::Domain& d) {
   std::set<std::string> r;
   for (const auto& a : d.actions) {
-    for (const auto& e : a.add) r.insert(e.predicate);
-    for (const auto& e : a.del) r.insert(e.predicate);
+    for (const auto& e : a.effects) r.insert(e.literal.atom.predicate);
   }
   return r;
 }

@@ -1,0 +1,63 @@
+#pragma once
+// ADL -> the conjunctive form the grounder reads, in the spirit of Fast Downward's translator
+// (normalize.py): `imply` is rewritten and negations are pushed to the atoms; universal
+// quantifiers are expanded over the objects of their type (the objects are finite and known);
+// ground atoms of static predicates and equalities are decided on the way; existential
+// quantifiers of a precondition become extra parameters, those of an effect condition extra
+// effect variables, those of the goal a disjunction over the objects; disjunctions are moved
+// to the top, and an action whose precondition has several disjuncts becomes one normal
+// action per disjunct. Conditional effects stay conditional effects.
+
+#include <vector>
+
+#include "core/pddl/ast.hpp"
+
+namespace octamp::planning {
+
+/// One literal effect (`source->literal`) over an action's parameters and the variables
+/// `vars`, happening when the conjunction `condition` holds (always, when it is empty). A
+/// simple effect keeps `vars` and `condition` empty and refers to what the domain wrote.
+struct NormalEffect {
+  const pddl::Effect* source = nullptr;
+  std::vector<pddl::TypedName> vars;
+  std::vector<pddl::Literal> condition;
+  [[nodiscard]] const pddl::Literal& literal() const { return source->literal; }
+};
+
+/// An action with a conjunctive precondition. `params` starts with the parameters of
+/// `schema` (what a plan step names) followed by variables of moved-out existentials. When
+/// the schema's precondition is already a conjunction of literals, `precondition` is empty
+/// and `verbatim` set: the grounder reads the schema's own, without a copy.
+struct NormalAction {
+  const pddl::ActionSchema* schema = nullptr;
+  std::vector<pddl::TypedName> params;
+  std::vector<pddl::Literal> precondition;
+  bool verbatim = false;
+  std::vector<NormalEffect> effects;
+
+  /// Calls f(atom, negated) for each precondition literal.
+  template <typename F>
+  void for_each_precondition(F&& f) const {
+    if (verbatim) {
+      schema->precondition.for_each_literal(f);
+    } else {
+      for (const auto& l : precondition) f(l.atom, l.negated);
+    }
+  }
+};
+
+/// A normalised task: actions, and the goal as a disjunction of conjunctions of ground
+/// literals (no disjunct: the goal is false; one empty disjunct: it is true).
+struct NormalTask {
+  std::vector<NormalAction> actions;
+  std::vector<std::vector<pddl::Literal>> goal;
+};
+
+/// Normalises `domain`'s actions and `problem`'s goal. Static predicates are those no effect
+/// mentions; their ground atoms are decided by the initial state.
+/// @throws pddl::PddlError (at the action, the goal or the quantifier) when a disjunctive
+/// normal form would have more than 100,000 disjuncts or quantifiers more than 2,000,000
+/// bindings.
+[[nodiscard]] NormalTask normalize(const pddl::Domain& domain, const pddl::Problem& problem);
+
+}  // namespace octamp::planning
