@@ -265,7 +265,8 @@ class LmCutHeuristic final : public RelaxationHeuristic {
   int compute(const std::uint64_t* s) override {
     cost_ = base_cost_;
     ex_.run(s, t_.num_facts(), cost_, RelaxedExploration::Aggregation::Max);
-    if (ex_.cost(rt_.goal_fact) == kInf) return kInf;
+    const int hmax = ex_.cost(rt_.goal_fact);
+    if (hmax == kInf) return kInf;
     for (int f = 0; f < rt_.num_facts; ++f) h_[static_cast<std::size_t>(f)] = ex_.cost(f);
     for (int o = 0; o < static_cast<int>(rt_.ops.size()); ++o) {
       reached_op(o) = ex_.op_reached(o);
@@ -295,7 +296,10 @@ class LmCutHeuristic final : public RelaxationHeuristic {
       for (int o : cut_) owner_seen_[static_cast<std::size_t>(rt_.ops[static_cast<std::size_t>(o)].owner)] = 0;
       lower_hmax();
     }
-    return h;
+    // Charging per action lowers the cost of operators outside the cut too, so with
+    // conditional effects the sum can fall below h^max; both are admissible, so take the
+    // larger (for tasks without conditional effects the sum is never below h^max).
+    return std::max(h, hmax);
   }
   [[nodiscard]] bool admissible() const override { return true; }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "tests/process_runner.hpp"
@@ -87,4 +88,38 @@ TEST(CliPlan, WarnsThatAStarWithFFIsNotOptimalAndThatBfsIgnoresHeuristics) {
   EXPECT_NE(b.out.find("--heuristic lmcut is ignored"), std::string::npos) << b.out;
   const ProcessResult c = run("plan " + kStacking);
   EXPECT_EQ(c.out.find("note:"), std::string::npos) << c.out;  // the default is quiet
+}
+
+TEST(CliPlan, ActionCostsArePrintedAsGeneralCostAndValidated) {
+  const std::string dir = kSrc + "/tests/core/data/pddl_features/action-cost-functions";
+  const std::string task = "--domain " + dir + "/domain.pddl --problem " + dir + "/problem.pddl";
+  const std::string plan = octamp::test::scratch_path("costs.plan").string();
+  const ProcessResult r = run("plan " + task + " -o " + plan);
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::ifstream in(plan);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text, "(drive a b)\n(drive b d)\n; cost = 10 (general cost)\n");
+  const ProcessResult v = run("validate " + task + " --plan " + plan);
+  EXPECT_EQ(v.code, 0) << v.out;
+  EXPECT_NE(v.out.find("valid: plan valid, cost 10"), std::string::npos) << v.out;
+  const ProcessResult j = run("plan --json " + task);
+  EXPECT_NE(j.out.find("\"cost\": 10, \"unit_cost\": false"), std::string::npos) << j.out;
+}
+
+TEST(CliPlan, MemoryLimitEndsTheSearchWithTheLimitExitCode) {
+  const std::string bw = kSrc + "/tests/core/data/blocksworld-domain.pddl";
+  const std::string prob = octamp::test::scratch_path("bw-rev9.pddl").string();
+  {
+    const ProcessResult r = run("plan --max-memory 0.5 --search bfs --domain " + bw + " --problem " + kSrc +
+                                "/tests/core/data/blocksworld-4.pddl");
+    EXPECT_EQ(r.code, 0) << r.out;  // small enough to finish under half a MiB
+  }
+  std::ofstream(prob) << "(define (problem rev) (:domain blocksworld) (:objects b1 b2 b3 b4 b5 b6 b7 b8 b9 - block)\n"
+                         " (:init (handempty) (ontable b1) (on b2 b1) (on b3 b2) (on b4 b3) (on b5 b4) (on b6 b5) (on b7 b6)"
+                         " (on b8 b7) (on b9 b8) (clear b9))\n"
+                         " (:goal (and (ontable b9) (on b8 b9) (on b7 b8) (on b6 b7) (on b5 b6) (on b4 b5) (on b3 b4) (on b2 b3) (on b1 b2))))\n";
+  const ProcessResult r = run("plan --max-memory 1 --search bfs --domain " + bw + " --problem " + prob);
+  EXPECT_EQ(r.code, 23) << r.out;
+  EXPECT_NE(r.out.find("search limit reached (memory)"), std::string::npos) << r.out;
+  EXPECT_NE(run("plan --max-memory -1 --domain " + bw + " --problem " + prob).code, 0);
 }

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cstdint>
 #include <iterator>
+#include <map>
+#include <queue>
 
 #include "core/planning/grounder.hpp"
 #include "core/planning/heuristics.hpp"
@@ -326,4 +328,168 @@ TEST(Search, TimeLimitIsCheckedOnEveryExpansionOfTasksWithCostlyExpansions) {
   EXPECT_GE(r.seconds, c.limits.max_seconds);  // it stopped because the limit had passed, not before
   RecordProperty("expanded", static_cast<int>(r.stats.expanded));
   EXPECT_LT(r.stats.expanded, 256U) << "the time limit is not checked on every expansion";
+}
+
+// ---------------------------------------------------------------------------------------------
+// Costs and conditional effects: on random ground tasks with action costs 0..4 and conditional
+// effects, A* with h^max, LM-cut and blind finds plans of the optimal cost that a uniform-cost
+// search written here finds (its own successor function: conditions read from the old state,
+// deletes before adds), and both admissible heuristics stay below the optimal cost to go.
+
+namespace {
+
+using Bits = std::vector<bool>;
+
+bool holds_all(const Bits& s, const std::vector<int>& pos, const std::vector<int>& neg) {
+  return std::all_of(pos.begin(), pos.end(), [&](int f) { return s[static_cast<std::size_t>(f)]; }) &&
+         std::none_of(neg.begin(), neg.end(), [&](int f) { return s[static_cast<std::size_t>(f)]; });
+}
+
+Bits reference_successor(const planning::GroundAction& a, const Bits& s) {
+  Bits next = s;
+  std::vector<int> adds = a.add, dels = a.del;
+  for (const auto& e : a.conditional) {
+    if (!holds_all(s, e.pre, e.pre_neg)) continue;
+    adds.insert(adds.end(), e.add.begin(), e.add.end());
+    dels.insert(dels.end(), e.del.begin(), e.del.end());
+  }
+  for (int f : dels) next[static_cast<std::size_t>(f)] = false;
+  for (int f : adds) next[static_cast<std::size_t>(f)] = true;
+  return next;
+}
+
+/// Dijkstra over states as bit vectors: the optimal cost from `s` (-1 when none).
+std::int64_t reference_cost_to_go(const planning::GroundTask& t, const Bits& start) {
+  std::map<Bits, std::int64_t> best{{start, 0}};
+  using Entry = std::pair<std::int64_t, Bits>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  open.emplace(0, start);
+  while (!open.empty()) {
+    auto [g, s] = open.top();
+    open.pop();
+    if (g > best.at(s)) continue;
+    if (holds_all(s, t.goal_pos, t.goal_neg)) return g;
+    for (const auto& a : t.actions) {
+      if (!holds_all(s, a.pre, a.pre_neg)) continue;
+      Bits next = reference_successor(a, s);
+      const std::int64_t c = g + a.cost;
+      const auto it = best.find(next);
+      if (it != best.end() && it->second <= c) continue;
+      best[next] = c;
+      open.emplace(c, std::move(next));
+    }
+  }
+  return -1;
+}
+
+}  // namespace
+
+TEST(SearchProperties, RandomTasksWithCostsAndConditionalEffectsAreSolvedCostOptimally) {
+  Rng r{2026};
+  int solved = 0, with_effects_used = 0;
+  for (int k = 0; k < 800; ++k) {
+    planning::GroundTask t;
+    const int nf = 4 + r.below(8);
+    for (int f = 0; f < nf; ++f) t.facts.push_back("(f" + std::to_string(f) + ")");
+    auto some = [&](int max) {
+      std::vector<int> v;
+      const int c = r.below(max + 1);
+      for (int i = 0; i < c; ++i) v.push_back(r.below(nf));
+      std::sort(v.begin(), v.end());
+      v.erase(std::unique(v.begin(), v.end()), v.end());
+      return v;
+    };
+    auto minus = [](std::vector<int> a, const std::vector<int>& b) {
+      std::vector<int> out;
+      std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
+      return out;
+    };
+    const int na = 3 + r.below(14);
+    for (int a = 0; a < na; ++a) {
+      planning::GroundAction g;
+      g.name = "a" + std::to_string(a);
+      g.cost = r.below(5);  // zero-cost actions included
+      g.pre = some(2);
+      if (r.below(3) == 0) g.pre_neg = minus(some(1), g.pre);
+      g.add = some(2);
+      g.del = minus(some(2), g.add);
+      const int ne = r.below(3);
+      for (int e = 0; e < ne; ++e) {
+        planning::ConditionalEffect ce;
+        ce.pre = some(2);
+        if (r.below(2) == 0) ce.pre_neg = minus(some(1), ce.pre);
+        ce.add = some(2);
+        ce.del = minus(some(1), ce.add);
+        if (ce.add.empty() && ce.del.empty()) ce.add.push_back(r.below(nf));
+        g.conditional.push_back(std::move(ce));
+      }
+      t.actions.push_back(std::move(g));
+    }
+    t.init = some(3);
+    t.goal_pos = some(3);
+    t.goal_neg = minus(some(1), t.goal_pos);
+    const std::string what = "random cost task " + std::to_string(k);
+    Bits init(static_cast<std::size_t>(nf), false);
+    for (int f : t.init) init[static_cast<std::size_t>(f)] = true;
+    const std::int64_t optimum = reference_cost_to_go(t, init);
+    for (auto h : {HeuristicKind::HMax, HeuristicKind::LmCut, HeuristicKind::Blind}) {
+      const auto a = planning::search(t, {SearchAlgorithm::AStar, h, {}});
+      ASSERT_EQ(a.status == SearchStatus::Solved, optimum >= 0) << what << " " << to_string(h);
+      if (optimum < 0) continue;
+      EXPECT_EQ(a.cost, optimum) << what << " " << to_string(h);
+      Bits s = init;
+      std::int64_t cost = 0;
+      for (int act : a.plan) {
+        const auto& ga = t.actions[static_cast<std::size_t>(act)];
+        ASSERT_TRUE(holds_all(s, ga.pre, ga.pre_neg)) << what;
+        if (std::any_of(ga.conditional.begin(), ga.conditional.end(),
+                        [&](const planning::ConditionalEffect& e) { return holds_all(s, e.pre, e.pre_neg); }))
+          ++with_effects_used;
+        s = reference_successor(ga, s);
+        cost += ga.cost;
+      }
+      EXPECT_TRUE(holds_all(s, t.goal_pos, t.goal_neg)) << what << " " << to_string(h);
+      EXPECT_EQ(cost, a.cost) << what;
+    }
+    if (optimum < 0) continue;
+    ++solved;
+    // admissibility along the states of an optimal plan
+    const auto plan = planning::search(t, {SearchAlgorithm::AStar, HeuristicKind::Blind, {}}).plan;
+    auto lmcut = planning::make_heuristic(HeuristicKind::LmCut, t);
+    auto hmax = planning::make_heuristic(HeuristicKind::HMax, t);
+    Bits s = init;
+    for (std::size_t i = 0; i <= plan.size(); ++i) {
+      const auto packed_s = [&] {
+        std::vector<int> facts;
+        for (int f = 0; f < nf; ++f)
+          if (s[static_cast<std::size_t>(f)]) facts.push_back(f);
+        return packed(t, facts);
+      }();
+      const std::int64_t to_go = reference_cost_to_go(t, s);
+      const int lm = lmcut->compute(packed_s.data());
+      const int hm = hmax->compute(packed_s.data());
+      EXPECT_LE(lm, to_go) << what << " at step " << i;
+      EXPECT_LE(hm, to_go) << what << " at step " << i;
+      EXPECT_GE(lm, hm) << what << " at step " << i;
+      if (i < plan.size()) s = reference_successor(t.actions[static_cast<std::size_t>(plan[i])], s);
+    }
+  }
+  EXPECT_GT(solved, 200);            // enough solvable tasks to mean something
+  EXPECT_GT(with_effects_used, 100);  // and plans that rely on conditional effects firing
+}
+
+TEST(Search, MemoryLimitIsReportedAsLimit) {
+  const auto d = pddl::parse_domain(pddl::read_text_file(test::source_path("tests/core/data/blocksworld-domain.pddl")), "bw");
+  const auto p = pddl::parse_problem(reverse_tower(9), "rev9", d);
+  SearchConfig c{SearchAlgorithm::BreadthFirst, HeuristicKind::Blind, {}};
+  c.limits.max_memory_bytes = 1 << 20;
+  const auto o = planning::plan_problem(d, p, c);
+  EXPECT_EQ(o.status, SearchStatus::LimitReached);
+  EXPECT_EQ(o.limit_hit, "memory");
+  EXPECT_GT(o.peak_search_memory_bytes, c.limits.max_memory_bytes);
+  EXPECT_LT(o.peak_search_memory_bytes, 2 * c.limits.max_memory_bytes);  // stopped soon after crossing it
+  c.limits.max_memory_bytes = 1ULL << 34;  // a limit that is not reached changes nothing
+  c.algorithm = SearchAlgorithm::AStar;
+  c.heuristic = HeuristicKind::LmCut;
+  EXPECT_EQ(planning::plan_problem(d, p, c).status, SearchStatus::Solved);
 }
