@@ -87,6 +87,10 @@ const PredicateDecl* Domain::find_predicate(const std::string& n) const {
   return nullptr;
 }
 
+bool Domain::is_derived(const std::string& n) const {
+  return std::any_of(axioms.begin(), axioms.end(), [&](const Axiom& a) { return a.head.predicate == n; });
+}
+
 const PredicateDecl* Domain::find_function(const std::string& n) const {
   for (const auto& f : functions)
     if (f.name == n) return &f;

@@ -2,8 +2,8 @@
 // The lifted PDDL model: what the parser produces and the normaliser, grounder and validator
 // read. Covers STRIPS with typing (including `either` types and types with several parents),
 // negative preconditions, equality, constants, ADL conditions (and, or, not, imply, exists,
-// forall), conditional and universally quantified effects and action costs. Names are
-// lower-case.
+// forall), conditional and universally quantified effects, action costs and derived
+// predicates. Names are lower-case.
 
 #include <map>
 #include <optional>
@@ -106,6 +106,16 @@ struct ActionSchema {
   SourceLocation where;
 };
 
+/// A derived predicate's rule (an axiom): `head` holds whenever `body` does. The head's
+/// arguments are its variables, typed as `params`; the body is evaluated under negation as
+/// failure, in strata (a derived predicate may depend negatively only on lower strata).
+struct Axiom {
+  Atom head;
+  std::vector<TypedName> params;
+  Condition body;
+  SourceLocation where;
+};
+
 /// A parsed and checked domain.
 struct Domain {
   std::string name;
@@ -118,8 +128,11 @@ struct Domain {
   std::vector<PredicateDecl> predicates;
   std::vector<PredicateDecl> functions;  ///< (:functions ...), e.g. (total-cost), (road-length ?a ?b)
   std::vector<ActionSchema> actions;
+  std::vector<Axiom> axioms;  ///< (:derived ...) rules; their heads' predicates are the derived ones
 
   [[nodiscard]] const PredicateDecl* find_predicate(const std::string& name) const;
+  /// True when some axiom derives predicate `name` (it is then never an effect or in :init).
+  [[nodiscard]] bool is_derived(const std::string& name) const;
   [[nodiscard]] const PredicateDecl* find_function(const std::string& name) const;
   [[nodiscard]] const ActionSchema* find_action(const std::string& name) const;
   [[nodiscard]] bool has_requirement(const std::string& r) const;

@@ -18,7 +18,7 @@ namespace {
 const std::set<std::string> kSupportedRequirements = {
     ":strips",        ":typing",          ":negative-preconditions", ":equality", ":disjunctive-preconditions",
     ":existential-preconditions", ":universal-preconditions", ":quantified-preconditions", ":conditional-effects",
-    ":adl",           ":action-costs"};
+    ":adl",           ":action-costs",    ":derived-predicates"};
 
 /// Requirements that name a group of others (PDDL 1.2 / 2.1); :adl also allows negations,
 /// which every ADL domain of the IPC uses.
@@ -37,7 +37,6 @@ std::string unsupported_requirement_reason(const std::string& r) {
   if (r == ":durative-actions" || r == ":duration-inequalities" || r == ":continuous-effects" ||
       r == ":timed-initial-literals")
     return "temporal planning is not supported";
-  if (r == ":derived-predicates") return "derived predicates (axioms) are not supported yet";
   if (r == ":preferences" || r == ":constraints") return "preferences and state-trajectory constraints are not supported";
   return "unknown requirement";
 }
@@ -209,7 +208,8 @@ std::vector<std::string> parse_requirements(Cursor& c) {
       throw PddlError(c.at(t), "unsupported requirement '" + t.text + "': " + unsupported_requirement_reason(t.text) +
                                    " (supported: :strips :typing :negative-preconditions :equality "
                                    ":disjunctive-preconditions :existential-preconditions :universal-preconditions "
-                                   ":quantified-preconditions :conditional-effects :adl :action-costs)");
+                                   ":quantified-preconditions :conditional-effects :adl :action-costs "
+                                   ":derived-predicates)");
     }
     add(t.text);
     const auto it = kImpliedRequirements.find(t.text);
@@ -632,6 +632,39 @@ ActionSchema parse_action(Cursor& c, const Domain& d, const std::map<std::string
   return a;
 }
 
+/// (:derived (pred ?x - t ...) body): the keyword was read, the closing paren is consumed.
+Axiom parse_axiom(Cursor& c, const Domain& d, const std::map<std::string, std::string>& constants,
+                  const SourceLocation& where) {
+  if (!d.has_requirement(":derived-predicates"))
+    throw PddlError(where, "(:derived ...) given but the domain does not declare :derived-predicates");
+  Axiom ax;
+  ax.where = where;
+  c.expect_lparen("the head of a derived predicate");
+  const Token& pn = c.expect_symbol("a predicate name");
+  const PredicateDecl* decl = d.find_predicate(pn.text);
+  if (!decl) throw PddlError(c.at(pn), "unknown predicate '" + pn.text + "' in (:derived ...)");
+  ax.params = parse_typed_list(c, true, "the head of '" + pn.text + "'");
+  c.expect_rparen("the head of a derived predicate");
+  if (ax.params.size() != decl->params.size())
+    throw PddlError(c.at(pn), "predicate '" + pn.text + "' takes " + std::to_string(decl->params.size()) +
+                                  " argument(s), " + std::to_string(ax.params.size()) + " given");
+  Scope scope{{}, &constants};
+  for (std::size_t k = 0; k < ax.params.size(); ++k) {
+    auto& prm = ax.params[k];
+    if (prm.type == "object") prm.type = decl->params[k].type;  // untyped head: the declaration's types
+    check_type_known(d, prm);
+    for (const auto& [prev, type] : scope.vars)
+      if (prev == prm.name) throw PddlError(prm.where, "duplicate variable '" + prm.name + "' in a derived predicate's head");
+    scope.vars.emplace_back(prm.name, prm.type);
+  }
+  ax.head = Atom{pn.text, {}, c.at(pn)};
+  for (const auto& prm : ax.params) ax.head.args.push_back(prm.name);
+  FormulaReader read(c, d, scope);
+  ax.body = read.condition("the rule of derived predicate '" + pn.text + "'");
+  c.expect_rparen("(:derived ...)");
+  return ax;
+}
+
 void parse_functions(Cursor& c, Domain& d, const SourceLocation& at) {
   if (!d.has_requirement(":action-costs"))
     throw PddlError(at, "(:functions ...) given but the domain does not declare :action-costs");
@@ -716,16 +749,24 @@ Domain parse_domain(std::string_view text, const std::string& file) {
       d.actions.push_back(std::move(a));
       continue;  // parse_action consumed the closing paren
     } else if (section == ":derived") {
-      throw PddlError(kw_at, "derived predicates (:derived, requirement :derived-predicates) are not supported yet");
+      d.axioms.push_back(parse_axiom(c, d, constants, kw_at));
+      seen_sections.erase(section);  // one (:derived ...) per rule
+      continue;
     } else if (section == ":durative-action") {
       throw PddlError(kw_at, "durative actions (requirement :durative-actions) are not supported");
     } else {
-      c.fail(kw, "a domain section (:requirements, :types, :constants, :predicates, :functions, :action)");
+      c.fail(kw, "a domain section (:requirements, :types, :constants, :predicates, :functions, :action, :derived)");
     }
     c.expect_rparen("the section '" + section + "'");
   }
   c.expect_rparen("the domain definition");
   if (c.peek().kind != Token::Kind::End) c.fail(c.peek(), "end of file after the domain definition");
+  // Derived predicates are defined by their rules only: no action may change them.
+  for (const auto& a : d.actions)
+    for (const auto& e : a.effects)
+      if (d.is_derived(e.literal.atom.predicate))
+        throw PddlError(e.literal.atom.where, "derived predicate '" + e.literal.atom.predicate +
+                                                  "' cannot be an effect (of action '" + a.name + "')");
   return d;
 }
 
@@ -808,6 +849,8 @@ Problem parse_problem(std::string_view text, const std::string& file, const Doma
         for (const auto& arg : a.args)
           if (is_variable(arg)) throw PddlError(a.where, "variable '" + arg + "' in :init");
         check.check_atom(a, scope, ":init");
+        if (d.is_derived(a.predicate))
+          throw PddlError(a.where, "derived predicate '" + a.predicate + "' in :init (its rules decide it)");
         // duplicates are legal and dropped; a set keeps this linear for large initial states
         if (init_seen.insert(a.str()).second) p.init.push_back(std::move(a));
       }

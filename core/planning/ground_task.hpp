@@ -35,12 +35,23 @@ struct GroundAction {
   [[nodiscard]] std::string str() const;
 };
 
+/// A ground rule of a derived predicate: `head` is derived when the facts `pre` hold and
+/// `pre_neg` do not. Rules of stratum k read derived facts of strata below k only negatively.
+struct GroundAxiom {
+  std::vector<int> pre;
+  std::vector<int> pre_neg;
+  int head = -1;
+  int stratum = 0;
+};
+
 /// A grounded task. `unreachable_goal` is set when a positive goal atom can never become true
 /// (the grounder proved the task unsolvable by relaxed reachability).
 struct GroundTask {
   std::vector<std::string> facts;  ///< "(pred arg ...)" per fact index
   std::vector<GroundAction> actions;
-  std::vector<int> init;  ///< facts true initially
+  std::vector<GroundAxiom> axioms;  ///< sorted by stratum
+  std::vector<int> derived;         ///< the facts axioms derive (no action changes them)
+  std::vector<int> init;            ///< basic facts true initially (derived ones follow from them)
   std::vector<int> goal_pos;
   std::vector<int> goal_neg;
   bool unreachable_goal = false;

@@ -32,6 +32,7 @@ struct CompiledLiteral {
 struct Rule {
   std::size_t action = 0;
   int effect = -1;                                   ///< -1: the action itself
+  int axiom = -1;                                    ///< >= 0: a rule of a derived predicate (not an action)
   std::vector<std::vector<int>> candidates;          ///< objects allowed per variable (by type)
   std::vector<std::vector<CompiledLiteral>> checks;  ///< literals fully bound once variable k-1 is (index 0: none)
   std::vector<CompiledLiteral> adds;                 ///< an effect rule's atom when it adds (an action's are its simple adds)
@@ -64,6 +65,7 @@ class Grounder {
     fluent_.assign(d.predicates.size(), false);
     for (const auto& a : d.actions)
       for (const auto& e : a.effects) fluent_[static_cast<std::size_t>(predicate_index_.at(e.literal.atom.predicate))] = true;
+    for (const auto& ax : d.axioms) fluent_[static_cast<std::size_t>(predicate_index_.at(ax.head.predicate))] = true;
     // The key packs predicate and arguments in base num_objects; make sure it fits 64 bits.
     for (const auto& pr : d.predicates) {
       long double range = static_cast<long double>(std::max<std::size_t>(1, d.predicates.size()));
@@ -77,11 +79,13 @@ class Grounder {
 
   GroundTask run() {
     compile();
+    compile_axioms();
     for (const auto& r : rules_) {
       long double range = static_cast<long double>(std::max<std::size_t>(1, rules_.size()));
       for (std::size_t k = 0; k < r.candidates.size(); ++k) range *= static_cast<long double>(num_objects_);
       if (range > 1.8e19L)
-        throw std::invalid_argument("action '" + actions_[r.action].normal->schema->name +
+        throw std::invalid_argument((r.axiom >= 0 ? "the rule of '" + normal_.axioms[static_cast<std::size_t>(r.axiom)].source->head.predicate
+                                                  : "action '" + actions_[r.action].normal->schema->name) +
                                     "' has too many parameters and quantified variables to ground over " +
                                     std::to_string(p_.objects.size()) + " objects");
     }
@@ -100,7 +104,7 @@ class Grounder {
         if (!found.insert(binding_key(ri, b)).second) return;
         order.emplace_back(ri, b);
         const Rule& r = rules_[ri];
-        for (const auto& e : r.effect < 0 ? actions_[r.action].add : r.adds)
+        for (const auto& e : r.effect < 0 && r.axiom < 0 ? actions_[r.action].add : r.adds)
           if (reached.insert(key_of(e, b)).second) added = true;
       });
       return added;
@@ -134,7 +138,8 @@ class Grounder {
     task.actions.reserve(order.size());
     for (const auto& [ri, b] : order) {
       const Rule& rule = rules_[ri];
-      if (rule.effect >= 0) continue;
+      if (rule.axiom >= 0) ground_axiom(rule, b, task);
+      if (rule.effect >= 0 || rule.axiom >= 0) continue;
       const CompiledAction& ca = actions_[rule.action];
       GroundAction g;
       g.name = ca.normal->schema->name;
@@ -164,6 +169,10 @@ class Grounder {
       task.actions.push_back(std::move(g));
     }
     if (!action_of_binding.empty()) attach_effects(order, action_of_binding, task);
+    std::stable_sort(task.axioms.begin(), task.axioms.end(),
+                     [](const GroundAxiom& a, const GroundAxiom& b) { return a.stratum < b.stratum; });
+    for (const auto& ax : task.axioms) task.derived.push_back(ax.head);
+    normalise(task.derived);
     for (auto& g : task.actions) finish_effects(g);
     ground_goal(task);
     return task;
@@ -445,6 +454,71 @@ class Grounder {
     }
   }
 
+  /// Strata of the derived predicates: a rule's head is at least as high as the derived
+  /// predicates its body uses positively and higher than those it uses negatively.
+  void stratify() {
+    std::unordered_map<std::string, int> stratum;
+    for (const auto& ax : normal_.axioms) stratum[ax.source->head.predicate] = 0;
+    const int limit = static_cast<int>(stratum.size());
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (const auto& ax : normal_.axioms) {
+        int& h = stratum[ax.source->head.predicate];
+        for (const auto& l : ax.body) {
+          const auto it = stratum.find(l.atom.predicate);
+          if (it == stratum.end()) continue;
+          const int need = it->second + (l.negated ? 1 : 0);
+          if (need <= h) continue;
+          h = need;
+          changed = true;
+          if (h > limit)
+            throw pddl::PddlError(ax.source->where, "derived predicate '" + ax.source->head.predicate +
+                                                        "' depends negatively on itself through its rules "
+                                                        "(the axioms cannot be stratified)");
+        }
+      }
+    }
+    for (const auto& [name, k] : stratum) stratum_of_[predicate_index_.at(name)] = k;
+  }
+
+  void compile_axioms() {
+    stratify();
+    for (std::size_t i = 0; i < normal_.axioms.size(); ++i) {
+      const NormalAxiom& ax = normal_.axioms[i];
+      Rule rule;
+      rule.axiom = static_cast<int>(i);
+      for (const auto& prm : ax.params) rule.candidates.push_back(objects_of(prm.type));
+      rule.checks.resize(ax.params.size() + 1);
+      std::vector<CompiledLiteral> fluent_body;
+      for (const auto& lit : ax.body) {
+        CompiledLiteral l = compile(lit.atom, lit.negated, ax.params);
+        add_check(rule, l);
+        if (!l.is_static) fluent_body.push_back(std::move(l));
+      }
+      rule.adds.push_back(compile(ax.source->head, false, ax.params));
+      axiom_body_.push_back(std::move(fluent_body));
+      rules_.push_back(std::move(rule));
+    }
+  }
+
+  void ground_axiom(const Rule& rule, const std::vector<int>& b, GroundTask& task) const {
+    GroundAxiom g;
+    for (const auto& l : axiom_body_[static_cast<std::size_t>(rule.axiom)]) {
+      const int f = lookup(key_of(l, b));
+      if (!l.negated) g.pre.push_back(f);
+      else if (f >= 0) g.pre_neg.push_back(f);
+    }
+    normalise(g.pre);
+    normalise(g.pre_neg);
+    std::vector<int> both;
+    std::set_intersection(g.pre.begin(), g.pre.end(), g.pre_neg.begin(), g.pre_neg.end(), std::back_inserter(both));
+    if (!both.empty()) return;
+    const CompiledLiteral& head = rule.adds.front();
+    g.head = lookup(key_of(head, b));
+    g.stratum = stratum_of_.at(head.predicate);
+    task.axioms.push_back(std::move(g));
+  }
+
   [[nodiscard]] bool holds(const CompiledLiteral& l, const std::vector<int>& b,
                            const std::unordered_set<AtomKey>& reached) const {
     if (l.predicate < 0) {
@@ -483,6 +557,8 @@ class Grounder {
   std::unordered_map<std::string, std::vector<int>> objects_of_type_;
   std::vector<Rule> rules_;
   std::vector<CompiledAction> actions_;
+  std::vector<std::vector<CompiledLiteral>> axiom_body_;  ///< per normal axiom: its fluent body literals
+  std::unordered_map<int, int> stratum_of_;               ///< derived predicate -> stratum
   std::unordered_map<AtomKey, int> index_;
 };
 

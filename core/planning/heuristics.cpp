@@ -76,9 +76,12 @@ struct RelaxedTask {
     }
     goal_op = static_cast<int>(ops.size());
     add_op(t.goal_pos, {goal_fact}, 0, t.num_actions());
+    // axioms are free rules of the relaxation (their negative body facts dropped, as above)
+    for (std::size_t i = 0; i < t.axioms.size(); ++i)
+      add_op(t.axioms[i].pre, {t.axioms[i].head}, 0, t.num_actions() + 1 + static_cast<int>(i));
     pre_of.resize(static_cast<std::size_t>(num_facts));
     achievers.resize(static_cast<std::size_t>(num_facts));
-    ops_of_owner.resize(static_cast<std::size_t>(t.num_actions()) + 1);
+    ops_of_owner.resize(static_cast<std::size_t>(t.num_actions()) + 1 + t.axioms.size());
     for (int i = 0; i < static_cast<int>(ops.size()); ++i) {
       const Op& op = ops[static_cast<std::size_t>(i)];
       for (int f : op.pre) pre_of[static_cast<std::size_t>(f)].push_back(i);

@@ -2,7 +2,8 @@
 // Delete-relaxation heuristics. All ignore negative preconditions and delete effects, which
 // only relaxes the task, so "infinite" (relaxed goal unreachable) is a proof of a dead end.
 // All use the actions' costs (zero-cost actions included). A conditional effect is a relaxed
-// operator of its own with the action's precondition and the effect's condition.
+// operator of its own with the action's precondition and the effect's condition; an axiom is
+// a zero-cost relaxed operator from its positive body facts to its head.
 //   blind  — 0 for goal states, else the cheapest action's cost; admissible.
 //   h^max  — cost of the most expensive goal atom in the relaxation; admissible, consistent.
 //   LM-cut — sum of disjunctive action landmarks (Helmert & Domshlak 2009); admissible,

@@ -73,6 +73,7 @@ class Normalizer {
   Normalizer(const pddl::Domain& d, const pddl::Problem& p) : d_(d), p_(p) {
     for (const auto& a : d.actions)
       for (const auto& e : a.effects) fluent_.insert(e.literal.atom.predicate);
+    for (const auto& ax : d.axioms) fluent_.insert(ax.head.predicate);  // decided by rules, not by :init
   }
 
   NormalTask run() {
@@ -104,6 +105,13 @@ class Normalizer {
         NormalAction na{&a, a.params, std::move(dj.literals), false, last ? std::move(effects) : effects};
         na.params.insert(na.params.end(), dj.vars.begin(), dj.vars.end());
         out.actions.push_back(std::move(na));
+      }
+    }
+    for (const auto& ax : d_.axioms) {
+      for (auto& dj : to_dnf(ax.body, false, ax.where, "the rule of '" + ax.head.predicate + "'")) {
+        NormalAxiom na{&ax, ax.params, std::move(dj.literals)};
+        na.params.insert(na.params.end(), dj.vars.begin(), dj.vars.end());
+        out.axioms.push_back(std::move(na));
       }
     }
     for (auto& dj : to_dnf(p_.goal, /*expand_exists=*/true, p_.goal.where, "the goal"))

@@ -46,10 +46,21 @@ struct NormalAction {
   }
 };
 
-/// A normalised task: actions, and the goal as a disjunction of conjunctions of ground
-/// literals (no disjunct: the goal is false; one empty disjunct: it is true).
+/// One rule of a derived predicate with a conjunctive body: `head` (over the first
+/// `source->params.size()` of `params`, the rest are moved-out existentials) holds when the
+/// body does.
+struct NormalAxiom {
+  const pddl::Axiom* source = nullptr;
+  std::vector<pddl::TypedName> params;
+  std::vector<pddl::Literal> body;
+};
+
+/// A normalised task: actions, axioms (one per disjunct of a rule's body), and the goal as
+/// a disjunction of conjunctions of ground literals (no disjunct: the goal is false; one
+/// empty disjunct: it is true).
 struct NormalTask {
   std::vector<NormalAction> actions;
+  std::vector<NormalAxiom> axioms;
   std::vector<std::vector<pddl::Literal>> goal;
 };
 

@@ -106,12 +106,77 @@ bool holds(const pddl::Domain& d, const pddl::Problem& p, const Condition& c, Bi
 
 }  // namespace
 
-LiftedModel::LiftedModel(const pddl::Domain& d, const pddl::Problem& p) : d_(d), p_(p) {}
+/// The derived predicates a condition uses, with whether some use is negative.
+void derived_uses(const pddl::Domain& d, const Condition& c, bool negative, std::map<std::string, bool>& out) {
+  if (c.kind == Kind::Atom) {
+    if (d.is_derived(c.atom.predicate)) out[c.atom.predicate] = out[c.atom.predicate] || negative;
+    return;
+  }
+  // not flips the polarity, and so does the condition of an imply
+  for (std::size_t i = 0; i < c.parts.size(); ++i) {
+    const bool flip = c.kind == Kind::Not || (c.kind == Kind::Imply && i == 0);
+    derived_uses(d, c.parts[i], flip != negative, out);
+  }
+}
+
+LiftedModel::LiftedModel(const pddl::Domain& d, const pddl::Problem& p) : d_(d), p_(p) {
+  if (d.axioms.empty()) return;
+  // predicate strata: as high as what a rule uses positively, above what it uses negatively
+  std::map<std::string, int> stratum;
+  for (const auto& ax : d.axioms) stratum[ax.head.predicate] = 0;
+  std::vector<std::map<std::string, bool>> uses(d.axioms.size());
+  for (std::size_t i = 0; i < d.axioms.size(); ++i) derived_uses(d, d.axioms[i].body, false, uses[i]);
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::size_t i = 0; i < d.axioms.size(); ++i) {
+      int& h = stratum[d.axioms[i].head.predicate];
+      for (const auto& [q, negative] : uses[i]) {
+        const int need = stratum[q] + (negative ? 1 : 0);
+        if (need > h) {
+          h = need;
+          changed = true;
+          if (h > static_cast<int>(stratum.size()))
+            throw pddl::PddlError(d.axioms[i].where, "the axioms cannot be stratified");
+        }
+      }
+    }
+  }
+  for (const auto& ax : d.axioms) {
+    const auto k = static_cast<std::size_t>(stratum[ax.head.predicate]);
+    if (strata_.size() <= k) strata_.resize(k + 1);
+    strata_[k].push_back(&ax);
+  }
+}
+
+LiftedModel::State LiftedModel::with_derived(State s) const {
+  if (strata_.empty()) return s;
+  for (auto it = s.begin(); it != s.end();) {
+    const std::string predicate = it->substr(1, it->find_first_of(" )") - 1);
+    it = d_.is_derived(predicate) ? s.erase(it) : std::next(it);
+  }
+  for (const auto& rules : strata_) {
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (const pddl::Axiom* ax : rules) {
+        Binding b;
+        (void)for_each_binding(d_, p_, ax->params, 0, b, [&](Binding& full) {
+          const std::string head = ground_atom(ax->head, full);
+          if (!s.count(head) && holds(d_, p_, ax->body, full, s)) {
+            s.insert(head);
+            changed = true;
+          }
+          return true;
+        });
+      }
+    }
+  }
+  return s;
+}
 
 LiftedModel::State LiftedModel::initial_state() const {
   State s;
   for (const auto& a : p_.init) s.insert(a.str());
-  return s;
+  return with_derived(std::move(s));
 }
 
 std::string LiftedModel::why_not_applicable(const PlanStep& step, const State& s) const {
@@ -149,7 +214,7 @@ LiftedModel::State LiftedModel::apply(const PlanStep& step, const State& s) cons
   State next = s;
   for (const auto& f : dels) next.erase(f);
   for (const auto& f : adds) next.insert(f);  // an atom both deleted and added stays true
-  return next;
+  return with_derived(std::move(next));
 }
 
 std::int64_t LiftedModel::cost(const PlanStep& step) const {

@@ -33,6 +33,8 @@ struct ValidationResult {
 
 /// The lifted semantics the validator applies, step by step, on states written as sets of
 /// ground atoms "(pred a b)". Used by the validator and by tests as an independent model.
+/// States hold the derived atoms too: after every step they are recomputed from the basic
+/// ones, stratum by stratum, each rule applied until nothing new follows.
 class LiftedModel {
  public:
   using State = std::set<std::string>;
@@ -53,8 +55,11 @@ class LiftedModel {
   [[nodiscard]] std::vector<PlanStep> all_steps() const;
 
  private:
+  [[nodiscard]] State with_derived(State s) const;
+
   const pddl::Domain& d_;
   const pddl::Problem& p_;
+  std::vector<std::vector<const pddl::Axiom*>> strata_;  ///< the domain's axioms by stratum
 };
 
 [[nodiscard]] ValidationResult validate_plan(const pddl::Domain& d, const pddl::Problem& p,

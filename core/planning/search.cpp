@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "core/planning/axiom_evaluator.hpp"
 #include "core/planning/state_registry.hpp"
 #include "core/planning/successor_generator.hpp"
 
@@ -53,7 +54,7 @@ struct Node {
 class Search {
  public:
   Search(const GroundTask& t, const SearchConfig& c)
-      : t_(t), c_(c), layout_(t.num_facts()), registry_(layout_.words()), succ_(t),
+      : t_(t), c_(c), layout_(t.num_facts()), registry_(layout_.words()), succ_(t), axioms_(t),
         scratch_(static_cast<std::size_t>(layout_.words())), start_(Clock::now()) {
     if (c.algorithm != SearchAlgorithm::BreadthFirst) h_ = make_heuristic(c.heuristic, t);
   }
@@ -66,6 +67,7 @@ class Search {
     }
     std::vector<std::uint64_t> init(static_cast<std::size_t>(layout_.words()), 0);
     for (int f : t_.init) StateLayout::set(init.data(), f);
+    axioms_.evaluate(init.data());
     const int root = registry_.insert(init.data()).first;
     nodes_.push_back({});
     if (is_goal(t_, init.data())) return solved(r, root);
@@ -128,6 +130,7 @@ class Search {
     const std::uint64_t* s = registry_.get(parent);
     std::copy(s, s + layout_.words(), scratch_.begin());
     apply(t_.actions[static_cast<std::size_t>(action)], s, scratch_.data());
+    axioms_.evaluate(scratch_.data());  // derived facts follow the new basic ones
     const auto [id, is_new] = registry_.insert(scratch_.data());
     if (is_new) nodes_.push_back({});
     return {id, is_new};
@@ -230,6 +233,7 @@ class Search {
   StateLayout layout_;
   StateRegistry registry_;
   SuccessorGenerator succ_;
+  AxiomEvaluator axioms_;
   std::unique_ptr<Heuristic> h_;
   std::vector<Node> nodes_;
   std::vector<std::uint64_t> scratch_;

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "core/pddl/parser.hpp"
+#include "core/pddl/pddl_error.hpp"
 #include "core/planning/grounder.hpp"
 #include "core/planning/planner.hpp"
 #include "test_helpers.hpp"
@@ -117,4 +118,49 @@ TEST(Grounder, LegalFeaturesGroundAndPlanCorrectly) {
     const auto v = planning::validate_plan(d, p, o.plan);
     EXPECT_TRUE(v.valid) << v.message;
   }
+}
+
+TEST(Grounder, AxiomsThatNegateThemselvesCannotBeStratified) {
+  const auto d = pddl::parse_domain(R"((define (domain ns) (:requirements :adl :derived-predicates)
+      (:predicates (p) (q) (r))
+      (:derived (q) (not (r)))
+      (:derived (r) (q))
+      (:action a :parameters () :precondition (q) :effect (p))))",
+                                    "ns.pddl");
+  const auto p = pddl::parse_problem("(define (problem ns1) (:domain ns) (:init) (:goal (p)))", "ns1.pddl", d);
+  try {
+    (void)planning::ground(d, p);
+    FAIL() << "expected a PddlError";
+  } catch (const pddl::PddlError& e) {
+    EXPECT_NE(std::string(e.what()).find("ns.pddl:3:8: error: derived predicate"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("cannot be stratified"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Grounder, ConditionalAndQuantifiedEffectsStayConditionalAndDisjunctiveGoalsBecomeInternalActions) {
+  const auto d = test::domain_file("tests/core/data/pddl_features/universal-effects/domain.pddl");
+  const auto p = test::problem_file("tests/core/data/pddl_features/universal-effects/problem.pddl", d);
+  const auto t = planning::ground(d, p);
+  int moves = 0;
+  for (const auto& a : t.actions) {
+    if (a.name != "move") continue;
+    ++moves;
+    ASSERT_EQ(a.conditional.size(), 2U) << a.str();  // one per portable: (in p1), (in p2)
+    for (const auto& e : a.conditional) {
+      EXPECT_EQ(e.pre.size(), 1U);
+      EXPECT_EQ(e.add.size(), 1U);
+      EXPECT_EQ(e.del.size(), 1U);
+    }
+  }
+  EXPECT_EQ(moves, 2);  // home -> office and back; (= ?from ?to) pruned the other two
+  const auto dg = test::domain_file("tests/core/data/pddl_features/adl-goal/domain.pddl");
+  const auto pg = test::problem_file("tests/core/data/pddl_features/adl-goal/problem.pddl", dg);
+  const auto tg = planning::ground(dg, pg);
+  ASSERT_EQ(tg.goal_pos.size(), 1U);
+  EXPECT_EQ(tg.facts[static_cast<std::size_t>(tg.goal_pos[0])], "<goal reached>");
+  const auto internal = std::count_if(tg.actions.begin(), tg.actions.end(), [](const auto& a) { return a.internal; });
+  EXPECT_EQ(internal, 3);  // one per lamp that may be the one on (the red ones off in each)
+  const auto o = planning::plan_problem(dg, pg, {});
+  ASSERT_EQ(o.status, planning::SearchStatus::Solved);
+  EXPECT_EQ(o.plan.size(), 2U);  // the internal goal action is not a plan step
 }

@@ -43,6 +43,7 @@ const std::vector<Feature> kFeatures = {
     {"existential-preconditions", 2, true}, {"universal-preconditions", 2, true},
     {"conditional-effects", 2, true},       {"universal-effects", 6, true},
     {"adl-goal", 2, true},                  {"negated-quantifier", 3, true},
+    {"derived-predicates", 6, true},
 };
 
 /// Uniform-cost search on the lifted model: the optimal cost, or -1 when no plan exists.

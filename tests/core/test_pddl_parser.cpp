@@ -314,5 +314,25 @@ TEST(PddlParser, NumericFluentsBeyondActionCostsAreRefusedWithFileLineAndRequire
   bad_domain("(define (domain n) (:requirements :strips) (:predicates (p))\n (:action a :parameters () :effect (increase (total-cost) 1)))",
              "does not declare :action-costs", 2);
   bad_domain("(define (domain n) (:requirements :durative-actions))", "temporal planning is not supported");
-  bad_domain("(define (domain n) (:requirements :derived-predicates))", "derived predicates (axioms) are not supported");
+}
+
+TEST(PddlParser, ReadsDerivedPredicatesAndRefusesMisuse) {
+  const std::string head = "(define (domain ax) (:requirements :adl :derived-predicates) (:types t)\n"
+                           " (:predicates (p ?a - t) (q ?a - t) (r ?a - t))\n";
+  const Domain d = parse_domain(head + " (:derived (q ?x) (or (p ?x) (exists (?y - t) (r ?y)))))", "ax.pddl");
+  ASSERT_EQ(d.axioms.size(), 1U);
+  EXPECT_TRUE(d.is_derived("q"));
+  EXPECT_FALSE(d.is_derived("p"));
+  EXPECT_EQ(d.axioms[0].params[0].type, "t");  // an untyped head takes the declaration's types
+  EXPECT_EQ(d.axioms[0].body.kind, octamp::pddl::Condition::Kind::Or);
+  bad_domain(head + " (:derived (s ?x) (p ?x)))", "unknown predicate 's' in (:derived ...)", 3);
+  bad_domain(head + " (:derived (q ?x ?y) (p ?x)))", "predicate 'q' takes 1 argument(s), 2 given", 3);
+  bad_domain(head + " (:derived (q ?x) (p ?z)))", "unknown variable '?z'", 3);
+  bad_domain(head + " (:derived (q ?x) (p ?x))\n (:action a :parameters (?x - t) :effect (q ?x)))",
+             "derived predicate 'q' cannot be an effect (of action 'a')", 4);
+  bad_domain("(define (domain ax) (:requirements :strips) (:predicates (p) (q)) (:derived (q) (p)))",
+             "(:derived ...) given but the domain does not declare :derived-predicates");
+  const Domain ok = parse_domain(head + " (:derived (q ?x) (p ?x)))", "ax.pddl");
+  expect_error([&] { (void)parse_problem("(define (problem a1) (:domain ax) (:objects o - t)\n (:init (q o)) (:goal (p o)))", "a1.pddl", ok); },
+               "derived predicate 'q' in :init", 2);
 }
