@@ -33,7 +33,7 @@ std::string outcome_json(const planning::PlanningOutcome& o, const planning::Sea
   std::ostringstream j;
   j << std::setprecision(9);
   j << "{\"status\": \"" << to_string(o.status) << "\", \"search\": \"" << to_string(c.algorithm)
-    << "\", \"heuristic\": \"" << (c.algorithm == planning::SearchAlgorithm::BreadthFirst ? "none" : to_string(c.heuristic))
+    << "\", \"heuristic\": \"" << (c.algorithm == planning::SearchAlgorithm::BreadthFirst ? "none" : to_string(o.heuristic))
     << "\", \"plan\": [";
   for (std::size_t i = 0; i < o.plan.size(); ++i) j << (i ? ", " : "") << "\"" << json_escape(o.plan[i].str()) << "\"";
   j << "], \"length\": " << o.plan.size() << ", \"cost\": " << o.cost
@@ -59,8 +59,10 @@ struct SearchOptions {
   void add_to(CLI::App* cmd) {
     cmd->add_option("--search", search, "astar (optimal, default), gbfs (greedy best-first, satisficing) or bfs (breadth-first, optimal for unit cost)")
         ->check(CLI::IsMember({"astar", "gbfs", "bfs"}));
-    cmd->add_option("--heuristic", heuristic, "hmax (default for astar), lmcut, ff (default for gbfs) or blind")
-        ->check(CLI::IsMember({"lmcut", "hmax", "ff", "blind"}));
+    cmd->add_option("--heuristic", heuristic,
+                    "auto (default for astar: hmax up to 100 ground actions, lmcut above), hmax, lmcut, "
+                    "ff (default for gbfs) or blind")
+        ->check(CLI::IsMember({"auto", "lmcut", "hmax", "ff", "blind"}));
     cmd->add_option("--max-expansions", max_expansions, "stop with 'limit reached' after N expansions (0: no limit)");
     cmd->add_option("--time-limit", time_limit, "stop with 'limit reached' after S seconds of search (0: no limit)");
     cmd->add_option("--max-memory", max_memory_mb,
@@ -71,7 +73,7 @@ struct SearchOptions {
     planning::SearchConfig c;
     c.algorithm = planning::algorithm_from_string(search);
     c.heuristic = heuristic.empty() ? (c.algorithm == planning::SearchAlgorithm::Gbfs ? planning::HeuristicKind::FF
-                                                                                       : planning::HeuristicKind::HMax)
+                                                                                       : planning::HeuristicKind::Auto)
                                     : planning::heuristic_from_string(heuristic);
     if (max_expansions > 0) c.limits.max_expansions = max_expansions;
     if (time_limit > 0) c.limits.max_seconds = time_limit;

@@ -12,8 +12,14 @@ std::string to_string(HeuristicKind k) {
     case HeuristicKind::HMax: return "hmax";
     case HeuristicKind::LmCut: return "lmcut";
     case HeuristicKind::FF: return "ff";
+    case HeuristicKind::Auto: return "auto";
   }
   return "?";
+}
+
+HeuristicKind resolve_heuristic(HeuristicKind kind, const GroundTask& task) {
+  if (kind != HeuristicKind::Auto) return kind;
+  return task.num_actions() > kAutoLmCutFromActions ? HeuristicKind::LmCut : HeuristicKind::HMax;
 }
 
 HeuristicKind heuristic_from_string(const std::string& s) {
@@ -21,7 +27,8 @@ HeuristicKind heuristic_from_string(const std::string& s) {
   if (s == "hmax") return HeuristicKind::HMax;
   if (s == "lmcut") return HeuristicKind::LmCut;
   if (s == "ff") return HeuristicKind::FF;
-  throw std::invalid_argument("unknown heuristic '" + s + "' (expected blind, hmax, lmcut or ff)");
+  if (s == "auto") return HeuristicKind::Auto;
+  throw std::invalid_argument("unknown heuristic '" + s + "' (expected blind, hmax, lmcut, ff or auto)");
 }
 
 namespace {
@@ -472,6 +479,7 @@ std::unique_ptr<Heuristic> make_heuristic(HeuristicKind kind, const GroundTask& 
     case HeuristicKind::HMax: return std::make_unique<HMaxHeuristic>(task);
     case HeuristicKind::LmCut: return std::make_unique<LmCutHeuristic>(task);
     case HeuristicKind::FF: return std::make_unique<FFHeuristic>(task);
+    case HeuristicKind::Auto: return make_heuristic(resolve_heuristic(kind, task), task);
   }
   throw std::invalid_argument("unknown heuristic kind");
 }

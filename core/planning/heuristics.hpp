@@ -21,12 +21,23 @@
 
 namespace octamp::planning {
 
-/// Heuristic families offered to the search.
-enum class HeuristicKind { Blind, HMax, LmCut, FF };
+/// Heuristic families offered to the search. `Auto` is h^max for tasks of at most
+/// kAutoLmCutFromActions ground actions and LM-cut above (see resolve_heuristic).
+enum class HeuristicKind { Blind, HMax, LmCut, FF, Auto };
 
 [[nodiscard]] std::string to_string(HeuristicKind k);
-/// Parses "blind", "hmax", "lmcut", "ff". @throws std::invalid_argument otherwise.
+/// Parses "blind", "hmax", "lmcut", "ff", "auto". @throws std::invalid_argument otherwise.
 [[nodiscard]] HeuristicKind heuristic_from_string(const std::string& s);
+
+/// Where the automatic choice switches from h^max to LM-cut. Measured (docs/planner.md):
+/// h^max's cheaper evaluations win on the paper's domains (30 and 82 ground actions: pouring
+/// 0.49 ms against 2.5 ms), the two tie on blocks world with 6 blocks (84 actions), and
+/// LM-cut's fewer expansions win from 8 blocks (144 actions: 0.36 ms against 1.7 ms; 10
+/// blocks, 220 actions: 0.78 ms against 36 ms).
+inline constexpr int kAutoLmCutFromActions = 100;
+
+/// `kind`, with Auto replaced by the heuristic it stands for on `task`.
+[[nodiscard]] HeuristicKind resolve_heuristic(HeuristicKind kind, const GroundTask& task);
 
 /// A state evaluator. Not thread-safe: it owns scratch buffers reused across calls.
 class Heuristic {

@@ -28,6 +28,7 @@ PlanningOutcome plan_problem(const pddl::Domain& domain, const pddl::Problem& pr
   out.cost = r.cost;
   out.unit_cost = task.is_unit_cost();
   out.peak_search_memory_bytes = r.peak_memory_bytes;
+  out.heuristic = r.heuristic;
   for (int a : r.plan) {
     const auto& ga = task.actions[static_cast<std::size_t>(a)];
     if (!ga.internal) out.plan.push_back({ga.name, ga.args});  // the compiled goal test is no step

@@ -27,6 +27,7 @@ struct PlanningOutcome {
   std::int64_t cost = 0;   ///< sum of the plan's action costs
   bool unit_cost = true;   ///< every action of the task costs 1 (how the plan file names its cost)
   std::uint64_t peak_search_memory_bytes = 0;
+  HeuristicKind heuristic = HeuristicKind::Blind;  ///< the one the search used (auto resolved)
   SearchStatistics stats;
   PhaseTimes times;
   int num_facts = 0;

@@ -56,7 +56,10 @@ class Search {
   Search(const GroundTask& t, const SearchConfig& c)
       : t_(t), c_(c), layout_(t.num_facts()), registry_(layout_.words()), succ_(t), axioms_(t),
         scratch_(static_cast<std::size_t>(layout_.words())), start_(Clock::now()) {
-    if (c.algorithm != SearchAlgorithm::BreadthFirst) h_ = make_heuristic(c.heuristic, t);
+    if (c.algorithm != SearchAlgorithm::BreadthFirst) {
+      used_ = resolve_heuristic(c.heuristic, t);
+      h_ = make_heuristic(used_, t);
+    }
   }
 
   SearchResult run() {
@@ -222,6 +225,7 @@ class Search {
 
   SearchResult finish(SearchResult& r) {
     r.peak_memory_bytes = peak_memory_;
+    r.heuristic = used_;
     r.stats = stats_;
     r.stats.initial_h = initial_h_;
     r.seconds = std::chrono::duration<double>(Clock::now() - start_).count();
@@ -235,6 +239,7 @@ class Search {
   SuccessorGenerator succ_;
   AxiomEvaluator axioms_;
   std::unique_ptr<Heuristic> h_;
+  HeuristicKind used_ = HeuristicKind::Blind;
   std::vector<Node> nodes_;
   std::vector<std::uint64_t> scratch_;
   std::vector<int> ops_;

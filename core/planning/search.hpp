@@ -34,12 +34,12 @@ struct SearchLimits {
   std::uint64_t max_memory_bytes = std::numeric_limits<std::uint64_t>::max();
 };
 
-/// What to run. The default, A* with h^max, is optimal; h^max is the default rather than
-/// LM-cut because on the paper's domains its cheaper evaluations win over LM-cut's fewer
-/// expansions (docs/planner.md has the measurements); LM-cut wins on larger tasks.
+/// What to run. The default, A* with the automatic heuristic, is optimal: h^max on small
+/// tasks such as the paper's, whose cheap evaluations win there, LM-cut on larger ones,
+/// whose fewer expansions win there (HeuristicKind::Auto; docs/planner.md has the figures).
 struct SearchConfig {
   SearchAlgorithm algorithm = SearchAlgorithm::AStar;
-  HeuristicKind heuristic = HeuristicKind::HMax;
+  HeuristicKind heuristic = HeuristicKind::Auto;
   SearchLimits limits;
 };
 
@@ -61,6 +61,7 @@ struct SearchResult {
   double seconds = 0.0;
   std::string limit_hit;  ///< "expansions", "time" or "memory" when LimitReached
   std::uint64_t peak_memory_bytes = 0;  ///< of the tables SearchLimits::max_memory_bytes counts
+  HeuristicKind heuristic = HeuristicKind::Blind;  ///< the one used (Auto resolved); Blind for bfs
 };
 
 /// Searches `task` from its initial state.

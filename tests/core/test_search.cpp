@@ -493,3 +493,16 @@ TEST(Search, MemoryLimitIsReportedAsLimit) {
   c.heuristic = HeuristicKind::LmCut;
   EXPECT_EQ(planning::plan_problem(d, p, c).status, SearchStatus::Solved);
 }
+
+TEST(Search, TheAutomaticHeuristicIsHmaxForThePapersDomainsAndLmCutForLargerTasks) {
+  const auto pouring = run("scenarios/pouring/domain.pddl", "scenarios/pouring/problems/table2.pddl", {});
+  EXPECT_EQ(pouring.heuristic, HeuristicKind::HMax);
+  EXPECT_LE(pouring.num_actions, planning::kAutoLmCutFromActions);
+  const auto d = pddl::parse_domain(pddl::read_text_file(test::source_path("tests/core/data/blocksworld-domain.pddl")), "bw");
+  const auto p = pddl::parse_problem(reverse_tower(10), "rev10", d);
+  const auto bw = planning::plan_problem(d, p, {});
+  EXPECT_GT(bw.num_actions, planning::kAutoLmCutFromActions);
+  EXPECT_EQ(bw.heuristic, HeuristicKind::LmCut);
+  EXPECT_EQ(bw.plan.size(), 20U);
+  EXPECT_EQ(planning::plan_problem(d, p, {SearchAlgorithm::AStar, HeuristicKind::HMax, {}}).heuristic, HeuristicKind::HMax);
+}
