@@ -60,15 +60,18 @@ class Grounder {
  public:
   Grounder(const pddl::Domain& d, const pddl::Problem& p) : d_(d), p_(p), normal_(normalize(d, p)) {
     for (std::size_t i = 0; i < p.objects.size(); ++i) object_index_[p.objects[i].name] = static_cast<int>(i);
-    for (std::size_t i = 0; i < d.predicates.size(); ++i) predicate_index_[d.predicates[i].name] = static_cast<int>(i);
+    // the domain's predicates, then those the normaliser introduced for universal conditions
+    predicates_ = d.predicates;
+    predicates_.insert(predicates_.end(), normal_.new_predicates.begin(), normal_.new_predicates.end());
+    for (std::size_t i = 0; i < predicates_.size(); ++i) predicate_index_[predicates_[i].name] = static_cast<int>(i);
     num_objects_ = std::max<std::uint64_t>(1, p.objects.size());
-    fluent_.assign(d.predicates.size(), false);
+    fluent_.assign(predicates_.size(), false);
     for (const auto& a : d.actions)
       for (const auto& e : a.effects) fluent_[static_cast<std::size_t>(predicate_index_.at(e.literal.atom.predicate))] = true;
-    for (const auto& ax : d.axioms) fluent_[static_cast<std::size_t>(predicate_index_.at(ax.head.predicate))] = true;
+    for (const auto& ax : normal_.axioms) fluent_[static_cast<std::size_t>(predicate_index_.at(ax.head.predicate))] = true;
     // The key packs predicate and arguments in base num_objects; make sure it fits 64 bits.
-    for (const auto& pr : d.predicates) {
-      long double range = static_cast<long double>(std::max<std::size_t>(1, d.predicates.size()));
+    for (const auto& pr : predicates_) {
+      long double range = static_cast<long double>(std::max<std::size_t>(1, predicates_.size()));
       for (std::size_t k = 0; k < pr.params.size(); ++k) range *= static_cast<long double>(num_objects_);
       if (range > 1.8e19L)
         throw std::invalid_argument("predicate '" + pr.name + "' has too many arguments to ground over " +
@@ -84,7 +87,7 @@ class Grounder {
       long double range = static_cast<long double>(std::max<std::size_t>(1, rules_.size()));
       for (std::size_t k = 0; k < r.candidates.size(); ++k) range *= static_cast<long double>(num_objects_);
       if (range > 1.8e19L)
-        throw std::invalid_argument((r.axiom >= 0 ? "the rule of '" + normal_.axioms[static_cast<std::size_t>(r.axiom)].source->head.predicate
+        throw std::invalid_argument((r.axiom >= 0 ? "the rule of '" + normal_.axioms[static_cast<std::size_t>(r.axiom)].head.predicate
                                                   : "action '" + actions_[r.action].normal->schema->name) +
                                     "' has too many parameters and quantified variables to ground over " +
                                     std::to_string(p_.objects.size()) + " objects");
@@ -326,7 +329,7 @@ class Grounder {
   }
 
   [[nodiscard]] std::size_t predicate_of(AtomKey k) const {
-    return static_cast<std::size_t>(k % d_.predicates.size());
+    return static_cast<std::size_t>(k % predicates_.size());
   }
 
   // Key layout: arguments in base N, predicate as the lowest digit, so the predicate of a key
@@ -334,13 +337,13 @@ class Grounder {
   [[nodiscard]] AtomKey encode(int predicate, const std::vector<int>& objs) const {
     AtomKey k = 0;
     for (int o : objs) k = k * num_objects_ + static_cast<AtomKey>(o);
-    return k * d_.predicates.size() + static_cast<AtomKey>(predicate);
+    return k * predicates_.size() + static_cast<AtomKey>(predicate);
   }
 
   [[nodiscard]] std::string name_of(AtomKey k) const {
     const std::size_t pi = predicate_of(k);
-    const auto& pr = d_.predicates[pi];
-    AtomKey rest = k / d_.predicates.size();
+    const auto& pr = predicates_[pi];
+    AtomKey rest = k / predicates_.size();
     std::vector<std::string> args(pr.params.size());
     for (std::size_t i = pr.params.size(); i-- > 0;) {
       args[i] = p_.objects[static_cast<std::size_t>(rest % num_objects_)].name;
@@ -362,7 +365,7 @@ class Grounder {
     AtomKey k = 0;
     for (Arg a : l.args)
       k = k * num_objects_ + static_cast<AtomKey>(a >= 0 ? binding[static_cast<std::size_t>(a)] : -1 - a);
-    return k * d_.predicates.size() + static_cast<AtomKey>(l.predicate);
+    return k * predicates_.size() + static_cast<AtomKey>(l.predicate);
   }
 
   /// A binding of rule `ri` as one number (variables in base N, rule as lowest digit).
@@ -458,12 +461,12 @@ class Grounder {
   /// predicates its body uses positively and higher than those it uses negatively.
   void stratify() {
     std::unordered_map<std::string, int> stratum;
-    for (const auto& ax : normal_.axioms) stratum[ax.source->head.predicate] = 0;
+    for (const auto& ax : normal_.axioms) stratum[ax.head.predicate] = 0;
     const int limit = static_cast<int>(stratum.size());
     for (bool changed = true; changed;) {
       changed = false;
       for (const auto& ax : normal_.axioms) {
-        int& h = stratum[ax.source->head.predicate];
+        int& h = stratum[ax.head.predicate];
         for (const auto& l : ax.body) {
           const auto it = stratum.find(l.atom.predicate);
           if (it == stratum.end()) continue;
@@ -472,7 +475,7 @@ class Grounder {
           h = need;
           changed = true;
           if (h > limit)
-            throw pddl::PddlError(ax.source->where, "derived predicate '" + ax.source->head.predicate +
+            throw pddl::PddlError(ax.where, "derived predicate '" + ax.head.predicate +
                                                         "' depends negatively on itself through its rules "
                                                         "(the axioms cannot be stratified)");
         }
@@ -495,7 +498,7 @@ class Grounder {
         add_check(rule, l);
         if (!l.is_static) fluent_body.push_back(std::move(l));
       }
-      rule.adds.push_back(compile(ax.source->head, false, ax.params));
+      rule.adds.push_back(compile(ax.head, false, ax.params));
       axiom_body_.push_back(std::move(fluent_body));
       rules_.push_back(std::move(rule));
     }
@@ -549,6 +552,7 @@ class Grounder {
   const pddl::Domain& d_;
   const pddl::Problem& p_;
   NormalTask normal_;
+  std::vector<pddl::PredicateDecl> predicates_;
   std::unordered_map<std::string, int> object_index_;
   std::unordered_map<std::string, int> predicate_index_;
   AtomKey num_objects_ = 1;

@@ -1,5 +1,6 @@
 #include "core/planning/normalizer.hpp"
 
+#include <algorithm>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -87,7 +88,9 @@ class Normalizer {
           effects.push_back({&e, e.vars, {}});
           continue;
         }
-        for (auto& dj : to_dnf(e.condition, false, a.where, "an effect condition of '" + a.name + "'")) {
+        std::vector<pddl::TypedName> scope = a.params;
+        scope.insert(scope.end(), e.vars.begin(), e.vars.end());
+        for (auto& dj : to_dnf(e.condition, false, a.where, "an effect condition of '" + a.name + "'", scope)) {
           NormalEffect ne{&e, e.vars, std::move(dj.literals)};
           ne.vars.insert(ne.vars.end(), dj.vars.begin(), dj.vars.end());
           effects.push_back(std::move(ne));
@@ -98,7 +101,8 @@ class Normalizer {
         out.actions.push_back({&a, a.params, {}, true, std::move(effects)});
         continue;
       }
-      auto disjuncts = to_dnf(a.precondition, /*expand_exists=*/false, a.where, "the precondition of '" + a.name + "'");
+      auto disjuncts =
+          to_dnf(a.precondition, /*expand_exists=*/false, a.where, "the precondition of '" + a.name + "'", a.params);
       for (std::size_t k = 0; k < disjuncts.size(); ++k) {
         auto& dj = disjuncts[k];
         const bool last = k + 1 == disjuncts.size();
@@ -107,21 +111,31 @@ class Normalizer {
         out.actions.push_back(std::move(na));
       }
     }
-    for (const auto& ax : d_.axioms) {
-      for (auto& dj : to_dnf(ax.body, false, ax.where, "the rule of '" + ax.head.predicate + "'")) {
-        NormalAxiom na{&ax, ax.params, std::move(dj.literals)};
-        na.params.insert(na.params.end(), dj.vars.begin(), dj.vars.end());
-        out.axioms.push_back(std::move(na));
-      }
-    }
-    for (auto& dj : to_dnf(p_.goal, /*expand_exists=*/true, p_.goal.where, "the goal"))
+    for (const auto& ax : d_.axioms) add_axiom(ax.head, ax.params, ax.body, ax.where, out);
+    for (auto& dj : to_dnf(p_.goal, /*expand_exists=*/true, p_.goal.where, "the goal", {}))
       out.goal.push_back(std::move(dj.literals));
+    // rules for the universal conditions compiled away (their bodies may add more)
+    while (!pending_.empty()) {
+      Pending next = std::move(pending_.back());
+      pending_.pop_back();
+      add_axiom(next.head, next.params, next.body, next.where, out);
+    }
+    out.new_predicates = std::move(new_predicates_);
     return out;
+  }
+
+  void add_axiom(const pddl::Atom& head, const std::vector<pddl::TypedName>& params, const Condition& body,
+                 const pddl::SourceLocation& where, NormalTask& out) {
+    for (auto& dj : to_dnf(body, false, where, "the rule of '" + head.predicate + "'", params)) {
+      NormalAxiom na{head, params, std::move(dj.literals), where};
+      na.params.insert(na.params.end(), dj.vars.begin(), dj.vars.end());
+      out.axioms.push_back(std::move(na));
+    }
   }
 
  private:
   std::vector<Disjunct> to_dnf(const Condition& c, bool expand_exists, const pddl::SourceLocation& where,
-                               const std::string& what) {
+                               const std::string& what, std::vector<pddl::TypedName> scope) {
     // STRIPS fast path: a conjunction of literals needs none of the rewriting below
     if (auto lits = c.as_literals()) {
       std::vector<Disjunct> one(1);
@@ -133,9 +147,62 @@ class Normalizer {
       return one;
     }
     std::map<std::string, std::string> subst;
-    const Condition e = expand(nnf(c, false), subst, expand_exists);
+    const Condition e = expand(compile_universals(nnf(c, false), scope), subst, expand_exists);
     std::vector<Disjunct> out = dnf(e, where, what);
     return out;
+  }
+
+  /// A rule still to be normalised: the derived predicate of a compiled universal condition.
+  struct Pending {
+    pddl::Atom head;
+    std::vector<pddl::TypedName> params;
+    Condition body;
+    pddl::SourceLocation where;
+  };
+
+  static bool has_disjunction(const Condition& c) {
+    if (c.kind == Kind::Or || c.kind == Kind::Exists) return true;
+    return std::any_of(c.parts.begin(), c.parts.end(), [](const Condition& p) { return has_disjunction(p); });
+  }
+
+  static void variables_of(const Condition& c, std::vector<std::string>& out) {
+    if (c.kind == Kind::Atom) {
+      for (const auto& x : c.atom.args)
+        if (is_variable(x) && std::find(out.begin(), out.end(), x) == out.end()) out.push_back(x);
+    }
+    for (const auto& p : c.parts) variables_of(p, out);
+  }
+
+  /// Replaces each (forall vars phi) whose phi holds a disjunction or an existential (in
+  /// negation normal form) by (not (new-axiom@k free...)), with the rule
+  /// new-axiom@k(free...) <- (exists vars (not phi)) queued; `scope` types the free variables.
+  Condition compile_universals(const Condition& c, std::vector<pddl::TypedName>& scope) {
+    if (c.kind == Kind::Atom || c.kind == Kind::Not) return c;
+    Condition out = c;
+    const std::size_t depth = scope.size();
+    if (c.kind == Kind::Exists || c.kind == Kind::Forall) scope.insert(scope.end(), c.vars.begin(), c.vars.end());
+    for (auto& p : out.parts) p = compile_universals(p, scope);
+    scope.resize(depth);
+    if (c.kind != Kind::Forall || !has_disjunction(out.parts.front())) return out;
+    std::vector<std::string> used;
+    variables_of(out.parts.front(), used);
+    pddl::PredicateDecl decl{"new-axiom@" + std::to_string(new_predicates_.size()), {}, c.where};
+    for (const auto& v : used) {
+      if (std::any_of(c.vars.begin(), c.vars.end(), [&](const pddl::TypedName& q) { return q.name == v; })) continue;
+      const auto it = std::find_if(scope.rbegin(), scope.rend(), [&](const pddl::TypedName& t) { return t.name == v; });
+      if (it != scope.rend()) decl.params.push_back(*it);  // else bound inside the body
+    }
+    pddl::Atom head{decl.name, {}, c.where};
+    for (const auto& prm : decl.params) head.args.push_back(prm.name);
+    Condition body;
+    body.kind = Kind::Exists;
+    body.where = c.where;
+    body.vars = c.vars;
+    body.parts.push_back(nnf(out.parts.front(), true));
+    fluent_.insert(decl.name);
+    pending_.push_back({head, decl.params, std::move(body), c.where});
+    new_predicates_.push_back(std::move(decl));
+    return Condition::negation(Condition::of_atom(std::move(head)));
   }
 
   /// 1 / 0 when `a` is ground and decided (equality, static predicate), -1 otherwise.
@@ -316,6 +383,8 @@ class Normalizer {
   std::unordered_set<std::string> init_;
   std::unordered_map<std::string, std::vector<std::string>> objects_of_type_;
   int renamed_ = 0;
+  std::vector<Pending> pending_;
+  std::vector<pddl::PredicateDecl> new_predicates_;
   std::size_t bindings_ = 0;  // quantifier bindings expanded so far, bounded by kMaxBindings
 };
 

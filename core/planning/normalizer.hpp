@@ -6,7 +6,9 @@
 // quantifiers of a precondition become extra parameters, those of an effect condition extra
 // effect variables, those of the goal a disjunction over the objects; disjunctions are moved
 // to the top, and an action whose precondition has several disjuncts becomes one normal
-// action per disjunct. Conditional effects stay conditional effects.
+// action per disjunct. A universal condition whose body holds a disjunction or an existential
+// becomes a new derived predicate instead of being expanded. Conditional effects stay
+// conditional effects.
 
 #include <vector>
 
@@ -46,13 +48,14 @@ struct NormalAction {
   }
 };
 
-/// One rule of a derived predicate with a conjunctive body: `head` (over the first
-/// `source->params.size()` of `params`, the rest are moved-out existentials) holds when the
-/// body does.
+/// One rule of a derived predicate with a conjunctive body: `head` (its arguments are the
+/// first of `params`, the rest are moved-out existentials) holds when the body does. Rules
+/// come from the domain's axioms and from universal conditions the normaliser compiled away.
 struct NormalAxiom {
-  const pddl::Axiom* source = nullptr;
+  pddl::Atom head;
   std::vector<pddl::TypedName> params;
   std::vector<pddl::Literal> body;
+  pddl::SourceLocation where;
 };
 
 /// A normalised task: actions, axioms (one per disjunct of a rule's body), and the goal as
@@ -61,6 +64,11 @@ struct NormalAxiom {
 struct NormalTask {
   std::vector<NormalAction> actions;
   std::vector<NormalAxiom> axioms;
+  /// derived predicates introduced for universal conditions: (forall x phi) with a
+  /// disjunction or an existential inside becomes (not (new-axiom@k free...)), derived by
+  /// (exists x (not phi)), as Fast Downward's translator does; expanding it over the
+  /// objects instead would multiply out into exponentially many disjuncts
+  std::vector<pddl::PredicateDecl> new_predicates;
   std::vector<std::vector<pddl::Literal>> goal;
 };
 
