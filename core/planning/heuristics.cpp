@@ -112,19 +112,35 @@ class RelaxedExploration {
     for (const auto& op : rt.ops) pre_count_.push_back(static_cast<int>(op.pre.size()));
   }
 
-  /// Runs the exploration from packed state `s` under the given op costs.
-  void run(const std::uint64_t* s, int num_task_facts, const std::vector<int>& op_cost, Aggregation agg) {
+  /// Runs the exploration from packed state `s` under the given op costs. With
+  /// `stop_at_goal` it ends when the goal operator fires: the goal's cost is final then, and
+  /// so are the costs and supporters of every fact a relaxed plan for it uses (h^max and h^FF
+  /// need no more; LM-cut needs every fact's cost).
+  void run(const std::uint64_t* s, int num_task_facts, const std::vector<int>& op_cost, Aggregation agg,
+           bool stop_at_goal = false) {
+    stop_at_goal_ = stop_at_goal;
+    const bool max = agg == Aggregation::Max;
+    // What each caller reads: LM-cut the precondition choice (pcf), h^FF the supporters; h^max
+    // only the costs. Buffers nobody reads are neither cleared nor written.
+    const bool pcf = max && !stop_at_goal;
+    const bool support = !max;
     std::fill(fact_cost_.begin(), fact_cost_.end(), kInf);
-    std::fill(supporter_.begin(), supporter_.end(), -1);
+    if (support) std::fill(supporter_.begin(), supporter_.end(), -1);
     std::copy(pre_count_.begin(), pre_count_.end(), unsat_.begin());
-    std::fill(op_value_.begin(), op_value_.end(), 0);
-    std::fill(op_pcf_.begin(), op_pcf_.end(), -1);
+    if (!max) std::fill(op_value_.begin(), op_value_.end(), 0);
+    if (pcf) std::fill(op_pcf_.begin(), op_pcf_.end(), -1);
     // Small costs (unit-cost tasks, most cost tasks) use a bucket queue; a task whose actions
     // cost more than kMaxBucketCost would need as many buckets as its largest h value, so it
     // uses a binary heap instead.
     if (rt_.max_cost <= kMaxBucketCost) {
-      run_with_buckets(s, num_task_facts, op_cost, agg);
+      if (max && pcf) run_with_buckets<true, true, false>(s, num_task_facts, op_cost);
+      else if (max) run_with_buckets<true, false, false>(s, num_task_facts, op_cost);
+      else run_with_buckets<false, false, true>(s, num_task_facts, op_cost);
     } else {
+      // the heap path keeps every buffer: clear the ones skipped above
+      if (!support) std::fill(supporter_.begin(), supporter_.end(), -1);
+      if (max) std::fill(op_value_.begin(), op_value_.end(), 0);
+      if (!pcf) std::fill(op_pcf_.begin(), op_pcf_.end(), -1);
       run_with_heap(s, num_task_facts, op_cost, agg);
     }
   }
@@ -136,12 +152,13 @@ class RelaxedExploration {
   [[nodiscard]] int pcf(int o) const { return op_pcf_[static_cast<std::size_t>(o)]; }
 
  private:
-  void run_with_buckets(const std::uint64_t* s, int num_task_facts, const std::vector<int>& op_cost, Aggregation agg) {
+  template <bool kMax, bool kPcf, bool kSupport>
+  void run_with_buckets(const std::uint64_t* s, int num_task_facts, const std::vector<int>& op_cost) {
     for (auto& b : buckets_) b.clear();
     auto reach = [&](int f, int c, int by) {
       if (c < fact_cost_[static_cast<std::size_t>(f)]) {
         fact_cost_[static_cast<std::size_t>(f)] = c;
-        supporter_[static_cast<std::size_t>(f)] = by;
+        if constexpr (kSupport) supporter_[static_cast<std::size_t>(f)] = by;
         if (static_cast<std::size_t>(c) >= buckets_.size()) buckets_.resize(static_cast<std::size_t>(c) + 1);
         buckets_[static_cast<std::size_t>(c)].push_back(f);
       }
@@ -157,16 +174,13 @@ class RelaxedExploration {
         if (static_cast<int>(c) > fact_cost_[static_cast<std::size_t>(f)]) continue;
         const int cost = static_cast<int>(c);
         for (int o : rt_.pre_of[static_cast<std::size_t>(f)]) {
-          auto& v = op_value_[static_cast<std::size_t>(o)];
-          if (agg == Aggregation::Max) {
-            v = cost;  // facts arrive in cost order: the last precondition reached is the max
-            op_pcf_[static_cast<std::size_t>(o)] = f;
-          } else {
-            v += cost;
-          }
+          if constexpr (kPcf) op_pcf_[static_cast<std::size_t>(o)] = f;  // the last precondition reached is the max
+          if constexpr (!kMax) op_value_[static_cast<std::size_t>(o)] += cost;
           if (--unsat_[static_cast<std::size_t>(o)] == 0) {
-            const int total = v + op_cost[static_cast<std::size_t>(o)];
+            // max: facts arrive in cost order, so the last precondition's cost is the max
+            const int total = (kMax ? cost : op_value_[static_cast<std::size_t>(o)]) + op_cost[static_cast<std::size_t>(o)];
             for (int e : rt_.ops[static_cast<std::size_t>(o)].add) reach(e, total, o);
+            if (o == rt_.goal_op && stop_at_goal_) return;
           }
         }
       }
@@ -205,6 +219,7 @@ class RelaxedExploration {
           const int total = static_cast<int>(
               std::min<long long>(static_cast<long long>(v) + op_cost[static_cast<std::size_t>(o)], kInf - 1));
           for (int e : rt_.ops[static_cast<std::size_t>(o)].add) reach(e, total, o);
+          if (o == rt_.goal_op && stop_at_goal_) return;
         }
       }
     }
@@ -219,6 +234,7 @@ class RelaxedExploration {
   std::vector<int> op_pcf_;
   std::vector<std::vector<int>> buckets_;
   std::vector<std::pair<int, int>> heap_;  ///< (cost, fact), a min-heap
+  bool stop_at_goal_ = false;
 };
 
 /// 0 in goal states, else the cheapest action's cost (as in Fast Downward: 1 for unit-cost
@@ -255,7 +271,7 @@ class HMaxHeuristic final : public RelaxationHeuristic {
  public:
   explicit HMaxHeuristic(const GroundTask& t) : RelaxationHeuristic(t) {}
   int compute(const std::uint64_t* s) override {
-    ex_.run(s, t_.num_facts(), base_cost_, RelaxedExploration::Aggregation::Max);
+    ex_.run(s, t_.num_facts(), base_cost_, RelaxedExploration::Aggregation::Max, /*stop_at_goal=*/true);
     return ex_.cost(rt_.goal_fact);
   }
   [[nodiscard]] bool admissible() const override { return true; }
@@ -438,7 +454,7 @@ class FFHeuristic final : public RelaxationHeuristic {
       : RelaxationHeuristic(t), marked_(rt_.ops_of_owner.size()), marked_op_(rt_.ops.size()),
         seen_(static_cast<std::size_t>(rt_.num_facts)) {}
   int compute(const std::uint64_t* s) override {
-    ex_.run(s, t_.num_facts(), base_cost_, RelaxedExploration::Aggregation::Sum);
+    ex_.run(s, t_.num_facts(), base_cost_, RelaxedExploration::Aggregation::Sum, /*stop_at_goal=*/true);
     if (ex_.cost(rt_.goal_fact) == kInf) return kInf;
     std::fill(marked_.begin(), marked_.end(), false);
     std::fill(marked_op_.begin(), marked_op_.end(), false);

@@ -408,7 +408,9 @@ TEST(SearchProperties, RandomTasksWithCostsAndConditionalEffectsAreSolvedCostOpt
     for (int a = 0; a < na; ++a) {
       planning::GroundAction g;
       g.name = "a" + std::to_string(a);
-      g.cost = r.below(5);  // zero-cost actions included
+      // zero-cost actions included; every fourth task costs up to 2800 per action, which the
+      // relaxation explores with a binary heap instead of buckets
+      g.cost = r.below(5) * (k % 4 == 0 ? 700 : 1);
       g.pre = some(2);
       if (r.below(3) == 0) g.pre_neg = minus(some(1), g.pre);
       g.add = some(2);
