@@ -164,3 +164,29 @@ TEST(Grounder, ConditionalAndQuantifiedEffectsStayConditionalAndDisjunctiveGoals
   ASSERT_EQ(o.status, planning::SearchStatus::Solved);
   EXPECT_EQ(o.plan.size(), 2U);  // the internal goal action is not a plan step
 }
+
+TEST(Grounder, ACostFunctionWithoutAValueInInitIsALocatedError) {
+  const auto d = pddl::parse_domain(R"((define (domain c) (:requirements :strips :action-costs)
+      (:predicates (at ?p) (road ?a ?b))
+      (:functions (total-cost) (len ?a ?b))
+      (:action go :parameters (?a ?b) :precondition (and (at ?a) (road ?a ?b))
+        :effect (and (at ?b) (not (at ?a)) (increase (total-cost) (len ?a ?b))))))",
+                                    "c.pddl");
+  const auto p = pddl::parse_problem(R"((define (problem c1) (:domain c) (:objects x y z)
+      (:init (at x) (road x y) (road y z) (= (len x y) 3)) (:goal (at z)) (:metric minimize (total-cost))))",
+                                     "c1.pddl", d);
+  try {
+    (void)planning::ground(d, p);
+    FAIL() << "expected a PddlError";
+  } catch (const pddl::PddlError& e) {
+    EXPECT_NE(std::string(e.what()).find("c.pddl:5:67: error: the cost of (go y z) needs (len y z), which the :init of 'c1.pddl' does not give"),
+              std::string::npos)
+        << e.what();
+  }
+  // without the metric the costs are not read, so the missing value does not matter
+  const auto unit = pddl::parse_problem(R"((define (problem c2) (:domain c) (:objects x y z)
+      (:init (at x) (road x y) (road y z)) (:goal (at z))))",
+                                        "c2.pddl", d);
+  const auto t = planning::ground(d, unit);
+  EXPECT_TRUE(t.is_unit_cost());
+}
