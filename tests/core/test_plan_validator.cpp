@@ -7,6 +7,7 @@
 
 using namespace octamp;
 using planning::PlanStep;
+using planning::validate_plan;
 
 namespace {
 struct Stacking : ::testing::Test {
@@ -56,4 +57,61 @@ TEST(PlanFormat, RoundTripsThroughText) {
   EXPECT_NE(text.find("; cost = 2 (unit cost)"), std::string::npos);
   EXPECT_EQ(planning::parse_plan(text, "p.plan"), plan);
   EXPECT_THROW((void)planning::parse_plan("(pick-top a\n", "broken.plan"), pddl::PddlError);
+}
+
+// ---------------------------------------------------------------------------------------------
+// ADL, costs and derived predicates, on the feature catalogue's tasks.
+
+namespace {
+struct Feature {
+  pddl::Domain d;
+  pddl::Problem p;
+  explicit Feature(const std::string& name)
+      : d(test::domain_file("tests/core/data/pddl_features/" + name + "/domain.pddl")),
+        p(test::problem_file("tests/core/data/pddl_features/" + name + "/problem.pddl", d)) {}
+};
+}  // namespace
+
+TEST(PlanValidator, DecidesConditionalEffectsInTheStateBeforeTheStep) {
+  const Feature f("conditional-effects");
+  // toggling l1 then l2 switches both: (on l1) comes on, (on l2) goes off
+  EXPECT_TRUE(validate_plan(f.d, f.p, {{"toggle", {"l1"}}, {"toggle", {"l2"}}}).valid);
+  // toggling l1 twice leaves it off: read in the new state, the second toggle would do nothing
+  const auto twice = validate_plan(f.d, f.p, {{"toggle", {"l1"}}, {"toggle", {"l1"}}, {"toggle", {"l2"}}});
+  EXPECT_FALSE(twice.valid);
+  EXPECT_NE(twice.message.find("goal (on l1) does not hold"), std::string::npos) << twice.message;
+}
+
+TEST(PlanValidator, ComputesTheCostUnderTheMetricAndCountsStepsWithout) {
+  const Feature costs("action-cost-functions");
+  const auto v = validate_plan(costs.d, costs.p, {{"drive", {"a", "b"}}, {"drive", {"b", "d"}}});
+  EXPECT_TRUE(v.valid) << v.message;
+  EXPECT_EQ(v.cost, 10);  // (4 + 1) + (4 + 1)
+  const Feature unit("costs-without-metric");
+  const auto u = validate_plan(unit.d, unit.p, {{"honk", {}}, {"drive", {"a", "b"}}, {"drive", {"b", "c"}}});
+  EXPECT_TRUE(u.valid) << u.message;
+  EXPECT_EQ(u.cost, 3);
+  EXPECT_EQ(planning::format_plan({{"honk", {}}}, 0, false), "(honk)\n; cost = 0 (general cost)\n");
+}
+
+TEST(PlanValidator, EvaluatesQuantifiersAndDerivedPredicates) {
+  const Feature exists("existential-preconditions");
+  const auto no_heavy = validate_plan(exists.d, exists.p, {{"train", {"r1"}}});
+  EXPECT_FALSE(no_heavy.valid);
+  EXPECT_NE(no_heavy.message.find("step 1 (train r1): precondition (exists (?b - box) (and (in ?b r1) (heavy ?b))) does not hold"),
+            std::string::npos)
+      << no_heavy.message;
+  const Feature derived("derived-predicates");
+  // b is not clear (c is on it): the derived (clear b) fails
+  const auto blocked = validate_plan(derived.d, derived.p, {{"unstack", {"b", "a"}}});
+  EXPECT_FALSE(blocked.valid);
+  EXPECT_NE(blocked.message.find("precondition (clear b) does not hold"), std::string::npos) << blocked.message;
+  const std::vector<PlanStep> plan = {{"unstack", {"c", "b"}}, {"putdown", {"c"}}, {"unstack", {"b", "a"}},
+                                      {"putdown", {"b"}},      {"pickup", {"a"}},  {"stack", {"a", "c"}}};
+  EXPECT_TRUE(validate_plan(derived.d, derived.p, plan).valid);
+  // one step short: a is held, not above c; the derived goal atom fails
+  const std::vector<PlanStep> short_plan(plan.begin(), plan.end() - 1);
+  const auto s = validate_plan(derived.d, derived.p, short_plan);
+  EXPECT_FALSE(s.valid);
+  EXPECT_NE(s.message.find("goal (above a c) does not hold"), std::string::npos) << s.message;
 }
