@@ -36,6 +36,48 @@ struct Rule {
   std::vector<std::vector<int>> candidates;          ///< objects allowed per variable (by type)
   std::vector<std::vector<CompiledLiteral>> checks;  ///< literals fully bound once variable k-1 is (index 0: none)
   std::vector<CompiledLiteral> adds;                 ///< an effect rule's atom when it adds (an action's are its simple adds)
+  bool wide = false;  ///< its bindings do not fit one 64-bit key: they are kept as vectors
+};
+
+/// Hash of a binding kept as a vector (FNV-1a over its numbers).
+struct BindingHash {
+  std::size_t operator()(const std::vector<int>& v) const noexcept {
+    std::uint64_t h = 1469598103934665603ULL;
+    for (int x : v) {
+      h ^= static_cast<std::uint64_t>(static_cast<std::uint32_t>(x));
+      h *= 1099511628211ULL;
+    }
+    return static_cast<std::size_t>(h);
+  }
+};
+
+/// Bindings of rules seen so far, or the ground action of an action rule's binding: a 64-bit
+/// key for most rules, a vector for the few with too many variables to pack.
+template <typename Value>
+class BindingMap {
+ public:
+  /// Inserts (ri, b) -> v; false when the binding was there.
+  bool insert(std::size_t ri, const std::vector<int>& b, std::uint64_t key, bool wide, Value v) {
+    if (!wide) return narrow_.emplace(key, v).second;
+    std::vector<int> k = b;
+    k.push_back(static_cast<int>(ri));
+    return wide_.emplace(std::move(k), v).second;
+  }
+  [[nodiscard]] const Value* find(std::size_t ri, const std::vector<int>& b, std::uint64_t key, bool wide) const {
+    if (!wide) {
+      const auto it = narrow_.find(key);
+      return it == narrow_.end() ? nullptr : &it->second;
+    }
+    std::vector<int> k = b;
+    k.push_back(static_cast<int>(ri));
+    const auto it = wide_.find(k);
+    return it == wide_.end() ? nullptr : &it->second;
+  }
+  [[nodiscard]] bool empty() const { return narrow_.empty() && wide_.empty(); }
+
+ private:
+  std::unordered_map<std::uint64_t, Value> narrow_;
+  std::unordered_map<std::vector<int>, Value, BindingHash> wide_;
 };
 
 /// A non-simple effect of an action: quantified, conditional or both.
@@ -83,14 +125,10 @@ class Grounder {
   GroundTask run() {
     compile();
     compile_axioms();
-    for (const auto& r : rules_) {
+    for (auto& r : rules_) {
       long double range = static_cast<long double>(std::max<std::size_t>(1, rules_.size()));
       for (std::size_t k = 0; k < r.candidates.size(); ++k) range *= static_cast<long double>(num_objects_);
-      if (range > 1.8e19L)
-        throw std::invalid_argument((r.axiom >= 0 ? "the rule of '" + normal_.axioms[static_cast<std::size_t>(r.axiom)].head.predicate
-                                                  : "action '" + actions_[r.action].normal->schema->name) +
-                                    "' has too many parameters and quantified variables to ground over " +
-                                    std::to_string(p_.objects.size()) + " objects");
+      r.wide = range > 1.8e19L;
     }
     std::unordered_set<AtomKey> reached(4 * init_.size() + 64);
     for (AtomKey k : init_)
@@ -98,13 +136,13 @@ class Grounder {
 
     // Relaxed reachability fixpoint; each round enumerates the bindings of every rule that can
     // add something against the facts reached so far.
-    std::unordered_set<AtomKey> found(256);
+    BindingMap<char> found;
     std::vector<std::pair<std::size_t, std::vector<int>>> order;  // (rule, binding), deterministic order
     auto enumerate_rule = [&](std::size_t ri) {
       bool added = false;
       std::vector<int> binding(rules_[ri].candidates.size(), -1);
       enumerate(rules_[ri], 0, binding, reached, [&](const std::vector<int>& b) {
-        if (!found.insert(binding_key(ri, b)).second) return;
+        if (!found.insert(ri, b, key_if_narrow(ri, b), rules_[ri].wide, 0)) return;
         order.emplace_back(ri, b);
         const Rule& r = rules_[ri];
         for (const auto& e : r.effect < 0 && r.axiom < 0 ? actions_[r.action].add : r.adds)
@@ -137,7 +175,7 @@ class Grounder {
     std::sort(task.init.begin(), task.init.end());
 
     const bool unit_cost = !p_.minimize_total_cost;
-    std::unordered_map<AtomKey, int> action_of_binding;  // action rule binding -> ground action index
+    BindingMap<int> action_of_binding;  // action rule binding -> ground action index
     task.actions.reserve(order.size());
     for (const auto& [ri, b] : order) {
       const Rule& rule = rules_[ri];
@@ -168,7 +206,8 @@ class Grounder {
       std::set_intersection(g.pre.begin(), g.pre.end(), g.pre_neg.begin(), g.pre_neg.end(), std::back_inserter(both));
       if (!both.empty()) continue;
       g.cost = unit_cost ? 1 : cost_of(*ca.normal, g);
-      if (!ca.effects.empty()) action_of_binding.emplace(binding_key(ri, b), static_cast<int>(task.actions.size()));
+      if (!ca.effects.empty())
+        action_of_binding.insert(ri, b, key_if_narrow(ri, b), rule.wide, static_cast<int>(task.actions.size()));
       task.actions.push_back(std::move(g));
     }
     if (!action_of_binding.empty()) attach_effects(order, action_of_binding, task);
@@ -196,15 +235,15 @@ class Grounder {
   /// simple effect when its condition is empty or implied by the precondition, else as a
   /// conditional effect (instances with the same condition share one).
   void attach_effects(const std::vector<std::pair<std::size_t, std::vector<int>>>& order,
-                      const std::unordered_map<AtomKey, int>& action_of_binding, GroundTask& task) const {
+                      const BindingMap<int>& action_of_binding, GroundTask& task) const {
     for (const auto& [ri, b] : order) {
       const Rule& rule = rules_[ri];
       if (rule.effect < 0) continue;
       const CompiledAction& ca = actions_[rule.action];
       const std::vector<int> prefix(b.begin(), b.begin() + static_cast<std::ptrdiff_t>(rules_[ca.rule].candidates.size()));
-      const auto it = action_of_binding.find(binding_key(ca.rule, prefix));
-      if (it == action_of_binding.end()) continue;  // the action was dropped (contradictory precondition)
-      GroundAction& g = task.actions[static_cast<std::size_t>(it->second)];
+      const int* index = action_of_binding.find(ca.rule, prefix, key_if_narrow(ca.rule, prefix), rules_[ca.rule].wide);
+      if (!index) continue;  // the action was dropped (contradictory precondition)
+      GroundAction& g = task.actions[static_cast<std::size_t>(*index)];
       const CompiledEffect& ce = ca.effects[static_cast<std::size_t>(rule.effect)];
       ConditionalEffect e;
       bool never = false;
@@ -369,6 +408,10 @@ class Grounder {
   }
 
   /// A binding of rule `ri` as one number (variables in base N, rule as lowest digit).
+  [[nodiscard]] AtomKey key_if_narrow(std::size_t ri, const std::vector<int>& b) const {
+    return rules_[ri].wide ? 0 : binding_key(ri, b);
+  }
+
   [[nodiscard]] AtomKey binding_key(std::size_t ri, const std::vector<int>& b) const {
     AtomKey k = 0;
     for (int o : b) k = k * num_objects_ + static_cast<AtomKey>(o);

@@ -190,3 +190,27 @@ TEST(Grounder, ACostFunctionWithoutAValueInInitIsALocatedError) {
   const auto t = planning::ground(d, unit);
   EXPECT_TRUE(t.is_unit_cost());
 }
+
+TEST(Grounder, ActionsWithMoreBindingsThanA64BitKeyHoldAreGroundedWithVectorKeys) {
+  // 12 parameters over 50 objects: 50^12 > 2^64, so bindings are kept as vectors (this used
+  // to be refused: caldera and organic-synthesis of the IPC need it); a static chain keeps
+  // the enumeration small: 50 - 11 windows of 12 consecutive objects.
+  std::string params, pre;
+  for (int i = 1; i <= 12; ++i) params += " ?a" + std::to_string(i);
+  for (int i = 1; i < 12; ++i) pre += " (next ?a" + std::to_string(i) + " ?a" + std::to_string(i + 1) + ")";
+  const auto d = pddl::parse_domain("(define (domain w) (:requirements :strips) (:predicates (next ?x ?y) (done ?x))\n"
+                                    " (:action mark :parameters (" + params + ") :precondition (and" + pre +
+                                        ") :effect (done ?a1)))",
+                                    "w.pddl");
+  std::string objects, init;
+  for (int i = 1; i <= 50; ++i) objects += " o" + std::to_string(i);
+  for (int i = 1; i < 50; ++i) init += " (next o" + std::to_string(i) + " o" + std::to_string(i + 1) + ")";
+  const auto p = pddl::parse_problem("(define (problem w1) (:domain w) (:objects" + objects + ") (:init" + init +
+                                         ") (:goal (and (done o1) (done o39))))",
+                                     "w1.pddl", d);
+  const auto t = planning::ground(d, p);
+  EXPECT_EQ(t.num_actions(), 39);
+  const auto o = planning::plan_problem(d, p, {});
+  ASSERT_EQ(o.status, planning::SearchStatus::Solved);
+  EXPECT_EQ(o.plan.size(), 2U);
+}
