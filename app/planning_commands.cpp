@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/installation/data_location.hpp"
 #include "app/commands.hpp"
@@ -65,9 +66,9 @@ struct SearchOptions {
         ->check(CLI::IsMember({"auto", "lmcut", "hmax", "ff", "blind"}));
     cmd->add_option("--max-expansions", max_expansions, "stop with 'limit reached' after N expansions (0: no limit)");
     cmd->add_option("--time-limit", time_limit, "stop with 'limit reached' after S seconds of search (0: no limit)");
+    // checked in config(), not by a CLI11 validator: those cost every process start ~10k instructions
     cmd->add_option("--max-memory", max_memory_mb,
-                    "stop with 'limit reached' when the search's state tables exceed M MiB (0: no limit)")
-        ->check(CLI::NonNegativeNumber);
+                    "stop with 'limit reached' when the search's state tables exceed M MiB (0: no limit)");
   }
   [[nodiscard]] planning::SearchConfig config() const {
     planning::SearchConfig c;
@@ -77,6 +78,7 @@ struct SearchOptions {
                                     : planning::heuristic_from_string(heuristic);
     if (max_expansions > 0) c.limits.max_expansions = max_expansions;
     if (time_limit > 0) c.limits.max_seconds = time_limit;
+    if (!(max_memory_mb >= 0)) throw std::invalid_argument("--max-memory takes a non-negative number of MiB");
     if (max_memory_mb > 0) c.limits.max_memory_bytes = static_cast<std::uint64_t>(max_memory_mb * 1024.0 * 1024.0);
     return c;
   }
@@ -239,6 +241,10 @@ void add_planning_commands(CLI::App& app, int& exit_code) {
         } catch (const pddl::PddlError& e) {
           std::cerr << e.what() << "\n";
           exit_code = kBadInput;
+        } catch (const std::invalid_argument& e) {
+          std::cerr << "octamp: " << e.what() << "\n";
+          exit_code = kBadInput;
+          return;
         }
       }
     });

@@ -121,5 +121,7 @@ TEST(CliPlan, MemoryLimitEndsTheSearchWithTheLimitExitCode) {
   const ProcessResult r = run("plan --max-memory 1 --search bfs --domain " + bw + " --problem " + prob);
   EXPECT_EQ(r.code, 23) << r.out;
   EXPECT_NE(r.out.find("search limit reached (memory)"), std::string::npos) << r.out;
-  EXPECT_NE(run("plan --max-memory -1 --domain " + bw + " --problem " + prob).code, 0);
+  const ProcessResult negative = run("plan --max-memory -1 --domain " + bw + " --problem " + prob);
+  EXPECT_EQ(negative.code, 31);
+  EXPECT_NE(negative.out.find("--max-memory takes a non-negative number of MiB"), std::string::npos) << negative.out;
 }
