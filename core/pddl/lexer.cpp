@@ -9,14 +9,15 @@ namespace octamp::pddl {
 namespace {
 
 // ASCII class table: PDDL is ASCII, and a table avoids locale-aware <cctype> calls per byte.
-enum CharClass : unsigned char { kOther, kSpace, kSymbol };
+enum CharClass : unsigned char { kOther, kSpace, kSymbol, kQuestion };
 constexpr std::array<unsigned char, 256> make_classes() {
   std::array<unsigned char, 256> t{};
   for (int c = 'a'; c <= 'z'; ++c) t[static_cast<std::size_t>(c)] = kSymbol;
   for (int c = 'A'; c <= 'Z'; ++c) t[static_cast<std::size_t>(c)] = kSymbol;
   for (int c = '0'; c <= '9'; ++c) t[static_cast<std::size_t>(c)] = kSymbol;
   // '<', '>', '+', '*', '/' only so that numeric PDDL reaches the parser, which names what is unsupported
-  for (char c : {'-', '_', '?', ':', '=', '.', '<', '>', '+', '*', '/'}) t[static_cast<unsigned char>(c)] = kSymbol;
+  for (char c : {'-', '_', ':', '=', '.', '<', '>', '+', '*', '/'}) t[static_cast<unsigned char>(c)] = kSymbol;
+  t[static_cast<unsigned char>('?')] = kQuestion;  // starts a symbol, never continues one
   for (char c : {' ', '\t', '\r', '\f', '\v'}) t[static_cast<unsigned char>(c)] = kSpace;
   return t;
 }
@@ -55,10 +56,10 @@ std::vector<Token> tokenize(std::string_view text, const std::string& file) {
       ++i;
       continue;
     }
-    if (k == kSymbol) {
-      std::size_t j = i;
+    if (k == kSymbol || k == kQuestion) {
       // A '?' always starts a new symbol, as in Fast Downward: "(aircraft?a)" is "aircraft ?a".
-      while (j < n && class_of(text[j]) == kSymbol && (text[j] != '?' || j == i)) ++j;
+      std::size_t j = i + 1;
+      while (j < n && class_of(text[j]) == kSymbol) ++j;
       Token t{Token::Kind::Symbol, std::string(text.substr(i, j - i)), line, column(i)};
       for (char& ch : t.text)
         if (ch >= 'A' && ch <= 'Z') ch = static_cast<char>(ch - 'A' + 'a');

@@ -119,6 +119,26 @@ class Cursor {
   std::size_t pos_ = 0;
 };
 
+/// True when `h` may open a connective, quantifier, numeric form or effect keyword rather
+/// than an atom; a switch on the first letter spares most atoms every comparison.
+bool may_be_keyword(const std::string& h) {
+  switch (h.empty() ? '\0' : h[0]) {
+    case 'a': return h == "and" || h == "assign";
+    case 'o': return h == "or";
+    case 'n': return h == "not";
+    case 'i': return h == "imply" || h == "increase";
+    case 'e': return h == "exists";
+    case 'f': return h == "forall";
+    case 'w': return h == "when";
+    case 'd': return h == "decrease";
+    case 's': return h == "scale-up" || h == "scale-down";
+    case '<':
+    case '>':
+    case '=': return true;
+    default: return false;
+  }
+}
+
 bool is_variable(const std::string& s) { return !s.empty() && s[0] == '?'; }
 bool is_keyword(const std::string& s) { return !s.empty() && s[0] == ':'; }
 
@@ -369,9 +389,14 @@ class FormulaReader {
       Atom a = parse_atom(c_, what);  // fails with the located "expected" message
       return Condition::of_atom(std::move(a));
     }
+    if (!may_be_keyword(c_.peek(1).text)) {
+      Atom a = parse_atom(c_, what);
+      check_.check_atom(a, scope_, what);
+      return Condition::of_atom(std::move(a));
+    }
     const Token& head = c_.peek(1);
     const SourceLocation at = c_.at(head);
-    const std::string h = head.text;
+    const std::string& h = head.text;
     Condition out;
     out.where = at;
     if (h == "and" || h == "or") {
@@ -468,10 +493,11 @@ class FormulaReader {
       c_.next();
       return;
     }
-    if (c_.peek().kind == Token::Kind::LParen && c_.peek(1).kind == Token::Kind::Symbol) {
+    if (c_.peek().kind == Token::Kind::LParen && c_.peek(1).kind == Token::Kind::Symbol &&
+        may_be_keyword(c_.peek(1).text)) {
       const Token& head = c_.peek(1);
       const SourceLocation at = c_.at(head);
-      const std::string h = head.text;
+      const std::string& h = head.text;
       if (h == "and") {
         c_.next();
         c_.next();

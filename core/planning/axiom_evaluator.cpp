@@ -12,8 +12,7 @@ AxiomEvaluator::AxiomEvaluator(const GroundTask& task)
   }
 }
 
-void AxiomEvaluator::evaluate(std::uint64_t* s) {
-  if (task_->axioms.empty()) return;
+void AxiomEvaluator::evaluate_strata(std::uint64_t* s) {
   for (int f : task_->derived) StateLayout::reset(s, f);
   for (const auto& [begin, end] : strata_) {
     const int stratum = task_->axioms[begin].stratum;

@@ -17,10 +17,14 @@ class AxiomEvaluator {
   explicit AxiomEvaluator(const GroundTask& task);
 
   /// Replaces the derived facts of packed state `s` by those its basic facts imply.
-  void evaluate(std::uint64_t* s);
+  void evaluate(std::uint64_t* s) {
+    if (!task_->axioms.empty()) evaluate_strata(s);  // inline: most tasks have no axioms
+  }
   [[nodiscard]] bool empty() const { return task_->axioms.empty(); }
 
  private:
+  void evaluate_strata(std::uint64_t* s);
+
   const GroundTask* task_;
   std::vector<std::pair<std::size_t, std::size_t>> strata_;  ///< [begin, end) of each stratum's axioms
   std::vector<std::vector<int>> rules_with_pre_;             ///< fact -> axioms with it as positive body fact

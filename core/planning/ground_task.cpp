@@ -40,6 +40,10 @@ bool triggers(const ConditionalEffect& e, const std::uint64_t* s) {
 
 void apply(const GroundAction& a, const std::uint64_t* before, std::uint64_t* after) {
   for (int f : a.del) StateLayout::reset(after, f);
+  if (a.conditional.empty()) {
+    for (int f : a.add) StateLayout::set(after, f);
+    return;
+  }
   for (const auto& e : a.conditional)
     if (triggers(e, before))
       for (int f : e.del) StateLayout::reset(after, f);

@@ -56,6 +56,7 @@ struct BindingHash {
 template <typename Value>
 class BindingMap {
  public:
+  explicit BindingMap(std::size_t expected = 0) { narrow_.reserve(expected); }
   /// Inserts (ri, b) -> v; false when the binding was there.
   bool insert(std::size_t ri, const std::vector<int>& b, std::uint64_t key, bool wide, Value v) {
     if (!wide) return narrow_.emplace(key, v).second;
@@ -136,7 +137,7 @@ class Grounder {
 
     // Relaxed reachability fixpoint; each round enumerates the bindings of every rule that can
     // add something against the facts reached so far.
-    BindingMap<char> found;
+    BindingMap<char> found(256);
     std::vector<std::pair<std::size_t, std::vector<int>>> order;  // (rule, binding), deterministic order
     auto enumerate_rule = [&](std::size_t ri) {
       bool added = false;
@@ -458,27 +459,29 @@ class Grounder {
       ca.rule = rules_.size();
       Rule rule;
       rule.action = actions_.size();
-      for (const auto& prm : na.params) rule.candidates.push_back(objects_of(prm.type));
-      rule.checks.resize(na.params.size() + 1);
+      const auto& params = na.parameters();
+      for (const auto& prm : params) rule.candidates.push_back(objects_of(prm.type));
+      rule.checks.resize(params.size() + 1);
       na.for_each_precondition([&](const pddl::Atom& atom, bool negated) {
-        CompiledLiteral l = compile(atom, negated, na.params);
+        CompiledLiteral l = compile(atom, negated, params);
         add_check(rule, l);
         if (!l.is_static) ca.fluent_pre.push_back(std::move(l));
       });
       std::vector<Rule> effect_rules;
       for (const auto& e : na.effects) {
         const pddl::Literal& lit = e.literal();
-        if (e.vars.empty() && e.condition.empty()) {
-          (lit.negated ? ca.del : ca.add).push_back(compile(lit.atom, false, na.params));
+        const auto& evars = e.variables();
+        if (evars.empty() && e.condition.empty()) {
+          (lit.negated ? ca.del : ca.add).push_back(compile(lit.atom, false, params));
           continue;
         }
-        std::vector<pddl::TypedName> vars = na.params;
-        vars.insert(vars.end(), e.vars.begin(), e.vars.end());
+        std::vector<pddl::TypedName> vars = params;
+        vars.insert(vars.end(), evars.begin(), evars.end());
         Rule er;
         er.action = actions_.size();
         er.effect = static_cast<int>(ca.effects.size());
         er.candidates = rule.candidates;
-        for (const auto& v : e.vars) er.candidates.push_back(objects_of(v.type));
+        for (const auto& v : evars) er.candidates.push_back(objects_of(v.type));
         er.checks.resize(vars.size() + 1);
         // the action's own checks come first (same variable indices), then the condition's
         for (std::size_t k = 0; k < rule.checks.size(); ++k) er.checks[k] = rule.checks[k];

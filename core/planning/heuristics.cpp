@@ -58,6 +58,7 @@ struct RelaxedTask {
   int goal_fact = 0;
   int goal_op = 0;
   int max_cost = 0;
+  bool one_op_per_owner = true;  ///< no conditional effects: operators are the actions
 
   explicit RelaxedTask(const GroundTask& t) {
     true_fact = t.num_facts();
@@ -79,6 +80,7 @@ struct RelaxedTask {
         std::sort(pre.begin(), pre.end());
         pre.erase(std::unique(pre.begin(), pre.end()), pre.end());
         add_op(std::move(pre), e.add, a.cost, i);
+        one_op_per_owner = false;
       }
     }
     goal_op = static_cast<int>(ops.size());
@@ -310,6 +312,11 @@ class LmCutHeuristic final : public RelaxationHeuristic {
       // The landmark is a set of actions: an action whose several operators (conditional
       // effects) are in the cut pays once, and all its operators get the lowered cost.
       lowered_.clear();
+      if (rt_.one_op_per_owner) {
+        for (int o : cut_) cost_[static_cast<std::size_t>(o)] -= m;
+        lower_hmax(cut_);
+        continue;
+      }
       for (int o : cut_) {
         const int owner = rt_.ops[static_cast<std::size_t>(o)].owner;
         if (owner_seen_[static_cast<std::size_t>(owner)]) continue;
@@ -320,7 +327,7 @@ class LmCutHeuristic final : public RelaxationHeuristic {
         }
       }
       for (int o : cut_) owner_seen_[static_cast<std::size_t>(rt_.ops[static_cast<std::size_t>(o)].owner)] = 0;
-      lower_hmax();
+      lower_hmax(lowered_);
     }
     // Charging per action lowers the cost of operators outside the cut too, so with
     // conditional effects the sum can fall below h^max; both are admissible, so take the
@@ -392,7 +399,7 @@ class LmCutHeuristic final : public RelaxationHeuristic {
   }
 
   // Costs only went down, so h^max only goes down: propagate decreases from the cut.
-  void lower_hmax() {
+  void lower_hmax(const std::vector<int>& cheaper) {
     stack_.clear();
     auto offer = [&](int o) {
       const int v = maxpre_[static_cast<std::size_t>(o)] + cost_[static_cast<std::size_t>(o)];
@@ -403,7 +410,7 @@ class LmCutHeuristic final : public RelaxationHeuristic {
         }
       }
     };
-    for (int o : lowered_) offer(o);
+    for (int o : cheaper) offer(o);
     while (!stack_.empty()) {
       const int f = stack_.back();
       stack_.pop_back();

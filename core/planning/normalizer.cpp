@@ -85,20 +85,20 @@ class Normalizer {
       effects.reserve(a.effects.size());
       for (const auto& e : a.effects) {
         if (e.condition.is_empty()) {
-          effects.push_back({&e, e.vars, {}});
+          effects.push_back({&e, {}, {}, false});
           continue;
         }
         std::vector<pddl::TypedName> scope = a.params;
         scope.insert(scope.end(), e.vars.begin(), e.vars.end());
         for (auto& dj : to_dnf(e.condition, false, a.where, "an effect condition of '" + a.name + "'", scope)) {
-          NormalEffect ne{&e, e.vars, std::move(dj.literals)};
+          NormalEffect ne{&e, e.vars, std::move(dj.literals), true};
           ne.vars.insert(ne.vars.end(), dj.vars.begin(), dj.vars.end());
           effects.push_back(std::move(ne));
         }
       }
       // STRIPS: the grounder reads the precondition as written (it decides ground statics itself)
       if (a.precondition.is_conjunction_of_literals() || a.precondition.is_empty()) {
-        out.actions.push_back({&a, a.params, {}, true, std::move(effects)});
+        out.actions.push_back({&a, {}, {}, true, std::move(effects)});
         continue;
       }
       auto disjuncts =
@@ -106,8 +106,11 @@ class Normalizer {
       for (std::size_t k = 0; k < disjuncts.size(); ++k) {
         auto& dj = disjuncts[k];
         const bool last = k + 1 == disjuncts.size();
-        NormalAction na{&a, a.params, std::move(dj.literals), false, last ? std::move(effects) : effects};
-        na.params.insert(na.params.end(), dj.vars.begin(), dj.vars.end());
+        NormalAction na{&a, {}, std::move(dj.literals), false, last ? std::move(effects) : effects};
+        if (!dj.vars.empty()) {
+          na.params = a.params;
+          na.params.insert(na.params.end(), dj.vars.begin(), dj.vars.end());
+        }
         out.actions.push_back(std::move(na));
       }
     }

@@ -21,22 +21,27 @@ namespace octamp::planning {
 /// simple effect keeps `vars` and `condition` empty and refers to what the domain wrote.
 struct NormalEffect {
   const pddl::Effect* source = nullptr;
-  std::vector<pddl::TypedName> vars;
+  std::vector<pddl::TypedName> vars;  ///< set (own_vars) when the condition added variables
   std::vector<pddl::Literal> condition;
+  bool own_vars = false;
   [[nodiscard]] const pddl::Literal& literal() const { return source->literal; }
+  [[nodiscard]] const std::vector<pddl::TypedName>& variables() const { return own_vars ? vars : source->vars; }
 };
 
-/// An action with a conjunctive precondition. `params` starts with the parameters of
-/// `schema` (what a plan step names) followed by variables of moved-out existentials. When
+/// An action with a conjunctive precondition. Its parameters start with those of `schema`
+/// (what a plan step names), followed by variables of moved-out existentials. When
 /// the schema's precondition is already a conjunction of literals, `precondition` is empty
 /// and `verbatim` set: the grounder reads the schema's own, without a copy.
 struct NormalAction {
   const pddl::ActionSchema* schema = nullptr;
-  std::vector<pddl::TypedName> params;
+  std::vector<pddl::TypedName> params;  ///< empty when the schema's own are all (see parameters())
   std::vector<pddl::Literal> precondition;
   bool verbatim = false;
   std::vector<NormalEffect> effects;
 
+  [[nodiscard]] const std::vector<pddl::TypedName>& parameters() const {
+    return params.empty() ? schema->params : params;
+  }
   /// Calls f(atom, negated) for each precondition literal.
   template <typename F>
   void for_each_precondition(F&& f) const {

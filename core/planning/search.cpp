@@ -109,9 +109,9 @@ class Search {
     }
     // What the search itself holds grows with every state; counted exactly, not sampled from
     // the process, so a limit gives the same result on every machine.
-    const std::uint64_t bytes = registry_.memory_bytes() + nodes_.capacity() * sizeof(Node) + open_bytes;
-    peak_memory_ = std::max<std::uint64_t>(peak_memory_, bytes);
-    if (bytes > c_.limits.max_memory_bytes) {
+    open_bytes_ = open_bytes;
+    if (c_.limits.max_memory_bytes < std::numeric_limits<std::uint64_t>::max() &&
+        memory_bytes() > c_.limits.max_memory_bytes) {
       r.limit_hit = "memory";
       return true;
     }
@@ -223,8 +223,14 @@ class Search {
     return finish(r);
   }
 
+  // The tables only grow (the open list aside, counted as of the last expansion), so their
+  // size at the end is their peak.
+  [[nodiscard]] std::uint64_t memory_bytes() const {
+    return registry_.memory_bytes() + nodes_.capacity() * sizeof(Node) + open_bytes_;
+  }
+
   SearchResult finish(SearchResult& r) {
-    r.peak_memory_bytes = peak_memory_;
+    r.peak_memory_bytes = memory_bytes();
     r.heuristic = used_;
     r.stats = stats_;
     r.stats.initial_h = initial_h_;
@@ -245,7 +251,7 @@ class Search {
   std::vector<int> ops_;
   SearchStatistics stats_;
   int initial_h_ = 0;
-  std::uint64_t peak_memory_ = 0;
+  std::uint64_t open_bytes_ = 0;
   Clock::time_point start_;
 };
 
