@@ -327,7 +327,16 @@ class Grounder {
       std::vector<int> pos, neg;
       bool possible = true;
       for (const auto& l : disjunct) {
-        const int f = lookup(key_of_ground(l.atom));
+        if (l.atom.is_equality()) {  // decided here: the normaliser leaves conjunctive goals as written
+          if ((l.atom.args[0] == l.atom.args[1]) == l.negated) possible = false;
+          continue;
+        }
+        const AtomKey k = key_of_ground(l.atom);
+        if (!fluent_[predicate_of(k)]) {  // static: decided by the initial state
+          if ((init_.count(k) > 0) == l.negated) possible = false;
+          continue;
+        }
+        const int f = lookup(k);
         if (!l.negated) {
           if (f < 0) possible = false;
           else pos.push_back(f);

@@ -71,11 +71,7 @@ struct Disjunct {
 
 class Normalizer {
  public:
-  Normalizer(const pddl::Domain& d, const pddl::Problem& p) : d_(d), p_(p) {
-    for (const auto& a : d.actions)
-      for (const auto& e : a.effects) fluent_.insert(e.literal.atom.predicate);
-    for (const auto& ax : d.axioms) fluent_.insert(ax.head.predicate);  // decided by rules, not by :init
-  }
+  Normalizer(const pddl::Domain& d, const pddl::Problem& p) : d_(d), p_(p) {}
 
   NormalTask run() {
     NormalTask out;
@@ -139,16 +135,9 @@ class Normalizer {
  private:
   std::vector<Disjunct> to_dnf(const Condition& c, bool expand_exists, const pddl::SourceLocation& where,
                                const std::string& what, std::vector<pddl::TypedName> scope) {
-    // STRIPS fast path: a conjunction of literals needs none of the rewriting below
-    if (auto lits = c.as_literals()) {
-      std::vector<Disjunct> one(1);
-      for (auto& l : *lits) {
-        const int v = decide(l.atom);
-        if (v < 0) one[0].literals.push_back(std::move(l));
-        else if ((v == 1) == l.negated) return {};
-      }
-      return one;
-    }
+    // STRIPS fast path: a conjunction of literals needs none of the rewriting below (the
+    // grounder decides its static and equality literals itself)
+    if (auto lits = c.as_literals()) return {Disjunct{{}, std::move(*lits)}};
     std::map<std::string, std::string> subst;
     const Condition e = expand(compile_universals(nnf(c, false), scope), subst, expand_exists);
     std::vector<Disjunct> out = dnf(e, where, what);
@@ -202,10 +191,19 @@ class Normalizer {
     body.where = c.where;
     body.vars = c.vars;
     body.parts.push_back(nnf(out.parts.front(), true));
+    ensure_fluents();
     fluent_.insert(decl.name);
     pending_.push_back({head, decl.params, std::move(body), c.where});
     new_predicates_.push_back(std::move(decl));
     return Condition::negation(Condition::of_atom(std::move(head)));
+  }
+
+  void ensure_fluents() {
+    if (fluents_known_) return;
+    fluents_known_ = true;
+    for (const auto& a : d_.actions)
+      for (const auto& e : a.effects) fluent_.insert(e.literal.atom.predicate);
+    for (const auto& ax : d_.axioms) fluent_.insert(ax.head.predicate);  // decided by rules, not by :init
   }
 
   /// 1 / 0 when `a` is ground and decided (equality, static predicate), -1 otherwise.
@@ -213,6 +211,7 @@ class Normalizer {
     for (const auto& x : a.args)
       if (is_variable(x)) return a.is_equality() && a.args[0] == a.args[1] ? 1 : -1;
     if (a.is_equality()) return a.args[0] == a.args[1] ? 1 : 0;
+    ensure_fluents();
     if (fluent_.count(a.predicate)) return -1;
     if (init_.empty())  // built on first use: STRIPS tasks rarely name a ground static atom
       for (const auto& x : p_.init) init_.insert(x.str());
@@ -382,7 +381,8 @@ class Normalizer {
 
   const pddl::Domain& d_;
   const pddl::Problem& p_;
-  std::unordered_set<std::string> fluent_;
+  std::unordered_set<std::string> fluent_;  ///< predicates an effect or a rule changes; built on first use
+  bool fluents_known_ = false;
   std::unordered_set<std::string> init_;
   std::unordered_map<std::string, std::vector<std::string>> objects_of_type_;
   int renamed_ = 0;
