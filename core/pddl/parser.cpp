@@ -89,20 +89,6 @@ class Cursor {
   [[nodiscard]] bool at_form(const char* head) const {
     return peek().kind == Token::Kind::LParen && peek(1).kind == Token::Kind::Symbol && peek(1).text == head;
   }
-  /// Skips one balanced expression (a symbol or a parenthesised form).
-  void skip_expression() {
-    if (peek().kind != Token::Kind::LParen) {
-      next();
-      return;
-    }
-    int depth = 0;
-    do {
-      if (peek().kind == Token::Kind::End) fail(peek(), "')'");
-      if (peek().kind == Token::Kind::LParen) ++depth;
-      if (peek().kind == Token::Kind::RParen) --depth;
-      next();
-    } while (depth > 0);
-  }
   static std::string describe(const Token& t) {
     switch (t.kind) {
       case Token::Kind::LParen: return "'('";

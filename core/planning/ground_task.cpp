@@ -18,10 +18,6 @@ bool GroundTask::is_unit_cost() const {
   return std::all_of(actions.begin(), actions.end(), [](const GroundAction& a) { return a.internal || a.cost == 1; });
 }
 
-bool GroundTask::has_conditional_effects() const {
-  return std::any_of(actions.begin(), actions.end(), [](const GroundAction& a) { return !a.conditional.empty(); });
-}
-
 bool is_applicable(const GroundAction& a, const std::uint64_t* s) {
   for (int f : a.pre)
     if (!StateLayout::test(s, f)) return false;

@@ -62,7 +62,6 @@ struct GroundTask {
   [[nodiscard]] int find_fact(const std::string& name) const;
   /// True when every action costs 1 (what Fast Downward prints as "unit cost").
   [[nodiscard]] bool is_unit_cost() const;
-  [[nodiscard]] bool has_conditional_effects() const;
 };
 
 /// A state as a packed bitset over the task's facts; `words` 64-bit words per state.
