@@ -214,3 +214,29 @@ TEST(Grounder, ActionsWithMoreBindingsThanA64BitKeyHoldAreGroundedWithVectorKeys
   ASSERT_EQ(o.status, planning::SearchStatus::Solved);
   EXPECT_EQ(o.plan.size(), 2U);
 }
+
+TEST(Grounder, AUniversalConditionOverADisjunctionBecomesADerivedPredicateNotMillionsOfActions) {
+  // (forall (?x) (imply (red ?x) (done ?x))) over 20 objects: expanded and multiplied out it
+  // has 2^20 disjuncts (refused above 100,000); compiled into a derived predicate, as Fast
+  // Downward's translator does, it grounds to one finish action and a rule per object.
+  const auto d = pddl::parse_domain(R"((define (domain u) (:requirements :adl)
+      (:predicates (red ?x) (done ?x) (finished))
+      (:action do :parameters (?x) :precondition (not (done ?x)) :effect (done ?x))
+      (:action finish :parameters () :precondition (forall (?x) (imply (red ?x) (done ?x))) :effect (finished))))",
+                                    "u.pddl");
+  std::string objects, init;
+  for (int i = 0; i < 20; ++i) {
+    objects += " o" + std::to_string(i);
+    if (i % 3 == 0) init += " (red o" + std::to_string(i) + ")";
+  }
+  const auto p = pddl::parse_problem("(define (problem u1) (:domain u) (:objects" + objects + ") (:init" + init +
+                                         ") (:goal (finished)))",
+                                     "u1.pddl", d);
+  const auto t = planning::ground(d, p);
+  EXPECT_EQ(std::count_if(t.actions.begin(), t.actions.end(), [](const auto& a) { return a.name == "finish"; }), 1);
+  EXPECT_EQ(t.axioms.size(), 7U);  // new-axiom@0 <- (red o) and not (done o), for the 7 red objects
+  const auto o = planning::plan_problem(d, p, {});
+  ASSERT_EQ(o.status, planning::SearchStatus::Solved);
+  EXPECT_EQ(o.plan.size(), 8U);  // the 7 red objects done, then finish
+  EXPECT_TRUE(planning::validate_plan(d, p, o.plan).valid);
+}
