@@ -202,7 +202,7 @@ int execute(const std::vector<BatchSpec>& batches, int jobs, bool resume, const 
     }
   } catch (const FolderBusy& e) {
     std::cerr << "octamp " << command << ": " << e.what() << "\n";
-    return kUsageError;
+    return kBusy;
   } catch (const std::exception& e) {
     std::cerr << "octamp " << command << ": " << e.what() << "\n";
     return kOutputError;
@@ -222,7 +222,9 @@ int execute(const std::vector<BatchSpec>& batches, int jobs, bool resume, const 
         const BatchSpec& b = batches[bi];
         const std::string who = "octamp " + std::string(command) + ": " + b.config.task + " " + b.config.mode + " run " + std::to_string(r) + ": ";
         try {
-          const sim::TaskScene scene(scenario::load_task_scenario(b.config.task, installation::data_dir()));
+          const sim::TaskScene scene(b.config.scenario.empty()
+                                         ? scenario::load_task_scenario(b.config.task, installation::data_dir())
+                                         : scenario::load_scenario(b.config.scenario, installation::data_dir()));
           sim::BatchRun run(scene, b.config, r, b.run(r));
           (void)run.prepare();
           // Fig. 5: a contact sheet per problem for the first `snapshots` problems of run 0; the
@@ -265,6 +267,7 @@ int execute(const std::vector<BatchSpec>& batches, int jobs, bool resume, const 
           const bool io = e.kind() == schemadb::SchemaDatabaseError::Kind::Io;
           std::cerr << who << e.what() << (io ? " — is the disk full, a file-size limit reached, or the folder unwritable?" : "")
                     << "\n";
+          if (e.kind() == schemadb::SchemaDatabaseError::Kind::Locked) return static_cast<int>(kBusy);
           return static_cast<int>(io ? kOutputError : kBadInput);
         } catch (const CsvError& e) {
           std::cerr << who << e.what() << "\n";
@@ -313,6 +316,7 @@ struct RunOptions {
   int snapshots = 0;
   std::string shard;              ///< "I/N", empty: the whole batch
   std::vector<std::string> sets;  ///< key=value
+  std::string scenario;           ///< a scenario file instead of the task's own
 };
 
 struct MergeOptions {
@@ -454,7 +458,7 @@ int merge_shards(const MergeOptions& o) {
       shard_of.assign(static_cast<std::size_t>(c.shards), "");
     } else if (const std::string diff = config_difference(common, without_shard(text)); !diff.empty()) {
       std::cerr << "octamp merge: " << d << " is a shard of another batch than " << shard_of[static_cast<std::size_t>(config.shard)]
-                << " (task, seed, settings or octamp version differ):\n" << diff;
+                << " (task, scenario, seed, settings or octamp version differ):\n" << diff;
       return kBadInput;
     } else if (c.shards != config.shards) {
       std::cerr << "octamp merge: " << d << " is shard " << c.shard << "/" << c.shards << ", the others are of "
@@ -525,7 +529,11 @@ void add_batch_commands(CLI::App& app, int& exit_code) {
                                    "Run the experiment batch of paper Sec. IV: runs of seeded random problems, each run\n"
                                    "from an empty schema database, spread over processes, resumable");
     auto o = std::make_shared<RunOptions>();
-    cmd->add_option("--task", o->task, "stacking or pouring")->required()->check(CLI::IsMember({"stacking", "pouring"}));
+    cmd->add_option("--task", o->task, "stacking or pouring (or the task of --scenario)")
+        ->check(CLI::IsMember({"stacking", "pouring"}));
+    cmd->add_option("--scenario", o->scenario,
+                    "a scenario file of one's own instead of scenarios/<task>/scenario.yaml (a changed scene, "
+                    "objects or tolerances); recorded in batch.json");
     cmd->add_option("--runs", o->runs, "independent runs (default 10)")->check(CLI::Range(1, 100000));
     cmd->add_option("--problems", o->problems, "problems per run, in order on one database (default 50)")
         ->check(CLI::Range(1, 100000));
@@ -552,8 +560,32 @@ void add_batch_commands(CLI::App& app, int& exit_code) {
         exit_code = kUsageError;
         return;
       }
+      if (!o->scenario.empty()) {
+        // read it now: a bad file is bad input before any folder is made, and it names the task
+        try {
+          const auto spec = scenario::load_scenario(o->scenario, installation::data_dir());
+          if (!o->task.empty() && o->task != spec.task) {
+            std::cerr << "octamp run: --task " << o->task << " but " << o->scenario << " is a " << spec.task
+                      << " scenario\n";
+            exit_code = kUsageError;
+            return;
+          }
+          o->task = spec.task;
+          o->scenario = fs::absolute(o->scenario).lexically_normal().string();
+        } catch (const scenario::ScenarioError& e) {
+          std::cerr << e.what() << "\n";
+          exit_code = kBadInput;
+          return;
+        }
+      }
+      if (o->task.empty()) {
+        std::cerr << "octamp run: --task or --scenario is required\n";
+        exit_code = kUsageError;
+        return;
+      }
       BatchSpec b;
-      b.config = {o->task, o->runs, o->problems, *seed, o->mode, o->max_replans, installation::build_version(), {}, 0, 1};
+      b.config = {o->task, o->runs, o->problems, *seed, o->mode, o->max_replans, installation::build_version(), {}, 0, 1,
+                  o->scenario};
       try {
         std::vector<Setting> settings;
         for (const auto& text : o->sets) settings.push_back(parse_setting(text));

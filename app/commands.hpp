@@ -17,6 +17,7 @@ enum ExitCode : int {
   kExecutionFailed = 5,    ///< a plan was found but its execution did not reach the goal
   kMissingDemonstration = 6,  ///< an unknown action context with the teacher switched off
   kOutputError = 7,           ///< results could not be written (disk full, unwritable folder)
+  kBusy = 8,                  ///< the batch folder or schema database is in use by another octamp process
   kNoPlan = 12,        ///< the problem is proved unsolvable
   kLimitReached = 23,  ///< a node or time limit ended the search
   kBadInput = 31,      ///< malformed or inconsistent input file

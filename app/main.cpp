@@ -79,7 +79,7 @@ int main(int argc, char** argv) {
   CLI::App app{"octamp — object-centered task and motion planning testbed (MuJoCo reproduction of\n"
                "\"Manipulation Planning Using Object-Centered Predicates and Hierarchical Decomposition\n"
                "of Contextual Actions\"). Exit codes: 0 ok, 2 usage, 3 scene differs from the intended state,\n"
-               "4 simulation diverged, 5 execution failed, 6 missing demonstration (teacher off), 7 results could not be written, 12 no plan exists, 23 limit reached, 31 bad input, 1 internal error."};
+               "4 simulation diverged, 5 execution failed, 6 missing demonstration (teacher off), 7 results could not be written, 8 folder or database in use by another octamp,\n12 no plan exists, 23 limit reached, 31 bad input, 1 internal error."};
   app.name("octamp");  // also when run as octamp-sim, which octamp hands its MuJoCo subcommands to
   app.require_subcommand(1);
   // read by apply_data_dir before parsing, so that it holds for every subcommand and for

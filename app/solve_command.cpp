@@ -94,6 +94,9 @@ void add_solve_command(CLI::App& app, int& exit_code) {
       for (const auto& p : pushes) (void)scene.spec().object(p.object);  // unknown object: bad input
       schemadb::OpenOptions open;
       if (o->db.empty()) open.sync_to_disk = false;
+      // a learner must be the only one writing its database: a batch or another solve on the
+      // same file is refused, not interleaved
+      open.exclusive = !o->db.empty();
       // an in-memory database is SQLite's ":memory:"; a file is created when missing
       schemadb::SchemaDatabase db(o->db.empty() ? ":memory:" : o->db, open);
       std::optional<sim::TeachingOracle> teacher;
@@ -125,7 +128,7 @@ void add_solve_command(CLI::App& app, int& exit_code) {
       exit_code = kMissingDemonstration;
     } catch (const schemadb::SchemaDatabaseError& e) {
       std::cerr << "octamp solve: " << e.what() << "\n";
-      exit_code = kBadInput;
+      exit_code = e.kind() == schemadb::SchemaDatabaseError::Kind::Locked ? kBusy : kBadInput;
     } catch (...) {
       exit_code = report_sim_command_error("solve", std::current_exception());
     }

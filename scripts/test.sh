@@ -30,3 +30,15 @@ OCTAMP_FUZZ_DIR="$build_dir-core" "$root/scripts/fuzz.sh" "${OCTAMP_FUZZ_SECONDS
 
 echo "test: full suite"
 ctest --test-dir "$build_dir" -j "$jobs" --output-on-failure --timeout 900
+
+# The sim tests that take seconds (label quick-sim: scene loading, physics at rest, grasping,
+# divergence, rendering's failure paths, the realiser, the execution loop learning and
+# replaying Table II) under ASan + UBSan too: MuJoCo's C API is where a wrong size or a
+# dangling mjData would hide. scripts/sanitize.sh runs the whole suite so.
+echo "test: quick sim tests under ASan + UBSan"
+cmake -S "$root" -B "$build_dir-sanitize" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
+  -DOCTAMP_SANITIZE=ON -DOCTAMP_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build "$build_dir-sanitize" -j "$jobs" --target octamp_quick_sim_tests
+ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
+  LSAN_OPTIONS="suppressions=$root/tests/sanitizer/lsan.supp:print_suppressions=0" \
+  ctest --test-dir "$build_dir-sanitize" -L quick-sim -j "$jobs" --output-on-failure --timeout 900

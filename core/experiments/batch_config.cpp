@@ -82,6 +82,7 @@ BatchConfig read_batch_json(const std::string& text, const std::string& file) {
     else if (key == "mode") c.mode = str;
     else if (key == "max_replans") ok = parse_whole(value, c.max_replans);
     else if (key == "octamp") c.version = str;
+    else if (key == "scenario") c.scenario = str;
     else if (key.rfind("set ", 0) == 0) {
       try {
         c.settings.push_back(parse_setting(key.substr(4) + "=" + value));
@@ -126,6 +127,7 @@ std::string to_json(const BatchConfig& c) {
   o += "  \"seed\": " + std::to_string(c.seed) + ",\n";
   o += "  \"mode\": " + json_string(c.mode) + ",\n";
   o += "  \"max_replans\": " + std::to_string(c.max_replans) + ",\n";
+  if (!c.scenario.empty()) o += "  \"scenario\": " + json_string(c.scenario) + ",\n";
   for (const Setting& set : c.settings) o += "  \"set " + set.key + "\": " + number_text(set.value) + ",\n";
   if (c.shards > 1) o += "  \"shard\": \"" + std::to_string(c.shard) + "/" + std::to_string(c.shards) + "\",\n";
   o += "  \"octamp\": " + json_string(c.version) + "\n";

@@ -30,6 +30,9 @@ struct BatchConfig {
   std::vector<Setting> settings;  ///< sweep settings, sorted by key (empty: the defaults)
   int shard = 0;              ///< this folder's part of the runs: those with run % shards == shard
   int shards = 1;
+  /// A scenario file of the user's (absolute path) instead of scenarios/<task>/scenario.yaml:
+  /// the same task on a changed scene, objects or tolerances. "" = the task's own.
+  std::string scenario;
 
   /// Whether run `run` belongs to this shard.
   [[nodiscard]] bool runs_here(int run) const { return run % shards == shard; }
@@ -47,9 +50,9 @@ struct BatchConfig {
 [[nodiscard]] std::uint64_t problem_seed(std::uint64_t batch_seed, int run, int problem);
 
 /// The configuration as a JSON object, one key per line (batch.json is compared line by line
-/// when a batch is resumed or shards are merged). Settings are written as "set <key>" lines
-/// and the shard as "shard": "I/N", both only when present, so a plain batch's file is as
-/// it always was.
+/// when a batch is resumed or shards are merged). Settings are written as "set <key>" lines, a
+/// user's scenario file as "scenario" and the shard as "shard": "I/N", each only when present,
+/// so a plain batch's file is as it always was.
 [[nodiscard]] std::string to_json(const BatchConfig& config);
 
 /// Lines in which two batch.json texts differ, "" when they are the same batch.

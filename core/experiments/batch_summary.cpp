@@ -23,7 +23,10 @@ BatchSummary summarise(const std::vector<ProblemRow>& rows, int problems) {
     if (r.problem < 0 || r.problem >= problems) continue;
     ++s.problems;
     s.solved += r.solved ? 1 : 0;
-    s.clean += r.failures == 0 ? 1 : 0;
+    // a problem whose physics blew up ran no plan to its end: it is not one without failure
+    const bool diverged = r.end.rfind("diverged", 0) == 0;
+    s.diverged += diverged ? 1 : 0;
+    s.clean += r.failures == 0 && !diverged ? 1 : 0;
     s.failures += r.failures;
     s.demonstrations += r.demonstrations;
     s.actions += r.actions;
@@ -71,6 +74,7 @@ std::string summary_json(const BatchConfig& c, const BatchSummary& s, double ela
   std::string o = "{\n  \"config\": " + nested + ",\n";
   o += "  \"totals\": {\"problems\": " + std::to_string(s.problems) + ", \"solved\": " + std::to_string(s.solved) +
        ", \"without_failure\": " + std::to_string(s.clean) + ", \"failures\": " + std::to_string(s.failures) +
+       ", \"diverged\": " + std::to_string(s.diverged) +
        ", \"demonstrations\": " + std::to_string(s.demonstrations) + ", \"actions\": " + std::to_string(s.actions) +
        ", \"replans\": " + std::to_string(s.replans) + ", \"sim_seconds\": " + fixed(s.sim_seconds, 3) +
        ", \"problem_wall_seconds\": " + fixed(s.wall_seconds, 3) + "},\n";
@@ -100,6 +104,9 @@ std::string summary_text(const BatchConfig& c, const BatchSummary& s, double ela
                   std::to_string(c.problems) + (c.problems == 1 ? " problem: " : " problems: ") + std::to_string(s.solved) + "/" + std::to_string(s.problems) + " solved, " +
                   std::to_string(s.failures) + " failures (" + std::to_string(s.clean) + " problems without failure), " +
                   std::to_string(s.demonstrations) + " demonstrations in " + std::to_string(s.actions) + " actions";
+  if (s.diverged > 0)
+    t += ", " + std::to_string(s.diverged) + (s.diverged == 1 ? " problem" : " problems") +
+         " diverged (problems.csv's end column has MuJoCo's warning)";
   if (!s.per_problem.empty()) {
     const auto& last = s.per_problem.back();
     t += ", ACs after " + std::to_string(last.problem + 1) + " problems " + fixed(last.acs_mean, 1) + " ± " +

@@ -27,6 +27,7 @@ struct BatchSummary {
   int solved = 0;
   int clean = 0;           ///< problems without any failure (Table III's "plans without failure")
   int failures = 0;
+  int diverged = 0;        ///< problems whose simulation diverged (end "diverged: …")
   int demonstrations = 0;
   int actions = 0;
   int replans = 0;

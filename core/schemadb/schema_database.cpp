@@ -20,6 +20,11 @@ using schema::SymbolicAction;
 
 namespace {
 
+std::string in_use_message(int waited_ms) {
+  return "is in use by another process (a running `octamp run` or `octamp solve` holds it); waited " +
+         std::to_string(waited_ms) + " ms. Wait for it to finish, or work on a copy";
+}
+
 // Layout 1: action contexts, schemata (knowledge-base text) and segment primitives.
 constexpr const char* kLayoutV1 = R"sql(
 CREATE TABLE schemata (
@@ -255,6 +260,7 @@ SchemaDatabase::SchemaDatabase(const std::string& path, OpenOptions options) {
     if (e.kind() == Kind::NotADatabase)
       d.fail(Kind::NotADatabase, "is not an SQLite database, or its header is damaged; left untouched (" + e.cause() + ")");
     if (e.kind() == Kind::Corrupt) d.fail(Kind::Corrupt, "is damaged; left untouched (" + e.cause() + ")");
+    if (e.kind() == Kind::Locked) d.fail(Kind::Locked, in_use_message(options.busy_timeout_ms));
     throw;
   }
 
@@ -302,6 +308,18 @@ SchemaDatabase::SchemaDatabase(const std::string& path, OpenOptions options) {
   d.version = static_cast<int>(version);
   d.db.exec("PRAGMA foreign_keys = ON");
   d.db.exec(options.sync_to_disk ? "PRAGMA synchronous = FULL" : "PRAGMA synchronous = OFF");
+  if (options.exclusive && !options.read_only) {
+    // in exclusive locking mode the first write transaction's lock is never released, so an
+    // empty one claims the file now rather than at the first store, minutes into a run
+    d.db.exec("PRAGMA locking_mode = EXCLUSIVE");
+    try {
+      d.db.exec("BEGIN EXCLUSIVE");
+      d.db.exec("COMMIT");
+    } catch (const SchemaDatabaseError& e) {
+      if (e.kind() != Kind::Locked) throw;
+      d.fail(Kind::Locked, in_use_message(options.busy_timeout_ms));
+    }
+  }
   d.prepare();
 }
 

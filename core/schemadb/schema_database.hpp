@@ -51,6 +51,12 @@ struct OpenOptions {
   /// speed (synchronous = OFF): a crash of the process still loses at most the write in
   /// progress, a power loss may lose recent writes. For scratch files and benchmarks.
   bool sync_to_disk = true;
+  /// true: the connection takes SQLite's exclusive lock when it opens and keeps it until it
+  /// closes (locking_mode = EXCLUSIVE), so no other process reads or writes the file meanwhile.
+  /// A learner that stores what it misses must be the only one: a second writer would store its
+  /// own schema under a key the first is about to store, and a reader would see a database
+  /// that changes under it. A second exclusive opener waits busy_timeout_ms, then gets Locked.
+  bool exclusive = false;
 };
 
 /// The schema database. Move-only (it owns a connection and its prepared statements).

@@ -112,6 +112,7 @@ void BatchRun::finish(const ProblemObserver& observer, const StepObserverFor& st
   if (done_ < 0) (void)prepare();
   schemadb::OpenOptions open;
   open.sync_to_disk = false;  // durability comes from the checkpoints, fsync'd once per problem
+  open.exclusive = true;      // no `octamp solve --db` on a run's database while the run learns
   schemadb::SchemaDatabase db(folder_.database().string(), open);
   const RunSettings settings = run_settings(config_.settings);
   LoopConfig loop_config = settings.loop;
@@ -139,8 +140,15 @@ void BatchRun::finish(const ProblemObserver& observer, const StepObserverFor& st
     try {
       db.copy_to(tmp.string());
       sync_file(tmp.string());  // VACUUM INTO leaves the copy in the page cache
+    } catch (const schemadb::SchemaDatabaseError& e) {
+      // the working database is fine; the checkpoint could not be written (SQLite says "I/O
+      // error" for a full disk, "unable to open" for a folder that refuses new files): an output
+      // fault, and no half copy is left behind (resume would remove it too)
+      std::error_code ignored;
+      fs::remove(tmp, ignored);
+      throw experiments::FileError(std::string(e.what()) +
+                                   " — is the disk full, a file-size limit reached, or the folder unwritable?");
     } catch (...) {
-      // a full disk or a write error: no half copy is left behind (resume would remove it too)
       std::error_code ignored;
       fs::remove(tmp, ignored);
       throw;

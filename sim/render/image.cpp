@@ -103,4 +103,12 @@ Image read_png(const std::string& path) {
   return image;
 }
 
+std::optional<Rgb> uniform_colour(const Image& image) {
+  if (image.empty()) return std::nullopt;
+  const auto& b = image.bytes();
+  for (std::size_t i = 3; i < b.size(); i += 3)
+    if (b[i] != b[0] || b[i + 1] != b[1] || b[i + 2] != b[2]) return std::nullopt;
+  return Rgb{b[0], b[1], b[2]};
+}
+
 }  // namespace octamp::sim

@@ -2,6 +2,7 @@
 // 8-bit RGB images, top row first, as written to PNG; plus PNG file I/O (libpng, sRGB tagged).
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,10 @@ class Image {
   int height_ = 0;
   std::vector<std::uint8_t> bytes_;
 };
+
+/// The colour every pixel has, or nullopt when two differ (or the image is empty). A rendered
+/// scene is never one colour: a uniform frame means nothing was drawn.
+[[nodiscard]] std::optional<Rgb> uniform_colour(const Image& image);
 
 /// How hard libpng compresses: `small` for files to keep and share (figures), `fast` for many
 /// intermediate frames (about 25 % larger, written several times faster).

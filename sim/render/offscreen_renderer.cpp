@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <string_view>
 
 #include "sim/render/osmesa_loader.hpp"
@@ -231,6 +232,11 @@ struct OffscreenRenderer::Impl {
   }
 };
 
+std::string default_osmesa_library() {
+  const char* named = std::getenv("OCTAMP_OSMESA_LIBRARY");
+  return named != nullptr && *named != '\0' ? named : "libOSMesa.so.8";
+}
+
 OffscreenRenderer::OffscreenRenderer(const mjModel& model, RendererOptions options)
     : impl_(std::make_unique<Impl>(model, std::move(options))) {
   impl_->create();
@@ -258,7 +264,17 @@ Image OffscreenRenderer::render(const mjData& data, const CameraChoice& camera, 
   if (!settings.overlay_text.empty()) {
     mjr_overlay(mjFONT_SHADOW, mjGRID_TOPLEFT, viewport, settings.overlay_text.c_str(), nullptr, &r.mjr);
   }
-  return r.read_rgb(viewport);
+  Image frame = r.read_rgb(viewport);
+  // a frame of one colour is a camera that sees nothing of the scene or a GL context that drew
+  // nothing (a broken driver gives black): either way a figure made from it would be a lie
+  if (const auto c = uniform_colour(frame)) {
+    char colour[8];
+    std::snprintf(colour, sizeof colour, "#%02x%02x%02x", c->r, c->g, c->b);
+    throw RenderError(std::string("the rendered frame is uniform (every pixel ") + colour +
+                      "): the camera sees nothing of the scene, or the GL implementation (" + gl_description() +
+                      ") drew nothing");
+  }
+  return frame;
 }
 
 GeomIdImage OffscreenRenderer::render_geom_ids(const mjData& data, const CameraChoice& camera, int width,

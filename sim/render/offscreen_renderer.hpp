@@ -58,6 +58,9 @@ struct CaptionStyle {
   bool big_font = false;
 };
 
+/// $OCTAMP_OSMESA_LIBRARY when set and not empty, else "libOSMesa.so.8".
+[[nodiscard]] std::string default_osmesa_library();
+
 /// Fixed when a renderer is made: the GL buffers it allocates and where OSMesa comes from.
 /// Sizes left at 0 take the model's own <visual> settings (offwidth, offheight, offsamples,
 /// shadowsize), so a scene author's choices hold unless a caller overrides them.
@@ -68,7 +71,10 @@ struct RendererOptions {
   int shadow_map_size = 0;      ///< shadow map texture edge
   int font_scale = 150;         ///< mjtFontScale of captions and overlays (50 … 300)
   int max_geoms = 10000;        ///< capacity of the abstract scene (mjvScene)
-  std::string osmesa_library = "libOSMesa.so.8";
+  /// The OSMesa library dlopen'd: $OCTAMP_OSMESA_LIBRARY when set (a Mesa build of one's own,
+  /// or a name that does not exist to check how a machine without OSMesa behaves), else
+  /// Debian's libOSMesa.so.8.
+  std::string osmesa_library = default_osmesa_library();
 };
 
 /// Per-pixel geom ids of a segmentation render: id of the model geom seen there, or -1 for

@@ -278,6 +278,42 @@ TEST_F(SchemaDatabaseTest, LockedDatabaseGivesAClearError) {
   EXPECT_EQ(db.size(), 1);
 }
 
+TEST_F(SchemaDatabaseTest, AnExclusiveOpenerKeepsEveryOtherConnectionOutUntilItCloses) {
+  OpenOptions exclusive;
+  exclusive.exclusive = true;
+  exclusive.busy_timeout_ms = 50;
+  std::optional<SchemaDatabase> first(std::in_place, path.string(), exclusive);
+  first->insert(key, key, grounded("m1"));
+
+  // a second learner, exclusive or not, and even a plain reader are kept out with the reason
+  for (const bool second_exclusive : {true, false}) {
+    OpenOptions second;
+    second.exclusive = second_exclusive;
+    second.busy_timeout_ms = 50;
+    try {
+      SchemaDatabase db(path.string(), second);
+      FAIL() << "a second connection opened a database held exclusively";
+    } catch (const SchemaDatabaseError& e) {
+      EXPECT_EQ(e.kind(), Kind::Locked);
+      EXPECT_NE(std::string(e.what()).find("in use by another process"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
+    }
+  }
+  sqlite3* reader = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &reader), SQLITE_OK);
+  sqlite3_busy_timeout(reader, 50);
+  EXPECT_EQ(sqlite3_exec(reader, "SELECT count(*) FROM sqlite_schema", nullptr, nullptr, nullptr) & 0xff, SQLITE_BUSY);
+  sqlite3_close(reader);
+
+  // the holder itself still stores and copies (a batch checkpoints through it)
+  first->insert(key_of("-", "pick-top b t", "-"), key_of("-", "pick-top b t", "-"), grounded("m2"));
+  first->copy_to((dir / "copy.sqlite").string());
+  first.reset();
+  SchemaDatabase after(path.string(), exclusive);
+  EXPECT_EQ(after.size(), 2);
+  EXPECT_EQ(SchemaDatabase((dir / "copy.sqlite").string()).size(), 2);
+}
+
 // The i-th schema the killed writer below stores: its own label, key, observed key, motion (the
 // shaped segment's goal depends on i, so rows of different schemata cannot pass for each other)
 // and provenance.

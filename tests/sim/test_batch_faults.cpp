@@ -9,9 +9,11 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <random>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "tests/sim/batch_test_support.hpp"
 
@@ -123,7 +125,7 @@ TEST(BatchFaults, ASecondOctampOnAFolderBeingWrittenIsRefused) {
   while (!fs::exists(dir / "batch.json") && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   const ProcessResult second = run(args + " --resume");
-  EXPECT_EQ(second.code, 2) << second.out;
+  EXPECT_EQ(second.code, 8) << second.out;
   EXPECT_NE(second.out.find("is being written by another octamp (pid " + std::to_string(first) + ")"), std::string::npos)
       << second.out;
   int status = 0;
@@ -133,4 +135,154 @@ TEST(BatchFaults, ASecondOctampOnAFolderBeingWrittenIsRefused) {
   EXPECT_EQ(rows_in(dir / "problems.csv"), 6);
   // once it is done the folder is free again
   EXPECT_EQ(run(args + " --resume").code, 0);
+}
+
+TEST(BatchFaults, ASolveOnTheDatabaseOfARunningBatchIsRefusedAndTheBatchGoesOn) {
+  const fs::path dir = fresh("db-in-use");
+  const std::string args = "run --task stacking --runs 1 --problems 3 --seed 14 --jobs 1 --out " + dir.string();
+  const fs::path db = dir / "runs/run_000/schemata.sqlite";
+  const pid_t batch = start_octamp_group("exec " + std::string(OCTAMP_BINARY) + " " + args);
+  ASSERT_GT(batch, 0);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!fs::exists(db) && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_TRUE(fs::exists(db));
+  // the run claims its database as it opens it; a solve arriving meanwhile would wait its 2 s
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  const ProcessResult solve = run("solve --task stacking --seed 3 --db " + db.string());
+  EXPECT_EQ(solve.code, 8) << solve.out;
+  EXPECT_NE(solve.out.find("is in use by another process"), std::string::npos) << solve.out;
+  EXPECT_NE(solve.out.find(db.string()), std::string::npos) << solve.out;
+  int status = 0;
+  waitpid(batch, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "the batch was disturbed";
+  EXPECT_EQ(rows_in(dir / "problems.csv"), 3);
+  EXPECT_EQ(integrity(db), "ok");
+  // once the run is done its database is anyone's: the solve now replays stored schemata
+  const ProcessResult after = run("solve --task stacking --seed 3 --db " + db.string());
+  EXPECT_NE(after.code, 8) << after.out;
+  if (!HasFailure()) fs::remove_all(dir);
+}
+
+// chattr +i makes a folder unwritable even for root (permission bits do not stop root); it
+// needs CAP_LINUX_IMMUTABLE, so the test skips where that is missing.
+class Immutable {
+ public:
+  explicit Immutable(std::vector<fs::path> dirs) : dirs_(std::move(dirs)) {
+    for (const auto& d : dirs_) ok_ = ok_ && run_command("chattr +i " + d.string() + " 2>/dev/null").code == 0;
+  }
+  ~Immutable() {
+    for (const auto& d : dirs_) (void)run_command("chattr -i " + d.string() + " 2>/dev/null");
+  }
+  Immutable(const Immutable&) = delete;
+  Immutable& operator=(const Immutable&) = delete;
+  [[nodiscard]] bool ok() const { return ok_; }
+
+ private:
+  std::vector<fs::path> dirs_;
+  bool ok_ = true;
+};
+
+TEST(BatchFaults, AnUnwritableRunFolderStopsTheBatchWithAClearErrorAndLosesNoRow) {
+  {
+    const fs::path probe = fresh("immutable-probe");
+    fs::create_directories(probe);
+    const Immutable check({probe});
+    if (!check.ok()) GTEST_SKIP() << "chattr +i is not permitted here (needs CAP_LINUX_IMMUTABLE)";
+  }
+  const fs::path dir = fresh("unwritable");
+  const std::string args = "run --task stacking --runs 1 --problems 4 --seed 15 --jobs 1 --out " + dir.string();
+  const fs::path run_dir = dir / "runs/run_000";
+  const pid_t batch = start_octamp_group("exec " + std::string(OCTAMP_BINARY) + " " + args + " 2>" +
+                                         (fs::path(scratch_path("unwritable-stderr.txt"))).string());
+  ASSERT_GT(batch, 0);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (rows_in(run_dir / "problems.csv") < 1 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  std::string before;
+  int status = 0;
+  {
+    // the run's folder and its checkpoints' folder become unwritable while problem 2 runs
+    const Immutable frozen({run_dir, run_dir / "checkpoints"});
+    ASSERT_TRUE(frozen.ok());
+    before = complete_lines(run_dir / "problems.csv");
+    waitpid(batch, &status, 0);
+  }
+  const std::string err = bytes(scratch_path("unwritable-stderr.txt"));
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 7) << err;
+  EXPECT_NE(err.find("run_000"), std::string::npos) << "the message names the folder or file: " << err;
+  EXPECT_NE(err.find("every problem finished so far is stored"), std::string::npos) << err;
+  // nothing torn, nothing half-written, every row written before is still there
+  EXPECT_EQ(complete_lines(run_dir / "problems.csv"), bytes(run_dir / "problems.csv"));
+  EXPECT_EQ(bytes(run_dir / "problems.csv").substr(0, before.size()), before);
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    EXPECT_NE(e.path().extension(), ".tmp") << e.path() << " left behind";
+  // writable again, --resume finishes the batch
+  const ProcessResult resumed = run(args + " --resume");
+  ASSERT_EQ(resumed.code, 0) << resumed.out;
+  EXPECT_EQ(rows_in(dir / "problems.csv"), 4);
+  EXPECT_EQ(bytes(run_dir / "problems.csv").substr(0, before.size()), before);
+  EXPECT_EQ(integrity(run_dir / "schemata.sqlite"), "ok");
+  if (!HasFailure()) fs::remove_all(dir);
+}
+
+// A scene of one's own in which MuJoCo cannot keep up: the stacking scene plus a hinge with a
+// spring of 1e9 N·m/rad, released 0.5 rad from its rest angle (explicit integration at 5 ms is
+// stable only far below that stiffness). Written from the task's own scene, in a folder of its
+// own beside links to the model parts it includes (MuJoCo 2.2 reads every include relative to
+// the main file's folder), so everything else is as in the paper's task.
+fs::path write_diverging_scenario(const fs::path& dir) {
+  const fs::path data = fs::path(OCTAMP_SOURCE_DIR);
+  std::string scene = bytes(data / "models/scenes/stacking.xml");
+  fs::create_directories(dir / "scenes");
+  for (const char* part : {"common", "robot", "meshes", "objects"})
+    fs::create_directory_symlink(data / "models" / part, dir / part);
+  const std::string lamp =
+      "    <body name=\"lamp\" pos=\"1.2 1.2 0.3\"><joint name=\"lamp\" type=\"hinge\" axis=\"0 0 1\" limited=\"false\" stiffness=\"1e9\" "
+      "springref=\"0.5\"/><geom type=\"box\" size=\"0.02 0.02 0.02\" mass=\"0.01\"/></body>\n  </worldbody>";
+  scene.replace(scene.find("  </worldbody>"), 14, lamp);
+  std::ofstream(dir / "scenes/scene.xml") << scene;
+  std::string spec = bytes(data / "scenarios/stacking/scenario.yaml");
+  spec.replace(spec.find("scene: models/scenes/stacking.xml"), 33, "scene: " + (dir / "scenes/scene.xml").string());
+  std::ofstream(dir / "scenario.yaml") << spec;
+  return dir / "scenario.yaml";
+}
+
+TEST(BatchFaults, ADivergingSceneIsRecordedWithMuJoCosWarningAndTheBatchGoesOn) {
+  const fs::path scenario = write_diverging_scenario(fresh("diverging-scenario"));
+  const fs::path dir = fresh("diverging");
+  const std::string args = "run --scenario " + scenario.string() + " --runs 2 --problems 3 --seed 16 --jobs 2 --out " +
+                           dir.string();
+  const ProcessResult r = run(args);
+  ASSERT_EQ(r.code, 0) << "a diverging problem must not stop the batch: " << r.out;
+  EXPECT_NE(r.out.find("6 problems diverged"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("0 problems without failure"), std::string::npos) << "a diverged problem is no clean plan: " << r.out;
+  const auto t = octamp::experiments::read_csv((dir / "problems.csv").string());
+  ASSERT_EQ(t.rows.size(), 6u);
+  const std::size_t end = t.column("end"), solved = t.column("solved");
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    EXPECT_EQ(t.rows[i][end].rfind("diverged: ", 0), 0u) << t.rows[i][end];
+    EXPECT_NE(t.rows[i][end].find("MuJoCo"), std::string::npos) << "names MuJoCo's warning: " << t.rows[i][end];
+    EXPECT_NE(t.rows[i][end].find(" at t = "), std::string::npos) << t.rows[i][end];
+    EXPECT_EQ(t.rows[i][solved], "0");
+  }
+  const std::string config = bytes(dir / "batch.json");
+  EXPECT_NE(config.find("\"scenario\": \"" + scenario.string() + "\""), std::string::npos) << config;
+  EXPECT_NE(config.find("\"task\": \"stacking\""), std::string::npos) << config;
+  EXPECT_NE(bytes(dir / "summary.json").find("\"diverged\": 6"), std::string::npos);
+  // resuming it as the task's own batch is another batch
+  const ProcessResult other = run("run --task stacking --runs 2 --problems 3 --seed 16 --out " + dir.string() + " --resume");
+  EXPECT_EQ(other.code, 2) << other.out;
+  EXPECT_NE(other.out.find("scenario"), std::string::npos) << other.out;
+  // and a --task that is not the scenario's is refused before anything is written
+  const fs::path untouched = fresh("mismatch");
+  const ProcessResult mismatch = run("run --task pouring --scenario " + scenario.string() + " --out " + untouched.string());
+  EXPECT_EQ(mismatch.code, 2) << mismatch.out;
+  EXPECT_FALSE(fs::exists(untouched));
+  if (!HasFailure()) {
+    fs::remove_all(dir);
+    fs::remove_all(scenario.parent_path());
+  }
 }

@@ -58,3 +58,33 @@ TEST(CliRender, WritesAPngOfTheRequestedSize) {
   EXPECT_EQ(be32(20), 240);  // IHDR height
   EXPECT_EQ(run("render --task stacking --camera nowhere -o " + png).code, 31);
 }
+
+TEST(CliRender, NumbersOutsideTheirRangeNaNAndInfinityAreUsageErrors) {
+  const std::string png = octamp::test::scratch_path("refused.png").string();
+  for (const std::string bad : {"--seed -5", "--seed 18446744073709551616", "--seed 1.5", "--lookat nan 0 0",
+                                "--lookat 0 inf 0", "--lookat 0 0 1 --distance 0", "--lookat 0 0 1 --distance -1",
+                                "--lookat 0 0 1 --elevation nan", "--lookat 0 0 1 --azimuth 1e309", "--width 0",
+                                "--height -3"}) {
+    const ProcessResult r = run("render --task stacking " + bad + " -o " + png);
+    EXPECT_EQ(r.code, 2) << bad << ": " << r.out;
+    EXPECT_FALSE(std::filesystem::exists(png)) << bad;
+  }
+  const ProcessResult unknown = run("render --task juggling -o " + png);
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_NE(unknown.out.find("stacking"), std::string::npos) << "names the tasks that exist: " << unknown.out;
+  EXPECT_NE(unknown.out.find("pouring"), std::string::npos) << unknown.out;
+}
+
+// (a frame of one colour is refused too: RenderLoading.AFrameOfOneColourIsAnErrorNotAPicture; the
+// task scenes have a gradient sky, so no camera of theirs sees one colour)
+TEST(CliRender, NoOsmesaIsAClearErrorAndWritesNoFile) {
+  const std::string png = octamp::test::scratch_path("not-written.png").string();
+  std::filesystem::remove(png);
+  const ProcessResult missing =
+      octamp::test::run_command("OCTAMP_OSMESA_LIBRARY=libOSMesa-absent.so.8 " + std::string(OCTAMP_BINARY) +
+                                " render --task stacking -o " + png);
+  EXPECT_EQ(missing.code, 7) << missing.out;
+  EXPECT_NE(missing.out.find("cannot load libOSMesa-absent.so.8"), std::string::npos) << missing.out;
+  EXPECT_NE(missing.out.find("apt-get install libosmesa6"), std::string::npos) << missing.out;
+  EXPECT_FALSE(std::filesystem::exists(png));
+}

@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include "render_test_util.hpp"
+#include "sim/render/image.hpp"
 #include "sim/render/offscreen_renderer.hpp"
 #include "sim/render/osmesa_loader.hpp"
 
@@ -62,6 +65,42 @@ TEST(RenderLoading, InvalidOptionsAreRefused) {
   const ModelPtr model = load_model_text(kSceneXml);
   EXPECT_NE(error_of(*model, {.font_scale = 120}).find("font_scale must be one of"), std::string::npos);
   EXPECT_NE(error_of(*model, {.max_width = -4}).find("must be positive"), std::string::npos);
+}
+
+TEST(RenderLoading, AFrameOfOneColourIsAnErrorNotAPicture) {
+  const ModelPtr model = load_model_text(kSceneXml);
+  const DataPtr data = make_forward_data(*model);
+  OffscreenRenderer renderer(*model);
+  FrameSettings settings;
+  settings.width = 64;
+  settings.height = 48;
+  // looking straight up from high above the floor: no geom in view, no skybox in this model
+  FreeCamera up;
+  up.lookat = {0.0, 0.0, 20.0};
+  up.distance = 1.0;
+  up.elevation = 89.0;
+  try {
+    (void)renderer.render(*data, up, settings);
+    FAIL() << "a frame with nothing in it was returned as a picture";
+  } catch (const RenderError& e) {
+    EXPECT_NE(std::string(e.what()).find("the rendered frame is uniform (every pixel #"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("Mesa"), std::string::npos) << "names the GL implementation: " << e.what();
+  }
+  // the same renderer still draws a frame that shows the scene
+  const Image frame = renderer.render(*data, NamedCamera{"front"}, settings);
+  EXPECT_FALSE(uniform_colour(frame).has_value());
+  EXPECT_EQ(uniform_colour(Image(3, 2, Rgb{7, 8, 9})), (Rgb{7, 8, 9}));
+  EXPECT_FALSE(uniform_colour(Image()).has_value());
+}
+
+TEST(RenderLoading, TheLibraryCanBeNamedByTheEnvironment) {
+  ::setenv("OCTAMP_OSMESA_LIBRARY", "libOSMesa-from-env.so.1", 1);
+  const RendererOptions options;
+  ::unsetenv("OCTAMP_OSMESA_LIBRARY");
+  EXPECT_EQ(options.osmesa_library, "libOSMesa-from-env.so.1");
+  EXPECT_EQ(RendererOptions{}.osmesa_library, "libOSMesa.so.8");
+  const ModelPtr model = load_model_text(kSceneXml);
+  EXPECT_NE(error_of(*model, options).find("cannot load libOSMesa-from-env.so.1"), std::string::npos);
 }
 
 }  // namespace
