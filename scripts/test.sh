@@ -31,14 +31,18 @@ OCTAMP_FUZZ_DIR="$build_dir-core" "$root/scripts/fuzz.sh" "${OCTAMP_FUZZ_SECONDS
 echo "test: full suite"
 ctest --test-dir "$build_dir" -j "$jobs" --output-on-failure --timeout 900
 
-# The sim tests that take seconds (label quick-sim: scene loading, physics at rest, grasping,
-# divergence, rendering's failure paths, the realiser, the execution loop learning and
-# replaying Table II) under ASan + UBSan too: MuJoCo's C API is where a wrong size or a
-# dangling mjData would hide. scripts/sanitize.sh runs the whole suite so.
+# The sim tests that take seconds (label quick-sim: scene loading, physics at rest, the
+# controller, grasping, water, divergence, rendering and its failure paths, the realiser, the
+# teacher, the execution loop learning Table II, replaying it with the teacher off and solving
+# a pouring problem) under ASan + UBSan too: MuJoCo's C API is where a wrong size or a dangling
+# mjData would hide. Left out here, as the same code run over many seeds: the 200 random
+# scenarios per task, the 30 stacking problems and the Fig. 8 pair (scripts/sanitize.sh runs
+# the whole suite under the sanitizers).
 echo "test: quick sim tests under ASan + UBSan"
-cmake -S "$root" -B "$build_dir-sanitize" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
+cmake -S "$root" -B "$build_dir-sanitize-quick" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
   -DOCTAMP_SANITIZE=ON -DOCTAMP_BUILD_BENCHMARKS=OFF >/dev/null
-cmake --build "$build_dir-sanitize" -j "$jobs" --target octamp_quick_sim_tests
+cmake --build "$build_dir-sanitize-quick" -j "$jobs" --target octamp_quick_sim_tests
 ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
   LSAN_OPTIONS="suppressions=$root/tests/sanitizer/lsan.supp:print_suppressions=0" \
-  ctest --test-dir "$build_dir-sanitize" -L quick-sim -j "$jobs" --output-on-failure --timeout 900
+  ctest --test-dir "$build_dir-sanitize-quick" -L quick-sim -E 'TwoHundredSeeds|ThirtyStackingProblems|FigureEightPair' \
+  -j "$jobs" --output-on-failure --timeout 900

@@ -5,12 +5,37 @@ include(GoogleTest)
 # (target octamp_quick_sim_tests) in a sanitized build and runs them (ctest -L quick-sim).
 add_custom_target(octamp_quick_sim_tests)
 
+# Every test file parses GoogleTest, Eigen and much of the standard library (and the sim tests
+# MuJoCo's headers) again: half the build's CPU time went there. One precompiled header per
+# side, reused by every test of that side, parses them once. GCC only: GCC ignores a PCH whose
+# flags do not match and parses the headers as usual, clang refuses it.
+option(OCTAMP_TEST_PCH "Precompile the headers every test includes (GCC)" ON)
+set(_octamp_pch_headers <gtest/gtest.h> <Eigen/Core> <Eigen/Geometry> <algorithm> <chrono> <cmath> <filesystem>
+    <fstream> <map> <optional> <random> <set> <sstream> <string> <thread> <vector>)
+if(OCTAMP_TEST_PCH AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_library(octamp_test_pch_core OBJECT pch_anchor.cpp)
+  target_link_libraries(octamp_test_pch_core PRIVATE octamp::core GTest::gtest octamp_warnings)
+  target_compile_definitions(octamp_test_pch_core PRIVATE OCTAMP_SOURCE_DIR="${OCTAMP_SOURCE_ROOT}")
+  target_precompile_headers(octamp_test_pch_core PRIVATE ${_octamp_pch_headers})
+  if(OCTAMP_BUILD_SIM)
+    add_library(octamp_test_pch_sim OBJECT pch_anchor.cpp)
+    target_link_libraries(octamp_test_pch_sim PRIVATE octamp::sim GTest::gtest octamp_warnings)
+    target_compile_definitions(octamp_test_pch_sim PRIVATE OCTAMP_SOURCE_DIR="${OCTAMP_SOURCE_ROOT}")
+    target_precompile_headers(octamp_test_pch_sim PRIVATE ${_octamp_pch_headers} <mujoco/mujoco.h>)
+  endif()
+endif()
+
 # octamp_add_test(NAME source.cpp LIBS ... [QUICK_SIM]) — one CMake line per test file.
 function(octamp_add_test name source)
   cmake_parse_arguments(ARG "QUICK_SIM" "" "LIBS" ${ARGN})
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main octamp_warnings)
   target_compile_definitions(${name} PRIVATE OCTAMP_SOURCE_DIR="${OCTAMP_SOURCE_ROOT}")
+  if(TARGET octamp_test_pch_sim AND "octamp::sim" IN_LIST ARG_LIBS)
+    target_precompile_headers(${name} REUSE_FROM octamp_test_pch_sim)
+  elseif(TARGET octamp_test_pch_core)
+    target_precompile_headers(${name} REUSE_FROM octamp_test_pch_core)
+  endif()
   if(ARG_QUICK_SIM)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS quick-sim)
     add_dependencies(octamp_quick_sim_tests ${name})

@@ -268,7 +268,9 @@ class Lesson {
         for (const double roll : {0.0, kPi}) ways.emplace_back(yaw, roll);
     if (ways.empty()) return "approach: every side corridor to " + object + " is blocked by a neighbour";
     std::optional<std::pair<double, double>> pick_alone;  // the first way whose pick goes through
-    for (const auto& [yaw, roll] : ways) {
+    for (const auto& candidate : ways) {
+      // named copies, not structured bindings: clang 14 (the sanitizer build) cannot capture those
+      const double yaw = candidate.first, roll = candidate.second;
       bool picked = false;
       const bool through = rehearse([&](Lesson& l) {
         auto e = l.pickBySideWith(object, yaw, roll, height_above_table);
