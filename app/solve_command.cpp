@@ -24,6 +24,7 @@ namespace {
 
 struct SolveOptions {
   std::string task;
+  std::string scenario;
   std::string seed = "0";
   std::string mode = "ac";
   std::string db;
@@ -60,7 +61,8 @@ void add_solve_command(CLI::App& app, int& exit_code) {
       "solve", "Realise a seeded random problem in MuJoCo, plan it and execute it through action contexts:\n"
                "stored schemata for known contexts, a teacher's demonstration for new ones");
   auto o = std::make_shared<SolveOptions>();
-  cmd->add_option("--task", o->task, "stacking or pouring")->required()->check(CLI::IsMember({"stacking", "pouring"}));
+  cmd->add_option("--task", o->task, "stacking or pouring")->check(CLI::IsMember({"stacking", "pouring"}));
+  cmd->add_option("--scenario", o->scenario, "a scenario file of one's own instead of the task's own (its task: names the task)");
   cmd->add_option("--seed", o->seed, "seed of the random initial state (a non-negative integer, default 0)");
   cmd->add_option("--mode", o->mode, "ac: key schemata by action context (the method); sa: by the action alone")
       ->check(CLI::IsMember({"ac", "sa"}));
@@ -89,8 +91,14 @@ void add_solve_command(CLI::App& app, int& exit_code) {
       exit_code = kUsageError;
       return;
     }
+    if (o->task.empty() == o->scenario.empty()) {
+      std::cerr << "octamp solve: give --task or --scenario (one of them)\n";
+      exit_code = kUsageError;
+      return;
+    }
     try {
-      const sim::TaskScene scene(scenario::load_task_scenario(o->task, installation::data_dir()));
+      const sim::TaskScene scene(o->scenario.empty() ? scenario::load_task_scenario(o->task, installation::data_dir())
+                                                     : scenario::load_scenario(o->scenario, installation::data_dir()));
       for (const auto& p : pushes) (void)scene.spec().object(p.object);  // unknown object: bad input
       schemadb::OpenOptions open;
       if (o->db.empty()) open.sync_to_disk = false;

@@ -17,6 +17,13 @@ using octamp::test::ProcessResult;
 
 ProcessResult run(const std::string& args) { return octamp::test::run_octamp(args); }
 
+/// A JSON report without its wall-clock figures, which differ between any two runs; everything
+/// else must not.
+std::string without_clocks(const std::string& report) {
+  static const std::regex clock(R"re(, "(wall_seconds|plan_ms)": [^,}]*|, "timings_ms": \{[^}]*\})re");
+  return std::regex_replace(report, clock, "");
+}
+
 std::string bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), {}};
@@ -75,12 +82,23 @@ TEST(CliSolve, BadInputIsRefusedAndLeavesTheDatabaseAlone) {
 TEST(CliSolve, SnapshotsMakeAContactSheetWithoutChangingTheRun) {
   const std::string dir = octamp::test::scratch_path("sheet").string();
   std::filesystem::remove_all(dir);
-  // wall-clock figures differ between any two runs; everything else must not
-  const std::regex clock(R"re(, "(wall_seconds|plan_ms)": [^,}]*|, "timings_ms": \{[^}]*\})re");
   const ProcessResult plain = run("solve --task stacking --seed 4 --json");
   const ProcessResult shot = run("solve --task stacking --seed 4 --json --snapshots " + dir);
   ASSERT_EQ(plain.code, 0) << plain.out;
   ASSERT_EQ(shot.code, 0) << shot.out;
-  EXPECT_EQ(std::regex_replace(plain.out, clock, ""), std::regex_replace(shot.out, clock, ""));
+  EXPECT_EQ(without_clocks(plain.out), without_clocks(shot.out));
   EXPECT_GT(std::filesystem::file_size(dir + "/execution.png"), 10000u);
+}
+
+TEST(CliSolve, AScenarioFileGivesWhatItsTaskGives) {
+  const std::string own = std::string(OCTAMP_SOURCE_DIR) + "/scenarios/stacking/scenario.yaml";
+  const ProcessResult by_task = run("solve --task stacking --seed 4 --json");
+  const ProcessResult by_file = run("solve --scenario " + own + " --seed 4 --json");
+  ASSERT_EQ(by_task.code, 0) << by_task.out;
+  ASSERT_EQ(by_file.code, 0) << by_file.out;
+  // the same problem, the same demonstrations, the same physics: only the clocks differ
+  EXPECT_EQ(without_clocks(by_task.out), without_clocks(by_file.out));
+  EXPECT_EQ(run("solve --seed 4").code, 2);
+  EXPECT_EQ(run("solve --task stacking --scenario " + own + " --seed 4").code, 2);
+  EXPECT_EQ(run("solve --scenario /nonexistent/scenario.yaml --seed 4").code, 31);
 }
