@@ -255,8 +255,13 @@ TEST(BatchFaults, ADivergingSceneIsRecordedWithMuJoCosWarningAndTheBatchGoesOn) 
   const fs::path dir = fresh("diverging");
   const std::string args = "run --scenario " + scenario.string() + " --runs 2 --problems 3 --seed 16 --jobs 2 --out " +
                            dir.string();
-  const ProcessResult r = run(args);
+  const fs::path cwd = fresh("diverging-cwd");
+  fs::create_directories(cwd);
+  const ProcessResult r = run_command("cd " + cwd.string() + " && " + std::string(OCTAMP_BINARY) + " " + args);
   ASSERT_EQ(r.code, 0) << "a diverging problem must not stop the batch: " << r.out;
+  // MuJoCo's warning reaches stderr, not a MUJOCO_LOG.TXT in the user's working directory
+  EXPECT_FALSE(fs::exists(cwd / "MUJOCO_LOG.TXT"));
+  EXPECT_NE(r.out.find("MuJoCo warning: Nan, Inf or huge value in QACC"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("6 problems diverged"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("0 problems without failure"), std::string::npos) << "a diverged problem is no clean plan: " << r.out;
   const auto t = octamp::experiments::read_csv((dir / "problems.csv").string());
@@ -284,5 +289,6 @@ TEST(BatchFaults, ADivergingSceneIsRecordedWithMuJoCosWarningAndTheBatchGoesOn) 
   if (!HasFailure()) {
     fs::remove_all(dir);
     fs::remove_all(scenario.parent_path());
+    fs::remove_all(cwd);
   }
 }
