@@ -210,6 +210,10 @@ void append_found(std::string& out, std::string_view t) {
 // ASCII whitespace without std::isspace's locale lookup, which dominated parsing time
 constexpr bool blank(char c) { return c == ' ' || c == '\n' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
 
+// Longest reach a stored primitive may ask for: the slowest reach across the workspace takes
+// seconds; ten minutes is beyond any motion and still finite to replay.
+constexpr double kMaxReachSeconds = 600.0;
+
 class Reader {
  public:
   explicit Reader(std::string_view text) : text_(text) {}
@@ -248,6 +252,14 @@ class Reader {
   double number(std::string_view k) {
     expect(k);
     return num();
+  }
+  /// A bound on how long a reach may run: a stored 1e90 s would replay as an endless reach
+  /// (fuzz_primitive_text found one), so the text is refused instead.
+  double reach_bound(std::string_view k) {
+    const double v = number(k);
+    if (!std::isfinite(v) || !(v > 0.0) || v > kMaxReachSeconds)
+      fail(std::string(k) + " must be in (0, " + std::to_string(static_cast<int>(kMaxReachSeconds)) + "] s");
+    return v;
   }
   Eigen::Vector3d vec() {
     const double x = num(), y = num(), z = num();
@@ -363,7 +375,7 @@ MotionPrimitive deserialize_primitive(std::string_view text) {
       entry_first = r.number("entry_first") != 0.0;
       tolerance = r.number("entry_tolerance");
       angular_tolerance = r.number("entry_angular_tolerance");
-      max_duration = r.number("max_entry_duration");
+      max_duration = r.reach_bound("max_entry_duration");
       if (r.number("entry") != 0.0) entry = read_lds(r);
     }
     r.end();
@@ -399,8 +411,7 @@ MotionPrimitive deserialize_primitive(std::string_view text) {
   const double reach_tol = r.num();
   r.expect("reach_angular_tolerance");
   const double reach_ang = r.num();
-  r.expect("max_reach_duration");
-  const double max_reach = r.num();
+  const double max_reach = r.reach_bound("max_reach_duration");
   r.expect("reach");
   const LdsParameters reach = read_lds(r);
   r.end();

@@ -1,8 +1,12 @@
 // Inputs the fuzzers (tests/fuzz, scripts/fuzz.sh) found, each with the error it must now give.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
 #include <string>
 
+#include "core/motion/primitive.hpp"
 #include "core/pddl/parser.hpp"
 #include "core/planning/planner.hpp"
 #include "core/scenario/scenario_spec.hpp"
@@ -43,4 +47,19 @@ TEST(FuzzRegression, AnOperatorWithoutPreconditionGroundsWideAndTheSearchKeepsIt
   EXPECT_GE(o.num_actions, 8 * 8 * 8) << "pick grounds to every argument tuple";
   EXPECT_TRUE(o.status == planning::SearchStatus::Solved || o.status == planning::SearchStatus::LimitReached);
   EXPECT_LE(o.stats.expanded, 500u);
+}
+
+TEST(FuzzRegression, APrimitiveWhoseEntryReachMayRunForeverIsRefused) {
+  // fuzz_primitive_text, 2026-12-18 (a 5-minute run): max_entry_duration 3e90 s and an entry
+  // goal 780 m away made generate() step the reach for ever (a hang over 1 s); a damaged
+  // database would have frozen the robot the same way. The reader now bounds the reach
+  std::ifstream in(data("primitive-endless-entry-reach.txt"), std::ios::binary);
+  const std::string text{std::istreambuf_iterator<char>(in), {}};
+  ASSERT_FALSE(text.empty());
+  try {
+    (void)motion::deserialize_primitive(text);
+    FAIL() << "the primitive was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("max_entry_duration must be in (0, 600] s"), std::string::npos) << e.what();
+  }
 }
