@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <map>
 #include <set>
+#include <system_error>
 
 #include "core/pddl/parser.hpp"
 #include "core/pddl/pddl_error.hpp"
@@ -130,7 +131,11 @@ ScenarioSpec load_scenario(const std::filesystem::path& path, const std::filesys
     auto resolve = [&](const YAML::Node& n, const std::string& what) {
       std::filesystem::path p = scalar<std::string>(f, n, what);
       if (p.is_relative()) p = data_dir / p;
-      if (!std::filesystem::exists(p)) fail(f, n, what + " '" + p.string() + "' does not exist");
+      // the non-throwing form: a name the system refuses (too long, a component that is a
+      // file) is this file's error, not a filesystem_error escaping the loader
+      std::error_code ec;
+      if (!std::filesystem::exists(p, ec))
+        fail(f, n, what + " '" + p.string() + (ec ? "' cannot be looked up: " + ec.message() : "' does not exist"));
       return p;
     };
     spec.task = lower(scalar<std::string>(f, required(f, root, "task", "the scenario"), "'task'"));

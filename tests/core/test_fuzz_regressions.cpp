@@ -63,3 +63,17 @@ TEST(FuzzRegression, APrimitiveWhoseEntryReachMayRunForeverIsRefused) {
     EXPECT_NE(std::string(e.what()).find("max_entry_duration must be in (0, 600] s"), std::string::npos) << e.what();
   }
 }
+
+TEST(FuzzRegression, AFileNameTheSystemRefusesIsAScenarioErrorAtItsLine) {
+  // fuzz_scenario, 2026-12-18 (a 5-minute run): a scene path with a component longer than
+  // NAME_MAX made std::filesystem::exists throw filesystem_error ("File name too long") out of
+  // the loader, which ended the process
+  try {
+    (void)scenario::load_scenario(data("scenario-name-too-long.yaml"), OCTAMP_SOURCE_DIR);
+    FAIL() << "the scenario was accepted";
+  } catch (const scenario::ScenarioError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("scenario-name-too-long.yaml:3:"), std::string::npos) << what;
+    EXPECT_NE(what.find("cannot be looked up: File name too long"), std::string::npos) << what;
+  }
+}
