@@ -1,4 +1,5 @@
 // plan, validate, states, examples: the planner side of the CLI (core only).
+#include <cmath>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -49,11 +50,18 @@ std::string outcome_json(const planning::PlanningOutcome& o, const planning::Sea
   return j.str();
 }
 
+/// A search option's value is out of its range: a usage error, not bad input.
+class OptionError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
 /// Options shared by plan and examples.
 struct SearchOptions {
   std::string search = "astar";
   std::string heuristic;  // default depends on the search
-  std::uint64_t max_expansions = 0;
+  // signed: CLI11 reads "-5" into an unsigned option as 2^64 - 5
+  std::int64_t max_expansions = 0;
   double time_limit = 0.0;
   double max_memory_mb = 0.0;
 
@@ -76,9 +84,15 @@ struct SearchOptions {
     c.heuristic = heuristic.empty() ? (c.algorithm == planning::SearchAlgorithm::Gbfs ? planning::HeuristicKind::FF
                                                                                        : planning::HeuristicKind::Auto)
                                     : planning::heuristic_from_string(heuristic);
-    if (max_expansions > 0) c.limits.max_expansions = max_expansions;
+    // NaN, infinities and negative numbers would otherwise mean "no limit" (or, cast to an
+    // integer, undefined behaviour) without a word
+    if (max_expansions < 0) throw OptionError("--max-expansions takes a non-negative whole number");
+    if (!(std::isfinite(time_limit) && time_limit >= 0 && time_limit <= 1e7))
+      throw OptionError("--time-limit takes a number of seconds in [0, 1e7]");
+    if (!(std::isfinite(max_memory_mb) && max_memory_mb >= 0 && max_memory_mb <= 1e9))
+      throw OptionError("--max-memory takes a non-negative number of MiB (at most 1e9)");
+    if (max_expansions > 0) c.limits.max_expansions = static_cast<std::uint64_t>(max_expansions);
     if (time_limit > 0) c.limits.max_seconds = time_limit;
-    if (!(max_memory_mb >= 0)) throw std::invalid_argument("--max-memory takes a non-negative number of MiB");
     if (max_memory_mb > 0) c.limits.max_memory_bytes = static_cast<std::uint64_t>(max_memory_mb * 1024.0 * 1024.0);
     return c;
   }
@@ -145,6 +159,9 @@ void add_planning_commands(CLI::App& app, int& exit_code) {
       } catch (const pddl::PddlError& e) {
         std::cerr << e.what() << "\n";
         exit_code = kBadInput;
+      } catch (const OptionError& e) {
+        std::cerr << "octamp: " << e.what() << "\n";
+        exit_code = kUsageError;
       } catch (const std::invalid_argument& e) {
         std::cerr << "octamp: " << e.what() << "\n";
         exit_code = kBadInput;
@@ -241,6 +258,10 @@ void add_planning_commands(CLI::App& app, int& exit_code) {
         } catch (const pddl::PddlError& e) {
           std::cerr << e.what() << "\n";
           exit_code = kBadInput;
+        } catch (const OptionError& e) {
+          std::cerr << "octamp: " << e.what() << "\n";
+          exit_code = kUsageError;
+          return;
         } catch (const std::invalid_argument& e) {
           std::cerr << "octamp: " << e.what() << "\n";
           exit_code = kBadInput;

@@ -122,6 +122,12 @@ TEST(CliPlan, MemoryLimitEndsTheSearchWithTheLimitExitCode) {
   EXPECT_EQ(r.code, 23) << r.out;
   EXPECT_NE(r.out.find("search limit reached (memory)"), std::string::npos) << r.out;
   const ProcessResult negative = run("plan --max-memory -1 --domain " + bw + " --problem " + prob);
-  EXPECT_EQ(negative.code, 31);
+  EXPECT_EQ(negative.code, 2) << "a bad option value is a usage error";
   EXPECT_NE(negative.out.find("--max-memory takes a non-negative number of MiB"), std::string::npos) << negative.out;
+  // NaN, infinity and negative numbers are refused, not read as "no limit" (issue 11)
+  for (const std::string bad : {"--max-memory nan", "--max-memory inf", "--time-limit nan", "--time-limit -1",
+                                "--time-limit inf", "--max-expansions -5", "--max-expansions 1.5"}) {
+    const ProcessResult r = run("plan " + bad + " --domain " + bw + " --problem " + prob);
+    EXPECT_EQ(r.code, 2) << bad << ": " << r.out;
+  }
 }
