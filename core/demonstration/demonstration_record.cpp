@@ -29,6 +29,14 @@ void DemonstrationRecord::validate() const {
     if (track.poses.size() != samples.size())
       fail("track '" + track.name + "' has " + std::to_string(track.poses.size()) + " poses for " +
            std::to_string(samples.size()) + " samples");
+  if (!held_object.empty() && track(held_object) == nullptr)
+    fail("the held object '" + held_object + "' has no track");
+}
+
+const ObjectTrack* DemonstrationRecord::track(const std::string& name) const {
+  for (const auto& t : others)
+    if (t.name == name) return &t;
+  return nullptr;
 }
 
 }  // namespace octamp::demonstration

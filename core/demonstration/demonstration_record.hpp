@@ -33,10 +33,15 @@ struct DemonstrationRecord {
   std::string recorded_at;           ///< ISO-8601 UTC, filled by the recorder
   std::vector<DemonstrationSample> samples;
   std::vector<ObjectTrack> others;
+  /// The object both fingers touched at the first sample (one of `others`), or empty: what the
+  /// robot's own touch says it carried into the action.
+  std::string held_object;
 
   /// @throws std::invalid_argument naming the first broken invariant: at least two samples,
-  /// strictly increasing finite times, unit quaternions, every track as long as the samples.
+  /// strictly increasing finite times, unit quaternions, every track as long as the samples, a held object that has a track.
   void validate() const;
+  /// The track of `name`, or nullptr.
+  [[nodiscard]] const ObjectTrack* track(const std::string& name) const;
   [[nodiscard]] double duration() const { return samples.empty() ? 0.0 : samples.back().time - samples.front().time; }
 };
 

@@ -26,13 +26,13 @@ struct BatchConfig {
   std::uint64_t seed = 1;
   std::string mode = "ac";    ///< "ac" or "sa"
   int max_replans = 3;
-  std::string version;        ///< octamp version and git commit that ran it
-  std::vector<Setting> settings;  ///< sweep settings, sorted by key (empty: the defaults)
+  std::string version{};      ///< octamp version and git commit that ran it
+  std::vector<Setting> settings{};  ///< sweep settings, sorted by key (empty: the defaults)
   int shard = 0;              ///< this folder's part of the runs: those with run % shards == shard
   int shards = 1;
   /// A scenario file of the user's (absolute path) instead of scenarios/<task>/scenario.yaml:
   /// the same task on a changed scene, objects or tolerances. "" = the task's own.
-  std::string scenario;
+  std::string scenario{};
 
   /// Whether run `run` belongs to this shard.
   [[nodiscard]] bool runs_here(int run) const { return run % shards == shard; }

@@ -108,7 +108,14 @@ Trajectory generate_shaped(const ShapedPrimitive& s, const Pose& start, double d
   // position and orientation DMPs share one phase and one basis evaluation per step
   const Eigen::Vector3d& goal_p = s.position.demo_goal();
   const Eigen::Quaterniond& goal_q = s.orientation.demo_goal();
-  const Eigen::Vector3d scale = s.position.amplitude_scale(x.position, goal_p);
+  Eigen::Vector3d scale = s.position.amplitude_scale(x.position, goal_p);
+  // Run from wherever the hand is (no reach first), the start-to-goal drop differs from the
+  // demonstrated one, and scaling the vertical forcing by its ratio scales the lift the teacher
+  // made to clear what stood in the way (a bottle carried over a two-cup stack, started 5 cm
+  // lower, cleared it by half as much and swept the top cup off; a start below the goal would
+  // even turn the lift into a dip). A clearance is a height over the table, not a fraction of
+  // the drop: the vertical keeps the demonstrated forcing, and the spring absorbs the offsets.
+  if (!s.reach_first) scale.z() = 1.0;
   DmpState ps;
   ps.y = x.position;
   QuaternionDmpState qs;

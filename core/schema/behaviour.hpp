@@ -11,6 +11,7 @@
 
 #include "core/motion/gripper_command.hpp"
 #include "core/motion/primitive.hpp"
+#include "core/schema/held_grasp.hpp"
 
 namespace octamp::schema {
 
@@ -60,6 +61,9 @@ struct Behaviour {
 /// A schema: the tree under `root`, whose label is the m of its action context.
 struct Schema {
   Behaviour root;
+  /// What the hand held when the demonstration began (none for a schema that starts empty-handed):
+  /// a replay maps the motion through the grasp it has then (held_grasp.hpp).
+  std::optional<HeldGrasp> held{};
 
   [[nodiscard]] const std::string& label() const { return root.label; }
   /// Leaves in depth-first order (the demonstrated order of segments).
@@ -69,7 +73,7 @@ struct Schema {
   /// Node with `label`, or nullptr.
   [[nodiscard]] const Behaviour* find(std::string_view label) const;
 
-  friend bool operator==(const Schema& a, const Schema& b) { return same_schema_node(a.root, b.root); }
+  friend bool operator==(const Schema& a, const Schema& b) { return a.held == b.held && same_schema_node(a.root, b.root); }
 };
 
 /// The schema with every node's object set to `target`: a stored schema is learned on one

@@ -59,7 +59,14 @@ Schema learn_from_demonstration(const Schema& abstract, const demonstration::Dem
   if (record.target_object != abstract.root.object)
     throw std::invalid_argument("learn_from_demonstration: the demonstration monitors '" + record.target_object +
                                 "' but schema '" + abstract.label() + "' targets '" + abstract.root.object + "'");
-  return ground_schema(abstract, segmenter.segment(record), options);
+  Schema s = ground_schema(abstract, segmenter.segment(record), options);
+  if (!record.held_object.empty()) {
+    const auto* held = record.track(record.held_object);
+    if (held == nullptr) throw std::invalid_argument("learn_from_demonstration: held object '" + record.held_object + "' has no track");
+    const auto& first = record.samples.front();
+    s.held = HeldGrasp{first.end_effector.inverse() * held->poses.front(), first.target.inverse() * held->poses.front()};
+  }
+  return s;
 }
 
 }  // namespace octamp::schema

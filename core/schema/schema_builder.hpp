@@ -46,7 +46,8 @@ struct GroundingOptions {
 [[nodiscard]] Schema ground_schema(const Schema& abstract, const std::vector<demonstration::Segment>& segments,
                                    const GroundingOptions& options = {});
 
-/// The whole learning step: segments `record` and grounds `abstract` with the segments.
+/// The whole learning step: segments `record` and grounds `abstract` with the segments; a record
+/// that began with an object in the hand gives the schema its HeldGrasp.
 /// @throws std::invalid_argument if the record demonstrates another target than the schema's,
 /// or as Segmenter::segment() and ground_schema() do.
 [[nodiscard]] Schema learn_from_demonstration(const Schema& abstract, const demonstration::DemonstrationRecord& record,

@@ -68,8 +68,15 @@ CREATE TABLE demonstrations (
 CREATE INDEX demonstrations_by_schema ON demonstrations(schema_id);
 )sql";
 
+// Layout 3 adds the grasp a schema's demonstration began with (NULL: the hand was empty), which
+// a replay maps its motion through (core/schema/held_grasp.hpp). Older schemata read as
+// empty-handed, which is how they were always replayed.
+constexpr const char* kMigrate2To3 = R"sql(
+ALTER TABLE schemata ADD COLUMN held_grasp TEXT;
+)sql";
+
 // migrations[v - 1] upgrades layout v to v + 1; a new layout appends one entry
-constexpr const char* kMigrations[] = {kMigrate1To2};
+constexpr const char* kMigrations[] = {kMigrate1To2, kMigrate2To3};
 static_assert(std::size(kMigrations) == SchemaDatabase::kLayoutVersion - 1);
 
 // One statement returns the context, its schema, the latest provenance and one row per segment,
@@ -78,7 +85,7 @@ constexpr const char* kSelectStored = R"sql(
 SELECT ac.id, ac.kind, ac.key_pre, ac.key_now, ac.key_post, ac.seen_pre, ac.seen_now, ac.seen_post,
        s.id, s.knowledge_base, s.created_at,
        d.source, d.recorded_at, d.sample_count, d.duration,
-       g.leaf_label, g.primitive, g.gripper_at_end
+       g.leaf_label, g.primitive, g.gripper_at_end, s.held_grasp
 FROM action_contexts ac
 JOIN schemata s ON s.id = ac.schema_id
 LEFT JOIN demonstrations d ON d.id = (SELECT max(id) FROM demonstrations WHERE schema_id = s.id)
@@ -92,6 +99,11 @@ std::string now_utc() {
   char buf[32];
   std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
   return buf;
+}
+
+void bind_held(Statement& st, int index, const schema::Schema& s) {
+  if (s.held) st.bind(index, schema::serialize(*s.held));
+  else st.bind_null(index);
 }
 
 const char* kind_text(KeyKind k) { return k == KeyKind::SingleAction ? "single-action" : "context"; }
@@ -166,6 +178,7 @@ struct SchemaDatabase::Impl {
     }
     kb_text = q.text(9);
     out.created_at = q.text(10);
+    const std::string held_text(q.text(18));
     if (!q.text(11).empty() || q.integer(13) != 0)
       out.provenance = Provenance{std::string(q.text(11)), std::string(q.text(12)), q.integer(13), q.real(14)};
     // one row per segment (a single row of NULLs for an abstract schema)
@@ -178,6 +191,13 @@ struct SchemaDatabase::Impl {
       out.schema = schema::parse_schema(kb_text, db.path() + " (action context " + std::to_string(out.id) + ")");
     } catch (const schema::KnowledgeBaseError& e) {
       fail(Kind::Corrupt, std::string("stored schema text is malformed: ") + e.what());
+    }
+    if (!held_text.empty()) {
+      try {
+        out.schema.held = schema::parse_held_grasp(held_text);
+      } catch (const std::invalid_argument& e) {
+        fail(Kind::Corrupt, "schema '" + out.schema.label() + "': " + e.what());
+      }
     }
     // attach primitives to the leaves they belong to
     std::map<std::string, schema::Behaviour*, std::less<>> leaves;
@@ -348,8 +368,10 @@ std::int64_t SchemaDatabase::insert(const ActionContextKey& key, const ActionCon
     q.bind(1, s.label());
     if (q.step()) d.fail(Kind::Duplicate, "a schema labelled '" + s.label() + "' is already stored");
   }
-  Statement ins(d.db, "INSERT INTO schemata (label, target_object, knowledge_base, created_at) VALUES (?1, ?2, ?3, ?4)");
+  Statement ins(d.db,
+                "INSERT INTO schemata (label, target_object, knowledge_base, created_at, held_grasp) VALUES (?1, ?2, ?3, ?4, ?5)");
   ins.bind(1, s.label()).bind(2, s.root.object).bind(3, kb).bind(4, now_utc());
+  bind_held(ins, 5, s);
   ins.run();
   const std::int64_t schema_id = sqlite3_last_insert_rowid(d.db.get());
   Statement ac(d.db,
@@ -378,8 +400,11 @@ void SchemaDatabase::replace(const ActionContextKey& key, const schema::Schema& 
   Statement other(d.db, "SELECT id FROM schemata WHERE label = ?1 AND id != ?2");
   other.bind(1, s.label()).bind(2, schema_id);
   if (other.step()) d.fail(Kind::Duplicate, "a different action context already uses schema label '" + s.label() + "'");
-  Statement up(d.db, "UPDATE schemata SET label = ?1, target_object = ?2, knowledge_base = ?3, created_at = ?4 WHERE id = ?5");
+  Statement up(d.db,
+               "UPDATE schemata SET label = ?1, target_object = ?2, knowledge_base = ?3, created_at = ?4, held_grasp = ?6 "
+               "WHERE id = ?5");
   up.bind(1, s.label()).bind(2, s.root.object).bind(3, kb).bind(4, now_utc()).bind(5, schema_id);
+  bind_held(up, 6, s);
   up.run();
   Statement del(d.db, "DELETE FROM segments WHERE schema_id = ?1");
   del.bind(1, schema_id);

@@ -80,6 +80,7 @@ class Statement {
   Statement& bind(int index, std::string_view text);
   Statement& bind(int index, std::int64_t value);
   Statement& bind(int index, double value);
+  Statement& bind_null(int index);
   /// Advances; true while a row is available. @throws SchemaDatabaseError.
   bool step();
   /// Runs a statement that returns no rows.

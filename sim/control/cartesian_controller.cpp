@@ -379,6 +379,41 @@ void CartesianController::advanceDetour(double dt) {
   }
 }
 
+double CartesianController::rehearse(const std::vector<Pose>& world_targets, const std::vector<bool>& stops,
+                                     double dt, double settle) {
+  // everything advanceCommand and solveIkStep change, restored on the way out
+  const JointVector q_ref = q_ref_, qd_ref = qd_ref_;
+  const Pose target = target_, commanded = commanded_, reference = reference_tcp_;
+  const double speed = speed_, residual = residual_;
+  const bool at_target = command_at_target_;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < world_targets.size(); ++i) {
+    // as setTarget does for the reference: the command restarts from it towards the new pose
+    target_ = world_targets[i];
+    target_.orientation.normalize();
+    commanded_ = reference_tcp_;
+    command_at_target_ = false;
+    advanceCommand(dt);
+    solveIkStep(dt);
+    if ((i < stops.size() && stops[i]) || i + 1 == world_targets.size()) {
+      for (double t = 0.0; t < settle; t += dt) {
+        advanceCommand(dt);
+        solveIkStep(dt);
+      }
+      worst = std::max(worst, residual_);
+    }
+  }
+  q_ref_ = q_ref;
+  qd_ref_ = qd_ref;
+  target_ = target;
+  commanded_ = commanded;
+  reference_tcp_ = reference;
+  speed_ = speed;
+  residual_ = residual;
+  command_at_target_ = at_target;
+  return worst;
+}
+
 void CartesianController::update(World& world) {
   if (!initialised_) {
     // a target given before the first step survives: only the reference starts at the arm

@@ -125,6 +125,14 @@ class CartesianController {
   /// TCP pose of a joint configuration (forward kinematics on the scratch data).
   [[nodiscard]] Pose forwardKinematics(const JointVector& q);
 
+  /// A kinematic rehearsal of a motion: runs the reference this controller tracks with (the
+  /// IK step, joint and speed limits included; no physics, no detours) from where it is now
+  /// through `world_targets`, one per step of `dt`, settling `settle` s at each pose flagged in
+  /// `stops`; returns the largest IK residual left at a stop or the end (m + 0.1 m/rad, as the
+  /// NotReachable test measures it). The controller is left exactly as it was.
+  [[nodiscard]] double rehearse(const std::vector<Pose>& world_targets, const std::vector<bool>& stops, double dt,
+                                double settle);
+
  private:
   // TCP pose and 6 x 7 Jacobian (linear rows first) at q, on the scratch data
   Pose kinematics(const JointVector& q, Eigen::Matrix<double, 6, kArmJoints>* jacobian);

@@ -4,6 +4,7 @@
 #include <ctime>
 
 #include "sim/scenario/target_frame.hpp"
+#include "sim/execution/held_object.hpp"
 
 namespace octamp::sim {
 
@@ -22,6 +23,7 @@ DemonstrationRecorder::DemonstrationRecorder(const TaskScene& scene, const Robot
 void DemonstrationRecorder::sample(const World& world) {
   if (!base_inv_) base_inv_ = robotBase(world).inverse();  // a fixed body: read once
   const Pose& base_inv = *base_inv_;
+  if (record_.samples.empty()) record_.held_object = heldObject(*scene_, *robot_, world, record_.target_object);
   demonstration::DemonstrationSample s;
   s.time = world.time();
   s.end_effector = base_inv * robot_->arm().tcpPose(world);

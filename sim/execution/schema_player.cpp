@@ -2,9 +2,11 @@
 
 #include <array>
 #include <chrono>
+#include <limits>
 #include <vector>
 
 #include "core/schema/schema_traversal.hpp"
+#include "sim/execution/held_object.hpp"
 #include "sim/scenario/target_frame.hpp"
 
 namespace octamp::sim {
@@ -27,11 +29,59 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
   // the base is a fixed body: its frame is read once, not every control step
   const Pose base = robotBase(world);
   const Pose base_inv = base.inverse();
+  // A schema learned with an object in the hand moves that object: its stored TCP path is
+  // mapped through the grasp the hand has now (trajectory * D), so the object retraces the
+  // demonstrated object path whichever side or height it is held by. The schema itself (its
+  // releasers, its segments' starts) sees the hand as the demonstration's would be, hand * D^-1.
+  // The ways differ in where they take the arm: the demonstrated hand path from another grasp
+  // swings the object round its axis, the object path from another side may wind the wrist
+  // past its limit. The robot rehearses each on its own reference (kinematics only) and plays
+  // the first that reaches every segment's end.
+  const auto t_choice = Clock::now();
+  schema::GraspCorrection correction{};
+  if (schema.held) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const schema::GraspMapping mapping : config_.grasp_mappings) {
+      const auto c = graspCorrection(*scene_, robot, world, target, schema.held, mapping);
+      if (!c) break;  // nothing in the hand to map through: the motion as stored
+      if (config_.grasp_mappings.size() == 1) {
+        correction = *c;
+        break;
+      }
+      std::vector<Pose> targets;
+      std::vector<bool> stops;
+      Pose hand = base_inv * robot.arm().tcpPose(world) * c->grasp.inverse();
+      const Pose frame = base_inv * targetFrame(*scene_, world, target) * c->turn;
+      for (const schema::Behaviour* leaf : schema.leaves()) {
+        if (!leaf->primitive) break;
+        const motion::Trajectory path = leaf->primitive->generate_in_world(hand, frame, dt);
+        if (path.empty()) continue;
+        for (const auto& point : path) {
+          targets.push_back(base * point.pose * c->grasp);
+          stops.push_back(false);
+        }
+        stops.back() = true;
+        hand = path.back().pose;
+      }
+      const double left = targets.empty() ? 0.0 : robot.arm().rehearse(targets, stops, dt, 0.5);
+      if (left < best) {
+        best = left;
+        correction = *c;
+      }
+      if (left < config_.rehearsal_tolerance) break;
+    }
+  }
+  out.timings.trajectory_ms += msSince(t_choice);
+  const Pose& d = correction.grasp;
+  // the target's frame as the motion is replayed in it (turned with the side approach)
+  const auto frameNow = [&]() { return base_inv * targetFrame(*scene_, world, target) * correction.turn; };
+  const Pose d_inv = d.inverse();
+  const auto schemaHand = [&]() { return base_inv * robot.arm().tcpPose(world) * d_inv; };
 
   auto tick = [&]() {
     const auto t0 = Clock::now();
-    seen[0] = {target, base_inv * targetFrame(*scene_, world, target)};
-    const auto status = run.tick(base_inv * robot.arm().tcpPose(world), seen);
+    seen[0] = {target, frameNow()};
+    const auto status = run.tick(schemaHand(), seen);
     out.timings.traversal_ms += msSince(t0);
     return status;
   };
@@ -56,13 +106,13 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
     const motion::GripperCommand command = leaf->gripper_at_end;
     // the segment starts from the target's pose now: a pushed object is followed (Fig. 9)
     const auto t0 = Clock::now();
-    const motion::Trajectory trajectory = leaf->primitive->generate_in_world(
-        base_inv * robot.arm().tcpPose(world), base_inv * targetFrame(*scene_, world, target), dt);
+    const motion::Trajectory trajectory =
+        leaf->primitive->generate_in_world(schemaHand(), frameNow(), dt);
     out.timings.trajectory_ms += msSince(t0);
 
     const double start = world.time();
     for (const auto& point : trajectory) {
-      robot.arm().setTarget(base * point.pose);
+      robot.arm().setTarget(base * point.pose * d);
       robot.step(world);
       const MotionStatus s = robot.arm().status();
       if (s == MotionStatus::Blocked || s == MotionStatus::NotReachable) {
@@ -78,7 +128,7 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
         return out;
       }
     }
-    const Pose end = base * trajectory.back().pose;
+    const Pose end = base * trajectory.back().pose * d;
     if (command != motion::GripperCommand::None) {
       // the fingers open or close here: the hand must be at rest where the teacher's was
       const MotionResult settled = robot.moveTo(world, end, config_.settle_timeout);

@@ -7,6 +7,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "core/execution/execution_report.hpp"
 #include "core/schema/behaviour.hpp"
@@ -28,6 +29,13 @@ struct PlayerConfig {
   double leaf_timeout = 30.0;   ///< s for one leaf, trajectory included
   double pass_distance = 0.02;  ///< m from a pass-through boundary at which the next segment starts
   double pass_angle = 0.25;     ///< rad, the same for the orientation
+  /// How a schema learned with an object in the hand may be mapped through the present grasp,
+  /// in order of preference: the first whose kinematic rehearsal reaches every segment's end is
+  /// played (else the one that comes nearest). One entry: that one, unrehearsed.
+  std::vector<schema::GraspMapping> grasp_mappings{schema::GraspMapping::Hand, schema::GraspMapping::TurnedObject,
+                                                   schema::GraspMapping::Object};
+  /// IK residual (m + 0.1 m/rad) below which a rehearsed segment end counts as reached.
+  double rehearsal_tolerance = 1e-3;
 };
 
 /// Plays grounded schemata in one World.

@@ -57,6 +57,16 @@ MotionPrimitive without_reach(const MotionPrimitive& shaped) {
   return MotionPrimitive(plain);
 }
 
+// The textbook DMP (every axis's forcing scaled by its new-to-demonstrated amplitude ratio)
+// rolled out from `start` to the primitive's goal, as a trajectory.
+Trajectory textbook_dmp(const MotionPrimitive& shaped, const Eigen::Vector3d& start, const Eigen::Vector3d& goal) {
+  const double tau = shaped.nominal_duration();
+  Trajectory out;
+  for (const auto& p : shaped.shaped()->position.rollout(start, goal, tau, kDt, tau))
+    out.push_back({0.0, Pose::from(p, Eigen::Quaterniond::Identity())});
+  return out;
+}
+
 TEST(MotionPrimitive, LinearReachRemovesOvershootOfPlainDmpOnFarStart) {
   // z moves 4 cm net but 7 cm out and back: a small amplitude the plain DMP rescales a lot
   const auto demo = testing::make_shaped_demo({0.15, 0.0, 0.1}, {0.0, 0.05, 0.14}, 2.0, 500.0, 0.05, 0.3);
@@ -70,9 +80,13 @@ TEST(MotionPrimitive, LinearReachRemovesOvershootOfPlainDmpOnFarStart) {
   const Trajectory with_plain = plain_dmp.generate(far, kDt);
   const Trajectory with_reach = fitted.generate(far, kDt);
 
+  const double textbook_overshoot = overshoot(textbook_dmp(fitted, far.position, goal), demo.poses);
   const double plain_overshoot = overshoot(with_plain, demo.poses);
   const double reach_overshoot = overshoot(with_reach, demo.poses);
-  EXPECT_GT(plain_overshoot, 0.05) << "the plain DMP should overshoot here, else the test shows nothing";
+  std::printf("far start: overshoot textbook DMP %.4f m, transit (vertical forcing unscaled) %.4f m, reach + DMP %.4f m\n",
+              textbook_overshoot, plain_overshoot, reach_overshoot);
+  EXPECT_GT(textbook_overshoot, 0.05) << "the textbook DMP should overshoot here, else the test shows nothing";
+  EXPECT_LT(plain_overshoot, 0.5 * textbook_overshoot);
   EXPECT_LT(reach_overshoot, 2e-3);
   EXPECT_LT((with_reach.back().pose.position - goal).norm(), 1e-3);
   // after the reach the trajectory is the demonstrated shape
@@ -112,21 +126,25 @@ TEST(MotionPrimitive, LinearReachRemovesOvershootOfPlainDmpOnFarGoal) {
   const Trajectory with_plain = plain_dmp.generate_in_world(start, world_T_object, kDt);
   const Trajectory with_reach = fitted.generate_in_world(start, world_T_object, kDt);
 
-  // the plain primitive is exactly the plain position DMP rolled out to the far goal
+  // the plain primitive is the textbook position DMP rolled out to the far goal in x and y;
+  // its vertical keeps the demonstrated forcing (MotionPrimitive, transits)
   const double tau = fitted.nominal_duration();
   const auto rolled = plain_dmp.shaped()->position.rollout(start.position, far_goal, tau, kDt, tau);
   ASSERT_EQ(rolled.size(), with_plain.size());
-  for (std::size_t i = 0; i < rolled.size(); ++i) ASSERT_LT((rolled[i] - with_plain[i].pose.position).norm(), 1e-9) << i;
+  for (std::size_t i = 0; i < rolled.size(); ++i)
+    ASSERT_LT((rolled[i] - with_plain[i].pose.position).head<2>().norm(), 1e-9) << i;
 
   // both arrive
   EXPECT_LT((with_plain.back().pose.position - far_goal).norm(), 1e-3);
   EXPECT_LT((with_reach.back().pose.position - far_goal).norm(), 1e-3);
 
-  const double plain_overshoot = overshoot_past_goal(with_plain, start.position, far_goal);
+  Trajectory textbook;
+  for (const auto& p : rolled) textbook.push_back({0.0, Pose::from(p, Eigen::Quaterniond::Identity())});
+  const double plain_overshoot = overshoot_past_goal(textbook, start.position, far_goal);
   const double reach_overshoot = overshoot_past_goal(with_reach, start.position, far_goal);
-  std::printf("far goal: overshoot past the goal along start->goal: plain DMP %.4f m, linear reach + DMP %.6f m\n",
+  std::printf("far goal: overshoot past the goal along start->goal: textbook DMP %.4f m, linear reach + DMP %.6f m\n",
               plain_overshoot, reach_overshoot);
-  EXPECT_GT(plain_overshoot, 0.01) << "the plain DMP should overshoot here, else the test shows nothing";
+  EXPECT_GT(plain_overshoot, 0.01) << "the textbook DMP should overshoot here, else the test shows nothing";
   EXPECT_LT(reach_overshoot, 1e-3);
 
   // the strategy is a straight reach to the moved demonstrated start, then the demonstrated shape
@@ -163,11 +181,11 @@ TEST(MotionPrimitive, LinearReachOnFarGoalOvershootsNoMoreThanTheDemonstrationIt
   Trajectory demonstrated;  // the demonstration moved with the object
   for (const auto& p : demo.poses) demonstrated.push_back({0.0, world_T_object * p});
   const double own = overshoot_past_goal(demonstrated, start.position, far_goal);
-  const double plain_overshoot =
-      overshoot_past_goal(plain_dmp.generate_in_world(start, world_T_object, kDt), start.position, far_goal);
+  (void)plain_dmp;
+  const double plain_overshoot = overshoot_past_goal(textbook_dmp(fitted, start.position, far_goal), start.position, far_goal);
   const double reach_overshoot =
       overshoot_past_goal(fitted.generate_in_world(start, world_T_object, kDt), start.position, far_goal);
-  std::printf("far goal above: demonstration itself %.4f m, plain DMP %.4f m, linear reach + DMP %.4f m\n", own,
+  std::printf("far goal above: demonstration itself %.4f m, textbook DMP %.4f m, linear reach + DMP %.4f m\n", own,
               plain_overshoot, reach_overshoot);
   EXPECT_GT(own, 0.005);
   EXPECT_LT(reach_overshoot, own + 2e-3);
@@ -234,6 +252,43 @@ TEST(PrimitiveText, NamesTheBrokenField) {
   EXPECT_THROW((void)deserialize_primitive("octamp-primitive 9 linear"), std::invalid_argument);
   EXPECT_THROW((void)deserialize_primitive("octamp-primitive 1 spline"), std::invalid_argument);
   EXPECT_THROW((void)deserialize_primitive(""), std::invalid_argument);
+}
+
+// A transit run from wherever the hand is keeps the teacher's lift in metres: started 5 cm
+// below the demonstrated start, the textbook DMP scales the vertical forcing by the ratio of the
+// drops (here about 0.5) and clears the middle of the path by half as much; the transit keeps
+// the demonstrated peak height to within the start offset's decay.
+TEST(MotionPrimitive, ATransitFromALowerStartKeepsTheDemonstratedLift) {
+  // over 40 cm, 11 cm down overall, with a 15 cm hump in the middle (a carry over a stack)
+  std::vector<double> times;
+  std::vector<Pose> poses;
+  const Eigen::Quaterniond down(0.0, 1.0, 0.0, 0.0);
+  for (int i = 0; i <= 740; ++i) {
+    const double t = i * 0.005, u = t / 3.7;
+    const double s = u * u * (3.0 - 2.0 * u);
+    times.push_back(t);
+    poses.push_back(Pose::from({0.0, 0.35 * (1.0 - s), 0.30 - 0.11 * s + 0.15 * std::sin(3.14159265358979 * s)}, down));
+  }
+  const MotionPrimitive fitted = MotionPrimitive::fit(times, poses);
+  ASSERT_NE(fitted.shaped(), nullptr);
+  const MotionPrimitive transit = without_reach(fitted);
+  const Pose lower = Pose::from({0.0, 0.35, 0.25}, down);
+  const auto peak_mid = [](const Trajectory& tr) {  // the highest point over the middle 10 cm of y
+    double z = -1.0;
+    for (const auto& p : tr)
+      if (std::abs(p.pose.position.y() - 0.175) < 0.05) z = std::max(z, p.pose.position.z());
+    return z;
+  };
+  double demo_peak = -1.0;
+  for (const auto& p : poses)
+    if (std::abs(p.position.y() - 0.175) < 0.05) demo_peak = std::max(demo_peak, p.position.z());
+  const double transit_peak = peak_mid(transit.generate(lower, kDt));
+  const double textbook_peak = peak_mid(textbook_dmp(fitted, lower.position, fitted.goal().position));
+  std::printf("lift over the middle: demonstrated %.3f m, transit from 5 cm lower %.3f m, textbook DMP %.3f m\n",
+              demo_peak, transit_peak, textbook_peak);
+  EXPECT_GT(transit_peak, demo_peak - 0.015);
+  EXPECT_LT(textbook_peak, demo_peak - 0.05) << "the textbook DMP should lose the lift, else the test shows nothing";
+  EXPECT_LT((transit.generate(lower, kDt).back().pose.position - fitted.goal().position).norm(), 2e-3);
 }
 
 }  // namespace

@@ -243,7 +243,7 @@ TEST_F(SchemaDatabaseTest, LayoutOneIsMigrated) {
   EXPECT_EQ(open_error(path, no_migration), Kind::NeedsMigration);
 
   SchemaDatabase db(path.string());
-  EXPECT_EQ(db.layout_version(), 2);
+  EXPECT_EQ(db.layout_version(), SchemaDatabase::kLayoutVersion);
   const auto found = db.find(key_of("-", "pick-side bottle table", "-"));
   ASSERT_TRUE(found.has_value());
   EXPECT_EQ(found->schema.label(), "old");
@@ -513,6 +513,63 @@ TEST_F(SchemaDatabaseTest, ReadOnlyAndMissingFiles) {
   } catch (const SchemaDatabaseError& e) {
     EXPECT_EQ(e.kind(), Kind::ReadOnly);
   }
+}
+
+// A schema learned with a cup in the hand keeps its grasp to the bit; a layout-2 file gains the
+// column on migration and reads its schemata as empty-handed; a damaged grasp is a corrupt row.
+TEST_F(SchemaDatabaseTest, TheHeldGraspIsStoredExactlyMigratedAndChecked) {
+  schema::Schema with_cup = grounded("turn");
+  with_cup.held = schema::HeldGrasp{Pose::from({0.01, -0.002, 0.1}, Eigen::Quaterniond(0.7, 0.1, -0.7, 0.1)),
+                                    Pose::from({0.03, 0.04, 0.09}, Eigen::Quaterniond(0.9, 0.0, 0.1, 0.3))};
+  {
+    SchemaDatabase db(path.string());
+    db.insert(key, key, with_cup);
+    const auto other = key_of("-", "pick-side cup table", "-");
+    db.insert(other, other, grounded("empty-handed"));
+  }
+  {
+    SchemaDatabase db(path.string());
+    const auto found = db.find(key);
+    ASSERT_TRUE(found && found->schema.held);
+    EXPECT_EQ(found->schema, with_cup);
+    EXPECT_EQ(schema::serialize(*found->schema.held), schema::serialize(*with_cup.held));
+    EXPECT_FALSE(db.find(key_of("-", "pick-side cup table", "-"))->schema.held.has_value());
+    // replacing without a grasp clears it
+    db.replace(key, grounded("turn"));
+    EXPECT_FALSE(db.find(key)->schema.held.has_value());
+    db.replace(key, with_cup);
+  }
+  raw_exec(path, "UPDATE schemata SET held_grasp = '0 0 0 1 0 0 0 0 0 0 2 0 0 0' WHERE label = 'turn';");
+  try {
+    SchemaDatabase db(path.string());
+    (void)db.find(key);
+    ADD_FAILURE() << "a grasp with a quaternion of length 2 was read";
+  } catch (const SchemaDatabaseError& e) {
+    EXPECT_EQ(e.kind(), Kind::Corrupt);
+    EXPECT_NE(std::string(e.what()).find("'turn'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("unit quaternion"), std::string::npos) << e.what();
+  }
+
+  // a layout-2 file: the layout-1 DDL plus the first migration, as octamp wrote it before
+  fs::remove(path);
+  raw_exec(path, layout_v1_sql());
+  raw_exec(path, ("ALTER TABLE schemata ADD COLUMN created_at TEXT NOT NULL DEFAULT ''; "
+                  "CREATE TABLE demonstrations (id INTEGER PRIMARY KEY, schema_id INTEGER NOT NULL REFERENCES "
+                  "schemata(id) ON DELETE CASCADE, source TEXT NOT NULL, recorded_at TEXT NOT NULL, sample_count "
+                  "INTEGER NOT NULL, duration REAL NOT NULL, stored_at TEXT NOT NULL); PRAGMA application_id = " +
+                  std::to_string(SchemaDatabase::kApplicationId) + "; PRAGMA user_version = 2;")
+                     .c_str());
+  raw_exec(path, "INSERT INTO schemata (id, label, target_object, knowledge_base) VALUES (1, 'old', 'bottle', "
+                 "'schema(old(bottle), [], holding(hand, bottle))\n'); INSERT INTO action_contexts (kind, key_pre, "
+                 "key_now, key_post, seen_pre, seen_now, seen_post, schema_id) VALUES ('context', '', "
+                 "'pick-side bottle table', '', '', 'pick-side bottle table', '', 1);");
+  SchemaDatabase db(path.string());
+  EXPECT_EQ(db.layout_version(), 3);
+  const auto old = db.find(key_of("-", "pick-side bottle table", "-"));
+  ASSERT_TRUE(old.has_value());
+  EXPECT_FALSE(old->schema.held.has_value());
+  db.insert(key, key, with_cup);
+  EXPECT_EQ(db.find(key)->schema, with_cup);
 }
 
 }  // namespace
