@@ -116,6 +116,17 @@ struct Axiom {
   SourceLocation where;
 };
 
+/// A construct that was read although its file does not declare the requirement it needs.
+/// Fast Downward reads such files without a word; octamp reads them too (issue 13) and says
+/// which declaration is missing, once per requirement and file, at its first use.
+struct PddlWarning {
+  SourceLocation where;     ///< the first use of the construct
+  std::string requirement;  ///< the one to declare, e.g. ":universal-preconditions"
+  std::string cause;        ///< the message without the location prefix
+  /// "file:line:col: warning: cause", as PddlError writes "file:line:col: error: cause".
+  [[nodiscard]] std::string str() const { return where.str() + ": warning: " + cause; }
+};
+
 /// A parsed and checked domain.
 struct Domain {
   std::string name;
@@ -129,6 +140,9 @@ struct Domain {
   std::vector<PredicateDecl> functions;  ///< (:functions ...), e.g. (total-cost), (road-length ?a ?b)
   std::vector<ActionSchema> actions;
   std::vector<Axiom> axioms;  ///< (:derived ...) rules; their heads' predicates are the derived ones
+  /// supported constructs used without their requirement, in the order met; empty for a
+  /// domain that declares what it uses
+  std::vector<PddlWarning> warnings;
 
   [[nodiscard]] const PredicateDecl* find_predicate(const std::string& name) const;
   /// True when some axiom derives predicate `name` (it is then never an effect or in :init).
@@ -154,6 +168,9 @@ struct Problem {
   /// (:metric minimize (total-cost)) was given: actions cost what their increases say (0 when
   /// they have none). Without it every action costs 1, as in Fast Downward.
   bool minimize_total_cost = false;
+  /// as Domain::warnings, for this file; a requirement already reported for the domain is not
+  /// reported again (declaring it in the domain is the one fix)
+  std::vector<PddlWarning> warnings;
 
   [[nodiscard]] const TypedName* find_object(const std::string& name) const;
 };

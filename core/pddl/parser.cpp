@@ -225,6 +225,39 @@ std::vector<std::string> parse_requirements(Cursor& c) {
   return out;
 }
 
+/// The requirements a file may rely on, and the warnings for the supported constructs it uses
+/// without them. Fast Downward reads a construct whatever the requirements say, and IPC
+/// domains rely on that (docs/planner.md lists the benchmark tasks that did), so octamp reads
+/// them too: refusing only made users edit files every other planner reads. Each missing
+/// requirement is reported once, at its first use: one declaration fixes every use.
+/// Requirements octamp does not support stay errors (parse_requirements and the numeric
+/// forms), declared or not.
+class RequirementUse {
+ public:
+  explicit RequirementUse(std::vector<PddlWarning>& out) : out_(out) {}
+
+  void declare(const std::vector<std::string>& requirements) { declared_.insert(requirements.begin(), requirements.end()); }
+  /// A requirement already reported for another file (the domain, for its problem).
+  void already_reported(const std::string& requirement) { reported_.insert(requirement); }
+  [[nodiscard]] bool declares(std::string_view requirement) const { return declared_.count(requirement) > 0; }
+
+  /// A construct at `at` needs `requirement`. `used()` gives the start of the message, e.g.
+  /// "'forall' used in the precondition of 'a'"; it is only called when a warning is due, so
+  /// the common (declared) case assembles no text.
+  template <typename Used>
+  void need(std::string_view requirement, const SourceLocation& at, Used&& used) {
+    if (declares(requirement) || reported_.count(requirement)) return;
+    reported_.emplace(requirement);
+    out_.push_back({at, std::string(requirement),
+                    used() + " without declaring " + std::string(requirement) + " (accepted, as Fast Downward does)"});
+  }
+
+ private:
+  std::set<std::string, std::less<>> declared_;  // with the ones they imply (:adl -> its parts)
+  std::set<std::string, std::less<>> reported_;
+  std::vector<PddlWarning>& out_;
+};
+
 /// Variables in scope (innermost last) and the objects a name may denote.
 struct Scope {
   std::vector<std::pair<std::string, std::string>> vars;  ///< variable -> type
@@ -246,12 +279,11 @@ struct Scope {
 /// Semantic checks of atoms and terms against the domain.
 class Checker {
  public:
-  explicit Checker(const Domain& d) : d_(d) {}
+  Checker(const Domain& d, RequirementUse& requirements) : d_(d), requirements_(requirements) {}
 
   void check_atom(const Atom& a, const Scope& scope, const std::string& where) const {
     if (a.is_equality()) {
-      if (!d_.has_requirement(":equality"))
-        throw PddlError(a.where, "'=' used in " + where + " but the domain does not declare :equality");
+      requirements_.need(":equality", a.where, [&] { return "'=' used in " + where; });
       if (a.args.size() != 2)
         throw PddlError(a.where, "'=' takes 2 arguments, " + std::to_string(a.args.size()) + " given");
       for (const auto& arg : a.args) (void)check_arg(a, arg, scope);
@@ -302,6 +334,7 @@ class Checker {
   }
 
   const Domain& d_;
+  RequirementUse& requirements_;  // not const: a use may add a warning
 };
 
 void check_type_known(const Domain& d, const TypedName& n) {
@@ -315,11 +348,11 @@ void check_type_known(const Domain& d, const TypedName& n) {
       throw PddlError(n.where, "unknown type '" + t + "' of '" + n.name + "'");
 }
 
-void check_typing_used(const Domain& d, const std::vector<TypedName>& names) {
-  if (d.has_requirement(":typing")) return;
+void check_typing_used(RequirementUse& requirements, const std::vector<TypedName>& names) {
+  if (requirements.declares(":typing")) return;
   for (const auto& n : names)
     if (n.type != "object")
-      throw PddlError(n.where, "'" + n.name + "' is typed but the domain does not declare :typing");
+      requirements.need(":typing", n.where, [&] { return "a type ('" + n.name + " - " + n.type + "')"; });
 }
 
 void parse_types(Cursor& c, Domain& d) {
@@ -359,7 +392,8 @@ void parse_types(Cursor& c, Domain& d) {
 /// Reads conditions and effects against a domain, checking names, types and requirements.
 class FormulaReader {
  public:
-  FormulaReader(Cursor& c, const Domain& d, Scope& scope) : c_(c), d_(d), scope_(scope), check_(d) {}
+  FormulaReader(Cursor& c, const Domain& d, Scope& scope, RequirementUse& requirements)
+      : c_(c), d_(d), scope_(scope), requirements_(requirements), check_(d, requirements) {}
 
   /// A condition: (and ...), (or ...), (not ...), (imply a b), (exists (vars) c),
   /// (forall (vars) c), an atom or (); `what` names the context in messages.
@@ -405,11 +439,9 @@ class FormulaReader {
       c_.expect_rparen("'not'");
       const Condition& inner = out.parts.front();
       const bool equality = inner.kind == Condition::Kind::Atom && inner.atom.is_equality();
-      if (!equality && !d_.has_requirement(":negative-preconditions") &&
-          !d_.has_requirement(":disjunctive-preconditions")) {
-        throw PddlError(inner.where, "negative condition in " + what +
-                                         " but the domain does not declare :negative-preconditions");
-      }
+      // :disjunctive-preconditions allows negated formulas, hence negated atoms, too
+      if (!equality && !requirements_.declares(":disjunctive-preconditions"))
+        requirements_.need(":negative-preconditions", inner.where, [&] { return "a negative condition used in " + what; });
       return out;
     }
     if (h == "imply") {
@@ -423,7 +455,8 @@ class FormulaReader {
       return out;
     }
     if (h == "exists" || h == "forall") {
-      need(h == "exists" ? ":existential-preconditions" : ":universal-preconditions", "'" + h + "'", at, what);
+      const bool exists = h == "exists";
+      need(exists ? ":existential-preconditions" : ":universal-preconditions", exists ? "'exists'" : "'forall'", at, what);
       c_.next();
       c_.next();
       out.kind = h == "exists" ? Condition::Kind::Exists : Condition::Kind::Forall;
@@ -456,18 +489,16 @@ class FormulaReader {
   }
 
  private:
-  void need(const std::string& requirement, const std::string& what_used, const SourceLocation& at,
-            const std::string& where) const {
-    if (!d_.has_requirement(requirement))
-      throw PddlError(at, what_used + " used in " + where + " but the domain does not declare " + requirement +
-                              " (or :adl)");
+  void need(std::string_view requirement, std::string_view what_used, const SourceLocation& at,
+            const std::string& where) {
+    requirements_.need(requirement, at, [&] { return std::string(what_used) + " used in " + where; });
   }
 
   std::vector<TypedName> quantified_variables(const std::string& what) {
     c_.expect_lparen("the variables of " + what);
     auto vars = parse_typed_list(c_, true, "the variables of " + what);
     c_.expect_rparen("the variables of " + what);
-    check_typing_used(d_, vars);
+    check_typing_used(requirements_, vars);
     for (const auto& v : vars) check_type_known(d_, v);
     return vars;
   }
@@ -495,7 +526,7 @@ class FormulaReader {
         return;
       }
       if (h == "forall") {
-        need(":conditional-effects", "'forall' in an effect", at, what);
+        need(":conditional-effects", "'forall'", at, what);  // "used in the effect of" says where
         c_.next();
         c_.next();
         std::vector<TypedName> inner = vars;
@@ -562,8 +593,7 @@ class FormulaReader {
                          const SourceLocation& at) {
     c_.next();
     c_.next();
-    if (!d_.has_requirement(":action-costs"))
-      throw PddlError(at, "'increase' in " + what + " but the domain does not declare :action-costs");
+    requirements_.need(":action-costs", at, [&] { return "'increase' used in " + what; });
     Atom target = parse_atom(c_, what);
     if (target.predicate != "total-cost" || !target.args.empty()) {
       throw PddlError(target.where, "'increase' of '" + target.predicate + "' in " + what +
@@ -592,6 +622,7 @@ class FormulaReader {
   Cursor& c_;
   const Domain& d_;
   Scope& scope_;
+  RequirementUse& requirements_;
   Checker check_;
 };
 
@@ -602,14 +633,14 @@ class FormulaReader {
 }
 
 ActionSchema parse_action(Cursor& c, const Domain& d, const std::map<std::string, std::string>& constants,
-                          const SourceLocation& where) {
+                          const SourceLocation& where, RequirementUse& requirements) {
   ActionSchema a;
   const Token& name = c.expect_symbol("an action name");
   if (is_keyword(name.text) || is_variable(name.text)) c.fail(name, "an action name");
   a.name = name.text;
   a.where = where;
   Scope scope{{}, &constants};
-  FormulaReader read(c, d, scope);
+  FormulaReader read(c, d, scope, requirements);
   bool seen_params = false, seen_pre = false, seen_eff = false;
   while (!c.at_rparen()) {
     const Token& kw = c.expect_symbol(":parameters, :precondition or :effect");
@@ -620,7 +651,7 @@ ActionSchema parse_action(Cursor& c, const Domain& d, const std::map<std::string
       c.expect_lparen(":parameters");
       a.params = parse_typed_list(c, true, ":parameters of '" + a.name + "'");
       c.expect_rparen(":parameters");
-      check_typing_used(d, a.params);
+      check_typing_used(requirements, a.params);
       for (const auto& p : a.params) {
         check_type_known(d, p);
         for (const auto& [prev, type] : scope.vars)
@@ -646,9 +677,8 @@ ActionSchema parse_action(Cursor& c, const Domain& d, const std::map<std::string
 
 /// (:derived (pred ?x - t ...) body): the keyword was read, the closing paren is consumed.
 Axiom parse_axiom(Cursor& c, const Domain& d, const std::map<std::string, std::string>& constants,
-                  const SourceLocation& where) {
-  if (!d.has_requirement(":derived-predicates"))
-    throw PddlError(where, "(:derived ...) given but the domain does not declare :derived-predicates");
+                  const SourceLocation& where, RequirementUse& requirements) {
+  requirements.need(":derived-predicates", where, [] { return std::string("(:derived ...) used"); });
   Axiom ax;
   ax.where = where;
   c.expect_lparen("the head of a derived predicate");
@@ -671,15 +701,15 @@ Axiom parse_axiom(Cursor& c, const Domain& d, const std::map<std::string, std::s
   }
   ax.head = Atom{pn.text, {}, c.at(pn)};
   for (const auto& prm : ax.params) ax.head.args.push_back(prm.name);
-  FormulaReader read(c, d, scope);
+  FormulaReader read(c, d, scope, requirements);
   ax.body = read.condition("the rule of derived predicate '" + pn.text + "'");
   c.expect_rparen("(:derived ...)");
   return ax;
 }
 
-void parse_functions(Cursor& c, Domain& d, const SourceLocation& at) {
-  if (!d.has_requirement(":action-costs"))
-    throw PddlError(at, "(:functions ...) given but the domain does not declare :action-costs");
+void parse_functions(Cursor& c, Domain& d, const SourceLocation& at, RequirementUse& requirements) {
+  // the functions octamp reads are action costs' (numeric fluents are refused where used)
+  requirements.need(":action-costs", at, [] { return std::string("(:functions ...) used"); });
   // "(f ?a) - number": the type only says what PDDL 2.1 leaves implicit, so it is checked and dropped
   while (!c.at_rparen()) {
     if (c.at_symbol("-")) {
@@ -697,7 +727,7 @@ void parse_functions(Cursor& c, Domain& d, const SourceLocation& at) {
     c.expect_rparen("the function declaration");
     if (d.find_function(f.name) || d.find_predicate(f.name))
       throw PddlError(f.where, "duplicate function '" + f.name + "'");
-    check_typing_used(d, f.params);
+    check_typing_used(requirements, f.params);
     for (const auto& prm : f.params) check_type_known(d, prm);
     d.functions.push_back(std::move(f));
   }
@@ -719,6 +749,7 @@ Domain parse_domain(std::string_view text, const std::string& file) {
 
   std::set<std::string> seen_sections;
   std::map<std::string, std::string> constants;  // name -> type, for checking action bodies
+  RequirementUse requirements(d.warnings);
   while (!c.at_rparen()) {
     if (c.peek().kind == Token::Kind::End) unclosed(c, "domain", opened);
     c.expect_lparen("a domain section such as (:predicates ...)");
@@ -729,13 +760,13 @@ Domain parse_domain(std::string_view text, const std::string& file) {
       throw PddlError(kw_at, "duplicate section '" + section + "'");
     if (section == ":requirements") {
       d.requirements = parse_requirements(c);
+      requirements.declare(d.requirements);
     } else if (section == ":types") {
-      if (!d.has_requirement(":typing"))
-        throw PddlError(kw_at, ":types given but the domain does not declare :typing");
+      requirements.need(":typing", kw_at, [] { return std::string("(:types ...) used"); });
       parse_types(c, d);
     } else if (section == ":constants") {
       auto ks = parse_typed_list(c, false, ":constants");
-      check_typing_used(d, ks);
+      check_typing_used(requirements, ks);
       for (auto& k : ks) {
         check_type_known(d, k);
         if (!constants.emplace(k.name, k.type).second) throw PddlError(k.where, "duplicate constant '" + k.name + "'");
@@ -749,19 +780,19 @@ Domain parse_domain(std::string_view text, const std::string& file) {
         PredicateDecl p{pn.text, parse_typed_list(c, true, "the parameters of '" + pn.text + "'"), c.at(pn)};
         c.expect_rparen("the predicate declaration");
         if (d.find_predicate(p.name)) throw PddlError(p.where, "duplicate predicate '" + p.name + "'");
-        check_typing_used(d, p.params);
+        check_typing_used(requirements, p.params);
         for (const auto& prm : p.params) check_type_known(d, prm);
         d.predicates.push_back(std::move(p));
       }
     } else if (section == ":functions") {
-      parse_functions(c, d, kw_at);
+      parse_functions(c, d, kw_at, requirements);
     } else if (section == ":action") {
-      auto a = parse_action(c, d, constants, kw_at);
+      auto a = parse_action(c, d, constants, kw_at, requirements);
       if (d.find_action(a.name)) throw PddlError(kw_at, "duplicate action '" + a.name + "'");
       d.actions.push_back(std::move(a));
       continue;  // parse_action consumed the closing paren
     } else if (section == ":derived") {
-      d.axioms.push_back(parse_axiom(c, d, constants, kw_at));
+      d.axioms.push_back(parse_axiom(c, d, constants, kw_at, requirements));
       seen_sections.erase(section);  // one (:derived ...) per rule
       continue;
     } else if (section == ":durative-action") {
@@ -800,7 +831,11 @@ Problem parse_problem(std::string_view text, const std::string& file, const Doma
   std::map<std::string, std::string> types;
   for (const auto& k : d.constants) types.emplace(k.name, k.type);
   Scope scope{{}, &types};
-  Checker check(d);
+  // The problem may use what its domain or itself declares (Fast Downward joins the two lists).
+  RequirementUse requirements(p.warnings);
+  requirements.declare(d.requirements);
+  for (const auto& w : d.warnings) requirements.already_reported(w.requirement);
+  Checker check(d, requirements);
   while (!c.at_rparen()) {
     if (c.peek().kind == Token::Kind::End) unclosed(c, "problem", opened);
     c.expect_lparen("a problem section such as (:init ...)");
@@ -814,10 +849,10 @@ Problem parse_problem(std::string_view text, const std::string& file, const Doma
         throw PddlError(c.at(dn), "problem is for domain '" + dn.text + "' but the domain is '" + d.name + "'");
       p.domain_name = dn.text;
     } else if (section == ":requirements") {
-      (void)parse_requirements(c);
+      requirements.declare(parse_requirements(c));
     } else if (section == ":objects") {
       auto objs = parse_typed_list(c, false, ":objects");
-      check_typing_used(d, objs);
+      check_typing_used(requirements, objs);
       for (auto& o : objs) {
         check_type_known(d, o);
         const auto known = types.find(o.name);
@@ -869,7 +904,7 @@ Problem parse_problem(std::string_view text, const std::string& file, const Doma
     } else if (section == ":goal") {
       have_goal = true;
       Scope goal_scope{{}, &types, "variable", " in :goal is not bound by exists or forall"};
-      FormulaReader read(c, d, goal_scope);
+      FormulaReader read(c, d, goal_scope, requirements);
       p.goal = read.condition(":goal");
     } else if (section == ":metric") {
       const Token& dir = c.expect_symbol("'minimize' in :metric");

@@ -1,7 +1,9 @@
 #pragma once
 // Reads PDDL domain and problem files into the checked lifted model (ast.hpp).
-// Syntax errors and semantic errors (unknown predicate/object/type, arity, duplicates,
-// undeclared requirements) throw PddlError naming file, line and column.
+// Syntax errors, semantic errors (unknown predicate/object/type, arity, duplicates) and
+// unsupported requirements throw PddlError naming file, line and column. A supported construct
+// used without declaring its requirement is read, as Fast Downward reads it, and leaves a
+// PddlWarning in the result's `warnings` for the caller to show.
 
 #include <string>
 #include <string_view>

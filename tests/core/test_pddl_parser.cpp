@@ -1,8 +1,11 @@
 // The PDDL parser accepts the project's domains and rejects broken input with a located,
-// specific message.
+// specific message; a supported construct whose requirement is not declared is read, with a
+// located warning (as Fast Downward reads it).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
 #include "core/pddl/parser.hpp"
 #include "core/pddl/pddl_error.hpp"
@@ -55,6 +58,32 @@ void bad_problem(const std::string& text, const std::string& cause, int line = 0
   expect_error([&] { (void)parse_problem(text, "badp.pddl", d); }, cause, line);
 }
 
+/// Expects `warnings` to be exactly one, in `file` at `line`, naming `requirement`, with `cause`
+/// in its text (issue 13: read what Fast Downward reads, say what to declare).
+void expect_one_warning(const std::vector<octamp::pddl::PddlWarning>& warnings, const std::string& file,
+                        const std::string& requirement, const std::string& cause, int line) {
+  std::string all;
+  for (const auto& w : warnings) all += "\n  " + w.str();
+  ASSERT_EQ(warnings.size(), 1U) << "warnings:" << all;
+  const auto& w = warnings.front();
+  EXPECT_EQ(w.requirement, requirement) << w.str();
+  EXPECT_EQ(w.where.file(), file) << w.str();
+  EXPECT_EQ(w.where.line, line) << w.str();
+  const std::string text = w.str();
+  EXPECT_EQ(text.rfind(file + ":" + std::to_string(line) + ":", 0), 0U) << text;
+  EXPECT_NE(text.find(": warning: " + cause), std::string::npos) << text;
+  EXPECT_NE(text.find(" without declaring " + requirement + " (accepted, as Fast Downward does)"), std::string::npos)
+      << text;
+}
+
+/// A domain that uses a supported construct without declaring its requirement is read, with
+/// one warning at `line` (as "bad.pddl", the name bad_domain gives).
+Domain accepted_domain(const std::string& text, const std::string& requirement, const std::string& cause, int line) {
+  Domain d = parse_domain(text, "bad.pddl");
+  expect_one_warning(d.warnings, "bad.pddl", requirement, cause, line);
+  return d;
+}
+
 }  // namespace
 
 TEST(PddlParser, AcceptsTheProjectDomains) {
@@ -105,8 +134,9 @@ TEST(PddlParser, RejectsSyntaxErrorsWithLineAndColumn) {
   bad_domain("(define (domian x))", "expected 'domain'", 1, 10);
   bad_domain("(define (domain x) (:predicates (p ?x)) # )", "unexpected character '#'", 1, 41);
   bad_domain("(define (domain x)\n (:predicates (p x)))", "expected a variable (?name)", 2, 18);
-  bad_domain("(define (domain x) (:predicates (p ?x))\n (:action a :parameters (?x) :precondition (or (p ?x) (p ?x)) :effect (p ?x)))",
-             "'or' used in the precondition of 'a' but the domain does not declare :disjunctive-preconditions", 2);
+  // no (:requirements ...) at all is :strips; an 'or' is still read (warned about below)
+  (void)accepted_domain("(define (domain x) (:predicates (p ?x))\n (:action a :parameters (?x) :precondition (or (p ?x) (p ?x)) :effect (p ?x)))",
+                        ":disjunctive-preconditions", "'or' used in the precondition of 'a'", 2);
   bad_domain("(define (domain x) (:predicates (p ?x)) (:action a :parameter (?x)))", "expected :parameters, :precondition or :effect");
   bad_domain("(define (domain x) (:predicates (p ?x))) extra", "expected end of file");
   bad_domain("(define (domain x) (:frobnicate))", "expected a domain section");
@@ -128,11 +158,12 @@ TEST(PddlParser, RejectsSemanticErrors) {
   bad_domain("(define (domain x) (:requirements :typing) (:types a - b b - a))", "derives from itself");
   bad_domain("(define (domain x) (:requirements :strips :fluents))", "unsupported requirement ':fluents'");
   bad_domain("(define (domain x) (:requirements :strips :fluents))", "numeric fluents other than action costs are not supported");
-  bad_domain("(define (domain x) (:requirements :strips) (:types t))", ":types given but the domain does not declare :typing");
-  bad_domain("(define (domain x) (:requirements :strips) (:predicates (p ?a))\n (:action a :parameters (?x) :precondition (not (p ?x)) :effect (p ?x)))",
-             "does not declare :negative-preconditions", 2);
-  bad_domain("(define (domain x) (:requirements :strips) (:predicates (p ?a))\n (:action a :parameters (?x ?y) :precondition (= ?x ?y) :effect (p ?x)))",
-             "does not declare :equality", 2);
+  // undeclared but supported requirements are read, with a warning (issue 13)
+  (void)accepted_domain("(define (domain x) (:requirements :strips)\n (:types t))", ":typing", "(:types ...) used", 2);
+  (void)accepted_domain("(define (domain x) (:requirements :strips) (:predicates (p ?a))\n (:action a :parameters (?x) :precondition (not (p ?x)) :effect (p ?x)))",
+                        ":negative-preconditions", "a negative condition used in the precondition of 'a'", 2);
+  (void)accepted_domain("(define (domain x) (:requirements :strips) (:predicates (p ?a))\n (:action a :parameters (?x ?y) :precondition (= ?x ?y) :effect (p ?x)))",
+                        ":equality", "'=' used in the precondition of 'a'", 2);
   bad_domain("(define (domain x) (:requirements :strips :typing) (:types t) (:constants c - t c - t))", "duplicate constant 'c'");
   bad_domain("(define (domain x) (:requirements :strips :typing) (:types t u) (:constants c - u) (:predicates (p ?a - t))\n"
              " (:action a :parameters () :precondition (p c) :effect (not (p c))))",
@@ -249,16 +280,23 @@ TEST(PddlParser, ReadsAdlConditionsAndEffects) {
   EXPECT_TRUE(a.effects[2].literal.negated);
 }
 
-TEST(PddlParser, AdlPartsNeedTheirRequirements) {
+TEST(PddlParser, AdlPartsWithoutTheirRequirementsAreReadWithAWarning) {
   const std::string head = "(define (domain x) (:requirements :strips :typing) (:types t) (:predicates (p ?a - t))\n";
-  bad_domain(head + " (:action a :parameters (?x - t) :precondition (exists (?y - t) (p ?y)) :effect (p ?x)))",
-             "'exists' used in the precondition of 'a' but the domain does not declare :existential-preconditions", 2);
-  bad_domain(head + " (:action a :parameters (?x - t) :precondition (forall (?y - t) (p ?y)) :effect (p ?x)))",
-             "does not declare :universal-preconditions", 2);
-  bad_domain(head + " (:action a :parameters (?x - t) :precondition (imply (p ?x) (p ?x)) :effect (p ?x)))",
-             "does not declare :disjunctive-preconditions", 2);
-  bad_domain(head + " (:action a :parameters (?x - t) :effect (when (p ?x) (p ?x))))", "does not declare :conditional-effects", 2);
-  bad_domain(head + " (:action a :parameters (?x - t) :effect (forall (?y - t) (p ?y))))", "does not declare :conditional-effects", 2);
+  (void)accepted_domain(head + " (:action a :parameters (?x - t) :precondition (exists (?y - t) (p ?y)) :effect (p ?x)))",
+                        ":existential-preconditions", "'exists' used in the precondition of 'a'", 2);
+  (void)accepted_domain(head + " (:action a :parameters (?x - t) :precondition (forall (?y - t) (p ?y)) :effect (p ?x)))",
+                        ":universal-preconditions", "'forall' used in the precondition of 'a'", 2);
+  (void)accepted_domain(head + " (:action a :parameters (?x - t) :precondition (imply (p ?x) (p ?x)) :effect (p ?x)))",
+                        ":disjunctive-preconditions", "'imply' used in the precondition of 'a'", 2);
+  (void)accepted_domain(head + " (:action a :parameters (?x - t) :effect (when (p ?x) (p ?x))))", ":conditional-effects",
+                        "'when' used in the effect of 'a'", 2);
+  (void)accepted_domain(head + " (:action a :parameters (?x - t) :effect (forall (?y - t) (p ?y))))", ":conditional-effects",
+                        "'forall' used in the effect of 'a'", 2);
+  // one warning per missing requirement, at its first use: one declaration fixes them all
+  const Domain twice = accepted_domain(head + " (:action a :parameters (?x - t) :precondition (or (p ?x) (p ?x)) :effect (p ?x))\n"
+                                              " (:action b :parameters (?x - t) :precondition (imply (p ?x) (p ?x)) :effect (p ?x)))",
+                                       ":disjunctive-preconditions", "'or' used in the precondition of 'a'", 2);
+  EXPECT_EQ(twice.actions.size(), 2U);
   bad_domain("(define (domain x) (:requirements :adl) (:types t) (:predicates (p ?a - t))\n"
              " (:action a :parameters (?x - t) :precondition (exists (?y - t) (p ?z)) :effect (p ?x)))",
              "unknown variable '?z' (not a parameter or quantified variable)", 2);
@@ -305,15 +343,22 @@ TEST(PddlParser, NumericFluentsBeyondActionCostsAreRefusedWithFileLineAndRequire
              "numeric effect 'decrease' in the effect of 'a' is not supported (requirement :numeric-fluents", 3);
   bad_domain(head + " (:action a :parameters (?x - t) :effect (increase (fuel ?x) 1)))",
              "'increase' of 'fuel' in the effect of 'a' is not supported (numeric fluents, requirement :numeric-fluents", 3);
+  // the undeclared :conditional-effects would only be a warning; the conditional cost is refused
   bad_domain(head + " (:action a :parameters (?x - t) :effect (forall (?y - t) (increase (total-cost) 1))))",
-             "does not declare :conditional-effects", 3);
+             "bad.pddl:3:60: error: a cost inside 'forall' or 'when' in the effect of 'a' is not supported (conditional costs)");
   bad_domain("(define (domain n) (:requirements :numeric-fluents))",
              "bad.pddl:1:35: error: unsupported requirement ':numeric-fluents': numeric fluents other than action costs");
-  bad_domain("(define (domain n) (:requirements :strips) (:functions (total-cost)))",
-             "(:functions ...) given but the domain does not declare :action-costs");
-  bad_domain("(define (domain n) (:requirements :strips) (:predicates (p))\n (:action a :parameters () :effect (increase (total-cost) 1)))",
-             "does not declare :action-costs", 2);
+  // unsupported stays an error whether its requirement is declared or not: only supported
+  // constructs are read without their declaration
+  bad_domain("(define (domain n) (:predicates (p))\n (:functions (fuel))\n (:action a :parameters () :precondition (>= (fuel) 1) :effect (p)))",
+             "bad.pddl:3:43: error: numeric comparison '>=' in the precondition of 'a' is not supported (requirement :numeric-fluents");
+  (void)accepted_domain("(define (domain n) (:requirements :strips)\n (:functions (total-cost)))", ":action-costs",
+                        "(:functions ...) used", 2);
+  (void)accepted_domain("(define (domain n) (:requirements :strips) (:predicates (p))\n (:action a :parameters () :effect (increase (total-cost) 1)))",
+                        ":action-costs", "'increase' used in the effect of 'a'", 2);
   bad_domain("(define (domain n) (:requirements :durative-actions))", "temporal planning is not supported");
+  bad_domain("(define (domain n) (:requirements :strips)\n (:durative-action a))",
+             "bad.pddl:2:3: error: durative actions (requirement :durative-actions) are not supported");
 }
 
 TEST(PddlParser, ReadsDerivedPredicatesAndRefusesMisuse) {
@@ -330,9 +375,11 @@ TEST(PddlParser, ReadsDerivedPredicatesAndRefusesMisuse) {
   bad_domain(head + " (:derived (q ?x) (p ?z)))", "unknown variable '?z'", 3);
   bad_domain(head + " (:derived (q ?x) (p ?x))\n (:action a :parameters (?x - t) :effect (q ?x)))",
              "derived predicate 'q' cannot be an effect (of action 'a')", 4);
-  bad_domain("(define (domain ax) (:requirements :strips) (:predicates (p) (q)) (:derived (q) (p)))",
-             "(:derived ...) given but the domain does not declare :derived-predicates");
+  const Domain undeclared = accepted_domain("(define (domain ax) (:requirements :strips) (:predicates (p) (q))\n (:derived (q) (p)))",
+                                            ":derived-predicates", "(:derived ...) used", 2);
+  EXPECT_TRUE(undeclared.is_derived("q"));
   const Domain ok = parse_domain(head + " (:derived (q ?x) (p ?x)))", "ax.pddl");
   expect_error([&] { (void)parse_problem("(define (problem a1) (:domain ax) (:objects o - t)\n (:init (q o)) (:goal (p o)))", "a1.pddl", ok); },
                "derived predicate 'q' in :init", 2);
 }
+
