@@ -6,6 +6,7 @@
 #include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include "core/installation/data_location.hpp"
 #include "app/commands.hpp"
@@ -115,6 +116,12 @@ void print_outcome(std::ostream& out, const planning::PlanningOutcome& o, bool j
   }
 }
 
+/// On stderr, so that a plan on stdout stays what validators read; the exit code is the
+/// planning outcome's, as for a file that declares its requirements.
+void print_warnings(const std::vector<pddl::PddlWarning>& warnings) {
+  for (const auto& w : warnings) std::cerr << w.str() << "\n";
+}
+
 void report_status(const planning::PlanningOutcome& o, const std::string& problem) {
   if (o.status == SearchStatus::Unsolvable) std::cerr << "octamp: no plan exists for " << problem << " (proved unsolvable)\n";
   if (o.status == SearchStatus::LimitReached)
@@ -143,6 +150,7 @@ void add_planning_commands(CLI::App& app, int& exit_code) {
         warn_about(config, *opts);
         const auto o = planning::plan_texts(pddl::read_text_file(*domain), *domain, pddl::read_text_file(*problem),
                                             *problem, config);
+        print_warnings(o.warnings);
         report_status(o, *problem);
         if (output->empty()) {
           print_outcome(std::cout, o, *json, config);
@@ -181,6 +189,8 @@ void add_planning_commands(CLI::App& app, int& exit_code) {
       try {
         const auto d = pddl::load_domain(*domain);
         const auto p = pddl::load_problem(*problem, d);
+        print_warnings(d.warnings);
+        print_warnings(p.warnings);
         const auto steps = planning::parse_plan(pddl::read_text_file(*plan), *plan);
         const auto v = planning::validate_plan(d, p, steps);
         std::cout << (v.valid ? "valid: " : "invalid: ") << v.message;
@@ -248,6 +258,7 @@ void add_planning_commands(CLI::App& app, int& exit_code) {
           const auto o = planning::plan_texts(pddl::read_text_file(dir + "/domain.pddl"), dir + "/domain.pddl",
                                               pddl::read_text_file(dir + "/problems/table2.pddl"),
                                               dir + "/problems/table2.pddl", config);
+          print_warnings(o.warnings);
           std::cout << "; " << task << " (paper Table II initial state): " << to_string(o.status) << ", "
                     << o.plan.size() << " steps, " << o.stats.expanded << " expanded, "
                     << std::fixed << std::setprecision(3) << o.times.total() * 1e3 << " ms\n"

@@ -14,6 +14,8 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 
 PlanningOutcome plan_problem(const pddl::Domain& domain, const pddl::Problem& problem, const SearchConfig& config) {
   PlanningOutcome out;
+  out.warnings = domain.warnings;
+  out.warnings.insert(out.warnings.end(), problem.warnings.begin(), problem.warnings.end());
   auto t0 = Clock::now();
   const GroundTask task = ground(domain, problem);
   out.times.ground = since(t0);

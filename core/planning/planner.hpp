@@ -33,6 +33,9 @@ struct PlanningOutcome {
   int num_facts = 0;
   int num_actions = 0;
   std::string limit_hit;
+  /// the domain's then the problem's (constructs read without their declared requirement):
+  /// the planner planned them as declared, the caller shows them so the files can be fixed
+  std::vector<pddl::PddlWarning> warnings;
 };
 
 /// Plans an already parsed problem (times.parse stays 0).

@@ -131,3 +131,53 @@ TEST(CliPlan, MemoryLimitEndsTheSearchWithTheLimitExitCode) {
     EXPECT_EQ(r.code, 2) << bad << ": " << r.out;
   }
 }
+
+TEST(CliPlan, AnUndeclaredRequirementIsAWarningOnStderrThatLeavesThePlanAndExitCodeAlone) {
+  // issue 13: Fast Downward reads such files, so octamp does; what to declare goes to stderr,
+  // and stdout (the plan validators read) is the one the declaring domain gives
+  const std::string declared = octamp::test::scratch_path("req-declared.pddl").string();
+  const std::string undeclared = octamp::test::scratch_path("req-undeclared.pddl").string();
+  const std::string problem = octamp::test::scratch_path("req-problem.pddl").string();
+  const std::string body =
+      " (:predicates (ready ?x) (launched))\n"
+      " (:action launch :parameters () :precondition (forall (?x) (ready ?x)) :effect (launched))\n"
+      " (:action prepare :parameters (?x) :effect (ready ?x)))\n";
+  std::ofstream(declared) << "(define (domain d) (:requirements :strips :universal-preconditions)\n" << body;
+  std::ofstream(undeclared) << "(define (domain d) (:requirements :strips)\n" << body;
+  std::ofstream(problem) << "(define (problem pr) (:domain d) (:objects a b) (:init) (:goal (launched)))\n";
+  // stdout and stderr apart: the inner redirection wins over the runner's 2>&1
+  auto plan = [&](const std::string& domain, const std::string& err) {
+    return octamp::test::run_command("( " + std::string(OCTAMP_BINARY) + " plan --domain " + domain + " --problem " +
+                                     problem + " 2>" + err + " )");
+  };
+  auto read = [](const std::string& path) {
+    std::ifstream in(path);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  const std::string err_declared = octamp::test::scratch_path("req-declared.err").string();
+  const std::string err_undeclared = octamp::test::scratch_path("req-undeclared.err").string();
+  const ProcessResult as_declared = plan(declared, err_declared);
+  const ProcessResult as_written = plan(undeclared, err_undeclared);
+  ASSERT_EQ(as_declared.code, 0) << as_declared.out << read(err_declared);
+  EXPECT_EQ(as_written.code, 0) << read(err_undeclared);
+  EXPECT_EQ(as_written.out, as_declared.out);
+  EXPECT_NE(as_written.out.find("(launch)\n"), std::string::npos) << as_written.out;
+  EXPECT_EQ(read(err_declared), "");
+  EXPECT_EQ(read(err_undeclared), undeclared +
+                                      ":3:48: warning: 'forall' used in the precondition of 'launch' without declaring "
+                                      ":universal-preconditions (accepted, as Fast Downward does)\n");
+  // validate reads the same files and says the same on stderr; its verdict is unchanged
+  const std::string plan_file = octamp::test::scratch_path("req.plan").string();
+  std::ofstream(plan_file) << as_written.out;
+  const ProcessResult v = run("validate --domain " + undeclared + " --problem " + problem + " --plan " + plan_file);
+  EXPECT_EQ(v.code, 0) << v.out;
+  EXPECT_NE(v.out.find("valid: plan valid"), std::string::npos) << v.out;
+  EXPECT_NE(v.out.find("warning: 'forall' used in the precondition of 'launch'"), std::string::npos) << v.out;
+  // --json stays on stdout alone
+  const std::string err_json = octamp::test::scratch_path("req-json.err").string();
+  const ProcessResult j = octamp::test::run_command("( " + std::string(OCTAMP_BINARY) + " plan --json --domain " + undeclared +
+                                                    " --problem " + problem + " 2>" + err_json + " )");
+  EXPECT_EQ(j.code, 0);
+  EXPECT_EQ(j.out.find("warning"), std::string::npos) << j.out;
+  EXPECT_NE(read(err_json).find("warning: 'forall'"), std::string::npos);
+}
