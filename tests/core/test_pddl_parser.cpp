@@ -9,6 +9,7 @@
 
 #include "core/pddl/parser.hpp"
 #include "core/pddl/pddl_error.hpp"
+#include "core/planning/planner.hpp"
 
 using octamp::pddl::Domain;
 using octamp::pddl::parse_domain;
@@ -383,3 +384,183 @@ TEST(PddlParser, ReadsDerivedPredicatesAndRefusesMisuse) {
                "derived predicate 'q' in :init", 2);
 }
 
+// ---------------------------------------------------------------------------------------------
+// Undeclared requirements (issue 13): a supported construct used without its requirement is
+// read as if declared, as Fast Downward reads it, with one warning naming file, line and the
+// requirement to declare.
+
+namespace {
+
+/// One construct: the task uses it; `requirement` is declared in one copy of the domain and
+/// left out of the other, which must plan the same and warn once in `file` at `line`.
+struct UndeclaredUse {
+  std::string name;
+  std::string base;         ///< requirements both copies declare
+  std::string requirement;  ///< the one only the declared copy has
+  std::string body;         ///< the domain after its (:requirements ...) line, from line 2
+  std::string problem;
+  std::string file;  ///< where the warning must be: "d.pddl" or "p.pddl"
+  int line;
+  std::string cause;
+  friend void PrintTo(const UndeclaredUse& u, std::ostream* os) { *os << u.name; }
+};
+
+const std::vector<UndeclaredUse> kUndeclaredUses = {
+    {"types", ":strips", ":typing",
+     " (:types box)\n"
+     " (:predicates (at ?b - box) (done ?b - box))\n"
+     " (:action finish :parameters (?b - box) :precondition (at ?b) :effect (done ?b)))",
+     // the typed objects are not a second warning: the domain's names the one fix
+     "(define (problem pr) (:domain d) (:objects b1 b2 - box) (:init (at b1) (at b2)) (:goal (and (done b1) (done b2))))",
+     "d.pddl", 2, "(:types ...) used"},
+    {"negative-precondition", ":strips", ":negative-preconditions",
+     " (:predicates (lit ?x) (done ?x))\n"
+     " (:action light :parameters (?x) :precondition (not (lit ?x)) :effect (and (lit ?x) (done ?x))))",
+     "(define (problem pr) (:domain d) (:objects o) (:init) (:goal (done o)))", "d.pddl", 3,
+     "a negative condition used in the precondition of 'light'"},
+    {"equality", ":strips", ":equality",
+     " (:predicates (at ?x))\n"
+     " (:action go :parameters (?x ?y) :precondition (and (at ?x) (not (= ?x ?y))) :effect (and (at ?y) (not (at ?x)))))",
+     "(define (problem pr) (:domain d) (:objects a b) (:init (at a)) (:goal (at b)))", "d.pddl", 3,
+     "'=' used in the precondition of 'go'"},
+    {"or", ":strips", ":disjunctive-preconditions",
+     " (:predicates (red ?x) (blue ?x) (done ?x))\n"
+     " (:action mark :parameters (?x) :precondition (or (red ?x) (blue ?x)) :effect (done ?x)))",
+     "(define (problem pr) (:domain d) (:objects a b) (:init (blue b)) (:goal (done b)))", "d.pddl", 3,
+     "'or' used in the precondition of 'mark'"},
+    {"imply", ":strips", ":disjunctive-preconditions",
+     " (:predicates (wet ?x) (dry ?x) (done ?x))\n"
+     " (:action check :parameters (?x) :precondition (imply (wet ?x) (dry ?x)) :effect (done ?x)))",
+     "(define (problem pr) (:domain d) (:objects a) (:init (wet a) (dry a)) (:goal (done a)))", "d.pddl", 3,
+     "'imply' used in the precondition of 'check'"},
+    {"exists", ":strips", ":existential-preconditions",
+     " (:predicates (key ?k) (open))\n"
+     " (:action unlock :parameters () :precondition (exists (?k) (key ?k)) :effect (open)))",
+     "(define (problem pr) (:domain d) (:objects k1) (:init (key k1)) (:goal (open)))", "d.pddl", 3,
+     "'exists' used in the precondition of 'unlock'"},
+    {"forall-precondition", ":strips", ":universal-preconditions",
+     " (:predicates (ready ?x) (launched))\n"
+     " (:action launch :parameters () :precondition (forall (?x) (ready ?x)) :effect (launched))\n"
+     " (:action prepare :parameters (?x) :effect (ready ?x)))",
+     "(define (problem pr) (:domain d) (:objects a b) (:init) (:goal (launched)))", "d.pddl", 3,
+     "'forall' used in the precondition of 'launch'"},
+    {"when", ":strips", ":conditional-effects",
+     " (:predicates (powered) (light))\n"
+     " (:action switch :parameters () :effect (when (powered) (light)))\n"
+     " (:action power :parameters () :effect (powered)))",
+     "(define (problem pr) (:domain d) (:init) (:goal (light)))", "d.pddl", 3, "'when' used in the effect of 'switch'"},
+    {"forall-effect", ":strips", ":conditional-effects",
+     " (:predicates (clean ?x))\n"
+     " (:action wash-all :parameters () :effect (forall (?x) (clean ?x))))",
+     "(define (problem pr) (:domain d) (:objects a b) (:init) (:goal (and (clean a) (clean b))))", "d.pddl", 3,
+     "'forall' used in the effect of 'wash-all'"},
+    {"functions", ":strips", ":action-costs",
+     " (:predicates (at ?x) (road ?x ?y))\n"
+     " (:functions (total-cost) (len ?x ?y))\n"
+     " (:action drive :parameters (?x ?y) :precondition (and (at ?x) (road ?x ?y))\n"
+     "   :effect (and (at ?y) (not (at ?x)) (increase (total-cost) (len ?x ?y)))))",
+     // the cheapest plan (cost 2) is longer than the shortest (cost 5): costs are read
+     "(define (problem pr) (:domain d) (:objects a b c)\n"
+     " (:init (at a) (road a b) (road b c) (road a c) (= (len a b) 1) (= (len b c) 1) (= (len a c) 5) (= (total-cost) 0))\n"
+     " (:goal (at c)) (:metric minimize (total-cost)))",
+     "d.pddl", 3, "(:functions ...) used"},
+    {"increase", ":strips", ":action-costs",
+     " (:predicates (at ?x) (road ?x ?y))\n"
+     " (:action drive :parameters (?x ?y) :precondition (and (at ?x) (road ?x ?y))\n"
+     "   :effect (and (at ?y) (not (at ?x)) (increase (total-cost) 1))))",
+     "(define (problem pr) (:domain d) (:objects a b) (:init (at a) (road a b)) (:goal (at b)))", "d.pddl", 4,
+     "'increase' used in the effect of 'drive'"},
+    {"derived", ":strips", ":derived-predicates",
+     " (:predicates (edge ?x ?y) (reach ?x ?y) (done))\n"
+     " (:derived (reach ?x ?y) (edge ?x ?y))\n"
+     " (:action finish :parameters (?x ?y) :precondition (reach ?x ?y) :effect (done)))",
+     "(define (problem pr) (:domain d) (:objects a b) (:init (edge a b)) (:goal (done)))", "d.pddl", 3,
+     "(:derived ...) used"},
+    // the goal is the problem's: the warning names the problem file (petri-net-alignment of the IPC)
+    {"negative-goal", ":strips", ":negative-preconditions",
+     " (:predicates (p ?x) (q ?x))\n"
+     " (:action a :parameters (?x) :precondition (p ?x) :effect (and (q ?x) (not (p ?x)))))",
+     "(define (problem pr) (:domain d) (:objects o)\n (:init (p o))\n (:goal (and (q o) (not (p o)))))", "p.pddl", 3,
+     "a negative condition used in :goal"},
+};
+
+class UndeclaredRequirement : public ::testing::TestWithParam<UndeclaredUse> {};
+
+}  // namespace
+
+TEST_P(UndeclaredRequirement, IsReadAsDeclaredWithOneWarningNamingLineAndRequirement) {
+  const UndeclaredUse& u = GetParam();
+  const std::string head = "(define (domain d) (:requirements ";
+  const Domain declared = parse_domain(head + u.base + " " + u.requirement + ")\n" + u.body, "d.pddl");
+  const auto declared_problem = parse_problem(u.problem, "p.pddl", declared);
+  ASSERT_TRUE(declared.warnings.empty()) << declared.warnings.front().str();
+  ASSERT_TRUE(declared_problem.warnings.empty()) << declared_problem.warnings.front().str();
+
+  const Domain undeclared = parse_domain(head + u.base + ")\n" + u.body, "d.pddl");
+  const auto undeclared_problem = parse_problem(u.problem, "p.pddl", undeclared);
+  auto warnings = undeclared.warnings;
+  warnings.insert(warnings.end(), undeclared_problem.warnings.begin(), undeclared_problem.warnings.end());
+  expect_one_warning(warnings, u.file, u.requirement, u.cause, u.line);
+
+  const auto as_declared = octamp::planning::plan_problem(declared, declared_problem, {});
+  const auto as_written = octamp::planning::plan_problem(undeclared, undeclared_problem, {});
+  ASSERT_EQ(as_declared.status, octamp::planning::SearchStatus::Solved);
+  ASSERT_EQ(as_written.status, octamp::planning::SearchStatus::Solved);
+  EXPECT_FALSE(as_written.plan.empty());
+  EXPECT_EQ(as_written.plan, as_declared.plan);
+  EXPECT_EQ(as_written.cost, as_declared.cost);
+  // the outcome carries the warning to the caller (octamp plan prints it)
+  ASSERT_EQ(as_written.warnings.size(), 1U);
+  EXPECT_EQ(as_written.warnings.front().str(), warnings.front().str());
+  EXPECT_TRUE(as_declared.warnings.empty());
+  // the independent validator reads the undeclared task the same way
+  const auto v = octamp::planning::validate_plan(undeclared, undeclared_problem, as_written.plan);
+  EXPECT_TRUE(v.valid) << v.message;
+  EXPECT_EQ(v.cost, as_written.cost);
+}
+
+INSTANTIATE_TEST_SUITE_P(EachConstruct, UndeclaredRequirement, ::testing::ValuesIn(kUndeclaredUses),
+                         [](const auto& row) {
+                           std::string n = row.param.name;
+                           std::replace(n.begin(), n.end(), '-', '_');
+                           return n;
+                         });
+
+TEST(PddlParser, AProblemMayDeclareWhatItsGoalUses) {
+  const std::string domain =
+      "(define (domain d) (:requirements :strips) (:predicates (p ?x) (q ?x))\n"
+      " (:action a :parameters (?x) :precondition (p ?x) :effect (and (q ?x) (not (p ?x)))))";
+  const Domain d = parse_domain(domain, "d.pddl");
+  EXPECT_TRUE(d.warnings.empty());
+  // Fast Downward joins the domain's and the problem's requirements; so does octamp
+  const auto p = parse_problem("(define (problem pr) (:domain d) (:requirements :negative-preconditions) (:objects o)\n"
+                               " (:init (p o)) (:goal (and (q o) (not (p o)))))",
+                               "p.pddl", d);
+  EXPECT_TRUE(p.warnings.empty()) << p.warnings.front().str();
+  // a requirement the domain was warned about is not reported again for its problem
+  const Domain warned = parse_domain(
+      "(define (domain d) (:requirements :strips) (:predicates (p ?x) (q ?x))\n"
+      " (:action a :parameters (?x) :precondition (not (q ?x)) :effect (and (q ?x) (not (p ?x)))))",
+      "d.pddl");
+  ASSERT_EQ(warned.warnings.size(), 1U);
+  const auto again = parse_problem("(define (problem pr) (:domain d) (:objects o) (:init (p o)) (:goal (not (p o))))", "p.pddl",
+                                   warned);
+  EXPECT_TRUE(again.warnings.empty()) << again.warnings.front().str();
+}
+
+TEST(PddlParser, UnsupportedRequirementsStayErrorsWithFileAndLine) {
+  // declared: refused at the declaration
+  bad_domain("(define (domain n)\n (:requirements :strips\n :fluents))",
+             "bad.pddl:3:2: error: unsupported requirement ':fluents': numeric fluents other than action costs", 3, 2);
+  bad_domain("(define (domain n) (:requirements :strips :timed-initial-literals))", "temporal planning is not supported", 1);
+  bad_domain("(define (domain n) (:requirements :strips :preferences))",
+             "preferences and state-trajectory constraints are not supported", 1);
+  // undeclared: refused where used, naming the requirement (no warning comes first: nothing is read)
+  bad_domain("(define (domain n) (:requirements :strips :action-costs) (:predicates (p))\n (:functions (fuel) (total-cost))\n"
+             " (:action a :parameters () :effect (and (p) (decrease (fuel) 1))))",
+             "numeric effect 'decrease' in the effect of 'a' is not supported (requirement :numeric-fluents", 3);
+  expect_error([] {
+    const Domain d = parse_domain("(define (domain n) (:requirements :strips) (:predicates (p)))", "d.pddl");
+    (void)parse_problem("(define (problem pr) (:domain n)\n (:init (at 5 (p))) (:goal (p)))", "p.pddl", d);
+  }, "p.pddl:2:10: error: timed initial literals (requirement :timed-initial-literals) are not supported", 2);
+}
