@@ -1,11 +1,15 @@
 // The PDDL parser accepts the project's domains and rejects broken input with a located,
-// specific message.
+// specific message; a supported construct whose requirement is not declared is read, with a
+// located warning (as Fast Downward reads it).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
 #include "core/pddl/parser.hpp"
 #include "core/pddl/pddl_error.hpp"
+#include "core/planning/planner.hpp"
 
 using octamp::pddl::Domain;
 using octamp::pddl::parse_domain;
@@ -53,6 +57,32 @@ void bad_domain(const std::string& text, const std::string& cause, int line = 0,
 void bad_problem(const std::string& text, const std::string& cause, int line = 0) {
   const Domain d = mini();
   expect_error([&] { (void)parse_problem(text, "badp.pddl", d); }, cause, line);
+}
+
+/// Expects `warnings` to be exactly one, in `file` at `line`, naming `requirement`, with `cause`
+/// in its text (issue 13: read what Fast Downward reads, say what to declare).
+void expect_one_warning(const std::vector<octamp::pddl::PddlWarning>& warnings, const std::string& file,
+                        const std::string& requirement, const std::string& cause, int line) {
+  std::string all;
+  for (const auto& w : warnings) all += "\n  " + w.str();
+  ASSERT_EQ(warnings.size(), 1U) << "warnings:" << all;
+  const auto& w = warnings.front();
+  EXPECT_EQ(w.requirement, requirement) << w.str();
+  EXPECT_EQ(w.where.file(), file) << w.str();
+  EXPECT_EQ(w.where.line, line) << w.str();
+  const std::string text = w.str();
+  EXPECT_EQ(text.rfind(file + ":" + std::to_string(line) + ":", 0), 0U) << text;
+  EXPECT_NE(text.find(": warning: " + cause), std::string::npos) << text;
+  EXPECT_NE(text.find(" without declaring " + requirement + " (accepted, as Fast Downward does)"), std::string::npos)
+      << text;
+}
+
+/// A domain that uses a supported construct without declaring its requirement is read, with
+/// one warning at `line` (as "bad.pddl", the name bad_domain gives).
+Domain accepted_domain(const std::string& text, const std::string& requirement, const std::string& cause, int line) {
+  Domain d = parse_domain(text, "bad.pddl");
+  expect_one_warning(d.warnings, "bad.pddl", requirement, cause, line);
+  return d;
 }
 
 }  // namespace
@@ -105,8 +135,9 @@ TEST(PddlParser, RejectsSyntaxErrorsWithLineAndColumn) {
   bad_domain("(define (domian x))", "expected 'domain'", 1, 10);
   bad_domain("(define (domain x) (:predicates (p ?x)) # )", "unexpected character '#'", 1, 41);
   bad_domain("(define (domain x)\n (:predicates (p x)))", "expected a variable (?name)", 2, 18);
-  bad_domain("(define (domain x) (:predicates (p ?x))\n (:action a :parameters (?x) :precondition (or (p ?x) (p ?x)) :effect (p ?x)))",
-             "'or' used in the precondition of 'a' but the domain does not declare :disjunctive-preconditions", 2);
+  // no (:requirements ...) at all is :strips; an 'or' is still read (warned about below)
+  (void)accepted_domain("(define (domain x) (:predicates (p ?x))\n (:action a :parameters (?x) :precondition (or (p ?x) (p ?x)) :effect (p ?x)))",
+                        ":disjunctive-preconditions", "'or' used in the precondition of 'a'", 2);
   bad_domain("(define (domain x) (:predicates (p ?x)) (:action a :parameter (?x)))", "expected :parameters, :precondition or :effect");
   bad_domain("(define (domain x) (:predicates (p ?x))) extra", "expected end of file");
   bad_domain("(define (domain x) (:frobnicate))", "expected a domain section");
@@ -128,11 +159,12 @@ TEST(PddlParser, RejectsSemanticErrors) {
   bad_domain("(define (domain x) (:requirements :typing) (:types a - b b - a))", "derives from itself");
   bad_domain("(define (domain x) (:requirements :strips :fluents))", "unsupported requirement ':fluents'");
   bad_domain("(define (domain x) (:requirements :strips :fluents))", "numeric fluents other than action costs are not supported");
-  bad_domain("(define (domain x) (:requirements :strips) (:types t))", ":types given but the domain does not declare :typing");
-  bad_domain("(define (domain x) (:requirements :strips) (:predicates (p ?a))\n (:action a :parameters (?x) :precondition (not (p ?x)) :effect (p ?x)))",
-             "does not declare :negative-preconditions", 2);
-  bad_domain("(define (domain x) (:requirements :strips) (:predicates (p ?a))\n (:action a :parameters (?x ?y) :precondition (= ?x ?y) :effect (p ?x)))",
-             "does not declare :equality", 2);
+  // undeclared but supported requirements are read, with a warning (issue 13)
+  (void)accepted_domain("(define (domain x) (:requirements :strips)\n (:types t))", ":typing", "(:types ...) used", 2);
+  (void)accepted_domain("(define (domain x) (:requirements :strips) (:predicates (p ?a))\n (:action a :parameters (?x) :precondition (not (p ?x)) :effect (p ?x)))",
+                        ":negative-preconditions", "a negative condition used in the precondition of 'a'", 2);
+  (void)accepted_domain("(define (domain x) (:requirements :strips) (:predicates (p ?a))\n (:action a :parameters (?x ?y) :precondition (= ?x ?y) :effect (p ?x)))",
+                        ":equality", "'=' used in the precondition of 'a'", 2);
   bad_domain("(define (domain x) (:requirements :strips :typing) (:types t) (:constants c - t c - t))", "duplicate constant 'c'");
   bad_domain("(define (domain x) (:requirements :strips :typing) (:types t u) (:constants c - u) (:predicates (p ?a - t))\n"
              " (:action a :parameters () :precondition (p c) :effect (not (p c))))",
@@ -249,16 +281,23 @@ TEST(PddlParser, ReadsAdlConditionsAndEffects) {
   EXPECT_TRUE(a.effects[2].literal.negated);
 }
 
-TEST(PddlParser, AdlPartsNeedTheirRequirements) {
+TEST(PddlParser, AdlPartsWithoutTheirRequirementsAreReadWithAWarning) {
   const std::string head = "(define (domain x) (:requirements :strips :typing) (:types t) (:predicates (p ?a - t))\n";
-  bad_domain(head + " (:action a :parameters (?x - t) :precondition (exists (?y - t) (p ?y)) :effect (p ?x)))",
-             "'exists' used in the precondition of 'a' but the domain does not declare :existential-preconditions", 2);
-  bad_domain(head + " (:action a :parameters (?x - t) :precondition (forall (?y - t) (p ?y)) :effect (p ?x)))",
-             "does not declare :universal-preconditions", 2);
-  bad_domain(head + " (:action a :parameters (?x - t) :precondition (imply (p ?x) (p ?x)) :effect (p ?x)))",
-             "does not declare :disjunctive-preconditions", 2);
-  bad_domain(head + " (:action a :parameters (?x - t) :effect (when (p ?x) (p ?x))))", "does not declare :conditional-effects", 2);
-  bad_domain(head + " (:action a :parameters (?x - t) :effect (forall (?y - t) (p ?y))))", "does not declare :conditional-effects", 2);
+  (void)accepted_domain(head + " (:action a :parameters (?x - t) :precondition (exists (?y - t) (p ?y)) :effect (p ?x)))",
+                        ":existential-preconditions", "'exists' used in the precondition of 'a'", 2);
+  (void)accepted_domain(head + " (:action a :parameters (?x - t) :precondition (forall (?y - t) (p ?y)) :effect (p ?x)))",
+                        ":universal-preconditions", "'forall' used in the precondition of 'a'", 2);
+  (void)accepted_domain(head + " (:action a :parameters (?x - t) :precondition (imply (p ?x) (p ?x)) :effect (p ?x)))",
+                        ":disjunctive-preconditions", "'imply' used in the precondition of 'a'", 2);
+  (void)accepted_domain(head + " (:action a :parameters (?x - t) :effect (when (p ?x) (p ?x))))", ":conditional-effects",
+                        "'when' used in the effect of 'a'", 2);
+  (void)accepted_domain(head + " (:action a :parameters (?x - t) :effect (forall (?y - t) (p ?y))))", ":conditional-effects",
+                        "'forall' used in the effect of 'a'", 2);
+  // one warning per missing requirement, at its first use: one declaration fixes them all
+  const Domain twice = accepted_domain(head + " (:action a :parameters (?x - t) :precondition (or (p ?x) (p ?x)) :effect (p ?x))\n"
+                                              " (:action b :parameters (?x - t) :precondition (imply (p ?x) (p ?x)) :effect (p ?x)))",
+                                       ":disjunctive-preconditions", "'or' used in the precondition of 'a'", 2);
+  EXPECT_EQ(twice.actions.size(), 2U);
   bad_domain("(define (domain x) (:requirements :adl) (:types t) (:predicates (p ?a - t))\n"
              " (:action a :parameters (?x - t) :precondition (exists (?y - t) (p ?z)) :effect (p ?x)))",
              "unknown variable '?z' (not a parameter or quantified variable)", 2);
@@ -305,15 +344,22 @@ TEST(PddlParser, NumericFluentsBeyondActionCostsAreRefusedWithFileLineAndRequire
              "numeric effect 'decrease' in the effect of 'a' is not supported (requirement :numeric-fluents", 3);
   bad_domain(head + " (:action a :parameters (?x - t) :effect (increase (fuel ?x) 1)))",
              "'increase' of 'fuel' in the effect of 'a' is not supported (numeric fluents, requirement :numeric-fluents", 3);
+  // the undeclared :conditional-effects would only be a warning; the conditional cost is refused
   bad_domain(head + " (:action a :parameters (?x - t) :effect (forall (?y - t) (increase (total-cost) 1))))",
-             "does not declare :conditional-effects", 3);
+             "bad.pddl:3:60: error: a cost inside 'forall' or 'when' in the effect of 'a' is not supported (conditional costs)");
   bad_domain("(define (domain n) (:requirements :numeric-fluents))",
              "bad.pddl:1:35: error: unsupported requirement ':numeric-fluents': numeric fluents other than action costs");
-  bad_domain("(define (domain n) (:requirements :strips) (:functions (total-cost)))",
-             "(:functions ...) given but the domain does not declare :action-costs");
-  bad_domain("(define (domain n) (:requirements :strips) (:predicates (p))\n (:action a :parameters () :effect (increase (total-cost) 1)))",
-             "does not declare :action-costs", 2);
+  // unsupported stays an error whether its requirement is declared or not: only supported
+  // constructs are read without their declaration
+  bad_domain("(define (domain n) (:predicates (p))\n (:functions (fuel))\n (:action a :parameters () :precondition (>= (fuel) 1) :effect (p)))",
+             "bad.pddl:3:43: error: numeric comparison '>=' in the precondition of 'a' is not supported (requirement :numeric-fluents");
+  (void)accepted_domain("(define (domain n) (:requirements :strips)\n (:functions (total-cost)))", ":action-costs",
+                        "(:functions ...) used", 2);
+  (void)accepted_domain("(define (domain n) (:requirements :strips) (:predicates (p))\n (:action a :parameters () :effect (increase (total-cost) 1)))",
+                        ":action-costs", "'increase' used in the effect of 'a'", 2);
   bad_domain("(define (domain n) (:requirements :durative-actions))", "temporal planning is not supported");
+  bad_domain("(define (domain n) (:requirements :strips)\n (:durative-action a))",
+             "bad.pddl:2:3: error: durative actions (requirement :durative-actions) are not supported");
 }
 
 TEST(PddlParser, ReadsDerivedPredicatesAndRefusesMisuse) {
@@ -330,9 +376,191 @@ TEST(PddlParser, ReadsDerivedPredicatesAndRefusesMisuse) {
   bad_domain(head + " (:derived (q ?x) (p ?z)))", "unknown variable '?z'", 3);
   bad_domain(head + " (:derived (q ?x) (p ?x))\n (:action a :parameters (?x - t) :effect (q ?x)))",
              "derived predicate 'q' cannot be an effect (of action 'a')", 4);
-  bad_domain("(define (domain ax) (:requirements :strips) (:predicates (p) (q)) (:derived (q) (p)))",
-             "(:derived ...) given but the domain does not declare :derived-predicates");
+  const Domain undeclared = accepted_domain("(define (domain ax) (:requirements :strips) (:predicates (p) (q))\n (:derived (q) (p)))",
+                                            ":derived-predicates", "(:derived ...) used", 2);
+  EXPECT_TRUE(undeclared.is_derived("q"));
   const Domain ok = parse_domain(head + " (:derived (q ?x) (p ?x)))", "ax.pddl");
   expect_error([&] { (void)parse_problem("(define (problem a1) (:domain ax) (:objects o - t)\n (:init (q o)) (:goal (p o)))", "a1.pddl", ok); },
                "derived predicate 'q' in :init", 2);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Undeclared requirements (issue 13): a supported construct used without its requirement is
+// read as if declared, as Fast Downward reads it, with one warning naming file, line and the
+// requirement to declare.
+
+namespace {
+
+/// One construct: the task uses it; `requirement` is declared in one copy of the domain and
+/// left out of the other, which must plan the same and warn once in `file` at `line`.
+struct UndeclaredUse {
+  std::string name;
+  std::string base;         ///< requirements both copies declare
+  std::string requirement;  ///< the one only the declared copy has
+  std::string body;         ///< the domain after its (:requirements ...) line, from line 2
+  std::string problem;
+  std::string file;  ///< where the warning must be: "d.pddl" or "p.pddl"
+  int line;
+  std::string cause;
+  friend void PrintTo(const UndeclaredUse& u, std::ostream* os) { *os << u.name; }
+};
+
+const std::vector<UndeclaredUse> kUndeclaredUses = {
+    {"types", ":strips", ":typing",
+     " (:types box)\n"
+     " (:predicates (at ?b - box) (done ?b - box))\n"
+     " (:action finish :parameters (?b - box) :precondition (at ?b) :effect (done ?b)))",
+     // the typed objects are not a second warning: the domain's names the one fix
+     "(define (problem pr) (:domain d) (:objects b1 b2 - box) (:init (at b1) (at b2)) (:goal (and (done b1) (done b2))))",
+     "d.pddl", 2, "(:types ...) used"},
+    {"negative-precondition", ":strips", ":negative-preconditions",
+     " (:predicates (lit ?x) (done ?x))\n"
+     " (:action light :parameters (?x) :precondition (not (lit ?x)) :effect (and (lit ?x) (done ?x))))",
+     "(define (problem pr) (:domain d) (:objects o) (:init) (:goal (done o)))", "d.pddl", 3,
+     "a negative condition used in the precondition of 'light'"},
+    {"equality", ":strips", ":equality",
+     " (:predicates (at ?x))\n"
+     " (:action go :parameters (?x ?y) :precondition (and (at ?x) (not (= ?x ?y))) :effect (and (at ?y) (not (at ?x)))))",
+     "(define (problem pr) (:domain d) (:objects a b) (:init (at a)) (:goal (at b)))", "d.pddl", 3,
+     "'=' used in the precondition of 'go'"},
+    {"or", ":strips", ":disjunctive-preconditions",
+     " (:predicates (red ?x) (blue ?x) (done ?x))\n"
+     " (:action mark :parameters (?x) :precondition (or (red ?x) (blue ?x)) :effect (done ?x)))",
+     "(define (problem pr) (:domain d) (:objects a b) (:init (blue b)) (:goal (done b)))", "d.pddl", 3,
+     "'or' used in the precondition of 'mark'"},
+    {"imply", ":strips", ":disjunctive-preconditions",
+     " (:predicates (wet ?x) (dry ?x) (done ?x))\n"
+     " (:action check :parameters (?x) :precondition (imply (wet ?x) (dry ?x)) :effect (done ?x)))",
+     "(define (problem pr) (:domain d) (:objects a) (:init (wet a) (dry a)) (:goal (done a)))", "d.pddl", 3,
+     "'imply' used in the precondition of 'check'"},
+    {"exists", ":strips", ":existential-preconditions",
+     " (:predicates (key ?k) (open))\n"
+     " (:action unlock :parameters () :precondition (exists (?k) (key ?k)) :effect (open)))",
+     "(define (problem pr) (:domain d) (:objects k1) (:init (key k1)) (:goal (open)))", "d.pddl", 3,
+     "'exists' used in the precondition of 'unlock'"},
+    {"forall-precondition", ":strips", ":universal-preconditions",
+     " (:predicates (ready ?x) (launched))\n"
+     " (:action launch :parameters () :precondition (forall (?x) (ready ?x)) :effect (launched))\n"
+     " (:action prepare :parameters (?x) :effect (ready ?x)))",
+     "(define (problem pr) (:domain d) (:objects a b) (:init) (:goal (launched)))", "d.pddl", 3,
+     "'forall' used in the precondition of 'launch'"},
+    {"when", ":strips", ":conditional-effects",
+     " (:predicates (powered) (light))\n"
+     " (:action switch :parameters () :effect (when (powered) (light)))\n"
+     " (:action power :parameters () :effect (powered)))",
+     "(define (problem pr) (:domain d) (:init) (:goal (light)))", "d.pddl", 3, "'when' used in the effect of 'switch'"},
+    {"forall-effect", ":strips", ":conditional-effects",
+     " (:predicates (clean ?x))\n"
+     " (:action wash-all :parameters () :effect (forall (?x) (clean ?x))))",
+     "(define (problem pr) (:domain d) (:objects a b) (:init) (:goal (and (clean a) (clean b))))", "d.pddl", 3,
+     "'forall' used in the effect of 'wash-all'"},
+    {"functions", ":strips", ":action-costs",
+     " (:predicates (at ?x) (road ?x ?y))\n"
+     " (:functions (total-cost) (len ?x ?y))\n"
+     " (:action drive :parameters (?x ?y) :precondition (and (at ?x) (road ?x ?y))\n"
+     "   :effect (and (at ?y) (not (at ?x)) (increase (total-cost) (len ?x ?y)))))",
+     // the cheapest plan (cost 2) is longer than the shortest (cost 5): costs are read
+     "(define (problem pr) (:domain d) (:objects a b c)\n"
+     " (:init (at a) (road a b) (road b c) (road a c) (= (len a b) 1) (= (len b c) 1) (= (len a c) 5) (= (total-cost) 0))\n"
+     " (:goal (at c)) (:metric minimize (total-cost)))",
+     "d.pddl", 3, "(:functions ...) used"},
+    {"increase", ":strips", ":action-costs",
+     " (:predicates (at ?x) (road ?x ?y))\n"
+     " (:action drive :parameters (?x ?y) :precondition (and (at ?x) (road ?x ?y))\n"
+     "   :effect (and (at ?y) (not (at ?x)) (increase (total-cost) 1))))",
+     "(define (problem pr) (:domain d) (:objects a b) (:init (at a) (road a b)) (:goal (at b)))", "d.pddl", 4,
+     "'increase' used in the effect of 'drive'"},
+    {"derived", ":strips", ":derived-predicates",
+     " (:predicates (edge ?x ?y) (reach ?x ?y) (done))\n"
+     " (:derived (reach ?x ?y) (edge ?x ?y))\n"
+     " (:action finish :parameters (?x ?y) :precondition (reach ?x ?y) :effect (done)))",
+     "(define (problem pr) (:domain d) (:objects a b) (:init (edge a b)) (:goal (done)))", "d.pddl", 3,
+     "(:derived ...) used"},
+    // the goal is the problem's: the warning names the problem file (petri-net-alignment of the IPC)
+    {"negative-goal", ":strips", ":negative-preconditions",
+     " (:predicates (p ?x) (q ?x))\n"
+     " (:action a :parameters (?x) :precondition (p ?x) :effect (and (q ?x) (not (p ?x)))))",
+     "(define (problem pr) (:domain d) (:objects o)\n (:init (p o))\n (:goal (and (q o) (not (p o)))))", "p.pddl", 3,
+     "a negative condition used in :goal"},
+};
+
+class UndeclaredRequirement : public ::testing::TestWithParam<UndeclaredUse> {};
+
+}  // namespace
+
+TEST_P(UndeclaredRequirement, IsReadAsDeclaredWithOneWarningNamingLineAndRequirement) {
+  const UndeclaredUse& u = GetParam();
+  const std::string head = "(define (domain d) (:requirements ";
+  const Domain declared = parse_domain(head + u.base + " " + u.requirement + ")\n" + u.body, "d.pddl");
+  const auto declared_problem = parse_problem(u.problem, "p.pddl", declared);
+  ASSERT_TRUE(declared.warnings.empty()) << declared.warnings.front().str();
+  ASSERT_TRUE(declared_problem.warnings.empty()) << declared_problem.warnings.front().str();
+
+  const Domain undeclared = parse_domain(head + u.base + ")\n" + u.body, "d.pddl");
+  const auto undeclared_problem = parse_problem(u.problem, "p.pddl", undeclared);
+  auto warnings = undeclared.warnings;
+  warnings.insert(warnings.end(), undeclared_problem.warnings.begin(), undeclared_problem.warnings.end());
+  expect_one_warning(warnings, u.file, u.requirement, u.cause, u.line);
+
+  const auto as_declared = octamp::planning::plan_problem(declared, declared_problem, {});
+  const auto as_written = octamp::planning::plan_problem(undeclared, undeclared_problem, {});
+  ASSERT_EQ(as_declared.status, octamp::planning::SearchStatus::Solved);
+  ASSERT_EQ(as_written.status, octamp::planning::SearchStatus::Solved);
+  EXPECT_FALSE(as_written.plan.empty());
+  EXPECT_EQ(as_written.plan, as_declared.plan);
+  EXPECT_EQ(as_written.cost, as_declared.cost);
+  // the outcome carries the warning to the caller (octamp plan prints it)
+  ASSERT_EQ(as_written.warnings.size(), 1U);
+  EXPECT_EQ(as_written.warnings.front().str(), warnings.front().str());
+  EXPECT_TRUE(as_declared.warnings.empty());
+  // the independent validator reads the undeclared task the same way
+  const auto v = octamp::planning::validate_plan(undeclared, undeclared_problem, as_written.plan);
+  EXPECT_TRUE(v.valid) << v.message;
+  EXPECT_EQ(v.cost, as_written.cost);
+}
+
+INSTANTIATE_TEST_SUITE_P(EachConstruct, UndeclaredRequirement, ::testing::ValuesIn(kUndeclaredUses),
+                         [](const auto& row) {
+                           std::string n = row.param.name;
+                           std::replace(n.begin(), n.end(), '-', '_');
+                           return n;
+                         });
+
+TEST(PddlParser, AProblemMayDeclareWhatItsGoalUses) {
+  const std::string domain =
+      "(define (domain d) (:requirements :strips) (:predicates (p ?x) (q ?x))\n"
+      " (:action a :parameters (?x) :precondition (p ?x) :effect (and (q ?x) (not (p ?x)))))";
+  const Domain d = parse_domain(domain, "d.pddl");
+  EXPECT_TRUE(d.warnings.empty());
+  // Fast Downward joins the domain's and the problem's requirements; so does octamp
+  const auto p = parse_problem("(define (problem pr) (:domain d) (:requirements :negative-preconditions) (:objects o)\n"
+                               " (:init (p o)) (:goal (and (q o) (not (p o)))))",
+                               "p.pddl", d);
+  EXPECT_TRUE(p.warnings.empty()) << p.warnings.front().str();
+  // a requirement the domain was warned about is not reported again for its problem
+  const Domain warned = parse_domain(
+      "(define (domain d) (:requirements :strips) (:predicates (p ?x) (q ?x))\n"
+      " (:action a :parameters (?x) :precondition (not (q ?x)) :effect (and (q ?x) (not (p ?x)))))",
+      "d.pddl");
+  ASSERT_EQ(warned.warnings.size(), 1U);
+  const auto again = parse_problem("(define (problem pr) (:domain d) (:objects o) (:init (p o)) (:goal (not (p o))))", "p.pddl",
+                                   warned);
+  EXPECT_TRUE(again.warnings.empty()) << again.warnings.front().str();
+}
+
+TEST(PddlParser, UnsupportedRequirementsStayErrorsWithFileAndLine) {
+  // declared: refused at the declaration
+  bad_domain("(define (domain n)\n (:requirements :strips\n :fluents))",
+             "bad.pddl:3:2: error: unsupported requirement ':fluents': numeric fluents other than action costs", 3, 2);
+  bad_domain("(define (domain n) (:requirements :strips :timed-initial-literals))", "temporal planning is not supported", 1);
+  bad_domain("(define (domain n) (:requirements :strips :preferences))",
+             "preferences and state-trajectory constraints are not supported", 1);
+  // undeclared: refused where used, naming the requirement (no warning comes first: nothing is read)
+  bad_domain("(define (domain n) (:requirements :strips :action-costs) (:predicates (p))\n (:functions (fuel) (total-cost))\n"
+             " (:action a :parameters () :effect (and (p) (decrease (fuel) 1))))",
+             "numeric effect 'decrease' in the effect of 'a' is not supported (requirement :numeric-fluents", 3);
+  expect_error([] {
+    const Domain d = parse_domain("(define (domain n) (:requirements :strips) (:predicates (p)))", "d.pddl");
+    (void)parse_problem("(define (problem pr) (:domain n)\n (:init (at 5 (p))) (:goal (p)))", "p.pddl", d);
+  }, "p.pddl:2:10: error: timed initial literals (requirement :timed-initial-literals) are not supported", 2);
 }
