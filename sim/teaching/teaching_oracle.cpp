@@ -27,6 +27,10 @@ constexpr double kPadHalfHeight = 0.0225;
 // cup lower down would stop on the bottle, so a covering cup is held with the pads' lower edges
 // at most this far below its top
 constexpr double kCoverBand = 0.006 + 0.035;
+// m the carried object's lowest point keeps above everything it is carried across, and the
+// least it keeps where the arm cannot reach higher (carryTo)
+constexpr double kCarryClearance = 0.08;
+constexpr double kMinCarryClearance = 0.03;
 
 double toolYaw(const Pose& tcp) {
   // the pinch direction of a top-down tool, as an angle about the vertical
@@ -64,28 +68,41 @@ class Lesson {
   }
   /// The lowest hand height at which the held object passes over everything standing on the
   /// table with 3 cm to spare, given how far the hand is above the held object's lowest point.
-  double safeHeight(int held, double hand_above_bottom) const {
+  double safeHeight(int held, double hand_above_bottom, double clearance) const {
     double top = 0.0;
     for (const auto& o : scene_.spec().objects) {
       const int ob = scene_.objectBody(o.name);
       if (ob != held) top = std::max(top, world_.worldBoundingBox(ob).max().z());
     }
     for (const auto& p : scene_.spec().table_parts) top = std::max(top, scene_.partTop(p));
-    return top + 0.03 + hand_above_bottom;
+    return top + clearance + hand_above_bottom;
   }
 
   /// Carries the held object to `above` (then the caller lowers it): straight when that line
   /// passes over everything, else up to the safe height first and across at it. A person lifts
-  /// a bottle over a stack of cups rather than through it.
+  /// a bottle over a stack of cups rather than through it, with a hand's width to spare
+  /// (kCarryClearance: with 3 cm, the learned replay of the up-over-down carry -- a fitted DMP
+  /// rounds its corners, and the stack it meets later stands a few millimetres differently --
+  /// swept the top cup off the stack in 5 of 30 pouring problems), and where the arm cannot
+  /// reach that high (a bottle over a two-cup stack: the hand at 1.14 m, the wrist at its
+  /// limit) as high as it can, down to kMinCarryClearance.
   std::optional<std::string> carryTo(int held, const Eigen::Vector3d& hand_from_bottom, const Pose& above) {
-    const Pose now = tcp();
-    const double safe = safeHeight(held, hand_from_bottom.z());
-    if (std::min(now.position.z(), above.position.z()) >= safe) return go(above, "transfer");
-    const double z = std::max({safe, now.position.z(), above.position.z()});
-    if (now.position.z() < z - 0.005)
-      if (auto e = go({Eigen::Vector3d(now.position.x(), now.position.y(), z), now.orientation}, "lift over")) return e;
-    if (auto e = go({Eigen::Vector3d(above.position.x(), above.position.y(), z), above.orientation}, "carry over")) return e;
-    return go(above, "transfer");
+    std::optional<std::string> e;
+    for (const double clearance : {kCarryClearance, kMinCarryClearance}) {
+      const Pose now = tcp();
+      const double safe = safeHeight(held, hand_from_bottom.z(), clearance);
+      if (std::min(now.position.z(), above.position.z()) >= safe) return go(above, "transfer");
+      // a second try starts where the first stopped, out of reach: not from up there
+      const double hand_z = e ? std::min(now.position.z(), safe) : now.position.z();
+      const double z = std::max({safe, hand_z, above.position.z()});
+      e = std::nullopt;
+      if (now.position.z() < z - 0.005)
+        e = go({Eigen::Vector3d(now.position.x(), now.position.y(), z), now.orientation}, "lift over");
+      if (!e) e = go({Eigen::Vector3d(above.position.x(), above.position.y(), z), above.orientation}, "carry over");
+      if (!e) return go(above, "transfer");
+      if (e->find("not reachable") == std::string::npos) return e;
+    }
+    return e;
   }
 
   double approachAbove() { return config_.approach_height + jitter(config_.height_noise); }
@@ -103,8 +120,8 @@ class Lesson {
     return {p.x(), p.y(), box.max().z()};
   }
 
-  std::optional<std::string> go(const Pose& target, const std::string& phase) {
-    const MotionResult r = robot_.moveTo(world_, target, config_.timeout);
+  std::optional<std::string> go(const Pose& target, const std::string& phase, double timeout_factor = 1.0) {
+    const MotionResult r = robot_.moveTo(world_, target, timeout_factor * config_.timeout);
     if (r.status == MotionStatus::Reached) return std::nullopt;
     return phase + ": " + (r.status == MotionStatus::Moving ? std::string("timed out") : toString(r.status));
   }
@@ -150,6 +167,13 @@ class Lesson {
     // straight over to a point just inside the 0.2 m surveillance sphere above the object, then
     // straight down: the fingers come from above, where neighbouring stacks cannot be
     const Eigen::Vector3d above = grasp + Eigen::Vector3d(0, 0, approachAbove()) + jitterXY(config_.position_noise);
+    // A hand left facing sideways by a side placement is first turned to face down where it
+    // is, up in the free space, and given the time that takes: from such a posture (A2 at its
+    // limit, the wrist straight, seen after place-side-inverted) the turn stalls and the
+    // controller's joint-space detour swings the base joint half a turn at half speed, about
+    // 6 s before the hand can turn; within the usual 8 s for the whole approach it timed out.
+    if (const Pose hand = tcp(); hand.orientation.angularDistance(down) > kPi / 4.0)
+      if (auto e = go({hand.position, down}, "turn down", 2.5)) return e;
     if (auto e = go({above, down}, "approach")) return e;
     if (auto e = go({grasp, down}, "descend")) return e;
     if (auto e = closeOn(object)) return e;
@@ -463,9 +487,18 @@ class Lesson {
     const Eigen::Vector3d b = world_.bodyPose(bottle).position;
     const double towards = ahead.dot(c - b) >= 0.0 ? 1.0 : -1.0;
     const Eigen::Vector3d beside = c - towards * way.beside * ahead;
-    const double high = std::max(hand.position.z(), safeHeight(bottle, hand.position.z() - world_.worldBoundingBox(bottle).min().z()));
-    if (auto e = go({Eigen::Vector3d(hand.position.x(), hand.position.y(), high), hand.orientation}, "carry up")) return e;
-    if (auto e = go({Eigen::Vector3d(beside.x(), beside.y(), high), hand.orientation}, "carry over")) return e;
+    // as carryTo: a hand's width over everything, or as high as the arm reaches down to the least
+    const double hand_above_bottom = hand.position.z() - world_.worldBoundingBox(bottle).min().z();
+    std::optional<std::string> e;
+    for (const double clearance : {kCarryClearance, kMinCarryClearance}) {
+      const Pose now = tcp();
+      const double safe = safeHeight(bottle, hand_above_bottom, clearance);
+      const double high = std::max(e ? std::min(now.position.z(), safe) : hand.position.z(), safe);
+      e = go({Eigen::Vector3d(now.position.x(), now.position.y(), high), hand.orientation}, "carry up");
+      if (!e) e = go({Eigen::Vector3d(beside.x(), beside.y(), high), hand.orientation}, "carry over");
+      if (!e || e->find("not reachable") == std::string::npos) break;
+    }
+    if (e) return e;
     PourConfig config;
     config.mouth_clearance = way.clearance;
     const ScriptResult r = pourInto(world_, robot_, scene_.spec().object(cup).body, config);
