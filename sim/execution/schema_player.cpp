@@ -39,7 +39,13 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
   // the first that reaches every segment's end.
   const auto t_choice = Clock::now();
   schema::GraspCorrection correction{};
-  if (schema.held) {
+  const auto near_identity = [](const schema::GraspCorrection& c) {
+    return c.grasp.position.norm() < 0.01 && c.grasp.orientation.angularDistance(Eigen::Quaterniond::Identity()) < 0.1 &&
+           c.turn.orientation.angularDistance(Eigen::Quaterniond::Identity()) < 0.1;
+  };
+  // held as demonstrated (to 1 cm and 6 degrees): every way is the stored motion, nothing to choose
+  const auto as_object = graspCorrection(*scene_, robot, world, target, schema.held, schema::GraspMapping::TurnedObject);
+  if (schema.held && as_object && !near_identity(*as_object)) {
     double best = std::numeric_limits<double>::infinity();
     for (const schema::GraspMapping mapping : config_.grasp_mappings) {
       const auto c = graspCorrection(*scene_, robot, world, target, schema.held, mapping);
@@ -56,6 +62,9 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
         if (!leaf->primitive) break;
         const motion::Trajectory path = leaf->primitive->generate_in_world(hand, frame, dt);
         if (path.empty()) continue;
+        // at the control step: rehearsed at every 4th step with 4 times the step, the reference's
+        // larger IK steps got through turns the controller then did not, and the comparison's
+        // AC plans without failure fell from 53 % to 37 % (the cup swung into the bottle)
         for (const auto& point : path) {
           targets.push_back(base * point.pose * c->grasp);
           stops.push_back(false);

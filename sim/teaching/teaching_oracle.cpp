@@ -83,26 +83,34 @@ class Lesson {
   /// a bottle over a stack of cups rather than through it, with a hand's width to spare
   /// (kCarryClearance: with 3 cm, the learned replay of the up-over-down carry -- a fitted DMP
   /// rounds its corners, and the stack it meets later stands a few millimetres differently --
-  /// swept the top cup off the stack in 5 of 30 pouring problems), and where the arm cannot
-  /// reach that high (a bottle over a two-cup stack: the hand at 1.14 m, the wrist at its
-  /// limit) as high as it can, down to kMinCarryClearance.
-  std::optional<std::string> carryTo(int held, const Eigen::Vector3d& hand_from_bottom, const Pose& above) {
-    std::optional<std::string> e;
-    for (const double clearance : {kCarryClearance, kMinCarryClearance}) {
-      const Pose now = tcp();
-      const double safe = safeHeight(held, hand_from_bottom.z(), clearance);
-      if (std::min(now.position.z(), above.position.z()) >= safe) return go(above, "transfer");
-      // a second try starts where the first stopped, out of reach: not from up there
-      const double hand_z = e ? std::min(now.position.z(), safe) : now.position.z();
-      const double z = std::max({safe, hand_z, above.position.z()});
-      e = std::nullopt;
-      if (now.position.z() < z - 0.005)
-        e = go({Eigen::Vector3d(now.position.x(), now.position.y(), z), now.orientation}, "lift over");
-      if (!e) e = go({Eigen::Vector3d(above.position.x(), above.position.y(), z), above.orientation}, "carry over");
-      if (!e) return go(above, "transfer");
-      if (e->find("not reachable") == std::string::npos) return e;
-    }
-    return e;
+  /// swept the top cup off the stack in 5 of 30 pouring problems); where the arm cannot reach
+  /// that high (a bottle over a two-cup stack: the hand at 1.14 m, the wrist at its limit), felt
+  /// in rehearsal, with the least clearance (kMinCarryClearance). Stretching for the height and
+  /// then coming down disturbed the grasp: the bottle then met the table early ("lower: blocked").
+  /// `lower` is the set-down that follows, rehearsed with the carry: from the higher carry the
+  /// arm comes down in another posture, and in one scene its forearm met the stack beside the
+  /// place ("lower: blocked").
+  std::optional<std::string> carryTo(int held, const Eigen::Vector3d& hand_from_bottom, const Pose& above,
+                                     const Pose& lower) {
+    if (tcp().position.z() < safeHeight(held, hand_from_bottom.z(), kCarryClearance) &&
+        !rehearse([&](Lesson& l) -> std::optional<std::string> {
+          if (auto e = l.carryWith(held, hand_from_bottom, above, kCarryClearance)) return e;
+          return l.go(lower, "lower");
+        }))
+      return carryWith(held, hand_from_bottom, above, kMinCarryClearance);
+    return carryWith(held, hand_from_bottom, above, kCarryClearance);
+  }
+
+  std::optional<std::string> carryWith(int held, const Eigen::Vector3d& hand_from_bottom, const Pose& above,
+                                       double clearance) {
+    const Pose now = tcp();
+    const double safe = safeHeight(held, hand_from_bottom.z(), clearance);
+    if (std::min(now.position.z(), above.position.z()) >= safe) return go(above, "transfer");
+    const double z = std::max({safe, now.position.z(), above.position.z()});
+    if (now.position.z() < z - 0.005)
+      if (auto e = go({Eigen::Vector3d(now.position.x(), now.position.y(), z), now.orientation}, "lift over")) return e;
+    if (auto e = go({Eigen::Vector3d(above.position.x(), above.position.y(), z), above.orientation}, "carry over")) return e;
+    return go(above, "transfer");
   }
 
   double approachAbove() { return config_.approach_height + jitter(config_.height_noise); }
@@ -223,7 +231,8 @@ class Lesson {
     }
     // the held object hangs below the hand: turning the hand about the vertical through the hand
     // keeps it over the same place
-    if (auto e = carryTo(b, hand_from_bottom, {above + jitterXY(config_.position_noise), orientation})) return e;
+    if (auto e = carryTo(b, hand_from_bottom, {above + jitterXY(config_.position_noise), orientation}, {goal, orientation}))
+      return e;
     if (auto e = go({goal, orientation}, "lower")) return e;
     robot_.release(world_);
     const Pose now = tcp();
@@ -487,18 +496,16 @@ class Lesson {
     const Eigen::Vector3d b = world_.bodyPose(bottle).position;
     const double towards = ahead.dot(c - b) >= 0.0 ? 1.0 : -1.0;
     const Eigen::Vector3d beside = c - towards * way.beside * ahead;
-    // as carryTo: a hand's width over everything, or as high as the arm reaches down to the least
+    // as carryTo: a hand's width over everything, or (felt in rehearsal) the least clearance
     const double hand_above_bottom = hand.position.z() - world_.worldBoundingBox(bottle).min().z();
-    std::optional<std::string> e;
-    for (const double clearance : {kCarryClearance, kMinCarryClearance}) {
-      const Pose now = tcp();
-      const double safe = safeHeight(bottle, hand_above_bottom, clearance);
-      const double high = std::max(e ? std::min(now.position.z(), safe) : hand.position.z(), safe);
-      e = go({Eigen::Vector3d(now.position.x(), now.position.y(), high), hand.orientation}, "carry up");
-      if (!e) e = go({Eigen::Vector3d(beside.x(), beside.y(), high), hand.orientation}, "carry over");
-      if (!e || e->find("not reachable") == std::string::npos) break;
-    }
-    if (e) return e;
+    const auto carry = [&, this](Lesson& l, double clearance) -> std::optional<std::string> {
+      const double high = std::max(hand.position.z(), l.safeHeight(bottle, hand_above_bottom, clearance));
+      if (auto e = l.go({Eigen::Vector3d(hand.position.x(), hand.position.y(), high), hand.orientation}, "carry up")) return e;
+      return l.go({Eigen::Vector3d(beside.x(), beside.y(), high), hand.orientation}, "carry over");
+    };
+    const double clearance =
+        rehearse([&](Lesson& l) { return carry(l, kCarryClearance); }) ? kCarryClearance : kMinCarryClearance;
+    if (auto e = carry(*this, clearance)) return e;
     PourConfig config;
     config.mouth_clearance = way.clearance;
     const ScriptResult r = pourInto(world_, robot_, scene_.spec().object(cup).body, config);
