@@ -1,5 +1,6 @@
 #include "core/schema/held_grasp.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -107,14 +108,10 @@ HeldGrasp parse_held_grasp(std::string_view text) {
   std::vector<double> v;
   std::string word;
   while (in >> word) {
-    std::size_t used = 0;
     double x = 0.0;
-    try {
-      x = std::stod(word, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != word.size()) throw std::invalid_argument("held grasp: '" + word + "' is not a number");
+    const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), x);
+    if (ec != std::errc() || end != word.data() + word.size())
+      throw std::invalid_argument("held grasp: '" + word + "' is not a number");
     if (!std::isfinite(x)) throw std::invalid_argument("held grasp: '" + word + "' is not finite");
     v.push_back(x);
   }

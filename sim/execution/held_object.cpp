@@ -7,7 +7,7 @@ namespace octamp::sim {
 namespace {
 
 const scenario::ScenarioObject* heldSpec(const TaskScene& scene, const Robot& robot, const World& world,
-                                     const std::string& target) {
+                                         const std::string& target) {
   if (!robot.gripper().closing()) return nullptr;
   const int body = robot.gripper().graspedBody(world);
   if (body < 0) return nullptr;
@@ -23,17 +23,13 @@ std::string heldObject(const TaskScene& scene, const Robot& robot, const World& 
   return o ? o->name : std::string();
 }
 
-std::optional<schema::GraspCorrection> graspCorrection(const TaskScene& scene, const Robot& robot, const World& world,
-                                                       const std::string& target,
-                                                       const std::optional<schema::HeldGrasp>& held,
-                                                       schema::GraspMapping mapping) {
-  if (!held) return std::nullopt;
+std::optional<PresentGrasp> presentGrasp(const TaskScene& scene, const Robot& robot, const World& world,
+                                         const std::string& target) {
   const auto* o = heldSpec(scene, robot, world, target);
   if (o == nullptr) return std::nullopt;
   const Pose object = world.bodyPose(scene.objectBody(o->name));
-  const Pose hand_T_object = robot.arm().tcpPose(world).inverse() * object;
-  const Pose target_T_object = targetFrame(scene, world, target).inverse() * object;
-  return schema::grasp_correction(*held, hand_T_object, target_T_object, yawSymmetry(o->type), mapping);
+  return PresentGrasp{robot.arm().tcpPose(world).inverse() * object, targetFrame(scene, world, target).inverse() * object,
+                      yawSymmetry(o->type)};
 }
 
 }  // namespace octamp::sim

@@ -6,7 +6,6 @@
 #include <optional>
 #include <string>
 
-#include "core/schema/held_grasp.hpp"
 #include "sim/control/robot.hpp"
 #include "sim/scenario/task_scene.hpp"
 
@@ -17,12 +16,16 @@ namespace octamp::sim {
 [[nodiscard]] std::string heldObject(const TaskScene& scene, const Robot& robot, const World& world,
                                      const std::string& target);
 
-/// The correction a replay of `held` applies now, or nullopt when the schema began
-/// empty-handed or the hand holds nothing it can map through (the grasp was lost): then the
-/// motion is replayed as stored and the physics shows what that gives.
-[[nodiscard]] std::optional<schema::GraspCorrection> graspCorrection(const TaskScene& scene, const Robot& robot,
-                                                                     const World& world, const std::string& target,
-                                                                     const std::optional<schema::HeldGrasp>& held,
-                                                                     schema::GraspMapping mapping);
+/// The grasp the hand has now on the object it holds, read off the scene.
+struct PresentGrasp {
+  Pose hand_T_object;    ///< the held object in the TCP frame
+  Pose target_T_object;  ///< the held object in the target's frame
+  double yaw_symmetry = 0.0;  ///< of the held object's type (target_frame.hpp)
+};
+
+/// The present grasp, or nullopt when the hand holds nothing other than `target` (the grasp
+/// was lost, or the action starts empty-handed): a replay then plays the motion as stored.
+[[nodiscard]] std::optional<PresentGrasp> presentGrasp(const TaskScene& scene, const Robot& robot, const World& world,
+                                                       const std::string& target);
 
 }  // namespace octamp::sim

@@ -18,6 +18,59 @@ double msSince(Clock::time_point t) { return std::chrono::duration<double, std::
 
 }  // namespace
 
+// The ways differ in where they take the arm: the demonstrated hand path from another grasp
+// swings the object round its axis, the object path from another side may wind the wrist past
+// its limit. The robot rehearses each on its own reference (kinematics only) and plays the first
+// that reaches every segment's end.
+schema::GraspCorrection SchemaPlayer::chooseCorrection(World& world, Robot& robot, const schema::Schema& schema) const {
+  const std::string& target = schema.root.object;
+  const std::optional<PresentGrasp> now = schema.held ? presentGrasp(*scene_, robot, world, target) : std::nullopt;
+  if (!now) return {};  // empty-handed, or nothing in the hand to map through: the motion as stored
+  const auto correction = [&](schema::GraspMapping m) {
+    return schema::grasp_correction(*schema.held, now->hand_T_object, now->target_T_object, now->yaw_symmetry, m);
+  };
+  // held as demonstrated (to 1 cm and 6 degrees): every way is the stored motion, nothing to choose
+  const schema::GraspCorrection turned = correction(schema::GraspMapping::TurnedObject);
+  if (turned.grasp.position.norm() < 0.01 && turned.grasp.orientation.angularDistance(Eigen::Quaterniond::Identity()) < 0.1 &&
+      turned.turn.orientation.angularDistance(Eigen::Quaterniond::Identity()) < 0.1)
+    return {};
+  if (config_.grasp_mappings.size() == 1) return correction(config_.grasp_mappings.front());
+
+  const double dt = world.model().timestep();
+  const Pose base = robotBase(world);
+  const Pose base_inv = base.inverse();
+  schema::GraspCorrection best{};
+  double best_left = std::numeric_limits<double>::infinity();
+  for (const schema::GraspMapping mapping : config_.grasp_mappings) {
+    const schema::GraspCorrection c = correction(mapping);
+    // at the control step: rehearsed at every 4th step with 4 times the step, the reference's
+    // larger IK steps got through turns the controller then did not, and the comparison's AC
+    // plans without failure fell from 53 % to 37 % (the cup swung into the bottle)
+    std::vector<Pose> targets;
+    std::vector<bool> stops;
+    Pose hand = base_inv * robot.arm().tcpPose(world) * c.grasp.inverse();
+    const Pose frame = base_inv * targetFrame(*scene_, world, target) * c.turn;
+    for (const schema::Behaviour* leaf : schema.leaves()) {
+      if (!leaf->primitive) break;
+      const motion::Trajectory path = leaf->primitive->generate_in_world(hand, frame, dt);
+      if (path.empty()) continue;
+      for (const auto& point : path) {
+        targets.push_back(base * point.pose * c.grasp);
+        stops.push_back(false);
+      }
+      stops.back() = true;
+      hand = path.back().pose;
+    }
+    const double left = targets.empty() ? 0.0 : robot.arm().rehearse(targets, stops, dt, 0.5);
+    if (left < best_left) {
+      best_left = left;
+      best = c;
+    }
+    if (left < config_.rehearsal_tolerance) break;
+  }
+  return best;
+}
+
 PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema& schema) const {
   PlayOutcome out;
   schema::SchemaExecution run(schema);
@@ -33,53 +86,8 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
   // mapped through the grasp the hand has now (trajectory * D), so the object retraces the
   // demonstrated object path whichever side or height it is held by. The schema itself (its
   // releasers, its segments' starts) sees the hand as the demonstration's would be, hand * D^-1.
-  // The ways differ in where they take the arm: the demonstrated hand path from another grasp
-  // swings the object round its axis, the object path from another side may wind the wrist
-  // past its limit. The robot rehearses each on its own reference (kinematics only) and plays
-  // the first that reaches every segment's end.
   const auto t_choice = Clock::now();
-  schema::GraspCorrection correction{};
-  const auto near_identity = [](const schema::GraspCorrection& c) {
-    return c.grasp.position.norm() < 0.01 && c.grasp.orientation.angularDistance(Eigen::Quaterniond::Identity()) < 0.1 &&
-           c.turn.orientation.angularDistance(Eigen::Quaterniond::Identity()) < 0.1;
-  };
-  // held as demonstrated (to 1 cm and 6 degrees): every way is the stored motion, nothing to choose
-  const auto as_object = graspCorrection(*scene_, robot, world, target, schema.held, schema::GraspMapping::TurnedObject);
-  if (schema.held && as_object && !near_identity(*as_object)) {
-    double best = std::numeric_limits<double>::infinity();
-    for (const schema::GraspMapping mapping : config_.grasp_mappings) {
-      const auto c = graspCorrection(*scene_, robot, world, target, schema.held, mapping);
-      if (!c) break;  // nothing in the hand to map through: the motion as stored
-      if (config_.grasp_mappings.size() == 1) {
-        correction = *c;
-        break;
-      }
-      std::vector<Pose> targets;
-      std::vector<bool> stops;
-      Pose hand = base_inv * robot.arm().tcpPose(world) * c->grasp.inverse();
-      const Pose frame = base_inv * targetFrame(*scene_, world, target) * c->turn;
-      for (const schema::Behaviour* leaf : schema.leaves()) {
-        if (!leaf->primitive) break;
-        const motion::Trajectory path = leaf->primitive->generate_in_world(hand, frame, dt);
-        if (path.empty()) continue;
-        // at the control step: rehearsed at every 4th step with 4 times the step, the reference's
-        // larger IK steps got through turns the controller then did not, and the comparison's
-        // AC plans without failure fell from 53 % to 37 % (the cup swung into the bottle)
-        for (const auto& point : path) {
-          targets.push_back(base * point.pose * c->grasp);
-          stops.push_back(false);
-        }
-        stops.back() = true;
-        hand = path.back().pose;
-      }
-      const double left = targets.empty() ? 0.0 : robot.arm().rehearse(targets, stops, dt, 0.5);
-      if (left < best) {
-        best = left;
-        correction = *c;
-      }
-      if (left < config_.rehearsal_tolerance) break;
-    }
-  }
+  const schema::GraspCorrection correction = chooseCorrection(world, robot, schema);
   out.timings.trajectory_ms += msSince(t_choice);
   const Pose& d = correction.grasp;
   // the target's frame as the motion is replayed in it (turned with the side approach)

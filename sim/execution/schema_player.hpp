@@ -47,6 +47,9 @@ class SchemaPlayer {
   PlayOutcome play(World& world, Robot& robot, const schema::Schema& schema) const;
 
  private:
+  // how the stored motion is mapped through the grasp the hand has now (identity: as stored)
+  schema::GraspCorrection chooseCorrection(World& world, Robot& robot, const schema::Schema& schema) const;
+
   const TaskScene* scene_;
   PlayerConfig config_;
 };
