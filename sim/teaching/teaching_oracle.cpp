@@ -67,7 +67,7 @@ class Lesson {
     return toolYaw(robot_.arm().forwardKinematics(q));
   }
   /// The lowest hand height at which the held object passes over everything standing on the
-  /// table with 3 cm to spare, given how far the hand is above the held object's lowest point.
+  /// table with `clearance` to spare, given how far the hand is above the held object's lowest point.
   double safeHeight(int held, double hand_above_bottom, double clearance) const {
     double top = 0.0;
     for (const auto& o : scene_.spec().objects) {
@@ -83,13 +83,12 @@ class Lesson {
   /// a bottle over a stack of cups rather than through it, with a hand's width to spare
   /// (kCarryClearance: with 3 cm, the learned replay of the up-over-down carry -- a fitted DMP
   /// rounds its corners, and the stack it meets later stands a few millimetres differently --
-  /// swept the top cup off the stack in 5 of 30 pouring problems); where the arm cannot reach
-  /// that high (a bottle over a two-cup stack: the hand at 1.14 m, the wrist at its limit), felt
-  /// in rehearsal, with the least clearance (kMinCarryClearance). Stretching for the height and
-  /// then coming down disturbed the grasp: the bottle then met the table early ("lower: blocked").
-  /// `lower` is the set-down that follows, rehearsed with the carry: from the higher carry the
-  /// arm comes down in another posture, and in one scene its forearm met the stack beside the
-  /// place ("lower: blocked").
+  /// swept the top cup off the stack in 5 of 30 pouring problems). Where that does not go
+  /// through, felt in rehearsal together with `lower`, the set-down that follows, it carries
+  /// with the least clearance (kMinCarryClearance): out of reach (a bottle over a two-cup stack
+  /// puts the hand at 1.14 m, the wrist at its limit), or, in pouring seed 2, a set-down that
+  /// was blocked after the higher carry and not after the lower one (the contact was not
+  /// traced further).
   std::optional<std::string> carryTo(int held, const Eigen::Vector3d& hand_from_bottom, const Pose& above,
                                      const Pose& lower) {
     if (tcp().position.z() < safeHeight(held, hand_from_bottom.z(), kCarryClearance) &&
@@ -498,7 +497,7 @@ class Lesson {
     const Eigen::Vector3d beside = c - towards * way.beside * ahead;
     // as carryTo: a hand's width over everything, or (felt in rehearsal) the least clearance
     const double hand_above_bottom = hand.position.z() - world_.worldBoundingBox(bottle).min().z();
-    const auto carry = [&, this](Lesson& l, double clearance) -> std::optional<std::string> {
+    const auto carry = [&](Lesson& l, double clearance) -> std::optional<std::string> {
       const double high = std::max(hand.position.z(), l.safeHeight(bottle, hand_above_bottom, clearance));
       if (auto e = l.go({Eigen::Vector3d(hand.position.x(), hand.position.y(), high), hand.orientation}, "carry up")) return e;
       return l.go({Eigen::Vector3d(beside.x(), beside.y(), high), hand.orientation}, "carry over");
