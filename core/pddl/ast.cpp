@@ -103,10 +103,6 @@ const ActionSchema* Domain::find_action(const std::string& n) const {
   return nullptr;
 }
 
-bool Domain::has_requirement(const std::string& r) const {
-  return std::find(requirements.begin(), requirements.end(), r) != requirements.end();
-}
-
 std::vector<std::string> either_members(const std::string& type) {
   static const std::string kPrefix = "(either ";
   if (type.compare(0, kPrefix.size(), kPrefix) != 0) return {type};

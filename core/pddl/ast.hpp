@@ -149,7 +149,6 @@ struct Domain {
   [[nodiscard]] bool is_derived(const std::string& name) const;
   [[nodiscard]] const PredicateDecl* find_function(const std::string& name) const;
   [[nodiscard]] const ActionSchema* find_action(const std::string& name) const;
-  [[nodiscard]] bool has_requirement(const std::string& r) const;
   /// True when `type` equals `ancestor` or derives from it. An `either` ancestor admits the
   /// subtypes of any member; an object declared with an `either` type belongs to every member.
   [[nodiscard]] bool is_subtype(const std::string& type, const std::string& ancestor) const;

@@ -23,15 +23,6 @@ bool operator==(const HeldGrasp& a, const HeldGrasp& b) {
   return same(a.hand_T_object, b.hand_T_object) && same(a.target_T_object, b.target_T_object);
 }
 
-const char* to_string(GraspMapping m) {
-  switch (m) {
-    case GraspMapping::Hand: return "hand";
-    case GraspMapping::Object: return "object";
-    case GraspMapping::TurnedObject: return "turned-object";
-  }
-  return "?";
-}
-
 namespace {
 
 // Yaw of the tool's approach axis (its z) about the frame's vertical, or nullopt when the

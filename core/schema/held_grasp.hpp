@@ -43,9 +43,6 @@ enum class GraspMapping {
   TurnedObject,
 };
 
-/// "hand", "object", "turned-object".
-[[nodiscard]] const char* to_string(GraspMapping m);
-
 /// A replay's map of the stored motion: the controller is sent `frame * turn * P(t) * grasp`,
 /// P(t) being the stored TCP path in the target frame `frame`.
 struct GraspCorrection {
