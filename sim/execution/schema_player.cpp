@@ -1,10 +1,13 @@
 #include "sim/execution/schema_player.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <chrono>
 #include <limits>
 #include <vector>
 
+#include "core/motion/roll_reversal.hpp"
 #include "core/schema/schema_traversal.hpp"
 #include "sim/execution/held_object.hpp"
 #include "sim/scenario/target_frame.hpp"
@@ -20,51 +23,86 @@ double msSince(Clock::time_point t) { return std::chrono::duration<double, std::
 
 // The ways differ in where they take the arm: the demonstrated hand path from another grasp
 // swings the object round its axis, the object path from another side may wind the wrist past
-// its limit. The robot rehearses each on its own reference (kinematics only) and plays the first
-// that reaches every segment's end.
-schema::GraspCorrection SchemaPlayer::chooseCorrection(World& world, Robot& robot, const schema::Schema& schema) const {
+// its limit, and a half turn of the wrist the stored way round may run A7 into its limit where
+// the other way round does not. The robot rehearses each on its own reference (kinematics
+// only) and plays the first that reaches every segment's end, the stored way round first.
+SchemaPlayer::ReplayWay SchemaPlayer::chooseWay(World& world, Robot& robot, const schema::Schema& schema) const {
   const std::string& target = schema.root.object;
   const std::optional<PresentGrasp> now = schema.held ? presentGrasp(*scene_, robot, world, target) : std::nullopt;
   if (!now) return {};  // empty-handed, or nothing in the hand to map through: the motion as stored
   const auto correction = [&](schema::GraspMapping m) {
     return schema::grasp_correction(*schema.held, now->hand_T_object, now->target_T_object, now->yaw_symmetry, m);
   };
-  // held as demonstrated (to 1 cm and 6 degrees): every way is the stored motion, nothing to choose
+  // held as demonstrated (to 1 cm and 6 degrees): every mapping is the stored motion, and only
+  // the way round of a half turn is left to choose
   const schema::GraspCorrection turned = correction(schema::GraspMapping::TurnedObject);
-  if (turned.grasp.position.norm() < 0.01 && turned.grasp.orientation.angularDistance(Eigen::Quaterniond::Identity()) < 0.1 &&
-      turned.turn.orientation.angularDistance(Eigen::Quaterniond::Identity()) < 0.1)
-    return {};
-  if (config_.grasp_mappings.size() == 1) return correction(config_.grasp_mappings.front());
+  const bool as_demonstrated = turned.grasp.position.norm() < 0.01 &&
+                               turned.grasp.orientation.angularDistance(Eigen::Quaterniond::Identity()) < 0.1 &&
+                               turned.turn.orientation.angularDistance(Eigen::Quaterniond::Identity()) < 0.1;
+  std::vector<schema::GraspCorrection> candidates;
+  if (as_demonstrated) candidates.emplace_back();
+  else
+    for (const schema::GraspMapping mapping : config_.grasp_mappings) candidates.push_back(correction(mapping));
 
   const double dt = world.model().timestep();
   const Pose base = robotBase(world);
   const Pose base_inv = base.inverse();
-  schema::GraspCorrection best{};
-  double best_left = std::numeric_limits<double>::infinity();
-  for (const schema::GraspMapping mapping : config_.grasp_mappings) {
-    const schema::GraspCorrection c = correction(mapping);
-    // at the control step: rehearsed at every 4th step with 4 times the step, the reference's
-    // larger IK steps got through turns the controller then did not, and the comparison's AC
-    // plans without failure fell from 53 % to 37 % (the cup swung into the bottle)
-    std::vector<Pose> targets;
-    std::vector<bool> stops;
+  // the segments' paths from the hand as it is now, each from the end of the one before
+  const auto paths = [&](const schema::GraspCorrection& c) {
+    std::vector<motion::Trajectory> out;
     Pose hand = base_inv * robot.arm().tcpPose(world) * c.grasp.inverse();
     const Pose frame = base_inv * targetFrame(*scene_, world, target) * c.turn;
     for (const schema::Behaviour* leaf : schema.leaves()) {
       if (!leaf->primitive) break;
-      const motion::Trajectory path = leaf->primitive->generate_in_world(hand, frame, dt);
+      motion::Trajectory path = leaf->primitive->generate_in_world(hand, frame, dt);
       if (path.empty()) continue;
+      hand = path.back().pose;
+      out.push_back(std::move(path));
+    }
+    return out;
+  };
+  // at the control step: rehearsed at every 4th step with 4 times the step, the reference's
+  // larger IK steps got through turns the controller then did not, and the comparison's AC
+  // plans without failure fell from 53 % to 37 % (the cup swung into the bottle)
+  const auto rehearse = [&](const std::vector<motion::Trajectory>& segments, const schema::GraspCorrection& c,
+                            bool other_way_round) {
+    std::vector<Pose> targets;
+    std::vector<bool> stops;
+    for (const motion::Trajectory& stored : segments) {
+      const motion::Trajectory path = other_way_round ? motion::roll_the_other_way(stored, kHalfTurnRoll) : stored;
       for (const auto& point : path) {
         targets.push_back(base * point.pose * c.grasp);
         stops.push_back(false);
       }
       stops.back() = true;
-      hand = path.back().pose;
     }
-    const double left = targets.empty() ? 0.0 : robot.arm().rehearse(targets, stops, dt, 0.5);
+    return targets.empty() ? 0.0 : robot.arm().rehearse(targets, stops, dt, 0.5);
+  };
+  const auto half_turns = [](const std::vector<motion::Trajectory>& segments) {
+    return std::any_of(segments.begin(), segments.end(),
+                       [](const motion::Trajectory& t) { return std::abs(motion::total_roll(t)) >= kHalfTurnRoll; });
+  };
+  ReplayWay best{};
+  double best_left = std::numeric_limits<double>::infinity();
+  std::vector<std::pair<schema::GraspCorrection, std::vector<motion::Trajectory>>> half_turning;
+  for (const schema::GraspCorrection& c : candidates) {
+    std::vector<motion::Trajectory> segments = paths(c);
+    const bool turning = config_.other_way_round && half_turns(segments);
+    // one way and nothing to turn the other way round: nothing to choose, nothing to rehearse
+    if (candidates.size() == 1 && !turning) return {c, false};
+    const double left = rehearse(segments, c, false);
     if (left < best_left) {
       best_left = left;
-      best = c;
+      best = {c, false};
+    }
+    if (left < config_.rehearsal_tolerance) return best;
+    if (turning) half_turning.emplace_back(c, std::move(segments));
+  }
+  for (const auto& [c, segments] : half_turning) {
+    const double left = rehearse(segments, c, true);
+    if (left < best_left) {
+      best_left = left;
+      best = {c, true};
     }
     if (left < config_.rehearsal_tolerance) break;
   }
@@ -87,8 +125,9 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
   // demonstrated object path whichever side or height it is held by. The schema itself (its
   // releasers, its segments' starts) sees the hand as the demonstration's would be, hand * D^-1.
   const auto t_choice = Clock::now();
-  const schema::GraspCorrection correction = chooseCorrection(world, robot, schema);
+  const ReplayWay way = chooseWay(world, robot, schema);
   out.timings.trajectory_ms += msSince(t_choice);
+  const schema::GraspCorrection& correction = way.correction;
   const Pose& d = correction.grasp;
   // the target's frame as the motion is replayed in it (turned with the side approach)
   const auto frameNow = [&]() { return base_inv * targetFrame(*scene_, world, target) * correction.turn; };
@@ -123,8 +162,8 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
     const motion::GripperCommand command = leaf->gripper_at_end;
     // the segment starts from the target's pose now: a pushed object is followed (Fig. 9)
     const auto t0 = Clock::now();
-    const motion::Trajectory trajectory =
-        leaf->primitive->generate_in_world(schemaHand(), frameNow(), dt);
+    motion::Trajectory trajectory = leaf->primitive->generate_in_world(schemaHand(), frameNow(), dt);
+    if (way.other_way_round) trajectory = motion::roll_the_other_way(trajectory, kHalfTurnRoll);
     out.timings.trajectory_ms += msSince(t0);
 
     const double start = world.time();

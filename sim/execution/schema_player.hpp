@@ -31,24 +31,39 @@ struct PlayerConfig {
   double pass_angle = 0.25;     ///< rad, the same for the orientation
   /// How a schema learned with an object in the hand may be mapped through the present grasp,
   /// in order of preference: the first whose kinematic rehearsal reaches every segment's end is
-  /// played (else the one that comes nearest). One entry: that one, unrehearsed.
+  /// played (else the one that comes nearest). One entry: that one, unrehearsed unless it
+  /// turns the hand by a half turn (see other_way_round).
   std::vector<schema::GraspMapping> grasp_mappings{schema::GraspMapping::Hand, schema::GraspMapping::TurnedObject,
                                                    schema::GraspMapping::Object};
   /// IK residual (m + 0.1 m/rad) below which a rehearsed segment end counts as reached.
   double rehearsal_tolerance = 1e-3;
+  /// When no mapping's rehearsal gets through, rehearse again the mappings whose motion turns
+  /// the hand by a half turn (kHalfTurnRoll or more) about its tool axis in one segment, with
+  /// that turn going the other way round to the same end (motion::roll_the_other_way).
+  bool other_way_round = true;
 };
 
 /// Plays grounded schemata in one World.
 class SchemaPlayer {
  public:
+  /// Roll about the tool axis within one segment from which a replay may turn the other way
+  /// round, rad (0.75 pi: a half turn, with room for a fitted primitive's shortfall; a
+  /// segment with a quarter turn is left alone, as turning it three quarters would be no help).
+  static constexpr double kHalfTurnRoll = 2.35;
+
   SchemaPlayer(const TaskScene& scene, PlayerConfig config = {}) : scene_(&scene), config_(config) {}
 
   /// Executes `schema`, whose target is `schema.root.object`, to its end or its first failure.
   PlayOutcome play(World& world, Robot& robot, const schema::Schema& schema) const;
 
  private:
-  // how the stored motion is mapped through the grasp the hand has now (identity: as stored)
-  schema::GraspCorrection chooseCorrection(World& world, Robot& robot, const schema::Schema& schema) const;
+  // how the stored motion is replayed: mapped through the grasp the hand has now (identity: as
+  // stored), and its half turns of the wrist the stored way round or the other
+  struct ReplayWay {
+    schema::GraspCorrection correction;
+    bool other_way_round = false;
+  };
+  ReplayWay chooseWay(World& world, Robot& robot, const schema::Schema& schema) const;
 
   const TaskScene* scene_;
   PlayerConfig config_;

@@ -8,6 +8,7 @@
 #include <random>
 #include <vector>
 
+#include "core/motion/roll_reversal.hpp"
 #include "sim/control/robot.hpp"
 #include "sim/control/scripted.hpp"
 #include "tests/sim/sim_test_support.hpp"
@@ -186,6 +187,70 @@ TEST_F(Controller, KeepsJointsInsideTheirLimits) {
   // a target behind the robot drives joints towards their limits
   (void)robot.moveTo(world, {Eigen::Vector3d(-0.5, 0.3, 1.2), robot.arm().tcpPose(world).orientation}, 6.0);
   EXPECT_GT(margin, 0.0);
+}
+
+// A half turn of the hand about its tool axis from a side-held posture with the last wrist
+// joint (A7) at -0.65 rad (the posture of pouring seed 27's cup at tablel): the way round that
+// winds A7 down runs into its limit (-2.97 rad) a quarter turn short, the other way round goes
+// through to the same end pose. The rehearsal, which the schema player chooses with, says so,
+// and the physics agrees; with a load in the hand there is no joint-space detour to save it.
+TEST_F(Controller, AHalfTurnThatRunsTheWristIntoItsLimitGoesThroughTheOtherWayRound) {
+  testing::RestingCell cell("pouring");
+  auto& [model, world, robot] = cell;
+  const JointVector start{0.81, 1.00, -0.25, -1.70, -1.55, 1.34, -0.65};
+  setArmConfiguration(world, robot.arm().layout(), start);
+  robot.arm().holdCurrent(world);
+  robot.arm().setDetoursAllowed(false);
+  const Pose from = robot.arm().tcpPose(world);
+  const double dt = model.timestep();
+  // a half turn over 5 s with smooth ends (peak 0.94 rad/s, under the controller's 1.2 rad/s)
+  const auto half_turn = [&](double roll) {
+    motion::Trajectory path;
+    const int n = static_cast<int>(5.0 / dt);
+    for (int i = 0; i <= n; ++i) {
+      const double u = static_cast<double>(i) / n;
+      const double s = u * u * (3.0 - 2.0 * u);
+      path.push_back({u * 5.0, {from.position, from.orientation * Eigen::Quaterniond(Eigen::AngleAxisd(roll * s, Eigen::Vector3d::UnitZ()))}});
+    }
+    return path;
+  };
+  const double tool_to_a7 = [&] {
+    // which way round of the tool's roll turns A7 down: a small roll, solved
+    JointVector q = start;
+    q[6] -= 0.1;
+    const Pose turned = robot.arm().forwardKinematics(q);
+    const Eigen::Quaterniond r = from.orientation.conjugate() * turned.orientation;
+    return 2.0 * std::atan2(r.z(), r.w()) < 0.0 ? 1.0 : -1.0;
+  }();
+  const motion::Trajectory stored = half_turn(-tool_to_a7 * std::numbers::pi);
+  const motion::Trajectory other = motion::roll_the_other_way(stored, 2.35);
+  ASSERT_NEAR(motion::total_roll(other), -motion::total_roll(stored), 1e-9);
+  const auto rehearse = [&](const motion::Trajectory& path) {
+    std::vector<Pose> targets;
+    for (const auto& p : path) targets.push_back(p.pose);
+    return robot.arm().rehearse(targets, std::vector<bool>(targets.size(), false), dt, 0.5);
+  };
+  // measured: 0.095 stored (a quarter turn short), 0.0013 the other way round (still converging
+  // at the end of the rehearsal's half second of settling); the player takes the least
+  const double stored_left = rehearse(stored);
+  EXPECT_GT(stored_left, 0.05);
+  EXPECT_LT(rehearse(other), 0.05 * stored_left);
+  // and in the physics, each from the same start
+  const auto play = [&](const motion::Trajectory& path) {
+    setArmConfiguration(world, robot.arm().layout(), start);
+    robot.arm().holdCurrent(world);
+    for (const auto& p : path) {
+      robot.arm().setTarget(p.pose);
+      robot.step(world);
+    }
+    return robot.moveTo(world, path.back().pose, 4.0);
+  };
+  const MotionResult stuck = play(stored);
+  EXPECT_NE(stuck.status, MotionStatus::Reached);
+  EXPECT_LT(world.raw()->qpos[robot.arm().layout().qpos[6]], -2.8);
+  const MotionResult through = play(other);
+  EXPECT_EQ(through.status, MotionStatus::Reached) << toString(through.status);
+  EXPECT_LT(robot.arm().tcpPose(world).orientation.angularDistance(stored.back().pose.orientation), 0.035);
 }
 
 TEST_F(Controller, MotionsStayWithinTheirSpeedLimitsAndStartAndStopSmoothly) {
