@@ -78,6 +78,28 @@ class Lesson {
     return top + clearance + hand_above_bottom;
   }
 
+  /// Whether an object other than `held` stands where the held object, its lowest point at
+  /// `bottom_z`, would meet it on the straight horizontal way from `from` to `to` (the held
+  /// object's axis; only x and y are read): within both radii and 2 cm of that line, its top
+  /// above the held object's lowest point.
+  bool standsInTheWay(int held, const Eigen::Vector3d& from, const Eigen::Vector3d& to, double bottom_z) const {
+    const AlignedBox held_box = world_.localBoundingBox(held);
+    const double held_radius = 0.5 * std::max(held_box.sizes().x(), held_box.sizes().y());
+    const Eigen::Vector2d a = from.head<2>(), ab = to.head<2>() - a;
+    for (const auto& o : scene_.spec().objects) {
+      const int ob = scene_.objectBody(o.name);
+      if (ob == held) continue;
+      const AlignedBox box = world_.worldBoundingBox(ob);
+      if (box.max().z() <= bottom_z) continue;
+      const Eigen::Vector2d p = world_.bodyPose(ob).position.head<2>();
+      const double t = ab.squaredNorm() > 1e-12 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+      const AlignedBox local = world_.localBoundingBox(ob);
+      const double radius = 0.5 * std::max(local.sizes().x(), local.sizes().y());
+      if ((a + t * ab - p).norm() < radius + held_radius + 0.02) return true;
+    }
+    return false;
+  }
+
   /// Carries the held object to `above` (then the caller lowers it): straight when that line
   /// passes over everything, else up to the safe height first and across at it. A person lifts
   /// a bottle over a stack of cups rather than through it, with a hand's width to spare
@@ -395,7 +417,12 @@ class Lesson {
         ways.push_back({-centring, lift});
       }
     } else {
-      ways = {{roll, 0.12}, {roll, 0.20}};
+      // the rest of a turn a stored motion began and left unfinished: the short way first,
+      // then the long way round, back through where the vessel started. A wrist that stopped
+      // the turn at A7's limit (-2.94 of -2.97 rad, pouring seeds 7, 8 and 27) cannot go on the
+      // short way; three replans asked the teacher, and the teacher failed the same way thrice
+      ways = {{roll, 0.12}, {roll, 0.20}, {roll - std::copysign(2.0 * kPi, roll), 0.12},
+              {roll - std::copysign(2.0 * kPi, roll), 0.20}};
     }
     // a person feels whether the wrist will go round before going: each way is tried on a copy
     // of the scene (nothing recorded, the same hand-shake), the first that sets the vessel down
@@ -412,7 +439,7 @@ class Lesson {
                                std::max(hand.position.z(), supportTop(part).z() + turn.lift));
       if (auto e = go({up, hand.orientation}, "lift to turn")) return e;
       // at most a quarter turn per motion, so the controller turns the way it is told
-      const int steps = std::abs(turn.angle) > kPi / 2.0 + 0.05 ? 2 : 1;
+      const int steps = static_cast<int>(std::ceil(std::abs(turn.angle) / (kPi / 2.0 + 0.05)));
       for (int k = 1; k <= steps; ++k) {
         const Eigen::Quaterniond rolled =
             hand.orientation * Eigen::Quaterniond(Eigen::AngleAxisd(turn.angle * k / steps, Eigen::Vector3d::UnitZ()));
@@ -429,9 +456,21 @@ class Lesson {
     Eigen::Vector3d goal = top + Eigen::Vector3d(0, 0, 0.002) + hand_from_bottom;
     goal.z() = std::max(goal.z(), top.z() + kMinPadHeight);
     const Eigen::Vector3d above = goal + Eigen::Vector3d(0, 0, 0.12 + jitter(config_.height_noise));
-    if (auto e = go({Eigen::Vector3d(above.x(), above.y(), std::max(above.z(), hand.position.z())), hand.orientation},
-                    "transfer"))
+    // over what stands between, as any carry: a bottle that has just poured stands beside the
+    // cup it poured into, its bottom below the neighbouring cups' rims, and taken straight back
+    // to its part it swept the red cup off the middle part (5 of the 30 comparison problems)
+    // over what stands in the way, as any carry: a bottle that has just poured stands beside
+    // the cup it poured into, its bottom below the neighbouring cups' rims, and taken straight
+    // back to its part it swept the red cup off the middle part (5 of the 30 comparison
+    // problems). Only then: lifting over everything on the table whenever anything there is
+    // taller took the hand half a metre up for a cup set down where it was turned, and the
+    // arm's posture after it left the next pour blocked (pouring seed 5)
+    const Pose transfer{Eigen::Vector3d(above.x(), above.y(), std::max(above.z(), hand.position.z())), hand.orientation};
+    if (standsInTheWay(b, origin, transfer.position - hand_from_bottom, box.min().z())) {
+      if (auto e = carryTo(b, hand_from_bottom, transfer, {goal, hand.orientation})) return e;
+    } else if (auto e = go(transfer, "transfer")) {
       return e;
+    }
     if (auto e = go({above, hand.orientation}, "approach")) return e;
     if (auto e = go({goal, hand.orientation}, "lower")) return e;
     // imagined, a placing ends with the vessel set down in the hand: the ways being weighed
