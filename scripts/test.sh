@@ -7,9 +7,12 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${OCTAMP_BUILD_DIR:-$root/build}"
 jobs="$(nproc)"
 
+# each stage says when it starts (seconds since the start), so a slow CI run shows where
+stage() { echo "test: [$(printf '%4d' "$SECONDS") s] $*"; }
+
 "$root/scripts/setup.sh"
 
-echo "test: core stays pure (no MuJoCo or GL includes)"
+stage "core stays pure (no MuJoCo or GL includes)"
 if grep -rnE '#include[[:space:]]*[<"](mujoco/|GL/|osmesa)' "$root/core"; then
   echo "test: FAILED: core/ includes MuJoCo or GL headers" >&2
   exit 1
@@ -18,17 +21,17 @@ fi
 # One core-only build serves three checks: core builds and tests without MuJoCo, every core test
 # runs under AddressSanitizer + UBSan (clang-14: a report, a leak or UB fails the test), and the
 # readers' fuzz targets are built there (coverage-instrumented) and fuzzed briefly.
-echo "test: core builds and tests alone (OCTAMP_BUILD_SIM=OFF), under ASan + UBSan"
+stage "core builds and tests alone (OCTAMP_BUILD_SIM=OFF), under ASan + UBSan"
 cmake -S "$root" -B "$build_dir-core" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
   -DOCTAMP_BUILD_SIM=OFF -DOCTAMP_BUILD_BENCHMARKS=OFF -DOCTAMP_FUZZ=ON >/dev/null
 cmake --build "$build_dir-core" -j "$jobs"
 ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
   ctest --test-dir "$build_dir-core" -j "$jobs" --output-on-failure --timeout 600
 
-echo "test: fuzzing each reader for ${OCTAMP_FUZZ_SECONDS:-10} s (scripts/fuzz.sh 3600 for an hour)"
+stage "fuzzing each reader for ${OCTAMP_FUZZ_SECONDS:-10} s (scripts/fuzz.sh 3600 for an hour)"
 OCTAMP_FUZZ_DIR="$build_dir-core" "$root/scripts/fuzz.sh" "${OCTAMP_FUZZ_SECONDS:-10}"
 
-echo "test: full suite"
+stage "full suite"
 ctest --test-dir "$build_dir" -j "$jobs" --output-on-failure --timeout 900
 
 # The sim tests that take seconds (label quick-sim: scene loading, physics at rest, the
@@ -38,7 +41,7 @@ ctest --test-dir "$build_dir" -j "$jobs" --output-on-failure --timeout 900
 # mjData would hide. Left out here, as the same code run over many seeds: the 200 random
 # scenarios per task, the 30 stacking problems and the Fig. 8 pair (scripts/sanitize.sh runs
 # the whole suite under the sanitizers).
-echo "test: quick sim tests under ASan + UBSan"
+stage "quick sim tests under ASan + UBSan"
 cmake -S "$root" -B "$build_dir-sanitize-quick" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
   -DOCTAMP_SANITIZE=ON -DOCTAMP_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$build_dir-sanitize-quick" -j "$jobs" --target octamp_quick_sim_tests
@@ -46,3 +49,4 @@ ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" UBSAN_OPTIONS="print_stacktrace=1
   LSAN_OPTIONS="suppressions=$root/tests/sanitizer/lsan.supp:print_suppressions=0" \
   ctest --test-dir "$build_dir-sanitize-quick" -L quick-sim -E 'TwoHundredSeeds|ThirtyStackingProblems|FigureEightPair' \
   -j "$jobs" --output-on-failure --timeout 900
+stage "passed"
