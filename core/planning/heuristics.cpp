@@ -38,10 +38,19 @@ constexpr int kMaxBucketCost = 1000;
 
 /// The delete relaxation as operator lists, with two artificial facts: `true_fact`
 /// (precondition of operators that have none) and `goal_fact` (added by an artificial
-/// zero-cost goal operator whose preconditions are the positive goal atoms). An action with
+/// zero-cost goal operator whose preconditions are the goal atoms). An action with
 /// conditional effects gives one operator for its unconditional adds and one per conditional
 /// effect (precondition and condition together); they share the action as their `owner`, so
 /// that LM-cut charges a landmark once per action (Röger, Pommerening & Helmert 2014).
+///
+/// A basic fact that some condition or the goal wants false gets a complement fact "not f",
+/// true in a state where f is false and added by every operator that deletes f (and does not
+/// add it back): the relaxation of the task in which both are kept, as Fast Downward's
+/// translation to finite-domain variables keeps them. Dropping negative conditions instead
+/// relaxes further and can say nothing: a goal of only negative literals (quantum-layout:
+/// ten "(not (rcnot g))") had h = 0 in every state, where the complements give LM-cut 10,
+/// the optimal cost. Derived facts get no complement (no action deletes them; their negative
+/// conditions stay dropped).
 struct RelaxedTask {
   struct Op {
     std::vector<int> pre;
@@ -53,6 +62,8 @@ struct RelaxedTask {
   std::vector<std::vector<int>> pre_of;     ///< fact -> ops having it as precondition
   std::vector<std::vector<int>> achievers;  ///< fact -> ops adding it
   std::vector<std::vector<int>> ops_of_owner;
+  /// (basic fact f, the relaxed fact "not f"), in the order of f
+  std::vector<std::pair<int, int>> complements;
   int num_facts = 0;
   int true_fact = 0;
   int goal_fact = 0;
@@ -64,30 +75,69 @@ struct RelaxedTask {
     true_fact = t.num_facts();
     goal_fact = t.num_facts() + 1;
     num_facts = t.num_facts() + 2;
+    std::vector<int> complement(static_cast<std::size_t>(t.num_facts()), -1);
+    {
+      std::vector<char> derived(static_cast<std::size_t>(t.num_facts()), 0);
+      for (int f : t.derived) derived[static_cast<std::size_t>(f)] = 1;
+      std::vector<char> wanted_false(static_cast<std::size_t>(t.num_facts()), 0);
+      auto want = [&](const std::vector<int>& facts) {
+        for (int f : facts)
+          if (!derived[static_cast<std::size_t>(f)]) wanted_false[static_cast<std::size_t>(f)] = 1;
+      };
+      for (const auto& a : t.actions) {
+        want(a.pre_neg);
+        for (const auto& e : a.conditional) want(e.pre_neg);
+      }
+      for (const auto& x : t.axioms) want(x.pre_neg);
+      want(t.goal_neg);
+      for (int f = 0; f < t.num_facts(); ++f)
+        if (wanted_false[static_cast<std::size_t>(f)]) {
+          complement[static_cast<std::size_t>(f)] = num_facts;
+          complements.emplace_back(f, num_facts++);
+        }
+    }
+    // positive facts plus the complements of the negative ones
+    auto conditions = [&](std::vector<int> pos, const std::vector<int>& neg) {
+      for (int f : neg)
+        if (complement[static_cast<std::size_t>(f)] >= 0) pos.push_back(complement[static_cast<std::size_t>(f)]);
+      return pos;
+    };
+    // adds plus the complements of the deletes not added back by `adds_too`
+    auto effects = [&](std::vector<int> add, const std::vector<int>& del, const std::vector<int>& adds_too) {
+      for (int f : del)
+        if (complement[static_cast<std::size_t>(f)] >= 0 &&
+            std::find(adds_too.begin(), adds_too.end(), f) == adds_too.end() &&
+            std::find(add.begin(), add.end(), f) == add.end())
+          add.push_back(complement[static_cast<std::size_t>(f)]);
+      return add;
+    };
     auto add_op = [&](std::vector<int> pre, std::vector<int> add, int cost, int owner) {
       if (pre.empty()) pre.push_back(true_fact);
+      std::sort(pre.begin(), pre.end());
+      pre.erase(std::unique(pre.begin(), pre.end()), pre.end());
       max_cost = std::max(max_cost, cost);
       ops.push_back({std::move(pre), std::move(add), cost, owner});
     };
     for (int i = 0; i < t.num_actions(); ++i) {
       const auto& a = t.actions[static_cast<std::size_t>(i)];
+      const std::vector<int> pre = conditions(a.pre, a.pre_neg);
       // an action with only conditional adds still gets its own op: it keeps owners dense
-      add_op(a.pre, a.add, a.cost, i);
+      add_op(pre, effects(a.add, a.del, {}), a.cost, i);
       for (const auto& e : a.conditional) {
-        if (e.add.empty()) continue;
-        std::vector<int> pre = a.pre;
-        pre.insert(pre.end(), e.pre.begin(), e.pre.end());
-        std::sort(pre.begin(), pre.end());
-        pre.erase(std::unique(pre.begin(), pre.end()), pre.end());
-        add_op(std::move(pre), e.add, a.cost, i);
+        std::vector<int> add = effects(e.add, e.del, a.add);
+        if (add.empty()) continue;
+        std::vector<int> both = conditions(pre, e.pre_neg);
+        both.insert(both.end(), e.pre.begin(), e.pre.end());
+        add_op(std::move(both), std::move(add), a.cost, i);
         one_op_per_owner = false;
       }
     }
     goal_op = static_cast<int>(ops.size());
-    add_op(t.goal_pos, {goal_fact}, 0, t.num_actions());
-    // axioms are free rules of the relaxation (their negative body facts dropped, as above)
+    add_op(conditions(t.goal_pos, t.goal_neg), {goal_fact}, 0, t.num_actions());
+    // axioms are free rules of the relaxation
     for (std::size_t i = 0; i < t.axioms.size(); ++i)
-      add_op(t.axioms[i].pre, {t.axioms[i].head}, 0, t.num_actions() + 1 + static_cast<int>(i));
+      add_op(conditions(t.axioms[i].pre, t.axioms[i].pre_neg), {t.axioms[i].head}, 0,
+             t.num_actions() + 1 + static_cast<int>(i));
     pre_of.resize(static_cast<std::size_t>(num_facts));
     achievers.resize(static_cast<std::size_t>(num_facts));
     ops_of_owner.resize(static_cast<std::size_t>(t.num_actions()) + 1 + t.axioms.size());
@@ -97,6 +147,17 @@ struct RelaxedTask {
       for (int f : op.add) achievers[static_cast<std::size_t>(f)].push_back(i);
       ops_of_owner[static_cast<std::size_t>(op.owner)].push_back(i);
     }
+  }
+
+  /// Calls `reach(f)` for every relaxed fact true in packed state `s`: its true task facts,
+  /// the complements of its false ones, and true_fact.
+  template <typename Reach>
+  void for_each_true(const std::uint64_t* s, int num_task_facts, Reach&& reach) const {
+    for (int w = 0; w * 64 < num_task_facts; ++w)
+      for (std::uint64_t bits = s[w]; bits; bits &= bits - 1) reach(w * 64 + std::countr_zero(bits));
+    for (const auto& [f, not_f] : complements)
+      if (((s[f / 64] >> (f % 64)) & 1U) == 0) reach(not_f);
+    reach(true_fact);
   }
 };
 
@@ -165,10 +226,7 @@ class RelaxedExploration {
         buckets_[static_cast<std::size_t>(c)].push_back(f);
       }
     };
-    for (int w = 0; w * 64 < num_task_facts; ++w) {
-      for (std::uint64_t bits = s[w]; bits; bits &= bits - 1) reach(w * 64 + std::countr_zero(bits), 0, -1);
-    }
-    reach(rt_.true_fact, 0, -1);
+    rt_.for_each_true(s, num_task_facts, [&](int f) { reach(f, 0, -1); });
     for (std::size_t c = 0; c < buckets_.size(); ++c) {
       // buckets_ may grow while bucket c is processed; index, do not iterate
       for (std::size_t k = 0; k < buckets_[c].size(); ++k) {
@@ -200,10 +258,7 @@ class RelaxedExploration {
         std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
       }
     };
-    for (int w = 0; w * 64 < num_task_facts; ++w) {
-      for (std::uint64_t bits = s[w]; bits; bits &= bits - 1) reach(w * 64 + std::countr_zero(bits), 0, -1);
-    }
-    reach(rt_.true_fact, 0, -1);
+    rt_.for_each_true(s, num_task_facts, [&](int f) { reach(f, 0, -1); });
     while (!heap_.empty()) {
       std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
       const auto [cost, f] = heap_.back();
@@ -374,9 +429,7 @@ class LmCutHeuristic final : public RelaxationHeuristic {
         stack_.push_back(f);
       }
     };
-    for (int w = 0; w * 64 < t_.num_facts(); ++w)
-      for (std::uint64_t bits = s[w]; bits; bits &= bits - 1) visit(w * 64 + std::countr_zero(bits));
-    visit(rt_.true_fact);
+    rt_.for_each_true(s, t_.num_facts(), visit);
     int m = kInf;
     while (!stack_.empty()) {
       const int f = stack_.back();

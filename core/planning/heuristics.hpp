@@ -1,6 +1,8 @@
 #pragma once
-// Delete-relaxation heuristics. All ignore negative preconditions and delete effects, which
-// only relaxes the task, so "infinite" (relaxed goal unreachable) is a proof of a dead end.
+// Delete-relaxation heuristics. All ignore delete effects, which only relaxes the task, so
+// "infinite" (relaxed goal unreachable) is a proof of a dead end. A basic fact some condition
+// or the goal wants false has a complement fact in the relaxation, true where the fact is
+// false and added by the actions that delete it (as finite-domain variables keep both values).
 // All use the actions' costs (zero-cost actions included). A conditional effect is a relaxed
 // operator of its own with the action's precondition and the effect's condition; an axiom is
 // a zero-cost relaxed operator from its positive body facts to its head.

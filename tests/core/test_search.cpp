@@ -141,6 +141,41 @@ TEST(Heuristics, AdmissibleOnesNeverExceedTheOptimumAtTheRoot) {
   EXPECT_GT(ff, 0);
 }
 
+TEST(Heuristics, FactsWantedFalseHaveComplementsInTheRelaxation) {
+  // A goal of only negative literals and a negative precondition: dropping negative
+  // conditions would give every relaxation heuristic 0 here (the quantum-layout IPC domain
+  // has such a goal: LM-cut was 0 in every state and A* blind). With complement facts, h^max
+  // sees the unlock before a switch-off and LM-cut finds all five landmarks.
+  const std::string domain = R"((define (domain lights) (:requirements :strips :typing :negative-preconditions)
+    (:types light) (:predicates (on ?l - light) (locked ?l - light))
+    (:action unlock :parameters (?l - light) :precondition (locked ?l) :effect (not (locked ?l)))
+    (:action switch-off :parameters (?l - light) :precondition (and (on ?l) (not (locked ?l)))
+             :effect (not (on ?l)))))";
+  const std::string problem = R"((define (problem three) (:domain lights) (:objects l1 l2 l3 - light)
+    (:init (on l1) (on l2) (on l3) (locked l1) (locked l2))
+    (:goal (and (not (on l1)) (not (on l2)) (not (on l3))))))";
+  const auto d = pddl::parse_domain(domain, "lights.pddl");
+  const auto p = pddl::parse_problem(problem, "three.pddl", d);
+  const auto t = planning::ground(d, p);
+  std::vector<std::uint64_t> s(static_cast<std::size_t>(planning::StateLayout(t.num_facts()).words()), 0);
+  for (int f : t.init) planning::StateLayout::set(s.data(), f);
+  EXPECT_EQ(planning::make_heuristic(HeuristicKind::HMax, t)->compute(s.data()), 2);
+  EXPECT_EQ(planning::make_heuristic(HeuristicKind::LmCut, t)->compute(s.data()), 5);
+  EXPECT_EQ(planning::make_heuristic(HeuristicKind::FF, t)->compute(s.data()), 5);
+  // a state where the goal holds is 0 for all of them
+  std::vector<std::uint64_t> done(s.size(), 0);
+  for (auto kind : {HeuristicKind::HMax, HeuristicKind::LmCut, HeuristicKind::FF})
+    EXPECT_EQ(planning::make_heuristic(kind, t)->compute(done.data()), 0) << planning::to_string(kind);
+  for (auto kind : {HeuristicKind::HMax, HeuristicKind::LmCut}) {
+    SearchConfig c;
+    c.heuristic = kind;
+    const auto o = planning::plan_problem(d, p, c);
+    ASSERT_EQ(o.status, SearchStatus::Solved);
+    EXPECT_EQ(o.plan.size(), 5U);
+    EXPECT_TRUE(planning::validate_plan(d, p, o.plan).valid);
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Property tests: on random small tasks, A* with h^max and with LM-cut finds plans of the
 // breadth-first length, and LM-cut never exceeds the optimal cost to go along an optimal plan.
