@@ -26,7 +26,10 @@ if(OCTAMP_FUZZ)
 endif()
 if(OCTAMP_SANITIZE)
   # a report is a failure: no recovery, a readable stack
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  # (with clang, line tables only: the reports' stacks name file and line, and the CI's three
+  # builds spend a fifth less time compiling than with full debug information)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+                      $<IF:$<CXX_COMPILER_ID:Clang>,-gline-tables-only,-g>)
   add_link_options(-fsanitize=address,undefined)
   set(OCTAMP_STATIC_PLANNER OFF CACHE BOOL "" FORCE)  # the sanitizers' runtimes are shared libraries
 endif()

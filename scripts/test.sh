@@ -6,6 +6,9 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${OCTAMP_BUILD_DIR:-$root/build}"
 jobs="$(nproc)"
+# the sanitizer trees: -O1 as AddressSanitizer recommends (measured: the core tests run as fast
+# as at -O2, the build spends a fifth less CPU), line tables from CMakeLists.txt
+sanitizer_flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -DNDEBUG" -DCMAKE_CXX_COMPILER=clang++-14)
 
 # each stage says when it starts (seconds since the start), so a slow CI run shows where
 stage() { echo "test: [$(printf '%4d' "$SECONDS") s] $*"; }
@@ -22,7 +25,7 @@ fi
 # runs under AddressSanitizer + UBSan (clang-14: a report, a leak or UB fails the test), and the
 # readers' fuzz targets are built there (coverage-instrumented) and fuzzed briefly.
 stage "core builds and tests alone (OCTAMP_BUILD_SIM=OFF), under ASan + UBSan"
-cmake -S "$root" -B "$build_dir-core" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
+cmake -S "$root" -B "$build_dir-core" -G Ninja "${sanitizer_flags[@]}" \
   -DOCTAMP_BUILD_SIM=OFF -DOCTAMP_BUILD_BENCHMARKS=OFF -DOCTAMP_FUZZ=ON >/dev/null
 cmake --build "$build_dir-core" -j "$jobs"
 ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
@@ -42,7 +45,7 @@ ctest --test-dir "$build_dir" -j "$jobs" --output-on-failure --timeout 900
 # scenarios per task, the 30 stacking problems and the Fig. 8 pair (scripts/sanitize.sh runs
 # the whole suite under the sanitizers).
 stage "quick sim tests under ASan + UBSan"
-cmake -S "$root" -B "$build_dir-sanitize-quick" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
+cmake -S "$root" -B "$build_dir-sanitize-quick" -G Ninja "${sanitizer_flags[@]}" \
   -DOCTAMP_SANITIZE=ON -DOCTAMP_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$build_dir-sanitize-quick" -j "$jobs" --target octamp_quick_sim_tests
 ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
