@@ -196,7 +196,10 @@ TEST_F(Controller, KeepsJointsInsideTheirLimits) {
 // and the physics agrees; with a load in the hand there is no joint-space detour to save it.
 TEST_F(Controller, AHalfTurnThatRunsTheWristIntoItsLimitGoesThroughTheOtherWayRound) {
   testing::RestingCell cell("pouring");
-  auto& [model, world, robot] = cell;
+  // named references, not structured bindings: clang 14 (the sanitizer build) cannot capture those
+  const Model& model = cell.model;
+  World& world = cell.world;
+  Robot& robot = cell.robot;
   const JointVector start{0.81, 1.00, -0.25, -1.70, -1.55, 1.34, -0.65};
   setArmConfiguration(world, robot.arm().layout(), start);
   robot.arm().holdCurrent(world);
