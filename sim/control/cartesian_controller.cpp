@@ -40,6 +40,7 @@ CartesianController::CartesianController(const Model& model, ControllerConfig co
       config_(config),
       layout_(ArmLayout::find(model)),
       scratch_(model.raw()),
+      arm_kinematics_(ArmKinematics::matching(model, layout_)),
       jacp_(3, model.raw()->nv),
       jacr_(3, model.raw()->nv) {
   if (!scratch_) {
@@ -60,24 +61,17 @@ CartesianController::CartesianController(const Model& model, ControllerConfig co
 
 Pose CartesianController::kinematics(const JointVector& q,
                                      Eigen::Matrix<double, 6, kArmJoints>* jacobian) {
+  if (arm_kinematics_) return arm_kinematics_->tcp(q, jacobian);
   const mjModel* m = model_->raw();
   mjData* d = scratch_.get();
   for (int i = 0; i < kArmJoints; ++i) {
     d->qpos[layout_.qpos[i]] = q[i];
   }
   mj_kinematics(m, d);
-  const int s = layout_.tcp_site;
-  Eigen::Matrix3d r;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) {
-      r(i, j) = d->site_xmat[9 * s + 3 * i + j];
-    }
-  }
-  const Pose pose{Eigen::Vector3d(d->site_xpos[3 * s], d->site_xpos[3 * s + 1], d->site_xpos[3 * s + 2]),
-                  Eigen::Quaterniond(r).normalized()};
+  const Pose pose = tcpFromSite(d, layout_.tcp_site);
   if (jacobian != nullptr) {
     mj_comPos(m, d);
-    mj_jacSite(m, d, jacp_.data(), jacr_.data(), s);
+    mj_jacSite(m, d, jacp_.data(), jacr_.data(), layout_.tcp_site);
     for (int i = 0; i < kArmJoints; ++i) {
       jacobian->block<3, 1>(0, i) = jacp_.col(layout_.dof[i]);
       jacobian->block<3, 1>(3, i) = jacr_.col(layout_.dof[i]);
@@ -338,6 +332,9 @@ bool CartesianController::pathIsFree(const World& world, const JointVector& from
   const mjModel* m = model_->raw();
   mjData* d = scratch_.get();
   std::copy(world.raw()->qpos, world.raw()->qpos + m->nq, d->qpos);
+  // the fingers now stand as in the world here; the robot-only kinematics follows, so the IK's
+  // Jacobians keep rounding as they would on this scratch
+  if (arm_kinematics_) arm_kinematics_->takeOtherJoints(world.raw());
   double span = 0.0;
   for (int i = 0; i < kArmJoints; ++i) span = std::max(span, std::abs(to[i] - from[i]));
   const int samples = std::max(2, static_cast<int>(std::ceil(span / config_.detour_check_step)));

@@ -8,7 +8,9 @@
 
 #include <Eigen/Core>
 
+#include "sim/control/arm_kinematics.hpp"
 #include "sim/control/arm_layout.hpp"
+#include "sim/control/scratch_data.hpp"
 #include "sim/world/geometry.hpp"
 #include "sim/world/world.hpp"
 
@@ -54,29 +56,6 @@ struct ControllerConfig {
   double detour_speed = 0.5;             // peak joint speed of a detour, fraction of max_joint_speed
   double detour_check_step = 0.05;       // rad of joint travel between collision checks of a detour
   double detour_clearance = 0.002;       // m of penetration a detour's path may show (touching is fine)
-};
-
-/// The controller's IK scratch mjData. Copyable (mj_copyData), so that a copy of a controller
-/// — the teacher trying a motion on a copy of the scene — behaves bit for bit like the original.
-class ScratchData {
- public:
-  explicit ScratchData(const mjModel* model) : model_(model), data_(mj_makeData(model)) {}
-  ScratchData(const ScratchData& other) : model_(other.model_), data_(mj_makeData(other.model_)) {
-    if (data_) mj_copyData(data_.get(), model_, other.data_.get());
-  }
-  ScratchData& operator=(const ScratchData& other) {
-    if (this != &other) *this = ScratchData(other);
-    return *this;
-  }
-  ScratchData(ScratchData&&) noexcept = default;
-  ScratchData& operator=(ScratchData&&) noexcept = default;
-  ~ScratchData() = default;
-  [[nodiscard]] mjData* get() const noexcept { return data_.get(); }
-  explicit operator bool() const noexcept { return static_cast<bool>(data_); }
-
- private:
-  const mjModel* model_;
-  MjDataPtr data_;
 };
 
 /// Cartesian controller of the LWR IV. One per World; it owns a scratch mjData for IK, so the
@@ -154,6 +133,9 @@ class CartesianController {
   JointVector lower_{};  // working range: mechanical limits narrowed by self_contact_range
   JointVector upper_{};
   ScratchData scratch_;
+  // the IK's kinematics on the robot alone when the scene's robot is the standard one (the
+  // same numbers, a fraction of the work); nullopt: on scratch_
+  std::optional<ArmKinematics> arm_kinematics_;
   // MuJoCo writes Jacobians row-major, 3 x nv; allocated once so the loop does not allocate
   Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> jacp_;
   Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> jacr_;
