@@ -103,21 +103,24 @@ void ArmKinematics::takeOtherJoints(const mjData* d) {
   for (const auto& [from, to] : other_qpos_) scratch_.get()->qpos[to] = d->qpos[from];
 }
 
-Pose ArmKinematics::tcp(const JointVector& q, Eigen::Matrix<double, 6, kArmJoints>* jacobian) {
-  const mjModel* m = model_->raw();
-  mjData* d = scratch_.get();
-  for (int i = 0; i < kArmJoints; ++i) d->qpos[layout_.qpos[i]] = q[i];
+Pose armForwardKinematics(const mjModel* m, mjData* d, const ArmLayout& layout, const JointVector& q,
+                          Eigen::Matrix<double, 6, kArmJoints>* jacobian, JacobianRows& jacp, JacobianRows& jacr) {
+  for (int i = 0; i < kArmJoints; ++i) d->qpos[layout.qpos[i]] = q[i];
   mj_kinematics(m, d);
-  const Pose pose = tcpFromSite(d, layout_.tcp_site);
+  const Pose pose = tcpFromSite(d, layout.tcp_site);
   if (jacobian != nullptr) {
     mj_comPos(m, d);
-    mj_jacSite(m, d, jacp_.data(), jacr_.data(), layout_.tcp_site);
+    mj_jacSite(m, d, jacp.data(), jacr.data(), layout.tcp_site);
     for (int i = 0; i < kArmJoints; ++i) {
-      jacobian->block<3, 1>(0, i) = jacp_.col(layout_.dof[i]);
-      jacobian->block<3, 1>(3, i) = jacr_.col(layout_.dof[i]);
+      jacobian->block<3, 1>(0, i) = jacp.col(layout.dof[i]);
+      jacobian->block<3, 1>(3, i) = jacr.col(layout.dof[i]);
     }
   }
   return pose;
+}
+
+Pose ArmKinematics::tcp(const JointVector& q, Eigen::Matrix<double, 6, kArmJoints>* jacobian) {
+  return armForwardKinematics(model_->raw(), scratch_.get(), layout_, q, jacobian, jacp_, jacr_);
 }
 
 }  // namespace octamp::sim

@@ -22,6 +22,9 @@
 
 namespace octamp::sim {
 
+/// MuJoCo writes Jacobians row-major, 3 x nv.
+using JacobianRows = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor>;
+
 /// The robot-only model with its own scratch data, for one controller. Copyable (the scratch
 /// is copied); the model is shared.
 class ArmKinematics {
@@ -46,12 +49,18 @@ class ArmKinematics {
   ArmLayout layout_;
   ScratchData scratch_;
   std::vector<std::pair<int, int>> other_qpos_;  // (scene qpos address, robot-only qpos address)
-  Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> jacp_;
-  Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> jacr_;
+  JacobianRows jacp_;
+  JacobianRows jacr_;
 };
 
-/// TCP pose of the arm in data `d` of `m` after forward kinematics at its qpos: read from the
-/// TCP site. Shared by the robot-only and the scene computation so both round alike.
+/// TCP pose of the arm in data `d` after forward kinematics: read from the TCP site.
 [[nodiscard]] Pose tcpFromSite(const mjData* d, int tcp_site);
+
+/// Forward kinematics of model `m` in data `d` at arm joints `q` (the other joints as `d` has
+/// them): the TCP pose, and the 6 x 7 Jacobian (linear rows first) when asked, through the 3 x nv
+/// buffers `jacp`, `jacr`. One computation for the robot-only model and the scene, so both
+/// round alike.
+Pose armForwardKinematics(const mjModel* m, mjData* d, const ArmLayout& layout, const JointVector& q,
+                          Eigen::Matrix<double, 6, kArmJoints>* jacobian, JacobianRows& jacp, JacobianRows& jacr);
 
 }  // namespace octamp::sim

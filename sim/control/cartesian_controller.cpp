@@ -62,22 +62,7 @@ CartesianController::CartesianController(const Model& model, ControllerConfig co
 Pose CartesianController::kinematics(const JointVector& q,
                                      Eigen::Matrix<double, 6, kArmJoints>* jacobian) {
   if (arm_kinematics_) return arm_kinematics_->tcp(q, jacobian);
-  const mjModel* m = model_->raw();
-  mjData* d = scratch_.get();
-  for (int i = 0; i < kArmJoints; ++i) {
-    d->qpos[layout_.qpos[i]] = q[i];
-  }
-  mj_kinematics(m, d);
-  const Pose pose = tcpFromSite(d, layout_.tcp_site);
-  if (jacobian != nullptr) {
-    mj_comPos(m, d);
-    mj_jacSite(m, d, jacp_.data(), jacr_.data(), layout_.tcp_site);
-    for (int i = 0; i < kArmJoints; ++i) {
-      jacobian->block<3, 1>(0, i) = jacp_.col(layout_.dof[i]);
-      jacobian->block<3, 1>(3, i) = jacr_.col(layout_.dof[i]);
-    }
-  }
-  return pose;
+  return armForwardKinematics(model_->raw(), scratch_.get(), layout_, q, jacobian, jacp_, jacr_);
 }
 
 Pose CartesianController::forwardKinematics(const JointVector& q) { return kinematics(q, nullptr); }

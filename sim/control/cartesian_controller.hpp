@@ -137,8 +137,8 @@ class CartesianController {
   // same numbers, a fraction of the work); nullopt: on scratch_
   std::optional<ArmKinematics> arm_kinematics_;
   // MuJoCo writes Jacobians row-major, 3 x nv; allocated once so the loop does not allocate
-  Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> jacp_;
-  Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> jacr_;
+  JacobianRows jacp_;
+  JacobianRows jacr_;
 
   JointVector q_ref_{};
   JointVector qd_ref_{};
