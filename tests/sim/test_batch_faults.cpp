@@ -139,7 +139,9 @@ TEST(BatchFaults, ASecondOctampOnAFolderBeingWrittenIsRefused) {
 
 TEST(BatchFaults, ASolveOnTheDatabaseOfARunningBatchIsRefusedAndTheBatchGoesOn) {
   const fs::path dir = fresh("db-in-use");
-  const std::string args = "run --task stacking --runs 1 --problems 3 --seed 14 --jobs 1 --out " + dir.string();
+  // sixteen problems (~7 s): the batch must outlast the solve's start plus its 2 s busy wait even on a
+  // loaded CI machine (with three it had finished by then once, and the solve got the file)
+  const std::string args = "run --task stacking --runs 1 --problems 16 --seed 14 --jobs 1 --out " + dir.string();
   const fs::path db = dir / "runs/run_000/schemata.sqlite";
   const pid_t batch = start_octamp_group("exec " + std::string(OCTAMP_BINARY) + " " + args);
   ASSERT_GT(batch, 0);
@@ -157,7 +159,7 @@ TEST(BatchFaults, ASolveOnTheDatabaseOfARunningBatchIsRefusedAndTheBatchGoesOn) 
   waitpid(batch, &status, 0);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 0) << "the batch was disturbed";
-  EXPECT_EQ(rows_in(dir / "problems.csv"), 3);
+  EXPECT_EQ(rows_in(dir / "problems.csv"), 16);
   EXPECT_EQ(integrity(db), "ok");
   // once the run is done its database is anyone's: the solve now replays stored schemata
   const ProcessResult after = run("solve --task stacking --seed 3 --db " + db.string());
