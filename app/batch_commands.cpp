@@ -225,6 +225,9 @@ int execute(const std::vector<BatchSpec>& batches, int jobs, bool resume, const 
           const sim::TaskScene scene(b.config.scenario.empty()
                                          ? scenario::load_task_scenario(b.config.task, installation::data_dir())
                                          : scenario::load_scenario(b.config.scenario, installation::data_dir()));
+          // once per command (the first unit), not once per run
+          if (u == 0)
+            for (const auto& w : scene.spec().pddl_warnings) std::cerr << w << "\n";
           sim::BatchRun run(scene, b.config, r, b.run(r));
           (void)run.prepare();
           // Fig. 5: a contact sheet per problem for the first `snapshots` problems of run 0; the

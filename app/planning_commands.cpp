@@ -122,6 +122,12 @@ void print_warnings(const std::vector<pddl::PddlWarning>& warnings) {
   for (const auto& w : warnings) std::cerr << w.str() << "\n";
 }
 
+/// The warnings the reader gave before the error, then the error itself.
+void print_error(const pddl::PddlError& e) {
+  for (const auto& w : e.earlier_warnings()) std::cerr << w << "\n";
+  std::cerr << e.what() << "\n";
+}
+
 void report_status(const planning::PlanningOutcome& o, const std::string& problem) {
   if (o.status == SearchStatus::Unsolvable) std::cerr << "octamp: no plan exists for " << problem << " (proved unsolvable)\n";
   if (o.status == SearchStatus::LimitReached)
@@ -165,7 +171,7 @@ void add_planning_commands(CLI::App& app, int& exit_code) {
         }
         exit_code = exit_code_of(o.status);
       } catch (const pddl::PddlError& e) {
-        std::cerr << e.what() << "\n";
+        print_error(e);
         exit_code = kBadInput;
       } catch (const OptionError& e) {
         std::cerr << "octamp: " << e.what() << "\n";
@@ -188,8 +194,8 @@ void add_planning_commands(CLI::App& app, int& exit_code) {
     cmd->callback([=, &exit_code] {
       try {
         const auto d = pddl::load_domain(*domain);
-        const auto p = pddl::load_problem(*problem, d);
         print_warnings(d.warnings);
+        const auto p = pddl::load_problem(*problem, d);
         print_warnings(p.warnings);
         const auto steps = planning::parse_plan(pddl::read_text_file(*plan), *plan);
         const auto v = planning::validate_plan(d, p, steps);
@@ -198,7 +204,7 @@ void add_planning_commands(CLI::App& app, int& exit_code) {
         std::cout << "\n";
         exit_code = v.valid ? kSuccess : kBadInput;
       } catch (const pddl::PddlError& e) {
-        std::cerr << e.what() << "\n";
+        print_error(e);
         exit_code = kBadInput;
       }
     });
@@ -239,7 +245,7 @@ void add_planning_commands(CLI::App& app, int& exit_code) {
         }
         exit_code = kSuccess;
       } catch (const pddl::PddlError& e) {
-        std::cerr << e.what() << "\n";
+        print_error(e);
         exit_code = kBadInput;
       }
     });
@@ -267,7 +273,7 @@ void add_planning_commands(CLI::App& app, int& exit_code) {
           report_status(o, dir + "/problems/table2.pddl");
           if (o.status != SearchStatus::Solved) exit_code = exit_code_of(o.status);
         } catch (const pddl::PddlError& e) {
-          std::cerr << e.what() << "\n";
+          print_error(e);
           exit_code = kBadInput;
         } catch (const OptionError& e) {
           std::cerr << "octamp: " << e.what() << "\n";

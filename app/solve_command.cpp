@@ -99,6 +99,8 @@ void add_solve_command(CLI::App& app, int& exit_code) {
     try {
       const sim::TaskScene scene(o->scenario.empty() ? scenario::load_task_scenario(o->task, installation::data_dir())
                                                      : scenario::load_scenario(o->scenario, installation::data_dir()));
+      // on stderr, as `octamp plan` shows them: a user's own scenario learns what to declare
+      for (const auto& w : scene.spec().pddl_warnings) std::cerr << w << "\n";
       for (const auto& p : pushes) (void)scene.spec().object(p.object);  // unknown object: bad input
       schemadb::OpenOptions open;
       if (o->db.empty()) open.sync_to_disk = false;

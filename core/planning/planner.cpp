@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "core/pddl/parser.hpp"
+#include "core/pddl/pddl_error.hpp"
 #include "core/planning/grounder.hpp"
 
 namespace octamp::planning {
@@ -43,7 +44,18 @@ PlanningOutcome plan_texts(const std::string& domain_text, const std::string& do
                            const SearchConfig& config) {
   const auto t0 = Clock::now();
   const pddl::Domain d = pddl::parse_domain(domain_text, domain_file);
-  const pddl::Problem p = pddl::parse_problem(problem_text, problem_file, d);
+  const pddl::Problem p = [&] {
+    try {
+      return pddl::parse_problem(problem_text, problem_file, d);
+    } catch (pddl::PddlError& e) {
+      // the domain's warnings come first, as they would have on success
+      std::vector<std::string> earlier;
+      for (const auto& w : d.warnings) earlier.push_back(w.str());
+      earlier.insert(earlier.end(), e.earlier_warnings().begin(), e.earlier_warnings().end());
+      e.set_earlier_warnings(std::move(earlier));
+      throw;
+    }
+  }();
   const double parse = since(t0);
   PlanningOutcome out = plan_problem(d, p, config);
   out.times.parse = parse;

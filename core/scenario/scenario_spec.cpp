@@ -71,12 +71,13 @@ std::string lower(std::string s) {
 /// Parses the scenario's objects with its goal against the domain. The goal is checked inside a
 /// generated problem, so a PddlError located in the goal is moved back to the goal file's own
 /// line and column; one located before it (the objects) names the scenario's objects instead.
-void check_goal(const ScenarioSpec& spec, const pddl::Domain& d) {
+/// @returns the warnings the goal's problem text gives (the domain's are not repeated).
+std::vector<pddl::PddlWarning> check_goal(const ScenarioSpec& spec, const pddl::Domain& d) {
   const std::string goal = spec.goal_text();
   const std::string text = problem_text(spec, {}, "scenario-check");
   const std::size_t at = text.rfind(goal);
   try {
-    (void)pddl::parse_problem(text, spec.goal.string(), d);
+    return pddl::parse_problem(text, spec.goal.string(), d).warnings;
   } catch (const pddl::PddlError& e) {
     if (at == std::string::npos) throw;
     const std::string head = text.substr(0, at);
@@ -233,7 +234,8 @@ ScenarioSpec load_scenario(const std::filesystem::path& path, const std::filesys
       if (d.name != spec.task)
         throw ScenarioError(f + ": error: task '" + spec.task + "' but the domain '" + spec.domain.string() +
                             "' is '" + d.name + "'");
-      check_goal(spec, d);
+      for (const auto& w : d.warnings) spec.pddl_warnings.push_back(w.str());
+      for (const auto& w : check_goal(spec, d)) spec.pddl_warnings.push_back(w.str());
     } catch (const pddl::PddlError& e) {
       throw ScenarioError(f + ": error: the goal or objects do not fit the domain: " + e.what());
     }

@@ -63,6 +63,9 @@ struct ScenarioSpec {
   predicates::Tolerances tolerances;
   Randomisation randomisation;
   ContextKeying keying;
+  /// What the domain and the goal's problem text were read with but should declare
+  /// ("file:line:col: warning: ..."), for the commands to show once.
+  std::vector<std::string> pddl_warnings;
 
   /// The object of a PDDL name. @throws ScenarioError naming the file when unknown.
   [[nodiscard]] const ScenarioObject& object(const std::string& name) const;

@@ -180,4 +180,18 @@ TEST(CliPlan, AnUndeclaredRequirementIsAWarningOnStderrThatLeavesThePlanAndExitC
   EXPECT_EQ(j.code, 0);
   EXPECT_EQ(j.out.find("warning"), std::string::npos) << j.out;
   EXPECT_NE(read(err_json).find("warning: 'forall'"), std::string::npos);
+  // a problem with an error after that domain: the domain's warning is still shown, before
+  // the error, and the exit code is bad input's
+  const std::string broken = octamp::test::scratch_path("req-broken.pddl").string();
+  std::ofstream(broken) << "(define (problem pr) (:domain d) (:objects a b)\n (:init (ready c)) (:goal (launched)))\n";
+  const std::string err_broken = octamp::test::scratch_path("req-broken.err").string();
+  const ProcessResult b = octamp::test::run_command("( " + std::string(OCTAMP_BINARY) + " plan --domain " + undeclared +
+                                                    " --problem " + broken + " 2>" + err_broken + " )");
+  EXPECT_EQ(b.code, 31) << read(err_broken);  // bad input
+  const std::string said = read(err_broken);
+  const auto warned = said.find(undeclared + ":3:48: warning: 'forall'");
+  const auto failed = said.find(broken + ":2:");
+  EXPECT_NE(warned, std::string::npos) << said;
+  EXPECT_NE(failed, std::string::npos) << said;
+  EXPECT_LT(warned, failed) << said;
 }

@@ -564,3 +564,28 @@ TEST(PddlParser, UnsupportedRequirementsStayErrorsWithFileAndLine) {
     (void)parse_problem("(define (problem pr) (:domain n)\n (:init (at 5 (p))) (:goal (p)))", "p.pddl", d);
   }, "p.pddl:2:10: error: timed initial literals (requirement :timed-initial-literals) are not supported", 2);
 }
+
+TEST(PddlParser, AnErrorCarriesTheWarningsGivenBeforeIt) {
+  // 'forall' undeclared (a warning at line 3), then an undeclared predicate (the error, line 4)
+  const std::string text =
+      "(define (domain d) (:requirements :strips)\n (:predicates (ready ?x) (launched))\n"
+      " (:action launch :parameters () :precondition (forall (?x) (ready ?x)) :effect (launched))\n"
+      " (:action prepare :parameters (?x) :effect (steady ?x)))\n";
+  try {
+    (void)parse_domain(text, "warned.pddl");
+    FAIL() << "an undeclared predicate was accepted";
+  } catch (const octamp::pddl::PddlError& e) {
+    EXPECT_EQ(e.where().line, 4) << e.what();
+    ASSERT_EQ(e.earlier_warnings().size(), 1U) << e.what();
+    EXPECT_EQ(e.earlier_warnings()[0].rfind("warned.pddl:3:", 0), 0U) << e.earlier_warnings()[0];
+    EXPECT_NE(e.earlier_warnings()[0].find(":universal-preconditions"), std::string::npos) << e.earlier_warnings()[0];
+  }
+  // a problem's error carries the problem's own warnings; with none given, none
+  const Domain d = mini();
+  try {
+    (void)parse_problem("(define (problem q) (:domain mini) (:objects) (:init) (:goal (nonsense)))", "q.pddl", d);
+    FAIL() << "an unknown goal predicate was accepted";
+  } catch (const octamp::pddl::PddlError& e) {
+    EXPECT_TRUE(e.earlier_warnings().empty());
+  }
+}

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <iterator>
 
 #include "core/scenario/scenario_spec.hpp"
 #include "tests/scratch_path.hpp"
@@ -95,6 +96,25 @@ TEST(ScenarioSpec, GoalErrorsPointIntoTheGoalFile) {
     const std::string m = e.what();
     EXPECT_NE(m.find(goal + ":3:14: error: unknown object 'ghost'"), std::string::npos) << m;
   }
+}
+
+TEST(ScenarioSpec, KeepsTheDomainsWarningsForTheCommandsToShow) {
+  const std::string path = test::scratch_path("scenario.yaml").string();
+  std::ofstream(path) << kGood;
+  EXPECT_TRUE(scenario::load_scenario(path, kData).pddl_warnings.empty()) << "the project's domain declares what it uses";
+  // the same domain without ':equality' declared is read, with one warning naming the file
+  std::ifstream in(kData / "scenarios/stacking/domain.pddl");
+  std::string domain((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  domain.replace(domain.find(" :equality"), 10, "");
+  const std::string own = test::scratch_path("own-domain.pddl").string();
+  std::ofstream(own) << domain;
+  std::string text = kGood;
+  text.replace(text.find("scenarios/stacking/domain.pddl"), 30, own);
+  std::ofstream(path) << text;
+  const auto spec = scenario::load_scenario(path, kData);
+  ASSERT_EQ(spec.pddl_warnings.size(), 1U);
+  EXPECT_EQ(spec.pddl_warnings[0].rfind(own + ":", 0), 0U) << spec.pddl_warnings[0];
+  EXPECT_NE(spec.pddl_warnings[0].find("without declaring :equality"), std::string::npos) << spec.pddl_warnings[0];
 }
 
 TEST(ScenarioSpec, RejectsNegativeRandomisationAndTolerances) {

@@ -102,3 +102,27 @@ TEST(CliSolve, AScenarioFileGivesWhatItsTaskGives) {
   EXPECT_EQ(run("solve --task stacking --scenario " + own + " --seed 4").code, 2);
   EXPECT_EQ(run("solve --scenario /nonexistent/scenario.yaml --seed 4").code, 31);
 }
+
+TEST(CliSolve, AScenarioWhoseDomainLacksADeclarationIsSolvedWithTheWarningOnStderr) {
+  const std::string src = OCTAMP_SOURCE_DIR;
+  std::string domain = bytes(src + "/scenarios/stacking/domain.pddl");
+  domain.replace(domain.find(" :equality"), 10, "");
+  const std::string own_domain = octamp::test::scratch_path("own-domain.pddl").string();
+  std::ofstream(own_domain) << domain;
+  std::string scenario = bytes(src + "/scenarios/stacking/scenario.yaml");
+  const auto at = scenario.find("scenarios/stacking/domain.pddl");
+  ASSERT_NE(at, std::string::npos) << scenario;
+  scenario.replace(at, 30, own_domain);
+  const std::string own = octamp::test::scratch_path("own-scenario.yaml").string();
+  std::ofstream(own) << scenario;
+  const std::string err = octamp::test::scratch_path("own-scenario.err").string();
+  const ProcessResult r = octamp::test::run_command("( " + std::string(OCTAMP_BINARY) + " solve --scenario " + own +
+                                                    " --seed 4 --json 2>" + err + " )");
+  ASSERT_EQ(r.code, 0) << r.out << bytes(err);
+  // the report is unchanged on stdout; the warning, once, on stderr
+  EXPECT_EQ(without_clocks(r.out), without_clocks(run("solve --task stacking --seed 4 --json").out));
+  const std::string said = bytes(err);
+  EXPECT_EQ(said.rfind(own_domain + ":", 0), 0U) << said;
+  EXPECT_NE(said.find("without declaring :equality"), std::string::npos) << said;
+  EXPECT_EQ(said.find("warning", said.find("warning") + 1), std::string::npos) << "said more than once:\n" << said;
+}
