@@ -18,7 +18,7 @@ namespace {
 const std::set<std::string> kSupportedRequirements = {
     ":strips",        ":typing",          ":negative-preconditions", ":equality", ":disjunctive-preconditions",
     ":existential-preconditions", ":universal-preconditions", ":quantified-preconditions", ":conditional-effects",
-    ":adl",           ":action-costs",    ":derived-predicates"};
+    ":adl",           ":action-costs",    ":derived-predicates",    ":negation"};
 
 /// Requirements that name a group of others (PDDL 1.2 / 2.1); :adl also allows negations,
 /// which every ADL domain of the IPC uses.
@@ -27,6 +27,9 @@ const std::map<std::string, std::vector<std::string>> kImpliedRequirements = {
      {":strips", ":typing", ":negative-preconditions", ":disjunctive-preconditions", ":equality",
       ":existential-preconditions", ":universal-preconditions", ":quantified-preconditions", ":conditional-effects"}},
     {":quantified-preconditions", {":existential-preconditions", ":universal-preconditions"}},
+    // PDDL 1.2's name for negative conditions, which Fast Downward's translator also accepts
+    // (IPC 1998 and 2000 domains declare it)
+    {":negation", {":negative-preconditions"}},
 };
 
 /// Why a known but unsupported requirement is refused.

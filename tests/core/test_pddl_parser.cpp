@@ -589,3 +589,12 @@ TEST(PddlParser, AnErrorCarriesTheWarningsGivenBeforeIt) {
     EXPECT_TRUE(e.earlier_warnings().empty());
   }
 }
+
+TEST(PddlParser, NegationIsPddlOnePointTwosNameForNegativePreconditions) {
+  const Domain d = parse_domain(
+      "(define (domain n) (:requirements :strips :negation) (:predicates (p ?x) (q ?x))\n"
+      " (:action a :parameters (?x) :precondition (not (p ?x)) :effect (p ?x)))",
+      "negation.pddl");
+  EXPECT_TRUE(d.warnings.empty()) << d.warnings.front().str();
+  EXPECT_TRUE(d.find_action("a")->precondition.as_literals());
+}
