@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <set>
 #include <stdexcept>
 
 #include "core/pddl/parser.hpp"
+#include "core/planning/axiom_evaluator.hpp"
 #include "core/planning/grounder.hpp"
 
 namespace octamp::execution {
@@ -33,40 +35,85 @@ PlanResult TaskPlanner::plan(const std::vector<std::string>& atoms) const {
   r.status = s.status;
   for (const int a : s.plan) {
     const auto& ga = r.task.actions[static_cast<std::size_t>(a)];
-    r.plan.push_back({ga.name, ga.args});
+    // the compiled goal test of a disjunctive or quantified goal is no step for the robot
+    if (!ga.internal) r.plan.push_back({ga.name, ga.args});
   }
   r.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
 
+namespace {
+
+/// `atoms` as a packed state of `task` (atoms the task has no fact for are left out: they are
+/// statics the grounder compiled away), with the derived facts its axioms give.
+std::vector<std::uint64_t> packed(const planning::GroundTask& task, const std::vector<std::string>& atoms) {
+  const planning::StateLayout layout(task.num_facts());
+  std::vector<std::uint64_t> s(static_cast<std::size_t>(layout.words()), 0);
+  for (const auto& a : atoms)
+    if (const int f = task.find_fact(a); f >= 0) planning::StateLayout::set(s.data(), f);
+  for (const int f : task.derived) planning::StateLayout::reset(s.data(), f);
+  planning::AxiomEvaluator(task).evaluate(s.data());
+  return s;
+}
+
+bool holds(const std::vector<int>& pos, const std::vector<int>& neg, const std::vector<std::uint64_t>& s) {
+  for (const int f : pos)
+    if (!planning::StateLayout::test(s.data(), f)) return false;
+  for (const int f : neg)
+    if (planning::StateLayout::test(s.data(), f)) return false;
+  return true;
+}
+
+}  // namespace
+
 std::vector<std::string> TaskPlanner::predict(const planning::GroundTask& task, const schema::SymbolicAction& action,
                                               const std::vector<std::string>& atoms) {
   const planning::GroundAction& a = find_action(task, action);
-  std::set<std::string> state(atoms.begin(), atoms.end());
+  const std::vector<std::uint64_t> before = packed(task, atoms);
+  const auto name = [&](int f) { return task.facts[static_cast<std::size_t>(f)]; };
   for (const int f : a.pre)
-    if (!state.count(task.facts[static_cast<std::size_t>(f)]))
-      throw std::invalid_argument("action '" + action.str() + "' is not applicable: " +
-                                  task.facts[static_cast<std::size_t>(f)] + " does not hold");
-  for (const int f : a.del) state.erase(task.facts[static_cast<std::size_t>(f)]);
-  for (const int f : a.add) state.insert(task.facts[static_cast<std::size_t>(f)]);
+    if (!planning::StateLayout::test(before.data(), f))
+      throw std::invalid_argument("action '" + action.str() + "' is not applicable: " + name(f) + " does not hold");
+  for (const int f : a.pre_neg)
+    if (planning::StateLayout::test(before.data(), f))
+      throw std::invalid_argument("action '" + action.str() + "' is not applicable: " + name(f) + " holds");
+  // PDDL semantics: every condition read in the state before, all deletes, then all adds
+  std::set<std::string> state(atoms.begin(), atoms.end());
+  std::vector<int> del = a.del, add = a.add;
+  for (const auto& e : a.conditional)
+    if (holds(e.pre, e.pre_neg, before)) {
+      del.insert(del.end(), e.del.begin(), e.del.end());
+      add.insert(add.end(), e.add.begin(), e.add.end());
+    }
+  for (const int f : del) state.erase(name(f));
+  for (const int f : add) state.insert(name(f));
   return {state.begin(), state.end()};
 }
 
-std::vector<std::string> TaskPlanner::adds(const planning::GroundTask& task, const schema::SymbolicAction& action) {
+std::vector<std::string> TaskPlanner::adds(const planning::GroundTask& task, const schema::SymbolicAction& action,
+                                           const std::vector<std::string>& atoms) {
   const planning::GroundAction& a = find_action(task, action);
-  std::vector<std::string> out;
-  for (const int f : a.add) out.push_back(task.facts[static_cast<std::size_t>(f)]);
-  std::sort(out.begin(), out.end());
-  return out;
+  const std::vector<std::uint64_t> before = packed(task, atoms);
+  std::set<std::string> out;
+  for (const int f : a.add) out.insert(task.facts[static_cast<std::size_t>(f)]);
+  for (const auto& e : a.conditional)
+    if (holds(e.pre, e.pre_neg, before))
+      for (const int f : e.add) out.insert(task.facts[static_cast<std::size_t>(f)]);
+  return {out.begin(), out.end()};
 }
 
 bool TaskPlanner::goal_holds(const planning::GroundTask& task, const std::vector<std::string>& atoms) {
-  const std::set<std::string> state(atoms.begin(), atoms.end());
-  for (const int f : task.goal_pos)
-    if (!state.count(task.facts[static_cast<std::size_t>(f)])) return false;
-  for (const int f : task.goal_neg)
-    if (state.count(task.facts[static_cast<std::size_t>(f)])) return false;
-  return true;
+  std::vector<std::uint64_t> s = packed(task, atoms);
+  if (planning::is_goal(task, s.data())) return true;
+  // a compiled goal (disjunctive, quantified, or over derived facts) holds when its goal test
+  // applies: the test adds the goal fact, which no observation contains
+  for (const auto& a : task.actions) {
+    if (!a.internal || !planning::is_applicable(a, s.data())) continue;
+    std::vector<std::uint64_t> after = s;
+    planning::apply(a, s.data(), after.data());
+    if (planning::is_goal(task, after.data())) return true;
+  }
+  return false;
 }
 
 }  // namespace octamp::execution

@@ -30,14 +30,18 @@ class TaskPlanner {
 
   /// Plans the goal from `atoms` (the true facts, "(on tablem whiteb)").
   [[nodiscard]] PlanResult plan(const std::vector<std::string>& atoms) const;
-  /// The state after `action` in `task` from `atoms`, sorted.
+  /// The state after `action` in `task` from `atoms`, sorted: its effects, and those of its
+  /// conditional effects whose conditions hold in `atoms` (derived facts evaluated).
   /// @throws std::invalid_argument when the action is not in the task or not applicable.
   [[nodiscard]] static std::vector<std::string> predict(const planning::GroundTask& task,
                                                         const schema::SymbolicAction& action,
                                                         const std::vector<std::string>& atoms);
-  /// The atoms `action` adds in `task`, sorted. @throws std::invalid_argument when unknown.
-  [[nodiscard]] static std::vector<std::string> adds(const planning::GroundTask& task, const schema::SymbolicAction& action);
-  /// True when the goal of `task` holds in `atoms`.
+  /// The atoms `action` adds in `task` from `atoms` (conditional adds that trigger there
+  /// included), sorted. @throws std::invalid_argument when unknown.
+  [[nodiscard]] static std::vector<std::string> adds(const planning::GroundTask& task, const schema::SymbolicAction& action,
+                                                     const std::vector<std::string>& atoms);
+  /// True when the goal of `task` holds in `atoms`; a goal the grounder compiled into a goal
+  /// test (disjunctive, quantified, over derived facts) is evaluated through that test.
   [[nodiscard]] static bool goal_holds(const planning::GroundTask& task, const std::vector<std::string>& atoms);
 
  private:

@@ -2,10 +2,13 @@
 // SA keys on a_now alone, the schema target per operator, and schemata rebound to a new target.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 
 #include "core/execution/context_keyer.hpp"
 #include "core/execution/task_planner.hpp"
+#include "core/pddl/parser.hpp"
+#include "core/planning/grounder.hpp"
 #include "core/schema/schema_builder.hpp"
 #include "tests/scratch_path.hpp"
 
@@ -102,6 +105,46 @@ TEST(TaskPlanner, PredictsTheOperatorsEffectsOnTheObservedState) {
   auto state = init;
   for (const auto& a : r.plan) state = execution::TaskPlanner::predict(r.task, a, state);
   EXPECT_TRUE(execution::TaskPlanner::goal_holds(r.task, state));
+}
+
+TEST(TaskPlanner, ADisjunctiveGoalIsPlannedWithoutItsGoalTestAndObservedThroughIt) {
+  // either box on the other: the grounder compiles the 'or' into an internal goal-test action,
+  // which is no step for the robot and whose goal fact no observation contains
+  scenario::ScenarioSpec spec = stacking();
+  const std::string goal = test::scratch_path("either.pddl").string();
+  std::ofstream(goal) << "(:goal (or (on blueb whiteb) (on greenb whiteb)))\n";
+  spec.goal = goal;
+  const execution::TaskPlanner planner(spec);
+  const std::vector<std::string> init{"(in hand air)",      "(on blueb air)",       "(on greenb air)",
+                                      "(on tablel whiteb)", "(on tablem blueb)",    "(on tabler greenb)",
+                                      "(on whiteb air)",    "(under blueb tablem)", "(under greenb tabler)",
+                                      "(under whiteb tablel)"};
+  const auto r = planner.plan(init);
+  ASSERT_EQ(r.status, planning::SearchStatus::Solved);
+  ASSERT_EQ(r.plan.size(), 2U) << "a pick and a place";
+  EXPECT_TRUE(std::any_of(r.task.actions.begin(), r.task.actions.end(), [](const auto& a) { return a.internal; }));
+  EXPECT_FALSE(execution::TaskPlanner::goal_holds(r.task, init));
+  auto state = init;
+  for (const auto& a : r.plan) state = execution::TaskPlanner::predict(r.task, a, state);
+  EXPECT_TRUE(execution::TaskPlanner::goal_holds(r.task, state));
+}
+
+TEST(TaskPlanner, ConditionalEffectsArePredictedFromTheStateBefore) {
+  const pddl::Domain d = pddl::parse_domain(
+      "(define (domain lamp) (:requirements :strips :conditional-effects :negative-preconditions)\n"
+      " (:predicates (on) (lit) (seen))\n"
+      " (:action flip :parameters () :effect (and (when (on) (not (on))) (when (not (on)) (on))\n"
+      "                                           (when (on) (seen)))))",
+      "lamp.pddl");
+  const pddl::Problem p = pddl::parse_problem("(define (problem l) (:domain lamp) (:init (on)) (:goal (not (on))))", "l.pddl", d);
+  const planning::GroundTask task = planning::ground(d, p);
+  const auto flip = SymbolicAction::parse("flip");
+  EXPECT_EQ(execution::TaskPlanner::predict(task, flip, {"(on)"}), (std::vector<std::string>{"(seen)"}));
+  EXPECT_EQ(execution::TaskPlanner::predict(task, flip, {}), (std::vector<std::string>{"(on)"}));
+  EXPECT_EQ(execution::TaskPlanner::adds(task, flip, {"(on)"}), (std::vector<std::string>{"(seen)"}));
+  EXPECT_EQ(execution::TaskPlanner::adds(task, flip, {}), (std::vector<std::string>{"(on)"}));
+  EXPECT_TRUE(execution::TaskPlanner::goal_holds(task, {"(seen)"}));
+  EXPECT_FALSE(execution::TaskPlanner::goal_holds(task, {"(on)"}));
 }
 
 TEST(BindTarget, RenamesTheObjectAndKeepsTheSegmentChain) {
