@@ -81,10 +81,15 @@ std::string cause_category(const FailedAction& f) {
       const auto colon = v.find(": ");
       v = colon == std::string::npos ? v : v.substr(colon + 2);
     }
+    // the category already says who moved ("teacher" or "stored motion")
+    if (v.rfind("teacher: ", 0) == 0) v = v.substr(9);
     verdict = v;
     physical.clear();
   }
   std::string text = physical.empty() ? verdict : physical;
+  // the facts are the parts dropped above; what is left of them says nothing
+  if (const auto at = text.find("post-condition not observed:"); at != std::string::npos)
+    text = text.substr(0, at) + "post-condition not observed";
   // figures differ from one failure to the next; the kind of failure does not
   std::string out;
   for (std::size_t i = 0; i < text.size(); ++i) {

@@ -101,7 +101,7 @@ execution::ProblemReport ExecutionLoop::solve(std::uint64_t seed, const std::vec
       rec.plan = plan_index;
       rec.action = pr.plan[t].str();
       rec.key = key.lookup.str();
-      monitor.begin(world, target);
+      monitor.begin(world, target, pr.plan[t].args);
 
       std::string failure;
       bool diverged = false;
@@ -153,7 +153,7 @@ execution::ProblemReport ExecutionLoop::solve(std::uint64_t seed, const std::vec
         // only a demonstration whose effects were observed is learned
         const schema::Schema abstract = [&] {
           std::vector<schema::Condition> post;
-          for (const auto& a : execution::TaskPlanner::adds(pr.task, pr.plan[t])) post.push_back(conditionOf(a));
+          for (const auto& a : execution::TaskPlanner::adds(pr.task, pr.plan[t], atoms)) post.push_back(conditionOf(a));
           return schema::make_abstract_schema(schema::schema_label(key.lookup), target, post);
         }();
         const schema::Schema learned = schema::learn_from_demonstration(abstract, *record, segmenter_, config_.grounding);

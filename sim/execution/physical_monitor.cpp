@@ -1,5 +1,6 @@
 #include "sim/execution/physical_monitor.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -29,6 +30,11 @@ int spilled(const TaskScene& scene, const World& world) {
   return w.count() - inside;
 }
 
+std::string bodyName(const mjModel* m, int body) {
+  const char* n = body >= 0 ? mj_id2name(m, mjOBJ_BODY, body) : nullptr;
+  return n ? n : "body " + std::to_string(body);
+}
+
 }  // namespace
 
 PhysicalMonitor::PhysicalMonitor(const TaskScene& scene, const Robot& robot) : scene_(&scene), robot_(&robot) {
@@ -43,9 +49,17 @@ PhysicalMonitor::PhysicalMonitor(const TaskScene& scene, const Robot& robot) : s
   }
 }
 
-void PhysicalMonitor::begin(const World& world, const std::string& target) {
+void PhysicalMonitor::begin(const World& world, const std::string& target, const std::vector<std::string>& participants) {
   target_ = target;
-  peak_force_.assign(scene_->spec().objects.size(), 0.0);
+  const auto& objects = scene_->spec().objects;
+  peak_force_.assign(objects.size(), 0.0);
+  peak_link_.assign(objects.size(), -1);
+  held_force_.assign(objects.size(), 0.0);
+  held_by_.assign(objects.size(), -1);
+  participant_.assign(objects.size(), false);
+  for (std::size_t k = 0; k < objects.size(); ++k)
+    participant_[k] = objects[k].name == target ||
+                      std::find(participants.begin(), participants.end(), objects[k].name) != participants.end();
   start_tilt_.clear();
   for (const auto& o : scene_->spec().objects) start_tilt_.push_back(tiltOf(world.bodyPose(scene_->objectBody(o.name))));
   spilled_at_start_ = spilled(*scene_, world);
@@ -57,7 +71,8 @@ void PhysicalMonitor::sample(const World& world) {
   const auto& objects = scene_->spec().objects;
   const mjModel* m = world.rawModel();
   const mjData* d = world.raw();
-  // straight off mjData: only robot-object contacts need their force, and this runs every step
+  // straight off mjData: only contacts of the robot or the held object with a scene object
+  // need their force, and this runs every step
   for (int i = 0; i < d->ncon; ++i) {
     const mjContact& c = d->contact[i];
     if (c.exclude != 0) continue;
@@ -65,18 +80,47 @@ void PhysicalMonitor::sample(const World& world) {
     const int b2 = m->geom_bodyid[c.geom2];
     const bool r1 = on_robot_[static_cast<std::size_t>(b1)];
     const bool r2 = on_robot_[static_cast<std::size_t>(b2)];
-    if (r1 == r2) continue;
-    const int other = r1 ? b2 : b1;
-    if (other == held) continue;
+    if (r1 && r2) continue;
+    // robot against object, or held object against another object
+    int by = -1, other = -1;
+    bool by_robot = false;
+    if (r1 != r2) {
+      by = r1 ? b1 : b2;
+      other = r1 ? b2 : b1;
+      by_robot = true;
+      if (other == held) continue;
+    } else if (held >= 0 && (b1 == held) != (b2 == held)) {
+      by = held;
+      other = b1 == held ? b2 : b1;
+    } else {
+      continue;
+    }
     for (std::size_t k = 0; k < objects.size(); ++k) {
       if (object_body_[k] != other) continue;
+      if (!by_robot && participant_[k]) break;
       mjtNum force[6];
       mj_contactForce(m, d, i, force);
-      // the fingers closing on the target are the grasp itself
-      if (objects[k].name == target_ && force[0] < 30.0) continue;
-      peak_force_[k] = std::max(peak_force_[k], static_cast<double>(force[0]));
+      const double f = force[0];
+      if (by_robot) {
+        // the fingers closing on the target are the grasp itself
+        if (objects[k].name == target_ && f < 30.0) break;
+        if (f > peak_force_[k]) {
+          peak_force_[k] = f;
+          peak_link_[k] = by;
+        }
+      } else if (f > held_force_[k]) {
+        held_force_[k] = f;
+        held_by_[k] = by;
+      }
+      break;
     }
   }
+}
+
+std::string PhysicalMonitor::nameOf(int body) const {
+  for (std::size_t k = 0; k < object_body_.size(); ++k)
+    if (object_body_[k] == body) return scene_->spec().objects[k].name;
+  return bodyName(scene_->model().raw(), body);
 }
 
 std::string PhysicalMonitor::explain(const World& world) const {
@@ -86,7 +130,14 @@ std::string PhysicalMonitor::explain(const World& world) const {
   const double table_top = scene_->partTop(scene_->spec().table_parts.front());
   for (std::size_t i = 0; i < objects.size() && i < peak_force_.size(); ++i) {
     const Pose p = world.bodyPose(scene_->objectBody(objects[i].name));
-    if (peak_force_[i] > 2.0) add("the robot struck " + objects[i].name + " (peak " + newtons(peak_force_[i]) + ")");
+    const mjModel* m = world.rawModel();
+    // the link is named in the parentheses, so the comparison's categories (which drop them)
+    // still count the kind of failure, not the link
+    if (peak_force_[i] > 2.0)
+      add("the robot struck " + objects[i].name + " (peak " + newtons(peak_force_[i]) + ", its " +
+          bodyName(m, peak_link_[i]) + ")");
+    if (held_force_[i] > 2.0)
+      add("the held " + nameOf(held_by_[i]) + " struck " + objects[i].name + " (peak " + newtons(held_force_[i]) + ")");
     if (p.position.z() < table_top - 0.05) add(objects[i].name + " fell off the table");
     else if (tiltOf(p) > start_tilt_[i] + 0.5 && robot_->gripper().graspedBody(world) != scene_->objectBody(objects[i].name))
       add(objects[i].name + " was knocked over (tilted " + std::to_string(static_cast<int>(tiltOf(p) * 180.0 / std::numbers::pi)) + " deg)");

@@ -209,7 +209,10 @@ TEST(Comparison, CausesAreCountedByWhatHappenedPhysically) {
   EXPECT_EQ(cause_category(struck), "place-side, stored motion: the robot struck redc; redc was knocked over");
   EXPECT_EQ(cause_category(struck), cause_category(struck2));
   EXPECT_EQ(cause_category(verdict), "place-top, stored motion: end pose not reachable");
-  EXPECT_EQ(cause_category(teacher), "place-side, teacher: teacher: lower: blocked");
+  EXPECT_EQ(cause_category(teacher), "place-side, teacher: lower: blocked");
+  const FailedAction facts{"place-side-inverted whitec tablel",
+                           "post-condition not observed: expected (on tablel whitec); observed (on tablel air)", false};
+  EXPECT_EQ(cause_category(facts), "place-side-inverted, stored motion: post-condition not observed");
   Comparison c;
   c.sa = summarise({row(0, 0, 5, 5, 10, 2), row(0, 1, 6, 1, 10)}, 2);
   c.ac = summarise({row(0, 0, 8, 8, 10), row(0, 1, 12, 4, 10)}, 2);

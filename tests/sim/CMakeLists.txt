@@ -25,6 +25,7 @@ octamp_add_test(test_arm_kinematics test_arm_kinematics.cpp LIBS octamp::sim QUI
 octamp_add_test(test_assets test_assets.cpp LIBS octamp::sim QUICK_SIM)
 octamp_add_test(test_teaching_oracle test_teaching_oracle.cpp LIBS octamp::sim QUICK_SIM)
 octamp_add_test(test_execution_loop test_execution_loop.cpp LIBS octamp::sim QUICK_SIM)
+octamp_add_test(test_physical_monitor test_physical_monitor.cpp LIBS octamp::sim QUICK_SIM)
 if(TARGET octamp)
   octamp_add_test(test_cli_solve test_cli_solve.cpp LIBS octamp::sim)
   target_compile_definitions(test_cli_solve PRIVATE OCTAMP_BINARY="$<TARGET_FILE:octamp>")

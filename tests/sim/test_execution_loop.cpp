@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <regex>
 
 #include "core/execution/execution_report.hpp"
 #include "core/statespace/initial_states.hpp"
@@ -197,6 +198,10 @@ TEST(ExecutionLoop, FigureEightPairSingleActionReusesACupMotionContextsDoNot) {
   ASSERT_NE(reused_failure, nullptr) << execution::to_json(sa);
   EXPECT_NE(reused_failure->action.find("whitec"), std::string::npos) << reused_failure->action;
   EXPECT_NE(reused_failure->cause.find("struck whitec"), std::string::npos) << reused_failure->cause;
+  // the cause names the force and the part of the robot that struck
+  EXPECT_TRUE(std::regex_search(reused_failure->cause,
+                                std::regex(R"(struck whitec \(peak [0-9.]+ N, its (lwr_link[1-7]|gripper|finger_[lr])\))")))
+      << reused_failure->cause;
 
   const auto ac = run(schema::KeyKind::Context, "fig8-ac.sqlite");
   EXPECT_TRUE(ac.solved) << execution::to_json(ac);
