@@ -362,7 +362,7 @@ void CartesianController::advanceDetour(double dt) {
 }
 
 double CartesianController::rehearse(const std::vector<Pose>& world_targets, const std::vector<bool>& stops,
-                                     double dt, double settle) {
+                                     double dt, double settle, double give_up_at) {
   // everything advanceCommand and solveIkStep change, restored on the way out
   const JointVector q_ref = q_ref_, qd_ref = qd_ref_;
   const Pose target = target_, commanded = commanded_, reference = reference_tcp_;
@@ -383,6 +383,7 @@ double CartesianController::rehearse(const std::vector<Pose>& world_targets, con
         solveIkStep(dt);
       }
       worst = std::max(worst, residual_);
+      if (worst >= give_up_at) break;
     }
   }
   q_ref_ = q_ref;

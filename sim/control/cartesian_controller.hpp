@@ -3,6 +3,7 @@
 // damped-least-squares IK on MuJoCo's Jacobians feeding a joint impedance with gravity
 // compensation that writes the arm's torque actuators.
 
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -108,9 +109,11 @@ class CartesianController {
   /// IK step, joint and speed limits included; no physics, no detours) from where it is now
   /// through `world_targets`, one per step of `dt`, settling `settle` s at each pose flagged in
   /// `stops`; returns the largest IK residual left at a stop or the end (m + 0.1 m/rad, as the
-  /// NotReachable test measures it). The controller is left exactly as it was.
+  /// NotReachable test measures it). The controller is left exactly as it was. A rehearsal
+  /// whose residual reaches `give_up_at` at a stop ends there and returns it: a caller keeping
+  /// the best of several motions learns all it needs (the rest could only make it worse).
   [[nodiscard]] double rehearse(const std::vector<Pose>& world_targets, const std::vector<bool>& stops, double dt,
-                                double settle);
+                                double settle, double give_up_at = std::numeric_limits<double>::infinity());
 
  private:
   // TCP pose and 6 x 7 Jacobian (linear rows first) at q, on the scratch data

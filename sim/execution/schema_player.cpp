@@ -64,6 +64,10 @@ SchemaPlayer::ReplayWay SchemaPlayer::chooseWay(World& world, Robot& robot, cons
   // at the control step: rehearsed at every 4th step with 4 times the step, the reference's
   // larger IK steps got through turns the controller then did not, and the comparison's AC
   // plans without failure fell from 53 % to 37 % (the cup swung into the bottle)
+  // a candidate is dropped at the first stop where it is already no better than the best so
+  // far: the choice is the one the whole rehearsals give, found in fewer IK steps
+  ReplayWay best{};
+  double best_left = std::numeric_limits<double>::infinity();
   const auto rehearse = [&](const std::vector<motion::Trajectory>& segments, const schema::GraspCorrection& c,
                             bool other_way_round) {
     std::vector<Pose> targets;
@@ -76,14 +80,12 @@ SchemaPlayer::ReplayWay SchemaPlayer::chooseWay(World& world, Robot& robot, cons
       }
       stops.back() = true;
     }
-    return targets.empty() ? 0.0 : robot.arm().rehearse(targets, stops, dt, 0.5);
+    return targets.empty() ? 0.0 : robot.arm().rehearse(targets, stops, dt, 0.5, best_left);
   };
   const auto half_turns = [](const std::vector<motion::Trajectory>& segments) {
     return std::any_of(segments.begin(), segments.end(),
                        [](const motion::Trajectory& t) { return std::abs(motion::total_roll(t)) >= kHalfTurnRoll; });
   };
-  ReplayWay best{};
-  double best_left = std::numeric_limits<double>::infinity();
   std::vector<std::pair<schema::GraspCorrection, std::vector<motion::Trajectory>>> half_turning;
   for (const schema::GraspCorrection& c : candidates) {
     std::vector<motion::Trajectory> segments = paths(c);

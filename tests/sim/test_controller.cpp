@@ -238,6 +238,20 @@ TEST_F(Controller, AHalfTurnThatRunsTheWristIntoItsLimitGoesThroughTheOtherWayRo
   const double stored_left = rehearse(stored);
   EXPECT_GT(stored_left, 0.05);
   EXPECT_LT(rehearse(other), 0.05 * stored_left);
+  // a bound the rehearsal reaches at a stop ends it there (at least the bound, at most the
+  // whole rehearsal's residual); a bound it never reaches changes nothing, to the bit
+  {
+    std::vector<Pose> targets;
+    for (const auto& p : stored) targets.push_back(p.pose);
+    std::vector<bool> stops(targets.size(), false);
+    for (std::size_t i = 99; i < stops.size(); i += 100) stops[i] = true;
+    const double whole = robot.arm().rehearse(targets, stops, dt, 0.5);
+    const double cut = robot.arm().rehearse(targets, stops, dt, 0.5, 0.5 * whole);
+    EXPECT_GE(cut, 0.5 * whole);
+    EXPECT_LE(cut, whole);
+    EXPECT_EQ(robot.arm().rehearse(targets, stops, dt, 0.5, 2.0 * whole), whole);
+    EXPECT_EQ(rehearse(stored), stored_left) << "a rehearsal leaves the controller as it was";
+  }
   // and in the physics, each from the same start
   const auto play = [&](const motion::Trajectory& path) {
     setArmConfiguration(world, robot.arm().layout(), start);
