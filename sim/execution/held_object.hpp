@@ -28,4 +28,9 @@ struct PresentGrasp {
 [[nodiscard]] std::optional<PresentGrasp> presentGrasp(const TaskScene& scene, const Robot& robot, const World& world,
                                                        const std::string& target);
 
+/// Whether the object in the hand (both fingers touch it) rests on something that is not the
+/// robot: a part, or another object, pressing against it from below. What a hand lowering an
+/// object feels when the object has been set down.
+[[nodiscard]] bool heldObjectIsSupported(const Robot& robot, const World& world);
+
 }  // namespace octamp::sim

@@ -190,7 +190,16 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
     if (command != motion::GripperCommand::None) {
       // the fingers open or close here: the hand must be at rest where the teacher's was
       const MotionResult settled = robot.moveTo(world, end, config_.settle_timeout);
-      if (settled.status != MotionStatus::Reached) {
+      // A set-down stopped a few millimetres short because the object already stands on its
+      // support is done: the hand lets go there, as the teacher's would. The stored end pose
+      // is the demonstrating hand's, 2 mm over contact; a bottle that hangs 2 mm lower in the
+      // grasp (the replayed pick held it so) comes to rest on the part first, and the arm,
+      // held back, was judged blocked (pouring: `place-top bottle tabler`, the first failure
+      // of 8 of 90 AC problems). Whether it stands where the plan wants is for the predicates.
+      const bool set_down = command == motion::GripperCommand::Open && settled.status == MotionStatus::Blocked &&
+                            (robot.arm().tcpPose(world).position - end.position).norm() < config_.set_down_distance &&
+                            heldObjectIsSupported(robot, world);
+      if (settled.status != MotionStatus::Reached && !set_down) {
         out.failure = "segment " + leaf_label + ": end pose " +
                       (settled.status == MotionStatus::Moving ? std::string("not reached in time") : toString(settled.status));
         return out;

@@ -41,6 +41,9 @@ struct PlayerConfig {
   /// the hand by a half turn (kHalfTurnRoll or more) about its tool axis in one segment, with
   /// that turn going the other way round to the same end (motion::roll_the_other_way).
   bool other_way_round = true;
+  /// m: a segment that ends in letting go, held back from its end pose by less than this
+  /// while the held object rests on something, has set the object down (the hand opens there).
+  double set_down_distance = 0.02;
 };
 
 /// Plays grounded schemata in one World.

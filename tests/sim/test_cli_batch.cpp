@@ -231,3 +231,25 @@ TEST(CliBatch, SweepSettingsAreCheckedAndRecorded) {
   };
   EXPECT_NE(sim_s(plain), sim_s(quiet));
 }
+
+TEST(CliBatch, AStoredSetDownThatComesToRestOnThePartLetsGoThere) {
+  // pouring batch seed 3, problem 4: the stored `place-top bottle tabler` replays the teacher's
+  // set-down, whose end pose is 2 mm over contact; the replayed pick holds the bottle 2 mm
+  // lower, so it stands on the part before the hand is there and the arm is held back. That
+  // was "end pose blocked" and a replan; the hand now lets go once the bottle rests on the part
+  const fs::path dir = fresh("set-down");
+  const ProcessResult r =
+      run("run --task pouring --runs 1 --problems 5 --seed 3 --mode ac --jobs 1 --out " + dir.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto t = octamp::experiments::read_csv((dir / "actions.csv").string());
+  bool found = false;
+  for (const auto& row : t.rows) {
+    if (row[t.column("problem")] != "4" || row[t.column("plan")] != "0" || row[t.column("step")] != "3") continue;
+    found = true;
+    EXPECT_EQ(row[t.column("action")], "place-top bottle tabler");
+    EXPECT_EQ(row[t.column("demonstrated")], "0") << "a stored motion";
+    EXPECT_EQ(row[t.column("outcome")], "ok") << row[t.column("cause")];
+  }
+  EXPECT_TRUE(found) << bytes(dir / "actions.csv");
+  if (!HasFailure()) fs::remove_all(dir);
+}

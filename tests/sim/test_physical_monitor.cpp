@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "sim/control/scripted.hpp"
+#include "sim/execution/held_object.hpp"
 #include "sim/execution/physical_monitor.hpp"
 
 namespace {
@@ -70,4 +71,22 @@ TEST(PhysicalMonitor, TheObjectAnActionSetsTheHeldOneOnIsNoStrike) {
   driveInto(p, monitor);
   const std::string said = monitor.explain(p.world);
   EXPECT_EQ(said.find("the held whiteb struck blueb"), std::string::npos) << said;
+}
+
+TEST(HeldObject, IsSupportedOnceItRestsOnThePartNotWhileCarried) {
+  Picked p;
+  const ScriptResult picked = pickFromTop(p.world, p.robot, "whiteB");
+  ASSERT_TRUE(picked.ok) << "pick: " << picked.failure;
+  EXPECT_FALSE(heldObjectIsSupported(p.robot, p.world)) << "lifted clear of the part";
+  // lowered back until the box stands on the part, the hand commanded 5 mm lower still
+  const Pose hand = p.robot.arm().tcpPose(p.world);
+  const double box_bottom = p.world.worldBoundingBox(p.world.model().bodyId("whiteB")).min().z();
+  const double down = box_bottom - stacking().partTop("tablel") + 0.005;
+  (void)p.robot.moveTo(p.world, {hand.position - Eigen::Vector3d(0, 0, down), hand.orientation}, 4.0);
+  ASSERT_EQ(p.robot.gripper().graspedBody(p.world), p.world.model().bodyId("whiteB"));
+  EXPECT_TRUE(heldObjectIsSupported(p.robot, p.world));
+  // nothing in the hand: nothing supported
+  p.robot.release(p.world);
+  p.robot.wait(p.world, 0.5);
+  EXPECT_FALSE(heldObjectIsSupported(p.robot, p.world));
 }
