@@ -25,7 +25,11 @@ struct PlayOutcome {
 
 /// Limits of schema execution.
 struct PlayerConfig {
-  double settle_timeout = 8.0;  ///< s to come to rest at a leaf's final pose (the teacher's limit per motion)
+  /// s to come to rest at a leaf's final pose: the 20 s the teacher gives a hand whose turn
+  /// takes the controller's joint-space detour (8 s, the teacher's usual limit, cut a stored
+  /// transit over the two-cup stack that was still on its way: pouring seed 3 problem 12,
+  /// reached after 18 s with 20 s allowed)
+  double settle_timeout = 20.0;
   double leaf_timeout = 30.0;   ///< s for one leaf, trajectory included
   double pass_distance = 0.02;  ///< m from a pass-through boundary at which the next segment starts
   double pass_angle = 0.25;     ///< rad, the same for the orientation
