@@ -4,6 +4,13 @@
 
 namespace octamp::pddl {
 
+std::vector<std::string> warning_texts(const std::vector<PddlWarning>& warnings) {
+  std::vector<std::string> out;
+  out.reserve(warnings.size());
+  for (const auto& w : warnings) out.push_back(w.str());
+  return out;
+}
+
 std::string Atom::str() const {
   std::string s = "(" + predicate;
   for (const auto& a : args) s += " " + a;

@@ -127,6 +127,9 @@ struct PddlWarning {
   [[nodiscard]] std::string str() const { return where.str() + ": warning: " + cause; }
 };
 
+/// Each warning's str(), in order (what PddlError::earlier_warnings holds).
+[[nodiscard]] std::vector<std::string> warning_texts(const std::vector<PddlWarning>& warnings);
+
 /// A parsed and checked domain.
 struct Domain {
   std::string name;

@@ -49,8 +49,7 @@ PlanningOutcome plan_texts(const std::string& domain_text, const std::string& do
       return pddl::parse_problem(problem_text, problem_file, d);
     } catch (pddl::PddlError& e) {
       // the domain's warnings come first, as they would have on success
-      std::vector<std::string> earlier;
-      for (const auto& w : d.warnings) earlier.push_back(w.str());
+      std::vector<std::string> earlier = pddl::warning_texts(d.warnings);
       earlier.insert(earlier.end(), e.earlier_warnings().begin(), e.earlier_warnings().end());
       e.set_earlier_warnings(std::move(earlier));
       throw;

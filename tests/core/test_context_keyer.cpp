@@ -87,12 +87,22 @@ TEST(ContextKeyer, ABadContextSectionNamesTheFileAndLine) {
   EXPECT_THROW((void)scenario::load_scenario(file, OCTAMP_SOURCE_DIR), scenario::ScenarioError);
 }
 
+namespace {
+
+/// The stacking scene with one box on each part: white left, blue middle, green right.
+const std::vector<std::string>& oneBoxPerPart() {
+  static const std::vector<std::string> atoms{"(in hand air)",      "(on blueb air)",       "(on greenb air)",
+                                              "(on tablel whiteb)", "(on tablem blueb)",    "(on tabler greenb)",
+                                              "(on whiteb air)",    "(under blueb tablem)", "(under greenb tabler)",
+                                              "(under whiteb tablel)"};
+  return atoms;
+}
+
+}  // namespace
+
 TEST(TaskPlanner, PredictsTheOperatorsEffectsOnTheObservedState) {
   const execution::TaskPlanner planner(stacking());
-  const std::vector<std::string> init{"(in hand air)",         "(on blueb air)",   "(on greenb air)",
-                                      "(on tablel whiteb)",    "(on tablem blueb)", "(on tabler greenb)",
-                                      "(on whiteb air)",       "(under blueb tablem)", "(under greenb tabler)",
-                                      "(under whiteb tablel)"};
+  const std::vector<std::string>& init = oneBoxPerPart();
   const auto r = planner.plan(init);
   ASSERT_EQ(r.status, planning::SearchStatus::Solved);
   ASSERT_FALSE(r.plan.empty());
@@ -115,10 +125,7 @@ TEST(TaskPlanner, ADisjunctiveGoalIsPlannedWithoutItsGoalTestAndObservedThroughI
   std::ofstream(goal) << "(:goal (or (on blueb whiteb) (on greenb whiteb)))\n";
   spec.goal = goal;
   const execution::TaskPlanner planner(spec);
-  const std::vector<std::string> init{"(in hand air)",      "(on blueb air)",       "(on greenb air)",
-                                      "(on tablel whiteb)", "(on tablem blueb)",    "(on tabler greenb)",
-                                      "(on whiteb air)",    "(under blueb tablem)", "(under greenb tabler)",
-                                      "(under whiteb tablel)"};
+  const std::vector<std::string>& init = oneBoxPerPart();
   const auto r = planner.plan(init);
   ASSERT_EQ(r.status, planning::SearchStatus::Solved);
   ASSERT_EQ(r.plan.size(), 2U) << "a pick and a place";
