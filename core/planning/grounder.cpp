@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <map>
+#include <queue>
 #include <set>
 #include <stdexcept>
+#include <type_traits>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -59,10 +61,12 @@ class BindingMap {
   explicit BindingMap(std::size_t expected = 0) { narrow_.reserve(expected); }
   /// Inserts (ri, b) -> v; false when the binding was there.
   bool insert(std::size_t ri, const std::vector<int>& b, std::uint64_t key, bool wide, Value v) {
-    if (!wide) return narrow_.emplace(key, v).second;
+    // try_emplace: most bindings a naive round meets are there already, and emplace would
+    // allocate a node for each before finding that
+    if (!wide) return narrow_.try_emplace(key, v).second;
     std::vector<int> k = b;
     k.push_back(static_cast<int>(ri));
-    return wide_.emplace(std::move(k), v).second;
+    return wide_.try_emplace(std::move(k), v).second;
   }
   [[nodiscard]] const Value* find(std::size_t ri, const std::vector<int>& b, std::uint64_t key, bool wide) const {
     if (!wide) {
@@ -96,6 +100,12 @@ struct CompiledAction {
   std::vector<CompiledEffect> effects;
 };
 
+/// How many enumeration steps of a naive round cost about as much as one entry of the joins'
+/// setup: at 1 the small test domains (gripper, blocks world of 4) turned semi-naive and spent
+/// 11-14 % more grounding instructions, at 16 a reversed tower of 20 blocks stayed naive for
+/// 15 % more (docs/planner.md).
+constexpr std::size_t kJoinCostPerEntry = 4;
+
 /// The fact that a compiled disjunctive goal adds; not an atom any domain can name.
 const char* const kGoalFact = "<goal reached>";
 
@@ -123,7 +133,7 @@ class Grounder {
     for (const auto& a : p.init) init_.insert(key_of_ground(a));
   }
 
-  GroundTask run() {
+  GroundTask run(int naive_rounds) {
     compile();
     compile_axioms();
     for (auto& r : rules_) {
@@ -131,39 +141,10 @@ class Grounder {
       for (std::size_t k = 0; k < r.candidates.size(); ++k) range *= static_cast<long double>(num_objects_);
       r.wide = range > 1.8e19L;
     }
-    std::unordered_set<AtomKey> reached(4 * init_.size() + 64);
-    for (AtomKey k : init_)
-      if (fluent_[predicate_of(k)]) reached.insert(k);
-
-    // Relaxed reachability fixpoint; each round enumerates the bindings of every rule that can
-    // add something against the facts reached so far.
     BindingMap<char> found(256);
-    std::vector<std::pair<std::size_t, std::vector<int>>> order;  // (rule, binding), deterministic order
-    auto enumerate_rule = [&](std::size_t ri) {
-      bool added = false;
-      std::vector<int> binding(rules_[ri].candidates.size(), -1);
-      enumerate(rules_[ri], 0, binding, reached, [&](const std::vector<int>& b) {
-        if (!found.insert(ri, b, key_if_narrow(ri, b), rules_[ri].wide, 0)) return;
-        order.emplace_back(ri, b);
-        const Rule& r = rules_[ri];
-        for (const auto& e : r.effect < 0 && r.axiom < 0 ? actions_[r.action].add : r.adds)
-          if (reached.insert(key_of(e, b)).second) added = true;
-      });
-      return added;
-    };
-    bool changed = true;
-    while (changed) {
-      changed = false;
-      for (std::size_t ri = 0; ri < rules_.size(); ++ri)
-        if (rules_[ri].effect < 0 || !rules_[ri].adds.empty()) changed = enumerate_rule(ri) || changed;
-    }
-    // delete-only effects add nothing: their instances are enumerated once, against the fixpoint
-    for (std::size_t ri = 0; ri < rules_.size(); ++ri)
-      if (rules_[ri].effect >= 0 && rules_[ri].adds.empty()) (void)enumerate_rule(ri);
-
-    // Dense fact indices over reachable fluent atoms, ordered by key for determinism.
-    std::vector<AtomKey> keys(reached.begin(), reached.end());
-    std::sort(keys.begin(), keys.end());
+    Order order;  // (rule, binding) in the order the naive fixpoint first finds them
+    // the reachable fluent atoms, sorted: dense fact indices in key order, for determinism
+    const std::vector<AtomKey> keys = reach(naive_rounds, found, order);
     GroundTask task;
     for (AtomKey k : keys) {
       index_[k] = static_cast<int>(task.facts.size());
@@ -222,6 +203,301 @@ class Grounder {
   }
 
  private:
+  using Order = std::vector<std::pair<std::size_t, std::vector<int>>>;
+
+  /// Rules that can add a fact take part in the fixpoint; delete-only effects cannot.
+  static bool in_fixpoint(const Rule& r) { return r.effect < 0 || !r.adds.empty(); }
+
+  [[nodiscard]] const std::vector<CompiledLiteral>& adds_of(const Rule& r) const {
+    return r.effect < 0 && r.axiom < 0 ? actions_[r.action].add : r.adds;
+  }
+
+  /// Delete-only effects add nothing, so they are enumerated once, against the fixpoint;
+  /// returns the reached atoms, sorted.
+  template <typename Reached>
+  std::vector<AtomKey> finish_fixpoint(const Reached& reached, BindingMap<char>& found, Order& order) const {
+    std::vector<int> binding;
+    for (std::size_t ri = 0; ri < rules_.size(); ++ri) {
+      if (in_fixpoint(rules_[ri])) continue;
+      binding.assign(rules_[ri].candidates.size(), -1);
+      enumerate(rules_[ri], 0, binding, reached, [&](const std::vector<int>& b) {
+        if (found.insert(ri, b, key_if_narrow(ri, b), rules_[ri].wide, 0)) order.emplace_back(ri, b);
+      });
+    }
+    std::vector<AtomKey> keys;
+    keys.reserve(reached.size());
+    for (const auto& k : reached) {
+      if constexpr (std::is_same_v<Reached, std::unordered_set<AtomKey>>) keys.push_back(k);
+      else keys.push_back(k.first);
+    }
+    std::sort(keys.begin(), keys.end());
+    return keys;
+  }
+
+  /// When the naive rounds first have a fact: in round `round` (-1: true initially, or for the
+  /// semi-naive continuation any round before the last naive one), added by the binding
+  /// order[by] of rule `rule`.
+  struct Stamp {
+    int round = -1;
+    std::uint32_t rule = 0;
+    std::size_t by = 0;
+  };
+
+  /// Relaxed reachability in rounds over every rule, each enumerating all its bindings against
+  /// the facts reached so far. Facts a rule adds are seen at once by the rules after it and by
+  /// its own later bindings (in enumeration order) in the same round; that fixes the order of
+  /// `order`, which decides the ground task's order. A round costs a full enumeration however
+  /// few facts it adds, and a task needs as many rounds as its longest chain of new facts (80
+  /// on a reversed tower of 80 blocks), so under `Auto` the rounds turn semi-naive as soon as
+  /// one has cost more than setting up the joins: on the paper's domains (two to four rounds,
+  /// under a hundred bindings) the naive rounds are cheaper than any join index.
+  /// `naive_rounds`: how many naive rounds to run before turning semi-naive; -1 for as many as
+  /// are cheaper than the joins (Auto), a negative number below that for all (Naive).
+  std::vector<AtomKey> reach(int naive_rounds, BindingMap<char>& found, Order& order) {
+    std::unordered_set<AtomKey> reached(4 * init_.size() + 64);
+    for (AtomKey k : init_)
+      if (fluent_[predicate_of(k)]) reached.insert(k);
+    std::vector<std::pair<AtomKey, Stamp>> fresh;  // what the last round added
+    fresh.reserve(reached.size() + 16);
+    if (naive_rounds == 0) return semi_naive(reached, fresh, true, found, order);
+    std::size_t switch_above = 0;  // for Auto, computed after the first round
+    std::vector<int> binding;
+    for (int round = 0;; ++round) {
+      fresh.clear();
+      visited_ = 0;
+      for (std::size_t ri = 0; ri < rules_.size(); ++ri) {
+        if (!in_fixpoint(rules_[ri])) continue;
+        binding.assign(rules_[ri].candidates.size(), -1);
+        enumerate(rules_[ri], 0, binding, reached, [&](const std::vector<int>& b) {
+          if (!found.insert(ri, b, key_if_narrow(ri, b), rules_[ri].wide, 0)) return;
+          const std::size_t by = order.size();
+          order.emplace_back(ri, b);
+          for (const auto& e : adds_of(rules_[ri])) {
+            const AtomKey k = key_of(e, b);
+            if (reached.insert(k).second) fresh.emplace_back(k, Stamp{round, static_cast<std::uint32_t>(ri), by});
+          }
+        });
+      }
+      if (fresh.empty()) return finish_fixpoint(reached, found, order);
+      if (naive_rounds == -1) {
+        if (round == 0) switch_above = kJoinCostPerEntry * join_setup_size();
+        if (visited_ > switch_above) return semi_naive(reached, fresh, false, found, order);
+      } else if (round + 1 == naive_rounds) {
+        return semi_naive(reached, fresh, false, found, order);
+      }
+    }
+  }
+
+  /// The size of what plan_joins() builds, in literals and variables: what the semi-naive
+  /// rounds cost before they find anything.
+  [[nodiscard]] std::size_t join_setup_size() const {
+    std::size_t size = 0;
+    for (const Rule& r : rules_) {
+      if (!in_fixpoint(r)) continue;
+      std::size_t literals = 0, fluent = 0;
+      for (const auto& depth : r.checks)
+        for (const auto& l : depth) {
+          ++literals;
+          if (!l.is_static) ++fluent;
+        }
+      size += fluent * (1 + r.candidates.size() + literals);
+    }
+    return size;
+  }
+
+  /// Continues the naive rounds semi-naively, with the same bindings in the same order: each
+  /// rule is joined against a fact once, when the fact is first reached — the rule's literals
+  /// over the fact's predicate bind their variables to its arguments and only the remaining
+  /// variables are enumerated. `start` holds the facts reached so far, `fresh` those of them
+  /// the last naive round added (with their stamps); `from_scratch` starts before the first
+  /// round instead, with the bindings that hold in the initial state.
+  /// The naive order is kept by computing when the naive rounds would find each binding — the
+  /// round, then the rule, then the binding in enumeration order — and releasing bindings in
+  /// that order from a priority queue. A binding's naive time follows from the times of its
+  /// facts, and is later than each of them, so every fact is stamped with the time of its first
+  /// adder before any binding that needs it is timed (as in Knuth's generalisation of Dijkstra).
+  /// A binding still to be found after the last naive round needs a fact of that round (else
+  /// that round would have found it), so the facts of earlier rounds need no stamp.
+  std::vector<AtomKey> semi_naive(const std::unordered_set<AtomKey>& start,
+                                  const std::vector<std::pair<AtomKey, Stamp>>& fresh, bool from_scratch,
+                                  BindingMap<char>& found, Order& order) {
+    std::unordered_map<AtomKey, Stamp> reached(2 * start.size() + 64);
+    for (AtomKey k : start) reached.emplace(k, Stamp{});
+    for (const auto& [k, stamp] : fresh) reached[k] = stamp;
+    plan_joins();
+
+    std::vector<int> pool;  // the bindings of queued instances, back to back
+    struct Pending {
+      int round;
+      std::uint32_t rule;
+      AtomKey key;     ///< the binding as a number when it fits (its order is the bindings' order)
+      std::size_t at;  ///< offset of the binding in `pool`
+    };
+    auto later = [&](const Pending& x, const Pending& y) {
+      if (x.round != y.round) return x.round > y.round;
+      if (x.rule != y.rule) return x.rule > y.rule;
+      if (!rules_[x.rule].wide) return x.key > y.key;
+      const auto n = static_cast<std::ptrdiff_t>(rules_[x.rule].candidates.size());
+      const auto xb = pool.begin() + static_cast<std::ptrdiff_t>(x.at);
+      const auto yb = pool.begin() + static_cast<std::ptrdiff_t>(y.at);
+      return std::lexicographical_compare(yb, yb + n, xb, xb + n);
+    };
+    std::priority_queue<Pending, std::vector<Pending>, decltype(later)> queue(later);
+
+    // The naive round that first finds binding b of rule ri: a check at depth k is evaluated
+    // when the enumeration reaches the prefix b[0..k), so it sees a fact added in the same round
+    // by an earlier rule, or by this rule's binding that comes before that prefix.
+    auto round_of = [&](std::size_t ri, const std::vector<int>& b) {
+      int round = 0;
+      const Rule& r = rules_[ri];
+      for (std::size_t k = 0; k < r.checks.size(); ++k)
+        for (const auto& l : r.checks[k]) {
+          if (l.is_static) continue;
+          const Stamp& s = reached.find(key_of(l, b))->second;
+          if (s.round < 0) continue;
+          bool seen = s.rule < ri;
+          if (s.rule == ri) {
+            const auto& by = order[s.by].second;
+            const auto depth = static_cast<std::ptrdiff_t>(k);
+            seen = std::lexicographical_compare(by.begin(), by.begin() + depth, b.begin(), b.begin() + depth);
+          }
+          round = std::max(round, seen ? s.round : s.round + 1);
+        }
+      return round;
+    };
+    auto push = [&](std::size_t ri, const std::vector<int>& b, bool initially) {
+      const AtomKey key = key_if_narrow(ri, b);
+      if (!found.insert(ri, b, key, rules_[ri].wide, 0)) return;
+      const std::size_t at = pool.size();
+      pool.insert(pool.end(), b.begin(), b.end());
+      queue.push(Pending{initially ? 0 : round_of(ri, b), static_cast<std::uint32_t>(ri), key, at});
+    };
+
+    std::vector<int> b, args;
+    // every rule instance that needs f and whose other facts are all reached
+    auto join_fact = [&](AtomKey f) {
+      const std::size_t pi = predicate_of(f);
+      args.resize(predicates_[pi].params.size());
+      AtomKey rest = f / predicates_.size();
+      for (std::size_t i = args.size(); i-- > 0;) {
+        args[i] = static_cast<int>(rest % num_objects_);
+        rest /= num_objects_;
+      }
+      for (const JoinPlan& plan : joins_[pi]) {
+        if (!bind(plan, args, b)) continue;
+        join(plan, plan.bound, b, reached, [&](const std::vector<int>& nb) { push(plan.rule, nb, false); });
+      }
+    };
+    if (from_scratch) {
+      for (std::size_t ri = 0; ri < rules_.size(); ++ri) {
+        if (!in_fixpoint(rules_[ri])) continue;
+        b.assign(rules_[ri].candidates.size(), -1);
+        enumerate(rules_[ri], 0, b, reached, [&](const std::vector<int>& nb) { push(ri, nb, true); });
+      }
+    }
+    for (const auto& entry : fresh) join_fact(entry.first);
+    while (!queue.empty()) {
+      const Pending next = queue.top();
+      queue.pop();
+      const Rule& r = rules_[next.rule];
+      const auto from = pool.begin() + static_cast<std::ptrdiff_t>(next.at);
+      const std::size_t by = order.size();
+      order.emplace_back(next.rule, std::vector<int>(from, from + static_cast<std::ptrdiff_t>(r.candidates.size())));
+      for (const auto& e : adds_of(r)) {
+        const AtomKey f = key_of(e, order[by].second);
+        if (reached.try_emplace(f, Stamp{next.round, next.rule, by}).second) join_fact(f);
+      }
+    }
+    return finish_fixpoint(reached, found, order);
+  }
+
+  /// How a rule is joined with a new fact over one of its positive fluent literals: the
+  /// literal's variables first (bound by the fact), then the rule's others in their order, each
+  /// check filed where its last variable in that order is bound. Checking what the fact decides
+  /// before enumerating anything prunes most joins at once.
+  struct JoinPlan {
+    std::size_t rule = 0;
+    const CompiledLiteral* literal = nullptr;
+    std::vector<int> order;                                  ///< variables, in enumeration order
+    std::size_t bound = 0;                                   ///< how many of them the fact binds
+    std::vector<std::vector<const CompiledLiteral*>> checks;  ///< by position in `order`
+  };
+
+  void plan_joins() {
+    joins_.assign(predicates_.size(), {});
+    for (std::size_t ri = 0; ri < rules_.size(); ++ri) {
+      const Rule& r = rules_[ri];
+      if (!in_fixpoint(r)) continue;
+      for (const auto& depth : r.checks)
+        for (const auto& l : depth) {
+          if (l.is_static) continue;
+          JoinPlan plan;
+          plan.rule = ri;
+          plan.literal = &l;
+          std::vector<char> taken(r.candidates.size(), 0);
+          for (Arg a : l.args)
+            if (a >= 0 && !taken[static_cast<std::size_t>(a)]) {
+              taken[static_cast<std::size_t>(a)] = 1;
+              plan.order.push_back(a);
+            }
+          plan.bound = plan.order.size();
+          for (std::size_t v = 0; v < r.candidates.size(); ++v)
+            if (!taken[v]) plan.order.push_back(static_cast<int>(v));
+          std::vector<std::size_t> position(r.candidates.size());
+          for (std::size_t k = 0; k < plan.order.size(); ++k) position[static_cast<std::size_t>(plan.order[k])] = k;
+          plan.checks.resize(plan.order.size() + 1);
+          for (const auto& other_depth : r.checks)
+            for (const auto& c : other_depth) {
+              if (&c == &l) continue;  // the fact itself
+              std::size_t last = 0;
+              for (Arg a : c.args)
+                if (a >= 0) last = std::max(last, position[static_cast<std::size_t>(a)] + 1);
+              plan.checks[std::max(last, plan.bound)].push_back(&c);
+            }
+          joins_[static_cast<std::size_t>(l.predicate)].push_back(std::move(plan));
+        }
+    }
+  }
+
+  /// Binds the variables of the plan's literal to the fact arguments `args`: false when a
+  /// constant, a variable's type or a repeated variable does not match.
+  bool bind(const JoinPlan& plan, const std::vector<int>& args, std::vector<int>& b) const {
+    const Rule& r = rules_[plan.rule];
+    const CompiledLiteral& l = *plan.literal;
+    for (std::size_t i = 0; i < l.args.size(); ++i) {
+      const Arg a = l.args[i];
+      if (a < 0 ? -1 - a != args[i]
+                : !std::binary_search(r.candidates[static_cast<std::size_t>(a)].begin(),
+                                      r.candidates[static_cast<std::size_t>(a)].end(), args[i]))
+        return false;
+    }
+    b.assign(r.candidates.size(), -1);
+    for (std::size_t i = 0; i < l.args.size(); ++i) {
+      if (l.args[i] < 0) continue;
+      int& v = b[static_cast<std::size_t>(l.args[i])];
+      if (v >= 0 && v != args[i]) return false;
+      v = args[i];
+    }
+    return true;
+  }
+
+  /// Emits the bindings that extend the plan's bound variables, in the plan's order.
+  template <typename Reached, typename Emit>
+  void join(const JoinPlan& plan, std::size_t k, std::vector<int>& b, const Reached& reached, Emit&& emit) const {
+    for (const CompiledLiteral* l : plan.checks[k])
+      if (!holds(*l, b, reached)) return;
+    if (k == plan.order.size()) {
+      emit(b);
+      return;
+    }
+    const auto v = static_cast<std::size_t>(plan.order[k]);
+    for (int o : rules_[plan.rule].candidates[v]) {
+      b[v] = o;
+      join(plan, k + 1, b, reached, emit);
+    }
+    b[v] = -1;
+  }
+
   static void normalise(std::vector<int>& v) {
     std::sort(v.begin(), v.end());
     v.erase(std::unique(v.begin(), v.end()), v.end());
@@ -235,7 +511,7 @@ class Grounder {
   /// Adds every instance of a non-simple effect to the ground action it belongs to: as a
   /// simple effect when its condition is empty or implied by the precondition, else as a
   /// conditional effect (instances with the same condition share one).
-  void attach_effects(const std::vector<std::pair<std::size_t, std::vector<int>>>& order,
+  void attach_effects(const Order& order,
                       const BindingMap<int>& action_of_binding, GroundTask& task) const {
     for (const auto& [ri, b] : order) {
       const Rule& rule = rules_[ri];
@@ -393,14 +669,18 @@ class Grounder {
     const std::size_t pi = predicate_of(k);
     const auto& pr = predicates_[pi];
     AtomKey rest = k / predicates_.size();
-    std::vector<std::string> args(pr.params.size());
-    for (std::size_t i = pr.params.size(); i-- > 0;) {
-      args[i] = p_.objects[static_cast<std::size_t>(rest % num_objects_)].name;
-      rest /= num_objects_;
+    AtomKey place = 1;  // the first argument is the most significant digit
+    for (std::size_t i = 1; i < pr.params.size(); ++i) place *= num_objects_;
+    std::string s = "(";
+    s += pr.name;
+    for (std::size_t i = 0; i < pr.params.size(); ++i) {
+      s += ' ';
+      s += p_.objects[static_cast<std::size_t>(rest / place)].name;
+      rest %= place;
+      place /= num_objects_;
     }
-    std::string s = "(" + pr.name;
-    for (const auto& a : args) s += " " + a;
-    return s + ")";
+    s += ')';
+    return s;
   }
 
   [[nodiscard]] AtomKey key_of_ground(const pddl::Atom& a) const {
@@ -577,8 +857,8 @@ class Grounder {
     task.axioms.push_back(std::move(g));
   }
 
-  [[nodiscard]] bool holds(const CompiledLiteral& l, const std::vector<int>& b,
-                           const std::unordered_set<AtomKey>& reached) const {
+  template <typename Reached>
+  [[nodiscard]] bool holds(const CompiledLiteral& l, const std::vector<int>& b, const Reached& reached) const {
     if (l.predicate < 0) {
       auto val = [&](Arg a) { return a >= 0 ? b[static_cast<std::size_t>(a)] : -1 - a; };
       return (val(l.args[0]) == val(l.args[1])) != l.negated;
@@ -588,15 +868,15 @@ class Grounder {
     return reached.count(k) > 0;  // only positive fluent literals are checked here
   }
 
-  template <typename Emit>
-  void enumerate(const Rule& r, std::size_t depth, std::vector<int>& b, const std::unordered_set<AtomKey>& reached,
-                 Emit&& emit) const {
+  template <typename Reached, typename Emit>
+  void enumerate(const Rule& r, std::size_t depth, std::vector<int>& b, const Reached& reached, Emit&& emit) const {
     for (const auto& l : r.checks[depth])
       if (!holds(l, b, reached)) return;
     if (depth == b.size()) {
       emit(b);
       return;
     }
+    visited_ += r.candidates[depth].size();
     for (int o : r.candidates[depth]) {
       b[depth] = o;
       enumerate(r, depth + 1, b, reached, emit);
@@ -619,12 +899,20 @@ class Grounder {
   std::vector<std::vector<CompiledLiteral>> axiom_body_;  ///< per normal axiom: its fluent body literals
   std::unordered_map<int, int> stratum_of_;               ///< derived predicate -> stratum
   std::unordered_map<AtomKey, int> index_;
+  mutable std::size_t visited_ = 0;  ///< steps of enumerate(): what a naive round costs
+  std::vector<std::vector<JoinPlan>> joins_;  ///< per predicate: the joins a new fact of it starts
 };
 
 }  // namespace
 
-GroundTask ground(const pddl::Domain& domain, const pddl::Problem& problem) {
-  return Grounder(domain, problem).run();
+GroundTask ground(const pddl::Domain& domain, const pddl::Problem& problem, Fixpoint fixpoint) {
+  const int naive_rounds = fixpoint == Fixpoint::Auto ? -1 : fixpoint == Fixpoint::SemiNaive ? 0 : -2;
+  return Grounder(domain, problem).run(naive_rounds);
+}
+
+GroundTask ground_switching_after(const pddl::Domain& domain, const pddl::Problem& problem, int naive_rounds) {
+  if (naive_rounds < 0) throw std::invalid_argument("ground_switching_after: a negative number of rounds");
+  return Grounder(domain, problem).run(naive_rounds);
 }
 
 }  // namespace octamp::planning

@@ -98,6 +98,21 @@ void BM_Search(benchmark::State& state, const std::string& task, planning::Searc
   state.counters["expanded"] = static_cast<double>(r.stats.expanded);
 }
 
+/// Grounding alone on a reversed tower of n blocks: the relaxed-reachability fixpoint needs
+/// about n rounds there (each unstack frees the block below), which is what a naive fixpoint
+/// pays for with n full enumerations.
+void BM_GroundBlocksWorld(benchmark::State& state) {
+  const auto d = pddl::parse_domain(blocks_domain(), "bw");
+  const auto p = pddl::parse_problem(reverse_tower(static_cast<int>(state.range(0))), "rev", d);
+  planning::GroundTask t;
+  for (auto _ : state) {
+    t = planning::ground(d, p);
+    benchmark::DoNotOptimize(t);
+  }
+  state.counters["facts"] = t.num_facts();
+  state.counters["actions"] = t.num_actions();
+}
+
 void BM_BlocksWorld(benchmark::State& state, planning::SearchConfig config) {
   const std::string dom = blocks_domain();
   const std::string prob = reverse_tower(static_cast<int>(state.range(0)));
@@ -131,6 +146,7 @@ BENCHMARK_CAPTURE(BM_Search, pouring_astar_lmcut, "pouring", kAStarLmCut)->Unit(
 BENCHMARK_CAPTURE(BM_Search, stacking_astar_lmcut, "stacking", kAStarLmCut)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Search, pouring_astar_hmax, "pouring", kAStarHMax)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Search, stacking_astar_hmax, "stacking", kAStarHMax)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_GroundBlocksWorld)->Arg(10)->Arg(20)->Arg(40)->Arg(80)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_BlocksWorld, astar_hmax, kAStarHMax)->DenseRange(4, 10, 2)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_BlocksWorld, astar_lmcut, kAStarLmCut)->DenseRange(4, 10, 2)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_BlocksWorld, gbfs_ff, kGbfsFF)->DenseRange(4, 10, 2)->Unit(benchmark::kMicrosecond);

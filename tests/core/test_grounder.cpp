@@ -1,12 +1,19 @@
-// Grounding keeps exactly the reachable actions and drops static facts.
+// Grounding keeps exactly the reachable actions and drops static facts; the semi-naive
+// reachability fixpoint gives the task the naive one gives.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <random>
+#include <string>
+#include <vector>
 
 #include "core/pddl/parser.hpp"
 #include "core/pddl/pddl_error.hpp"
 #include "core/planning/grounder.hpp"
 #include "core/planning/planner.hpp"
+#include "core/statespace/blocks_world.hpp"
+#include "core/statespace/initial_states.hpp"
 #include "test_helpers.hpp"
 
 using namespace octamp;
@@ -239,4 +246,231 @@ TEST(Grounder, AUniversalConditionOverADisjunctionBecomesADerivedPredicateNotMil
   ASSERT_EQ(o.status, planning::SearchStatus::Solved);
   EXPECT_EQ(o.plan.size(), 8U);  // the 7 red objects done, then finish
   EXPECT_TRUE(planning::validate_plan(d, p, o.plan).valid);
+}
+
+namespace {
+
+/// Every part of two ground tasks, in order: the order of actions, conditional effects and
+/// axioms decides the search's tie-breaks, so a fixpoint that only found the same sets would
+/// still change plans.
+void expect_same_task(const planning::GroundTask& a, const planning::GroundTask& b, const std::string& what) {
+  SCOPED_TRACE(what);
+  EXPECT_EQ(a.facts, b.facts);
+  EXPECT_EQ(a.init, b.init);
+  EXPECT_EQ(a.goal_pos, b.goal_pos);
+  EXPECT_EQ(a.goal_neg, b.goal_neg);
+  EXPECT_EQ(a.unreachable_goal, b.unreachable_goal);
+  EXPECT_EQ(a.derived, b.derived);
+  ASSERT_EQ(a.num_actions(), b.num_actions());
+  for (std::size_t i = 0; i < a.actions.size(); ++i) {
+    const auto& x = a.actions[i];
+    const auto& y = b.actions[i];
+    ASSERT_EQ(x.str(), y.str()) << "action " << i;
+    EXPECT_EQ(x.pre, y.pre) << x.str();
+    EXPECT_EQ(x.pre_neg, y.pre_neg) << x.str();
+    EXPECT_EQ(x.add, y.add) << x.str();
+    EXPECT_EQ(x.del, y.del) << x.str();
+    EXPECT_EQ(x.cost, y.cost) << x.str();
+    EXPECT_EQ(x.internal, y.internal) << x.str();
+    ASSERT_EQ(x.conditional.size(), y.conditional.size()) << x.str();
+    for (std::size_t k = 0; k < x.conditional.size(); ++k) {
+      EXPECT_EQ(x.conditional[k].pre, y.conditional[k].pre) << x.str();
+      EXPECT_EQ(x.conditional[k].pre_neg, y.conditional[k].pre_neg) << x.str();
+      EXPECT_EQ(x.conditional[k].add, y.conditional[k].add) << x.str();
+      EXPECT_EQ(x.conditional[k].del, y.conditional[k].del) << x.str();
+    }
+  }
+  ASSERT_EQ(a.axioms.size(), b.axioms.size());
+  for (std::size_t i = 0; i < a.axioms.size(); ++i) {
+    EXPECT_EQ(a.axioms[i].head, b.axioms[i].head) << "axiom " << i;
+    EXPECT_EQ(a.axioms[i].pre, b.axioms[i].pre) << "axiom " << i;
+    EXPECT_EQ(a.axioms[i].pre_neg, b.axioms[i].pre_neg) << "axiom " << i;
+    EXPECT_EQ(a.axioms[i].stratum, b.axioms[i].stratum) << "axiom " << i;
+  }
+}
+
+/// The semi-naive fixpoint from the start, after one to three naive rounds, and by default
+/// (naive rounds while they are cheap), each against the naive rounds to the end; returns the
+/// semi-naive task.
+planning::GroundTask expect_semi_naive_is_naive(const pddl::Domain& d, const pddl::Problem& p, const std::string& what) {
+  const auto naive = planning::ground(d, p, planning::Fixpoint::Naive);
+  auto semi = planning::ground(d, p, planning::Fixpoint::SemiNaive);
+  expect_same_task(semi, naive, what + ", semi-naive");
+  expect_same_task(planning::ground(d, p), naive, what + ", default");
+  for (int rounds = 1; rounds <= 3; ++rounds)
+    expect_same_task(planning::ground_switching_after(d, p, rounds), naive,
+                     what + ", semi-naive after " + std::to_string(rounds) + " naive rounds");
+  return semi;
+}
+
+int count_named(const planning::GroundTask& t, const std::string& name) {
+  return static_cast<int>(std::count_if(t.actions.begin(), t.actions.end(), [&](const auto& a) { return a.name == name; }));
+}
+
+int count_facts(const planning::GroundTask& t, const std::string& prefix) {
+  return static_cast<int>(std::count_if(t.facts.begin(), t.facts.end(), [&](const std::string& f) { return f.rfind(prefix, 0) == 0; }));
+}
+
+/// Objects o0 … o{n-1} declared in `order`, a static chain o0 -> o1 -> … -> o{n-1} and its
+/// end as the (target …).
+std::string chain_problem(const std::string& domain, const std::vector<int>& order, const std::string& init) {
+  std::string objects, links = " (target o" + std::to_string(order.size() - 1) + ")";
+  for (int i : order) objects += " o" + std::to_string(i);
+  for (std::size_t i = 0; i + 1 < order.size(); ++i)
+    links += " (next o" + std::to_string(i) + " o" + std::to_string(i + 1) + ")";
+  return "(define (problem c) (:domain " + domain + ") (:objects" + objects + ") (:init" + links + " " + init +
+         ") (:goal (done)))";
+}
+
+}  // namespace
+
+TEST(Grounder, SemiNaiveFixpointGivesTheNaiveTaskOnTheTestAndScenarioDomains) {
+  const std::vector<std::pair<std::string, std::string>> files = {
+      {"tests/core/data/blocksworld-domain.pddl", "tests/core/data/blocksworld-4.pddl"},
+      {"tests/core/data/blocksworld-domain.pddl", "tests/core/data/blocksworld-unsolvable.pddl"},
+      {"tests/core/data/gripper-domain.pddl", "tests/core/data/gripper-4balls.pddl"},
+      {"scenarios/stacking/domain.pddl", "scenarios/stacking/problems/table2.pddl"},
+      {"scenarios/pouring/domain.pddl", "scenarios/pouring/problems/table2.pddl"},
+  };
+  for (const auto& [df, pf] : files) {
+    const auto d = test::domain_file(df);
+    (void)expect_semi_naive_is_naive(d, test::problem_file(pf, d), pf);
+  }
+  int features = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(test::source_path("tests/core/data/pddl_features"))) {
+    const std::string dir = "tests/core/data/pddl_features/" + entry.path().filename().string();
+    const auto d = test::domain_file(dir + "/domain.pddl");
+    (void)expect_semi_naive_is_naive(d, test::problem_file(dir + "/problem.pddl", d), dir);
+    ++features;
+  }
+  EXPECT_GE(features, 15);
+  for (const char* name : {"stacking", "pouring"}) {  // every initial state of the paper's domains
+    const std::string task = name;
+    const auto d = test::domain_file("scenarios/" + task + "/domain.pddl");
+    const std::string goal = pddl::read_text_file(test::source_path("scenarios/" + task + "/goal.pddl"));
+    const auto states = statespace::enumerate_states(task);
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      const auto text = statespace::problem_text(statespace::task_objects(task), states[i], goal, task);
+      (void)expect_semi_naive_is_naive(d, pddl::parse_problem(text, task, d), task + " state " + std::to_string(i));
+    }
+  }
+  const auto bw = test::domain_file("tests/core/data/blocksworld-domain.pddl");
+  const auto t = expect_semi_naive_is_naive(bw, pddl::parse_problem(statespace::reverse_tower_problem(12), "rev", bw),
+                                            "reversed tower of 12");
+  // every pick-up and put-down, every stack and unstack (a block onto itself included: this
+  // domain does not forbid it, and relaxed, nothing else does)
+  EXPECT_EQ(t.num_actions(), 2 * 12 + 2 * 12 * 12);
+}
+
+TEST(Grounder, SemiNaiveFixpointFollowsChainsWhereEachFactNeedsTheOneFoundTheRoundBefore) {
+  // Objects declared against the chain: the naive fixpoint's enumeration meets o{k+1} before
+  // o{k} is reached, so it needs one round per link, and a semi-naive round that joined only
+  // the facts of the first round (or only the initial ones) would stop at o1. The same chain
+  // through an action, through the quantified conditional effect of an action that adds
+  // nothing itself, through two actions that feed each other (the later one the earlier one's
+  // precondition), and through a recursive derived predicate.
+  const int n = 9;
+  std::vector<int> backwards, forwards;
+  for (int i = n; i-- > 0;) backwards.push_back(i);
+  for (int i = 0; i < n; ++i) forwards.push_back(i);
+
+  const auto step = pddl::parse_domain(R"((define (domain step) (:requirements :strips)
+      (:predicates (next ?a ?b) (target ?a) (at ?a) (done))
+      (:action go :parameters (?a ?b) :precondition (and (at ?a) (next ?a ?b)) :effect (at ?b))
+      (:action finish :parameters (?a) :precondition (and (at ?a) (target ?a)) :effect (done))))",
+                                       "step.pddl");
+  const auto spread = pddl::parse_domain(R"((define (domain spread) (:requirements :adl)
+      (:predicates (next ?a ?b) (target ?a) (lit ?a) (done))
+      (:action spark :parameters (?a) :precondition (lit ?a)
+        :effect (forall (?b) (when (next ?a ?b) (lit ?b))))
+      (:action finish :parameters (?a) :precondition (and (lit ?a) (target ?a)) :effect (done))))",
+                                         "spread.pddl");
+  const auto relay = pddl::parse_domain(R"((define (domain relay) (:requirements :strips :disjunctive-preconditions)
+      (:predicates (next ?a ?b) (target ?a) (odd ?a) (even ?a) (done))
+      (:action to-odd :parameters (?a ?b) :precondition (and (even ?a) (next ?a ?b)) :effect (odd ?b))
+      (:action to-even :parameters (?a ?b) :precondition (and (odd ?a) (next ?a ?b)) :effect (even ?b))
+      (:action finish :parameters (?a) :precondition (and (target ?a) (or (odd ?a) (even ?a))) :effect (done))))",
+                                        "relay.pddl");
+  const auto derive = pddl::parse_domain(R"((define (domain derive) (:requirements :adl :derived-predicates)
+      (:predicates (next ?a ?b) (target ?a) (source ?a) (flows ?a) (open ?a) (done))
+      (:derived (flows ?b) (or (source ?b) (exists (?a) (and (flows ?a) (next ?a ?b)))))
+      (:action unblock :parameters (?a) :precondition (flows ?a) :effect (open ?a))
+      (:action finish :parameters (?a) :precondition (and (open ?a) (target ?a)) :effect (done))))",
+                                         "derive.pddl");
+  for (const auto* order : {&backwards, &forwards}) {
+    const std::string how = order == &backwards ? "declared against the chain" : "declared along the chain";
+    {
+      const auto p = pddl::parse_problem(chain_problem("step", *order, "(at o0)"), "c.pddl", step);
+      const auto t = expect_semi_naive_is_naive(step, p, "step, " + how);
+      EXPECT_EQ(count_facts(t, "(at "), n) << how;
+      EXPECT_EQ(count_named(t, "go"), n - 1) << how;
+      EXPECT_EQ(count_named(t, "finish"), 1) << how;
+      EXPECT_FALSE(t.unreachable_goal) << how;
+    }
+    {
+      const auto p = pddl::parse_problem(chain_problem("spread", *order, "(lit o0)"), "c.pddl", spread);
+      const auto t = expect_semi_naive_is_naive(spread, p, "spread, " + how);
+      EXPECT_EQ(count_facts(t, "(lit "), n) << how;
+      EXPECT_EQ(count_named(t, "spark"), n) << how;
+      EXPECT_EQ(count_named(t, "finish"), 1) << how;
+    }
+    {
+      const auto p = pddl::parse_problem(chain_problem("relay", *order, "(even o0)"), "c.pddl", relay);
+      const auto t = expect_semi_naive_is_naive(relay, p, "relay, " + how);
+      EXPECT_EQ(count_facts(t, "(odd ") + count_facts(t, "(even "), n) << how;
+      EXPECT_EQ(count_named(t, "to-odd") + count_named(t, "to-even"), n - 1) << how;
+      EXPECT_EQ(count_named(t, "finish"), 1) << how;
+    }
+    {
+      const auto p = pddl::parse_problem(chain_problem("derive", *order, "(source o0)"), "c.pddl", derive);
+      const auto t = expect_semi_naive_is_naive(derive, p, "derive, " + how);
+      EXPECT_EQ(count_facts(t, "(flows "), n) << how;
+      EXPECT_EQ(count_named(t, "unblock"), n) << how;
+      EXPECT_EQ(count_named(t, "finish"), 1) << how;
+      const auto o = planning::plan_problem(derive, p, {});
+      ASSERT_EQ(o.status, planning::SearchStatus::Solved) << how;
+      EXPECT_EQ(o.plan.size(), 2U) << how;
+    }
+  }
+}
+
+TEST(Grounder, SemiNaiveFixpointGivesTheNaiveTaskOnRandomGraphs) {
+  // Random graphs with the objects declared in a random order, over rules that join two and
+  // three fluent facts, a conditional effect with a fluent condition, a rule with a repeated
+  // variable and a recursive axiom: the order in which facts arrive within and across the
+  // naive rounds varies with each draw, and the ground tasks must still be the same.
+  const auto d = pddl::parse_domain(R"((define (domain graph) (:requirements :adl :derived-predicates)
+      (:types node)
+      (:predicates (edge ?a ?b - node) (at ?a - node) (pair ?a ?b - node) (heard ?a - node)
+                   (loop ?a - node) (linked ?a ?b - node) (done))
+      (:derived (linked ?a ?b - node) (or (pair ?a ?b) (exists (?c - node) (and (linked ?a ?c) (pair ?c ?b)))))
+      (:action move :parameters (?a ?b - node) :precondition (and (at ?a) (edge ?a ?b)) :effect (and (at ?b) (not (at ?a))))
+      (:action mark :parameters (?a ?b - node) :precondition (and (at ?a) (at ?b) (edge ?b ?a)) :effect (pair ?a ?b))
+      (:action self :parameters (?a - node) :precondition (pair ?a ?a) :effect (loop ?a))
+      (:action ping :parameters (?a - node) :precondition (heard ?a)
+        :effect (forall (?b - node) (when (and (edge ?a ?b) (pair ?b ?a)) (heard ?b))))
+      (:action hear :parameters (?a ?b ?c - node) :precondition (and (linked ?a ?b) (linked ?b ?c) (at ?c))
+        :effect (heard ?a))
+      (:action finish :parameters (?a ?b - node) :precondition (and (heard ?a) (linked ?a ?b) (not (= ?a ?b))) :effect (done))))",
+                                    "graph.pddl");
+  std::mt19937 rng(13);
+  int tasks_with_axioms = 0;
+  for (int draw = 0; draw < 40; ++draw) {
+    const int n = 6 + static_cast<int>(rng() % 7);
+    std::vector<int> order(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) order[static_cast<std::size_t>(i)] = i;
+    for (int i = n - 1; i > 0; --i) std::swap(order[static_cast<std::size_t>(i)], order[rng() % static_cast<unsigned>(i + 1)]);
+    std::string objects, init = " (at v" + std::to_string(order[0]) + ")";
+    for (int i : order) objects += " v" + std::to_string(i);
+    for (int a = 0; a < n; ++a)
+      for (int b = 0; b < n; ++b)
+        if (rng() % 4 == 0) init += " (edge v" + std::to_string(a) + " v" + std::to_string(b) + ")";
+    init += " (heard v" + std::to_string(rng() % static_cast<unsigned>(n)) + ")";
+    const auto p = pddl::parse_problem("(define (problem g) (:domain graph) (:objects" + objects + " - node) (:init" +
+                                           init + ") (:goal (done)))",
+                                       "g.pddl", d);
+    const auto t = expect_semi_naive_is_naive(d, p, "draw " + std::to_string(draw));
+    if (!t.axioms.empty()) ++tasks_with_axioms;
+  }
+  EXPECT_GE(tasks_with_axioms, 20);  // the draws do reach the recursive rules
 }
