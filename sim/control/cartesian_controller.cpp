@@ -363,11 +363,101 @@ void CartesianController::advanceDetour(double dt) {
 
 double CartesianController::rehearse(const std::vector<Pose>& world_targets, const std::vector<bool>& stops,
                                      double dt, double settle, double give_up_at) {
+  return rehearseImpl(world_targets, stops, dt, settle, give_up_at, nullptr, nullptr);
+}
+
+RehearsalResult CartesianController::rehearse(const std::vector<Pose>& world_targets, const std::vector<bool>& stops,
+                                              double dt, double settle, const RehearsalScene& scene, double give_up_at) {
+  RehearsalResult out;
+  out.residual = rehearseImpl(world_targets, stops, dt, settle, give_up_at, &scene, &out.strike);
+  return out;
+}
+
+double CartesianController::rehearseImpl(const std::vector<Pose>& world_targets, const std::vector<bool>& stops,
+                                         double dt, double settle, double give_up_at, const RehearsalScene* scene,
+                                         std::optional<RehearsalStrike>* strike) {
   // everything advanceCommand and solveIkStep change, restored on the way out
   const JointVector q_ref = q_ref_, qd_ref = qd_ref_;
   const Pose target = target_, commanded = commanded_, reference = reference_tcp_;
   const double speed = speed_, residual = residual_;
   const bool at_target = command_at_target_;
+
+  // The scene check works on the scratch data: the scene's positions once, then per check the
+  // arm's joints (and the carried body's free joint). The IK does not read the scratch when the
+  // robot-only kinematics serves it, and rewrites only the arm's joints when it does.
+  const mjModel* m = model_->raw();
+  mjData* d = scratch_.get();
+  std::vector<char> obstacle;
+  std::vector<std::pair<int, int>> touching;  // (mover, obstacle) pairs that overlap already
+  int carried_qpos = -1;
+  bool carrying = false;
+  Pose tcp_T_carried;
+  if (scene) {
+    std::copy(scene->world->raw()->qpos, scene->world->raw()->qpos + m->nq, d->qpos);
+    obstacle.assign(static_cast<std::size_t>(m->nbody), 0);
+    for (const int b : scene->obstacles)
+      if (b > 0 && b < m->nbody) obstacle[static_cast<std::size_t>(b)] = 1;
+    if (scene->grasped > 0 && scene->grasped < m->nbody) {
+      obstacle[static_cast<std::size_t>(scene->grasped)] = 1;
+      const int j = m->body_jntadr[scene->grasped];
+      if (m->body_jntnum[scene->grasped] == 1 && m->jnt_type[j] == mjJNT_FREE) carried_qpos = m->jnt_qposadr[j];
+    }
+  }
+  const auto carry = [&] {
+    carrying = carried_qpos >= 0;
+    if (!carrying) return;
+    tcp_T_carried = reference_tcp_.inverse() * scene->world->bodyPose(scene->grasped);
+    // what it stands on now is lifted off, not struck: a lift that first presses a cup a few
+    // millimetres onto its part (the rehearsed close is not the physical one to the millimetre)
+    // pushes nothing over
+    for (const int b : scene->world->bodiesTouching(scene->grasped)) touching.emplace_back(scene->grasped, b);
+  };
+  // the overlaps of the arm (and the carried body) at the reference now, or the first
+  // that is new, as (mover, obstacle, depth)
+  const auto overlaps = [&](const auto& report) {
+    for (int i = 0; i < kArmJoints; ++i) d->qpos[layout_.qpos[i]] = q_ref_[i];
+    if (carrying) {
+      const Pose p = reference_tcp_ * tcp_T_carried;
+      double* q = d->qpos + carried_qpos;
+      q[0] = p.position.x(), q[1] = p.position.y(), q[2] = p.position.z();
+      q[3] = p.orientation.w(), q[4] = p.orientation.x(), q[5] = p.orientation.y(), q[6] = p.orientation.z();
+    }
+    mj_kinematics(m, d);
+    mj_collision(m, d);
+    for (int c = 0; c < d->ncon; ++c) {
+      const mjContact& contact = d->contact[c];
+      if (contact.dist >= -scene->clearance) continue;
+      int a = m->geom_bodyid[contact.geom1], b = m->geom_bodyid[contact.geom2];
+      const auto mover = [&](int body) {
+        return on_robot_[static_cast<std::size_t>(body)] || (carrying && body == scene->grasped);
+      };
+      const auto blocks = [&](int body) {
+        return obstacle[static_cast<std::size_t>(body)] && !(carrying && body == scene->grasped);
+      };
+      if (!(mover(a) && blocks(b))) std::swap(a, b);
+      if (!(mover(a) && blocks(b))) continue;
+      if (report(a, b, -contact.dist)) return;
+    }
+  };
+  const auto note_touching = [&] {
+    overlaps([&](int a, int b, double) {
+      touching.emplace_back(a, b);
+      return false;
+    });
+  };
+  const auto struck = [&](std::size_t at) {
+    overlaps([&](int a, int b, double depth) {
+      if (std::find(touching.begin(), touching.end(), std::make_pair(a, b)) != touching.end()) return false;
+      *strike = RehearsalStrike{b, a, depth, at};
+      return true;
+    });
+    return strike->has_value();
+  };
+  if (scene) {
+    if (scene->carried) carry();
+    note_touching();
+  }
+
   double worst = 0.0;
   for (std::size_t i = 0; i < world_targets.size(); ++i) {
     // as setTarget does for the reference: the command restarts from it towards the new pose
@@ -377,13 +467,27 @@ double CartesianController::rehearse(const std::vector<Pose>& world_targets, con
     command_at_target_ = false;
     advanceCommand(dt);
     solveIkStep(dt);
-    if ((i < stops.size() && stops[i]) || i + 1 == world_targets.size()) {
-      for (double t = 0.0; t < settle; t += dt) {
+    const bool stop = (i < stops.size() && stops[i]) || i + 1 == world_targets.size();
+    // after the first strike the rehearsal goes on unchecked: its residual is the plain one
+    const bool checking = scene && !strike->has_value();
+    if (checking && !stop && i % static_cast<std::size_t>(std::max(1, scene->check_every)) == 0) (void)struck(i);
+    if (stop) {
+      // the reference goes on to the stop while it settles (it lags the targets by up to the
+      // acceleration's ramp): checked on that way too
+      int k = 0;
+      for (double t = 0.0; t < settle; t += dt, ++k) {
         advanceCommand(dt);
         solveIkStep(dt);
+        if (scene && !strike->has_value() && k % std::max(1, scene->check_every) == 0) (void)struck(i);
       }
       worst = std::max(worst, residual_);
       if (worst >= give_up_at) break;
+      if (scene && !strike->has_value()) (void)struck(i);
+      if (scene && i == scene->grasped_at && !carrying) {
+        // the fingers close here: from now on the body goes with the hand, resting where it is
+        carry();
+        note_touching();
+      }
     }
   }
   q_ref_ = q_ref;

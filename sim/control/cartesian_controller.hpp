@@ -59,6 +59,38 @@ struct ControllerConfig {
   double detour_clearance = 0.002;       // m of penetration a detour's path may show (touching is fine)
 };
 
+/// The scene a kinematic rehearsal checks the arm's path against. MuJoCo's collision detection
+/// runs on the controller's scratch data with the scene as `world` has it and the arm at the
+/// rehearsed reference; the objects stay where they are, so a configuration that presses into
+/// one is where the real arm would strike it.
+struct RehearsalScene {
+  const World* world = nullptr;
+  /// bodies the robot (and what it carries) must not press into: the other objects, the table
+  std::vector<int> obstacles;
+  /// the body the hand closes on at target index `grasped_at` (-1: none). Before that it is an
+  /// obstacle like the others (the fingers may touch it, not push it); from there it is carried:
+  /// it moves with the reference's TCP and its own contacts with the obstacles count.
+  int grasped = -1;
+  std::size_t grasped_at = std::numeric_limits<std::size_t>::max();
+  bool carried = false;  ///< `grasped` is in the hand from the start (a schema learned holding it)
+  int check_every = 4;     ///< targets between checks (4 control steps: 5 mm at 0.25 m/s)
+  double clearance = 0.003;  ///< m of overlap that is still touching
+};
+
+/// Where a rehearsal would press the arm, or what it carries, into an obstacle.
+struct RehearsalStrike {
+  int body = -1;       ///< the obstacle
+  int by = -1;         ///< the robot's or the carried body that presses into it
+  double depth = 0.0;  ///< m of overlap
+  std::size_t at = 0;  ///< index of the target the reference was moving to
+};
+
+/// A rehearsal's outcome: the IK residual left (as `rehearse` returns it) and the first strike.
+struct RehearsalResult {
+  double residual = 0.0;
+  std::optional<RehearsalStrike> strike;
+};
+
 /// Cartesian controller of the LWR IV. One per World; it owns a scratch mjData for IK, so the
 /// reference trajectory never depends on how well the arm tracks it (impedance behaviour).
 /// The reference moves in a straight line; when that line stalls short of the target (a joint
@@ -114,6 +146,16 @@ class CartesianController {
   /// the best of several motions learns all it needs (the rest could only make it worse).
   [[nodiscard]] double rehearse(const std::vector<Pose>& world_targets, const std::vector<bool>& stops, double dt,
                                 double settle, double give_up_at = std::numeric_limits<double>::infinity());
+  /// The same rehearsal (the same residual, to the bit) checked against `scene` as it goes,
+  /// up to the first strike; a pair already overlapping where the arm stands now is not one
+  /// (what the hand holds or rests on). The controller is left exactly as it was.
+  [[nodiscard]] RehearsalResult rehearse(const std::vector<Pose>& world_targets, const std::vector<bool>& stops,
+                                         double dt, double settle, const RehearsalScene& scene,
+                                         double give_up_at = std::numeric_limits<double>::infinity());
+  /// Whether `body` is a link of the arm or the gripper.
+  [[nodiscard]] bool isRobotBody(int body) const {
+    return body >= 0 && static_cast<std::size_t>(body) < on_robot_.size() && on_robot_[static_cast<std::size_t>(body)];
+  }
 
  private:
   // TCP pose and 6 x 7 Jacobian (linear rows first) at q, on the scratch data
@@ -128,6 +170,8 @@ class CartesianController {
   // into nothing (the scene as in `world`, sampled every detour_check_step of joint travel)
   bool pathIsFree(const World& world, const JointVector& from, const JointVector& to);
   void advanceDetour(double dt);
+  double rehearseImpl(const std::vector<Pose>& world_targets, const std::vector<bool>& stops, double dt,
+                      double settle, double give_up_at, const RehearsalScene* scene, std::optional<RehearsalStrike>* strike);
 
   const Model* model_;
   ControllerConfig config_;

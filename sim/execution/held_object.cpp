@@ -35,17 +35,10 @@ std::optional<PresentGrasp> presentGrasp(const TaskScene& scene, const Robot& ro
 bool heldObjectIsSupported(const Robot& robot, const World& world) {
   const int held = robot.gripper().graspedBody(world);
   if (held < 0) return false;
-  const mjModel* m = world.rawModel();
-  const int base = world.model().bodyId("lwr_base");
-  const auto on_robot = [&](int b) {
-    for (; b > 0; b = m->body_parentid[b])
-      if (b == base) return true;
-    return false;
-  };
   for (const Contact& c : world.contacts()) {
     if (c.normal_force <= 0.0 || (c.body1 == held) == (c.body2 == held)) continue;
     const int other = c.body1 == held ? c.body2 : c.body1;
-    if (on_robot(other)) continue;
+    if (robot.arm().isRobotBody(other)) continue;
     // the normal points from body1 to body2: the support pushes the held object upwards
     const Eigen::Vector3d up_on_held = c.body1 == held ? Eigen::Vector3d(-c.normal) : c.normal;
     if (up_on_held.z() > 0.5) return true;

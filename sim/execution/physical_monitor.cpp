@@ -38,15 +38,7 @@ std::string bodyName(const mjModel* m, int body) {
 }  // namespace
 
 PhysicalMonitor::PhysicalMonitor(const TaskScene& scene, const Robot& robot) : scene_(&scene), robot_(&robot) {
-  const mjModel* m = scene.model().raw();
-  on_robot_.assign(static_cast<std::size_t>(m->nbody), false);
   for (const auto& o : scene.spec().objects) object_body_.push_back(scene.objectBody(o.name));
-  const int base = scene.model().bodyId("lwr_base");
-  for (int b = 0; b < m->nbody; ++b) {
-    // a body is part of the robot when the base is among its ancestors
-    for (int a = b; a > 0; a = m->body_parentid[a])
-      if (a == base) on_robot_[static_cast<std::size_t>(b)] = true;
-  }
 }
 
 void PhysicalMonitor::begin(const World& world, const std::string& target, const std::vector<std::string>& participants) {
@@ -78,8 +70,8 @@ void PhysicalMonitor::sample(const World& world) {
     if (c.exclude != 0) continue;
     const int b1 = m->geom_bodyid[c.geom1];
     const int b2 = m->geom_bodyid[c.geom2];
-    const bool r1 = on_robot_[static_cast<std::size_t>(b1)];
-    const bool r2 = on_robot_[static_cast<std::size_t>(b2)];
+    const bool r1 = robot_->arm().isRobotBody(b1);
+    const bool r2 = robot_->arm().isRobotBody(b2);
     if (r1 && r2) continue;
     // robot against object, or held object against another object
     int by = -1, other = -1;

@@ -33,7 +33,6 @@ class PhysicalMonitor {
 
   const TaskScene* scene_;
   const Robot* robot_;
-  std::vector<bool> on_robot_;       // per body
   std::vector<int> object_body_;     // per scenario object
   std::vector<double> peak_force_;   // per scenario object: robot contact force, N
   std::vector<int> peak_link_;       // per scenario object: the robot body that gave the peak

@@ -29,7 +29,9 @@ double msSince(Clock::time_point t) { return std::chrono::duration<double, std::
 SchemaPlayer::ReplayWay SchemaPlayer::chooseWay(World& world, Robot& robot, const schema::Schema& schema) const {
   const std::string& target = schema.root.object;
   const std::optional<PresentGrasp> now = schema.held ? presentGrasp(*scene_, robot, world, target) : std::nullopt;
-  if (!now) return {};  // empty-handed, or nothing in the hand to map through: the motion as stored
+  // empty-handed, or nothing in the hand to map through: the motion as stored, in the target's
+  // symmetric frame that leaves its way clear
+  if (!now) return {schema::GraspCorrection{.turn = chooseFrameTurn(world, robot, schema), .grasp = Pose{}}, false};
   const auto correction = [&](schema::GraspMapping m) {
     return schema::grasp_correction(*schema.held, now->hand_T_object, now->target_T_object, now->yaw_symmetry, m);
   };
@@ -66,8 +68,25 @@ SchemaPlayer::ReplayWay SchemaPlayer::chooseWay(World& world, Robot& robot, cons
   // plans without failure fell from 53 % to 37 % (the cup swung into the bottle)
   // a candidate is dropped at the first stop where it is already no better than the best so
   // far: the choice is the one the whole rehearsals give, found in fewer IK steps
+  // With the scene check (PlayerConfig::scene_check_clearance) the ways are also checked against
+  // the scene, the held object carried: where one way swings the arm or the object into a
+  // neighbour and another does not, the clear one is played. A way that strikes is still played
+  // when every way does, as without the check: the physics then says what happens.
+  RehearsalScene check;
+  if (config_.scene_check_clearance > 0.0) {
+    check.world = &world;
+    check.clearance = config_.scene_check_clearance;
+    check.grasped = scene_->objectBody(heldObject(*scene_, robot, world, target));
+    check.carried = true;
+    for (const auto& o : scene_->spec().objects)
+      if (o.name != target && scene_->objectBody(o.name) != check.grasped)
+        check.obstacles.push_back(scene_->objectBody(o.name));
+    for (const auto& p : scene_->spec().table_parts)
+      if (p != target) check.obstacles.push_back(scene_->partBody(p));
+  }
   ReplayWay best{};
   double best_left = std::numeric_limits<double>::infinity();
+  std::optional<ReplayWay> first_reached;  // the way played before the scene was checked
   const auto rehearse = [&](const std::vector<motion::Trajectory>& segments, const schema::GraspCorrection& c,
                             bool other_way_round) {
     std::vector<Pose> targets;
@@ -80,7 +99,22 @@ SchemaPlayer::ReplayWay SchemaPlayer::chooseWay(World& world, Robot& robot, cons
       }
       stops.back() = true;
     }
-    return targets.empty() ? 0.0 : robot.arm().rehearse(targets, stops, dt, 0.5, best_left);
+    if (targets.empty()) return RehearsalResult{};
+    // a way no nearer than the best so far can only be played if it reaches and is clear (without
+    // the scene check the first that reaches is played, so that bound is the best so far)
+    const double give_up_at = std::max(best_left, config_.rehearsal_tolerance);
+    if (config_.scene_check_clearance <= 0.0) return RehearsalResult{robot.arm().rehearse(targets, stops, dt, 0.5, give_up_at), {}};
+    return robot.arm().rehearse(targets, stops, dt, 0.5, check, give_up_at);
+  };
+  // the first way that reaches and is clear is played; the others are kept in mind
+  const auto weigh = [&](const RehearsalResult& r, const ReplayWay& way) {
+    if (r.residual < best_left) {
+      best_left = r.residual;
+      best = way;
+    }
+    const bool reached = r.residual < config_.rehearsal_tolerance;
+    if (reached && !first_reached) first_reached = way;
+    return reached && !r.strike;
   };
   const auto half_turns = [](const std::vector<motion::Trajectory>& segments) {
     return std::any_of(segments.begin(), segments.end(),
@@ -92,23 +126,88 @@ SchemaPlayer::ReplayWay SchemaPlayer::chooseWay(World& world, Robot& robot, cons
     const bool turning = config_.other_way_round && half_turns(segments);
     // one way and nothing to turn the other way round: nothing to choose, nothing to rehearse
     if (candidates.size() == 1 && !turning) return {c, false};
-    const double left = rehearse(segments, c, false);
-    if (left < best_left) {
-      best_left = left;
-      best = {c, false};
-    }
-    if (left < config_.rehearsal_tolerance) return best;
+    if (weigh(rehearse(segments, c, false), {c, false})) return {c, false};
     if (turning) half_turning.emplace_back(c, std::move(segments));
   }
-  for (const auto& [c, segments] : half_turning) {
-    const double left = rehearse(segments, c, true);
-    if (left < best_left) {
-      best_left = left;
-      best = {c, true};
+  for (const auto& [c, segments] : half_turning)
+    if (weigh(rehearse(segments, c, true), {c, true})) return {c, true};
+  return first_reached.value_or(best);
+}
+
+// A stored empty-handed motion is expressed in the target's frame, and for a target that looks
+// the same turned by its symmetry that frame is a choice (target_frame.hpp takes the turn nearest
+// the table's x axis). What the teacher meant by its approach is a corridor free of neighbours
+// and a posture the arm can reach; the stored frame keeps both only where the neighbours stand
+// as they did. So the robot (with the scene check and PlayerConfig::max_frame_turn, both off by
+// default) rehearses the motion in the stored frame and, when that presses the arm into
+// something, in the nearest turned frames, and plays the first that is clear and reaches: a
+// side pick learned from the left where a cup now stands comes in from where none does. A
+// frame turn is no rotation of the target's shape, so the pick still closes on the same
+// object; but the grasp is turned with it, and the held motion that follows, mapped through
+// it, was what failed when this was measured (AC 64 -> 54 %, docs/execution.md).
+Pose SchemaPlayer::chooseFrameTurn(World& world, Robot& robot, const schema::Schema& schema) const {
+  const std::string& target = schema.root.object;
+  const auto& objects = scene_->spec().objects;
+  const auto it = std::find_if(objects.begin(), objects.end(), [&](const auto& o) { return o.name == target; });
+  // a table part has no symmetric frames
+  if (config_.max_frame_turn <= 0.0 || config_.scene_check_clearance <= 0.0 || it == objects.end()) return {};
+  const double symmetry = yawSymmetry(it->type);
+
+  RehearsalScene check;
+  check.world = &world;
+  check.clearance = config_.scene_check_clearance;
+  check.grasped = scene_->objectBody(target);
+  for (const auto& o : objects)
+    if (o.name != target) check.obstacles.push_back(scene_->objectBody(o.name));
+  for (const auto& p : scene_->spec().table_parts) check.obstacles.push_back(scene_->partBody(p));
+
+  const double dt = world.model().timestep();
+  const Pose base = robotBase(world);
+  const Pose base_inv = base.inverse();
+  const Pose hand_now = base_inv * robot.arm().tcpPose(world);
+  const Pose frame_now = base_inv * targetFrame(*scene_, world, target);
+  const auto rehearse = [&](const Pose& turn, double give_up_at) {
+    std::vector<Pose> targets;
+    std::vector<bool> stops;
+    check.grasped_at = std::numeric_limits<std::size_t>::max();
+    Pose hand = hand_now;
+    const Pose frame = frame_now * turn;
+    for (const schema::Behaviour* leaf : schema.leaves()) {
+      if (!leaf->primitive) break;
+      const motion::Trajectory path = leaf->primitive->generate_in_world(hand, frame, dt);
+      if (path.empty()) continue;
+      hand = path.back().pose;
+      for (const auto& point : path) {
+        targets.push_back(base * point.pose);
+        stops.push_back(false);
+      }
+      stops.back() = true;
+      if (leaf->gripper_at_end == motion::GripperCommand::Close && check.grasped_at == std::numeric_limits<std::size_t>::max())
+        check.grasped_at = targets.size() - 1;
     }
-    if (left < config_.rehearsal_tolerance) break;
-  }
-  return best;
+    if (targets.empty()) return RehearsalResult{};
+    return robot.arm().rehearse(targets, stops, dt, 0.5, check, give_up_at);
+  };
+  // The stored frame unless its way strikes something: the grasp a motion ends in was chosen by
+  // the teacher for what follows (a bottle held facing the cup it pours into), and a turned
+  // grasp that merely reaches a little better left the next, held motion out of reach
+  // (measured: pours and place-tops "not reachable" for the teacher too).
+  const RehearsalResult stored = rehearse(Pose{}, std::numeric_limits<double>::infinity());
+  if (!stored.strike) return {};
+  // a turned frame must reach as the controller counts a pose reached (its residual in the
+  // rehearsal's m + 0.1 m/rad), or as well as the stored one
+  const ControllerConfig& arm = robot.arm().config();
+  const double good_enough = std::max(arm.position_tolerance + 0.1 * arm.orientation_tolerance, stored.residual);
+  const auto turned = [](double angle) {
+    return Pose{Eigen::Vector3d::Zero(), Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()))};
+  };
+  for (int k = 1; k * symmetry <= config_.max_frame_turn + 1e-9; ++k)
+    for (const double sign : {1.0, -1.0}) {
+      const Pose turn = turned(sign * k * symmetry);
+      const RehearsalResult r = rehearse(turn, good_enough + 1e-12);
+      if (!r.strike && r.residual <= good_enough) return turn;
+    }
+  return {};
 }
 
 PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema& schema) const {
@@ -130,6 +229,8 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
   const ReplayWay way = chooseWay(world, robot, schema);
   out.timings.trajectory_ms += msSince(t_choice);
   const schema::GraspCorrection& correction = way.correction;
+  out.other_way_round = way.other_way_round;
+  out.frame_turn = schema.held ? 0.0 : 2.0 * std::atan2(correction.turn.orientation.z(), correction.turn.orientation.w());
   const Pose& d = correction.grasp;
   // the target's frame as the motion is replayed in it (turned with the side approach)
   const auto frameNow = [&]() { return base_inv * targetFrame(*scene_, world, target) * correction.turn; };

@@ -21,6 +21,8 @@ struct PlayOutcome {
   bool completed = false;
   std::string failure;
   execution::GroundingTimings timings;
+  double frame_turn = 0.0;       ///< rad the target's frame was turned by (max_frame_turn)
+  bool other_way_round = false;  ///< a half turn of the wrist was played the other way round
 };
 
 /// Limits of schema execution.
@@ -48,6 +50,23 @@ struct PlayerConfig {
   /// m: a segment that ends in letting go, held back from its end pose by less than this
   /// while the held object rests on something, has set the object down (the hand opens there).
   double set_down_distance = 0.02;
+  /// m of overlap with the scene a rehearsed configuration may have before it counts as a
+  /// strike; 0 (the default): rehearsals are not checked against the scene. When > 0 the
+  /// kinematic rehearsals also run MuJoCo's collision detection with the arm at the rehearsed
+  /// reference (the objects where they stand, the held object carried) and, among the ways
+  /// that reach, the first that presses the arm or the held object into nothing is played.
+  /// Measured at 3 mm on the three 30-problem pouring sequences: the same outcome for every
+  /// action (the check changed the way round in about 7 replays per sequence, none of which
+  /// had failed) at 6 times the trajectory time per replay (4.3 -> 26 ms), so it is off.
+  double scene_check_clearance = 0.0;
+  /// With the scene check on: an empty-handed motion to a target whose shape repeats under a
+  /// turn about its vertical (boxes every 90 degrees, the containers every 30) whose rehearsal
+  /// in the stored frame strikes is replayed in the nearest of the target's symmetric frames,
+  /// up to this turn (rad), whose rehearsal is clear and reaches as well. 0 (the default): the
+  /// stored frame always. Measured with 1.6: AC plans without failure fell from 64 % to 54 %
+  /// (the turned pick goes through, and the held motion after it, mapped through a grasp
+  /// turned by 30-90 degrees, strikes or does not reach; docs/execution.md).
+  double max_frame_turn = 0.0;
 };
 
 /// Plays grounded schemata in one World.
@@ -71,6 +90,8 @@ class SchemaPlayer {
     bool other_way_round = false;
   };
   ReplayWay chooseWay(World& world, Robot& robot, const schema::Schema& schema) const;
+  // the symmetric frame of the target an empty-handed motion is replayed in (see max_frame_turn)
+  Pose chooseFrameTurn(World& world, Robot& robot, const schema::Schema& schema) const;
 
   const TaskScene* scene_;
   PlayerConfig config_;

@@ -311,5 +311,85 @@ TEST_F(Controller, MotionsStayWithinTheirSpeedLimitsAndStartAndStopSmoothly) {
   EXPECT_LT(largest_jump, 0.2 * config.max_linear_speed) << "largest step-to-step change " << largest_jump;
 }
 
+
+// A rehearsal checked against the scene says where the arm, or what it carries, would press into
+// an object, without moving anything and without changing the rehearsal's IK.
+TEST_F(Controller, ARehearsalCheckedAgainstTheSceneNamesWhatTheArmWouldStrike) {
+  testing::RestingCell cell("pouring");
+  World& world = cell.world;
+  Robot& robot = cell.robot;
+  const Model& model = cell.model;
+  world.forward();
+  robot.arm().holdCurrent(world);
+  const double dt = model.timestep();
+  const int bottle = model.bodyId("bottle"), red = model.bodyId("redC"), white = model.bodyId("whiteC");
+  RehearsalScene scene;
+  scene.world = &world;
+  scene.obstacles = {bottle, red, white, model.bodyId("tablel"), model.bodyId("tablem"), model.bodyId("tabler")};
+  const Pose from = robot.arm().tcpPose(world);
+  // a straight line at 2 mm per step, as the player's trajectories are sampled
+  const auto line = [&](const Eigen::Vector3d& to) {
+    std::vector<Pose> path;
+    const int n = std::max(2, static_cast<int>((to - from.position).norm() / 0.002));
+    for (int i = 1; i <= n; ++i) path.push_back({from.position + (to - from.position) * i / n, from.orientation});
+    return path;
+  };
+  const auto stops = [](const std::vector<Pose>& p) { return std::vector<bool>(p.size(), false); };
+
+  // the hand down into the covered bottle on tablel (TCP 5 cm below the red cup's top): the
+  // gripper meets the cup or the bottle
+  std::vector<Pose> into = line({0.55, 0.18, 0.85});
+  const std::size_t deepest = into.size() - 1;
+  into.insert(into.end(), into.rbegin() + 1, into.rend());  // and back out
+  std::vector<bool> into_stops(into.size(), false);
+  into_stops[deepest] = true;
+  const RehearsalResult struck = robot.arm().rehearse(into, into_stops, dt, 0.5, scene);
+  ASSERT_TRUE(struck.strike.has_value());
+  EXPECT_TRUE(struck.strike->body == bottle || struck.strike->body == red) << model.bodyName(struck.strike->body);
+  EXPECT_TRUE(robot.arm().isRobotBody(struck.strike->by)) << model.bodyName(struck.strike->by);
+  EXPECT_GT(struck.strike->depth, scene.clearance);
+  EXPECT_LE(struck.strike->at, deepest) << "the first strike is on the way in, not on the way back";
+  EXPECT_EQ(struck.residual, robot.arm().rehearse(into, into_stops, dt, 0.5)) << "the residual is the plain rehearsal's";
+
+  // over the empty middle part, 20 cm above it: nothing struck, and the residual is the plain
+  // rehearsal's to the bit
+  const std::vector<Pose> over = line({0.55, 0.0, 0.92});
+  const RehearsalResult clear = robot.arm().rehearse(over, stops(over), dt, 0.5, scene);
+  EXPECT_FALSE(clear.strike.has_value()) << model.bodyName(clear.strike->body);
+  EXPECT_EQ(clear.residual, robot.arm().rehearse(over, stops(over), dt, 0.5));
+
+  // the white cup on the right part carried as it stands relative to the hand now. Pressed 5 cm
+  // into the part it stands on it strikes nothing (what a carried object rests on when the hand
+  // takes it is lifted off, not struck); taken 18 cm over to the empty middle part and pressed
+  // into that, it strikes the part
+  for (int i = 0; i < 100; ++i) robot.step(world);  // the cup settles onto its part
+  ASSERT_TRUE(world.inContact(white, model.bodyId("tabler")));
+  RehearsalScene carrying = scene;
+  carrying.grasped = white;
+  carrying.carried = true;
+  const Pose hand = robot.arm().tcpPose(world);
+  const auto path = [&](std::initializer_list<Eigen::Vector3d> corners) {
+    std::vector<Pose> out;
+    Eigen::Vector3d at = hand.position;
+    for (const Eigen::Vector3d& to : corners) {
+      const int n = std::max(2, static_cast<int>((to - at).norm() / 0.002));
+      for (int i = 1; i <= n; ++i) out.push_back({at + (to - at) * i / n, hand.orientation});
+      at = to;
+    }
+    return out;
+  };
+  const Eigen::Vector3d down(0.0, 0.0, -0.05), left(0.0, 0.18, 0.0);
+  const std::vector<Pose> press = path({hand.position + down});
+  EXPECT_FALSE(robot.arm().rehearse(press, stops(press), dt, 0.5, carrying).strike.has_value());
+  const std::vector<Pose> over_and_down = path({hand.position + left, hand.position + left + down});
+  const RehearsalResult carried = robot.arm().rehearse(over_and_down, stops(over_and_down), dt, 0.5, carrying);
+  ASSERT_TRUE(carried.strike.has_value());
+  EXPECT_EQ(carried.strike->by, white);
+  EXPECT_EQ(carried.strike->body, model.bodyId("tablem")) << model.bodyName(carried.strike->body);
+  // the same way with the cup left where it stands: the arm alone passes over everything
+  EXPECT_FALSE(robot.arm().rehearse(over_and_down, stops(over_and_down), dt, 0.5, scene).strike.has_value());
+  EXPECT_NEAR(world.bodyPose(white).position.y(), -0.18, 1e-3) << "the rehearsal moves nothing in the scene";
+}
+
 }  // namespace
 }  // namespace octamp::sim

@@ -1,0 +1,124 @@
+// The schema player's scene check (PlayerConfig::scene_check_clearance, max_frame_turn): a
+// stored side pick replayed with a neighbour standing in its learned corridor strikes it as
+// stored, and comes in through another of the cup's symmetric frames when the check is on.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "core/execution/task_planner.hpp"
+#include "core/statespace/initial_states.hpp"
+#include "sim/execution/execution_loop.hpp"
+#include "sim/scenario/scenario_realiser.hpp"
+#include "sim/scenario/target_frame.hpp"
+#include "tests/scratch_path.hpp"
+
+namespace {
+
+using namespace octamp;
+
+const sim::TaskScene& pouring() {
+  static const sim::TaskScene scene(scenario::load_task_scenario("pouring", OCTAMP_SOURCE_DIR));
+  return scene;
+}
+
+// the first seed whose plan starts with a side pick of a cup
+std::uint64_t sidePickSeed(const std::vector<statespace::SymbolicState>& states) {
+  for (std::uint64_t s = 1; s < 200; ++s) {
+    sim::World world(pouring().model());
+    const auto realised = sim::ScenarioRealiser(pouring()).realise(world, statespace::draw_state(states, s), s);
+    const auto plan = execution::TaskPlanner(pouring().spec()).plan(realised.observed).plan;
+    if (!plan.empty() && plan[0].name == "pick-side" && plan[0].args[0] != "bottle") return s;
+  }
+  ADD_FAILURE() << "no pouring seed starts with a side pick of a cup";
+  return 0;
+}
+
+}  // namespace
+
+TEST(SchemaPlayer, ASidePickWhoseCorridorIsTakenComesInThroughAnotherSymmetricFrameWhenTheSceneIsChecked) {
+  const auto states = statespace::enumerate_states("pouring");
+  const std::uint64_t seed = sidePickSeed(states);
+  // learned by the action alone, so the pick is found by its action
+  const std::string path = test::scratch_path("player-corridor.sqlite").string();
+  std::filesystem::remove(path);
+  schemadb::OpenOptions open;
+  open.sync_to_disk = false;
+  schemadb::SchemaDatabase db(path, open);
+  sim::LoopConfig loop;
+  loop.mode = schema::KeyKind::SingleAction;
+  sim::TeachingOracle teacher(pouring(), seed);
+  (void)sim::ExecutionLoop(pouring(), db, &teacher, loop).solve(seed);
+
+  // the same scene again, and the pick as the plan has it
+  const auto scene_of = [&](sim::World& world) {
+    return sim::ScenarioRealiser(pouring()).realise(world, statespace::draw_state(states, seed), seed);
+  };
+  sim::World probe(pouring().model());
+  const auto plan = execution::TaskPlanner(pouring().spec()).plan(scene_of(probe).observed).plan;
+  const schema::SymbolicAction pick = plan.at(0);
+  const std::string cup = pick.args.at(0);
+  const auto stored = db.find_single_action(pick);
+  ASSERT_TRUE(stored.has_value()) << "the teacher's " << pick.str() << " was not learned";
+  const schema::Schema schema = schema::bind_target(stored->schema, cup);
+
+  // where the stored pick closes the fingers, from the scene as it stands: the hand comes in
+  // along its tool axis, so a neighbour 14 cm back along it stands in the corridor
+  const double dt = pouring().model().timestep();
+  sim::Robot probe_robot(pouring().model());
+  const Pose base = sim::robotBase(probe);
+  Pose hand = base.inverse() * probe_robot.arm().tcpPose(probe);
+  const Pose frame = base.inverse() * sim::targetFrame(pouring(), probe, cup);
+  Pose grasp;
+  for (const schema::Behaviour* leaf : schema.leaves()) {
+    const motion::Trajectory t = leaf->primitive->generate_in_world(hand, frame, dt);
+    if (t.empty()) continue;
+    hand = t.back().pose;
+    if (leaf->gripper_at_end == motion::GripperCommand::Close) {
+      grasp = base * hand;
+      break;
+    }
+  }
+  Eigen::Vector3d along = grasp.orientation * Eigen::Vector3d::UnitZ();
+  along.z() = 0.0;
+  ASSERT_GT(along.norm(), 0.7) << "a side grasp: the tool axis is level";
+  along.normalize();
+  const Eigen::Vector3d cup_at = probe.bodyPose(pouring().objectBody(cup)).position;
+  const Eigen::Vector3d in_the_way = cup_at - 0.14 * along;
+  // the other cup goes there, standing on the table
+  const std::string other = cup == "whitec" ? "redc" : "whitec";
+  const Pose obstacle{Eigen::Vector3d(in_the_way.x(), in_the_way.y(), cup_at.z()), Eigen::Quaterniond::Identity()};
+  ASSERT_GT(in_the_way.x(), 0.43) << "the corridor leaves the table at the front";
+  ASSERT_LT(in_the_way.x(), 0.67);
+  ASSERT_LT(std::abs(in_the_way.y()), 0.24) << "the corridor leaves the table at the side";
+
+  const auto replay = [&](const sim::PlayerConfig& config) {
+    sim::World world(pouring().model());
+    (void)scene_of(world);
+    const std::string body = pouring().model().bodyName(pouring().objectBody(other));
+    world.setBodyPose(body, obstacle);
+    sim::Robot robot(pouring().model());
+    robot.wait(world, 0.5);  // the moved cup settles on the part
+    const Eigen::Vector3d before = world.bodyPose(body).position;
+    const sim::PlayOutcome played = sim::SchemaPlayer(pouring(), config).play(world, robot, schema);
+    robot.wait(world, 0.5);
+    const double moved = (world.bodyPose(body).position - before).norm();
+    const bool holds = robot.gripper().graspedBody(world) == pouring().objectBody(cup);
+    return std::make_tuple(played, moved, holds);
+  };
+  // as stored: the arm goes through the corridor and meets the cup standing there
+  const auto [stored_play, stored_moved, stored_holds] = replay(sim::PlayerConfig{});
+  EXPECT_TRUE(!stored_play.completed || stored_moved > 0.01 || !stored_holds)
+      << "the neighbour moved " << stored_moved << " m: it was not in the corridor";
+  // checked: the same motion in a turned frame of the cup, which is taken and nothing else moved
+  sim::PlayerConfig checked;
+  checked.scene_check_clearance = 0.003;
+  checked.max_frame_turn = 1.6;
+  const auto [checked_play, checked_moved, checked_holds] = replay(checked);
+  EXPECT_NE(checked_play.frame_turn, 0.0) << "a clear frame was found";
+  EXPECT_EQ(stored_play.frame_turn, 0.0);
+  EXPECT_TRUE(checked_play.completed) << checked_play.failure << " (frame turned " << checked_play.frame_turn << " rad)";
+  EXPECT_TRUE(checked_holds);
+  EXPECT_LT(checked_moved, 0.005);
+  if (!HasFailure()) std::filesystem::remove(path);
+}
