@@ -10,6 +10,7 @@
 #include <unordered_set>
 
 #include "core/pddl/pddl_error.hpp"
+#include "core/planning/grounder_testing.hpp"
 #include "core/planning/normalizer.hpp"
 
 namespace octamp::planning {
@@ -102,9 +103,16 @@ struct CompiledAction {
 
 /// How many enumeration steps of a naive round cost about as much as one entry of the joins'
 /// setup: at 1 the small test domains (gripper, blocks world of 4) turned semi-naive and spent
-/// 11-14 % more grounding instructions, at 16 a reversed tower of 20 blocks stayed naive for
-/// 15 % more (docs/planner.md).
+/// 11-14 % more grounding instructions, at 16 a reversed tower of 20 blocks stayed naive for 17
+/// of its 21 rounds and spent 9 % more (both with the first switch test, a round against this
+/// setup alone; docs/planner.md).
 constexpr std::size_t kJoinCostPerEntry = 4;
+
+/// What a step of a semi-naive join costs in naive enumeration steps: it also goes through
+/// bind(), the priority queue and the timing of its binding. Measured about 1.5 on gripper of
+/// 60 balls (callgrind); 2 leaves a margin for the wide tasks whose one costly round is
+/// followed by one that finds nothing, and delays the towers' switch by a few cheap rounds.
+constexpr double kJoinStepCost = 2.0;
 
 /// The fact that a compiled disjunctive goal adds; not an atom any domain can name.
 const char* const kGoalFact = "<goal reached>";
@@ -133,7 +141,7 @@ class Grounder {
     for (const auto& a : p.init) init_.insert(key_of_ground(a));
   }
 
-  GroundTask run(int naive_rounds) {
+  GroundTask run(detail::Fixpoint mode, detail::FixpointTrace& trace) {
     compile();
     compile_axioms();
     for (auto& r : rules_) {
@@ -144,7 +152,7 @@ class Grounder {
     BindingMap<char> found(256);
     Order order;  // (rule, binding) in the order the naive fixpoint first finds them
     // the reachable fluent atoms, sorted: dense fact indices in key order, for determinism
-    const std::vector<AtomKey> keys = reach(naive_rounds, found, order);
+    const std::vector<AtomKey> keys = reach(mode, trace, found, order);
     GroundTask task;
     for (AtomKey k : keys) {
       index_[k] = static_cast<int>(task.facts.size());
@@ -248,23 +256,29 @@ class Grounder {
   /// its own later bindings (in enumeration order) in the same round; that fixes the order of
   /// `order`, which decides the ground task's order. A round costs a full enumeration however
   /// few facts it adds, and a task needs as many rounds as its longest chain of new facts (80
-  /// on a reversed tower of 80 blocks), so under `Auto` the rounds turn semi-naive as soon as
-  /// one has cost more than setting up the joins: on the paper's domains (two to four rounds,
-  /// under a hundred bindings) the naive rounds are cheaper than any join index.
-  /// `naive_rounds`: how many naive rounds to run before turning semi-naive; -1 for as many as
-  /// are cheaper than the joins (Auto), a negative number below that for all (Naive).
-  std::vector<AtomKey> reach(int naive_rounds, BindingMap<char>& found, Order& order) {
+  /// on a reversed tower of 80 blocks), so under `Auto` the rounds turn semi-naive once a round
+  /// has cost more than the whole continuation would if that round's facts were the last: the
+  /// switch then pays even when the next naive round would have found nothing, which is the
+  /// last round of every task and most of what a large task that needs two rounds does. On the
+  /// paper's domains (two to four rounds, under a hundred bindings) and on wide tasks whose
+  /// first round reaches most facts (gripper), no round is that costly.
+  std::vector<AtomKey> reach(detail::Fixpoint mode, detail::FixpointTrace& trace, BindingMap<char>& found,
+                             Order& order) {
+    using Mode = detail::Fixpoint::Mode;
     std::unordered_set<AtomKey> reached(4 * init_.size() + 64);
     for (AtomKey k : init_)
       if (fluent_[predicate_of(k)]) reached.insert(k);
     std::vector<std::pair<AtomKey, Stamp>> fresh;  // what the last round added
     fresh.reserve(reached.size() + 16);
-    if (naive_rounds == 0) return semi_naive(reached, fresh, true, found, order);
-    std::size_t switch_above = 0;  // for Auto, computed after the first round
+    if (mode.mode == Mode::SwitchAfter && mode.switch_after == 0) {
+      trace.semi_naive = true;
+      return semi_naive(reached, fresh, true, found, order);
+    }
+    const std::size_t setup_steps = mode.mode == Mode::Auto ? kJoinCostPerEntry * join_setup_size() : 0;
     std::vector<int> binding;
     for (int round = 0;; ++round) {
       fresh.clear();
-      visited_ = 0;
+      round_steps_ = 0;
       for (std::size_t ri = 0; ri < rules_.size(); ++ri) {
         if (!in_fixpoint(rules_[ri])) continue;
         binding.assign(rules_[ri].candidates.size(), -1);
@@ -278,13 +292,54 @@ class Grounder {
           }
         });
       }
+      ++trace.naive_rounds;
       if (fresh.empty()) return finish_fixpoint(reached, found, order);
-      if (naive_rounds == -1) {
-        if (round == 0) switch_above = kJoinCostPerEntry * join_setup_size();
-        if (visited_ > switch_above) return semi_naive(reached, fresh, false, found, order);
-      } else if (round + 1 == naive_rounds) {
+      const bool turn = mode.mode == Mode::Auto
+                            ? continuation_costs_less_than(round_steps_, setup_steps + reached.size(), fresh)
+                            : mode.mode == Mode::SwitchAfter && round + 1 == mode.switch_after;
+      if (turn) {
+        trace.semi_naive = true;
         return semi_naive(reached, fresh, false, found, order);
       }
+    }
+  }
+
+  /// Whether the semi-naive continuation, if `fresh` held the last new facts, would cost less
+  /// than `round_cost` enumeration steps: `fixed_cost` (setting up the joins and stamping the
+  /// facts reached, one step each), then joining each fact of `fresh` with every rule literal
+  /// over its predicate.
+  [[nodiscard]] bool continuation_costs_less_than(std::size_t round_cost, std::size_t fixed_cost,
+                                                  const std::vector<std::pair<AtomKey, Stamp>>& fresh) {
+    if (round_cost <= fixed_cost) return false;  // the paper's domains: no need for the estimate
+    if (join_steps_.empty()) estimate_joins();
+    const auto budget = static_cast<double>(round_cost);
+    auto cost = static_cast<double>(fixed_cost);
+    for (const auto& entry : fresh) {
+      cost += kJoinStepCost * join_steps_[predicate_of(entry.first)];
+      if (cost >= budget) return false;  // early: on a wide task `fresh` is most of the facts
+    }
+    return cost < budget;
+  }
+
+  /// Per predicate: the enumeration steps of joining one fact of it, summed over the rule
+  /// literals over it, counted as enumerate() counts them (the candidates of each free variable
+  /// at every binding of the free variables before it) but unpruned: an upper bound, close on
+  /// the tasks measured, where the last free variable's candidates dominate.
+  void estimate_joins() {
+    join_steps_.assign(predicates_.size(), 0.0);
+    for (const Rule& r : rules_) {
+      if (!in_fixpoint(r)) continue;
+      for (const auto& depth : r.checks)
+        for (const auto& l : depth) {
+          if (l.is_static) continue;
+          double nodes = 1, steps = 0;
+          for (std::size_t v = 0; v < r.candidates.size(); ++v) {
+            if (std::find(l.args.begin(), l.args.end(), static_cast<Arg>(v)) != l.args.end()) continue;
+            nodes *= static_cast<double>(r.candidates[v].size());
+            steps += nodes;
+          }
+          join_steps_[static_cast<std::size_t>(l.predicate)] += steps;
+        }
     }
   }
 
@@ -353,13 +408,18 @@ class Grounder {
       for (std::size_t k = 0; k < r.checks.size(); ++k)
         for (const auto& l : r.checks[k]) {
           if (l.is_static) continue;
-          const Stamp& s = reached.find(key_of(l, b))->second;
+          const auto it = reached.find(key_of(l, b));
+          // push() is only called with bindings whose positive fluent checks hold
+          if (it == reached.end())
+            throw std::logic_error("grounder: a binding of rule " + std::to_string(ri) + " was timed before its fact " +
+                                   name_of(key_of(l, b)) + " was reached");
+          const Stamp& s = it->second;
           if (s.round < 0) continue;
           bool seen = s.rule < ri;
           if (s.rule == ri) {
-            const auto& by = order[s.by].second;
+            const auto& adder = order[s.by].second;
             const auto depth = static_cast<std::ptrdiff_t>(k);
-            seen = std::lexicographical_compare(by.begin(), by.begin() + depth, b.begin(), b.begin() + depth);
+            seen = std::lexicographical_compare(adder.begin(), adder.begin() + depth, b.begin(), b.begin() + depth);
           }
           round = std::max(round, seen ? s.round : s.round + 1);
         }
@@ -876,7 +936,7 @@ class Grounder {
       emit(b);
       return;
     }
-    visited_ += r.candidates[depth].size();
+    round_steps_ += r.candidates[depth].size();
     for (int o : r.candidates[depth]) {
       b[depth] = o;
       enumerate(r, depth + 1, b, reached, emit);
@@ -899,20 +959,28 @@ class Grounder {
   std::vector<std::vector<CompiledLiteral>> axiom_body_;  ///< per normal axiom: its fluent body literals
   std::unordered_map<int, int> stratum_of_;               ///< derived predicate -> stratum
   std::unordered_map<AtomKey, int> index_;
-  mutable std::size_t visited_ = 0;  ///< steps of enumerate(): what a naive round costs
+  mutable std::size_t round_steps_ = 0;  ///< steps of enumerate() in this naive round: what the switch weighs
+  std::vector<double> join_steps_;       ///< per predicate: estimated steps of joining one of its facts
   std::vector<std::vector<JoinPlan>> joins_;  ///< per predicate: the joins a new fact of it starts
 };
 
 }  // namespace
 
-GroundTask ground(const pddl::Domain& domain, const pddl::Problem& problem, Fixpoint fixpoint) {
-  const int naive_rounds = fixpoint == Fixpoint::Auto ? -1 : fixpoint == Fixpoint::SemiNaive ? 0 : -2;
-  return Grounder(domain, problem).run(naive_rounds);
+GroundTask ground(const pddl::Domain& domain, const pddl::Problem& problem) {
+  detail::FixpointTrace trace;
+  return Grounder(domain, problem).run(detail::Fixpoint::automatic(), trace);
 }
 
-GroundTask ground_switching_after(const pddl::Domain& domain, const pddl::Problem& problem, int naive_rounds) {
-  if (naive_rounds < 0) throw std::invalid_argument("ground_switching_after: a negative number of rounds");
-  return Grounder(domain, problem).run(naive_rounds);
+namespace detail {
+
+GroundTask ground(const pddl::Domain& domain, const pddl::Problem& problem, Fixpoint mode, FixpointTrace* trace) {
+  if (mode.mode == Fixpoint::Mode::SwitchAfter && mode.switch_after < 0)
+    throw std::invalid_argument("ground: a negative number of naive rounds before the switch");
+  FixpointTrace local;
+  if (trace) *trace = {};
+  return Grounder(domain, problem).run(mode, trace ? *trace : local);
 }
+
+}  // namespace detail
 
 }  // namespace octamp::planning

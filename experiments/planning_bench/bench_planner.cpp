@@ -113,6 +113,29 @@ void BM_GroundBlocksWorld(benchmark::State& state) {
   state.counters["actions"] = t.num_actions();
 }
 
+/// Grounding alone on gripper with n balls: two naive rounds, the first reaching most facts,
+/// where a semi-naive continuation would cost more than the round that finds nothing.
+void BM_GroundGripper(benchmark::State& state) {
+  std::string objects = "rooma roomb left right", init = "(room rooma) (room roomb) (gripper left) (gripper right) "
+                                                         "(at-robby rooma) (free left) (free right)";
+  for (int i = 1; i <= state.range(0); ++i) {
+    const std::string ball = "ball" + std::to_string(i);
+    objects += " " + ball;
+    init += " (ball " + ball + ") (at " + ball + " rooma)";
+  }
+  const auto d = pddl::parse_domain(pddl::read_text_file(kData + "/tests/core/data/gripper-domain.pddl"), "gripper");
+  const auto p = pddl::parse_problem("(define (problem g) (:domain gripper) (:objects " + objects + ") (:init " + init +
+                                         ") (:goal (at ball1 roomb)))",
+                                     "g", d);
+  planning::GroundTask t;
+  for (auto _ : state) {
+    t = planning::ground(d, p);
+    benchmark::DoNotOptimize(t);
+  }
+  state.counters["facts"] = t.num_facts();
+  state.counters["actions"] = t.num_actions();
+}
+
 void BM_BlocksWorld(benchmark::State& state, planning::SearchConfig config) {
   const std::string dom = blocks_domain();
   const std::string prob = reverse_tower(static_cast<int>(state.range(0)));
@@ -147,6 +170,7 @@ BENCHMARK_CAPTURE(BM_Search, stacking_astar_lmcut, "stacking", kAStarLmCut)->Uni
 BENCHMARK_CAPTURE(BM_Search, pouring_astar_hmax, "pouring", kAStarHMax)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Search, stacking_astar_hmax, "stacking", kAStarHMax)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_GroundBlocksWorld)->Arg(10)->Arg(20)->Arg(40)->Arg(80)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GroundGripper)->Arg(60)->Arg(150)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_BlocksWorld, astar_hmax, kAStarHMax)->DenseRange(4, 10, 2)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_BlocksWorld, astar_lmcut, kAStarLmCut)->DenseRange(4, 10, 2)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_BlocksWorld, gbfs_ff, kGbfsFF)->DenseRange(4, 10, 2)->Unit(benchmark::kMicrosecond);

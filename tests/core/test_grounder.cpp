@@ -1,16 +1,19 @@
 // Grounding keeps exactly the reachable actions and drops static facts; the semi-naive
-// reachability fixpoint gives the task the naive one gives.
+// reachability fixpoint gives the task the naive one gives, and Auto switches to it only where
+// that is cheaper.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "core/pddl/parser.hpp"
 #include "core/pddl/pddl_error.hpp"
 #include "core/planning/grounder.hpp"
+#include "core/planning/grounder_testing.hpp"
 #include "core/planning/planner.hpp"
 #include "core/statespace/blocks_world.hpp"
 #include "core/statespace/initial_states.hpp"
@@ -293,12 +296,13 @@ void expect_same_task(const planning::GroundTask& a, const planning::GroundTask&
 /// (naive rounds while they are cheap), each against the naive rounds to the end; returns the
 /// semi-naive task.
 planning::GroundTask expect_semi_naive_is_naive(const pddl::Domain& d, const pddl::Problem& p, const std::string& what) {
-  const auto naive = planning::ground(d, p, planning::Fixpoint::Naive);
-  auto semi = planning::ground(d, p, planning::Fixpoint::SemiNaive);
+  using planning::detail::Fixpoint;
+  const auto naive = planning::detail::ground(d, p, Fixpoint::naive());
+  auto semi = planning::detail::ground(d, p, Fixpoint::semi_naive());
   expect_same_task(semi, naive, what + ", semi-naive");
   expect_same_task(planning::ground(d, p), naive, what + ", default");
   for (int rounds = 1; rounds <= 3; ++rounds)
-    expect_same_task(planning::ground_switching_after(d, p, rounds), naive,
+    expect_same_task(planning::detail::ground(d, p, Fixpoint::switching_after(rounds)), naive,
                      what + ", semi-naive after " + std::to_string(rounds) + " naive rounds");
   return semi;
 }
@@ -473,4 +477,48 @@ TEST(Grounder, SemiNaiveFixpointGivesTheNaiveTaskOnRandomGraphs) {
     if (!t.axioms.empty()) ++tasks_with_axioms;
   }
   EXPECT_GE(tasks_with_axioms, 20);  // the draws do reach the recursive rules
+}
+
+TEST(Grounder, AutoFixpointSwitchesOnlyWhereTheContinuationCostsLessThanARound) {
+  // A wide task reaches most of its facts in the first round and needs one more that finds
+  // nothing; turning semi-naive there joins each of those facts, which costs more than that
+  // round (gripper of 60 balls: 9 % more instructions when the switch looked at the domain
+  // alone). A reversed tower needs a round per block, each adding a few facts: it must still
+  // switch early (80 blocks: 108 M instructions against 190 M naive).
+  using planning::detail::Fixpoint;
+  using planning::detail::FixpointTrace;
+  const auto gd = test::domain_file("tests/core/data/gripper-domain.pddl");
+  std::string objects = "rooma roomb left right", init = "(room rooma) (room roomb) (gripper left) (gripper right) "
+                                                         "(at-robby rooma) (free left) (free right)";
+  for (int i = 1; i <= 60; ++i) {
+    const std::string ball = "ball" + std::to_string(i);
+    objects += " " + ball;
+    init += " (ball " + ball + ") (at " + ball + " rooma)";
+  }
+  const auto gp = pddl::parse_problem("(define (problem g60) (:domain gripper) (:objects " + objects + ") (:init " + init +
+                                          ") (:goal (at ball1 roomb)))",
+                                      "g60.pddl", gd);
+  FixpointTrace trace;
+  const auto t = planning::detail::ground(gd, gp, Fixpoint::automatic(), &trace);
+  EXPECT_FALSE(trace.semi_naive);
+  EXPECT_EQ(trace.naive_rounds, 2);
+  EXPECT_EQ(t.num_actions(), 2 + 2 * 60 * 2 * 2);
+
+  const auto bw = test::domain_file("tests/core/data/blocksworld-domain.pddl");
+  const auto tower = pddl::parse_problem(statespace::reverse_tower_problem(80), "rev", bw);
+  (void)planning::detail::ground(bw, tower, Fixpoint::automatic(), &trace);
+  EXPECT_TRUE(trace.semi_naive);
+  EXPECT_LE(trace.naive_rounds, 8) << "of the 81 the naive fixpoint needs";
+
+  for (const char* name : {"stacking", "pouring"}) {  // cheap rounds: the paper's domains stay naive
+    const std::string task = name;
+    const auto d = test::domain_file("scenarios/" + task + "/domain.pddl");
+    const std::string goal = pddl::read_text_file(test::source_path("scenarios/" + task + "/goal.pddl"));
+    for (const auto& state : statespace::enumerate_states(task)) {
+      const auto text = statespace::problem_text(statespace::task_objects(task), state, goal, task);
+      (void)planning::detail::ground(d, pddl::parse_problem(text, task, d), Fixpoint::automatic(), &trace);
+      EXPECT_FALSE(trace.semi_naive) << task;
+    }
+  }
+  EXPECT_THROW((void)planning::detail::ground(gd, gp, Fixpoint::switching_after(-1)), std::invalid_argument);
 }
