@@ -127,8 +127,8 @@ TEST(CliPlan, MemoryLimitEndsTheSearchWithTheLimitExitCode) {
   // NaN, infinity and negative numbers are refused, not read as "no limit" (issue 11)
   for (const std::string bad : {"--max-memory nan", "--max-memory inf", "--time-limit nan", "--time-limit -1",
                                 "--time-limit inf", "--max-expansions -5", "--max-expansions 1.5"}) {
-    const ProcessResult r = run("plan " + bad + " --domain " + bw + " --problem " + prob);
-    EXPECT_EQ(r.code, 2) << bad << ": " << r.out;
+    const ProcessResult refused = run("plan " + bad + " --domain " + bw + " --problem " + prob);
+    EXPECT_EQ(refused.code, 2) << bad << ": " << refused.out;
   }
 }
 
