@@ -98,12 +98,8 @@ void BM_Search(benchmark::State& state, const std::string& task, planning::Searc
   state.counters["expanded"] = static_cast<double>(r.stats.expanded);
 }
 
-/// Grounding alone on a reversed tower of n blocks: the relaxed-reachability fixpoint needs
-/// about n rounds there (each unstack frees the block below), which is what a naive fixpoint
-/// pays for with n full enumerations.
-void BM_GroundBlocksWorld(benchmark::State& state) {
-  const auto d = pddl::parse_domain(blocks_domain(), "bw");
-  const auto p = pddl::parse_problem(reverse_tower(static_cast<int>(state.range(0))), "rev", d);
+/// Times ground(d, p) and reports the task's size.
+void timeGrounding(benchmark::State& state, const pddl::Domain& d, const pddl::Problem& p) {
   planning::GroundTask t;
   for (auto _ : state) {
     t = planning::ground(d, p);
@@ -111,6 +107,15 @@ void BM_GroundBlocksWorld(benchmark::State& state) {
   }
   state.counters["facts"] = t.num_facts();
   state.counters["actions"] = t.num_actions();
+}
+
+/// Grounding alone on a reversed tower of n blocks: the relaxed-reachability fixpoint needs
+/// about n rounds there (each unstack frees the block below), which is what a naive fixpoint
+/// pays for with n full enumerations.
+void BM_GroundBlocksWorld(benchmark::State& state) {
+  const auto d = pddl::parse_domain(blocks_domain(), "bw");
+  const auto p = pddl::parse_problem(reverse_tower(static_cast<int>(state.range(0))), "rev", d);
+  timeGrounding(state, d, p);
 }
 
 /// Grounding alone on gripper with n balls: two naive rounds, the first reaching most facts,
@@ -127,13 +132,7 @@ void BM_GroundGripper(benchmark::State& state) {
   const auto p = pddl::parse_problem("(define (problem g) (:domain gripper) (:objects " + objects + ") (:init " + init +
                                          ") (:goal (at ball1 roomb)))",
                                      "g", d);
-  planning::GroundTask t;
-  for (auto _ : state) {
-    t = planning::ground(d, p);
-    benchmark::DoNotOptimize(t);
-  }
-  state.counters["facts"] = t.num_facts();
-  state.counters["actions"] = t.num_actions();
+  timeGrounding(state, d, p);
 }
 
 void BM_BlocksWorld(benchmark::State& state, planning::SearchConfig config) {

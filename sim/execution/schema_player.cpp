@@ -19,6 +19,24 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
+/// The paths a schema's segments take from `hand` in `frame` (base frame), each from the end of
+/// the one before, with the gripper command each ends in: what a rehearsal replays.
+struct SegmentPath {
+  motion::Trajectory path;
+  motion::GripperCommand at_end = motion::GripperCommand::None;
+};
+std::vector<SegmentPath> segmentPaths(const schema::Schema& schema, Pose hand, const Pose& frame, double dt) {
+  std::vector<SegmentPath> out;
+  for (const schema::Behaviour* leaf : schema.leaves()) {
+    if (!leaf->primitive) break;
+    motion::Trajectory path = leaf->primitive->generate_in_world(hand, frame, dt);
+    if (path.empty()) continue;
+    hand = path.back().pose;
+    out.push_back({std::move(path), leaf->gripper_at_end});
+  }
+  return out;
+}
+
 }  // namespace
 
 // The ways differ in where they take the arm: the demonstrated hand path from another grasp
@@ -52,15 +70,9 @@ SchemaPlayer::ReplayWay SchemaPlayer::chooseWay(World& world, Robot& robot, cons
   // the segments' paths from the hand as it is now, each from the end of the one before
   const auto paths = [&](const schema::GraspCorrection& c) {
     std::vector<motion::Trajectory> out;
-    Pose hand = base_inv * robot.arm().tcpPose(world) * c.grasp.inverse();
-    const Pose frame = base_inv * targetFrame(*scene_, world, target) * c.turn;
-    for (const schema::Behaviour* leaf : schema.leaves()) {
-      if (!leaf->primitive) break;
-      motion::Trajectory path = leaf->primitive->generate_in_world(hand, frame, dt);
-      if (path.empty()) continue;
-      hand = path.back().pose;
-      out.push_back(std::move(path));
-    }
+    for (SegmentPath& s : segmentPaths(schema, base_inv * robot.arm().tcpPose(world) * c.grasp.inverse(),
+                                       base_inv * targetFrame(*scene_, world, target) * c.turn, dt))
+      out.push_back(std::move(s.path));
     return out;
   };
   // at the control step: rehearsed at every 4th step with 4 times the step, the reference's
@@ -170,19 +182,13 @@ Pose SchemaPlayer::chooseFrameTurn(World& world, Robot& robot, const schema::Sch
     std::vector<Pose> targets;
     std::vector<bool> stops;
     check.grasped_at = std::numeric_limits<std::size_t>::max();
-    Pose hand = hand_now;
-    const Pose frame = frame_now * turn;
-    for (const schema::Behaviour* leaf : schema.leaves()) {
-      if (!leaf->primitive) break;
-      const motion::Trajectory path = leaf->primitive->generate_in_world(hand, frame, dt);
-      if (path.empty()) continue;
-      hand = path.back().pose;
-      for (const auto& point : path) {
+    for (const SegmentPath& s : segmentPaths(schema, hand_now, frame_now * turn, dt)) {
+      for (const auto& point : s.path) {
         targets.push_back(base * point.pose);
         stops.push_back(false);
       }
       stops.back() = true;
-      if (leaf->gripper_at_end == motion::GripperCommand::Close && check.grasped_at == std::numeric_limits<std::size_t>::max())
+      if (s.at_end == motion::GripperCommand::Close && check.grasped_at == std::numeric_limits<std::size_t>::max())
         check.grasped_at = targets.size() - 1;
     }
     if (targets.empty()) return RehearsalResult{};
