@@ -15,6 +15,7 @@
 #include "core/scenario/scenario_spec.hpp"
 #include "core/schemadb/schema_database.hpp"
 #include "sim/execution/execution_loop.hpp"
+#include "sim/execution/motion_trace.hpp"
 #include "sim/render/frame_sequence.hpp"
 #include "sim/render/snapshot_recorder.hpp"
 #include "sim/world/error.hpp"
@@ -35,6 +36,8 @@ struct SolveOptions {
   std::string snapshots;
   std::string frames;
   double fps = 10.0;
+  std::string trace;
+  int trace_every = 1;
   int max_replans = 3;
   bool json = false;
 };
@@ -81,6 +84,12 @@ void add_solve_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--fps", o->fps, "frames per simulated second for --frames (default 10)")
       ->check(CLI::Range(0.1, 1000.0))
       ->needs(frames_option);
+  auto* trace_option = cmd->add_option("--trace", o->trace,
+                  "CSV file of the hand at every physics step: TCP pose, commanded pose, gripper width, and the\n"
+                  "action (taught or stored) the loop is on, to lay a replay over its demonstration");
+  cmd->add_option("--trace-every", o->trace_every, "one trace row every N physics steps (default 1)")
+      ->check(CLI::Range(1, 100000))
+      ->needs(trace_option);
   cmd->add_option("--max-replans", o->max_replans, "replans allowed after failures (default 3)")->check(CLI::Range(0, 100));
   cmd->add_flag("--json", o->json, "print the report as JSON");
   cmd->callback([o, &exit_code] {
@@ -146,15 +155,30 @@ void add_solve_command(CLI::App& app, int& exit_code) {
       }
       // rendering only reads the data, so the run's numbers are those without --frames
       std::unique_ptr<sim::FrameSequenceRecorder> frames;
-      sim::PhysicsObserver physics;
       if (!o->frames.empty()) {
         sim::FrameSequenceOptions f;
         f.directory = o->frames;
         f.frames_per_second = o->fps;
         f.overlay_time = true;
         frames = std::make_unique<sim::FrameSequenceRecorder>(*renderer, f);
-        physics = [&](const sim::World& w) { frames->observe(*w.raw()); };
       }
+      // an unwritable trace file is bad input, found before the run
+      std::optional<sim::MotionTrace> trace;
+      if (!o->trace.empty()) {
+        try {
+          trace.emplace(o->trace, o->trace_every);
+        } catch (const std::runtime_error& e) {
+          std::cerr << "octamp solve: " << e.what() << "\n";
+          exit_code = kBadInput;
+          return;
+        }
+      }
+      sim::PhysicsObserver physics;
+      if (frames || trace)
+        physics = [&](const sim::PhysicsMoment& m) {
+          if (frames) frames->observe(*m.world.raw());
+          if (trace) trace->observe(m);
+        };
       // the frames are kept and reported also when the run ends in an error: a diverging
       // simulation is what one most wants to watch
       const auto finish_frames = [&] {
@@ -172,6 +196,8 @@ void add_solve_command(CLI::App& app, int& exit_code) {
         throw;
       }
       finish_frames();
+      if (trace) std::cerr << "octamp solve: " << trace->rows() << " trace rows in " << o->trace << "\n";
+      trace.reset();
       const execution::ProblemReport& report = *solved;
       if (snapshots && !snapshots->snapshots().empty())
         snapshots->write_contact_sheet((std::filesystem::path(o->snapshots) / "execution.png").string());

@@ -66,11 +66,13 @@ execution::ProblemReport ExecutionLoop::solve(std::uint64_t seed, const std::vec
   PhysicalMonitor monitor(*scene_, robot);
   PerturbationSchedule schedule(pushes, push_bodies, world.time());
   std::unique_ptr<DemonstrationRecorder> recorder;
+  PhysicsMoment moment{.world = world, .robot = robot};
+  std::string moment_action;  // owned here; the moment views it
   robot.setObserver([&](const World&) {
     monitor.sample(world);
     if (recorder) recorder->sample(world);
     if (!pushes.empty()) schedule.update(world, robot.arm().tcpPose(world).position);
-    if (physics_observer) physics_observer(world);
+    if (physics_observer) physics_observer(moment);
   });
   const SchemaPlayer player(*scene_, config_.player);
   const std::int64_t acs_before = database_->size();
@@ -103,6 +105,11 @@ execution::ProblemReport ExecutionLoop::solve(std::uint64_t seed, const std::vec
       rec.action = pr.plan[t].str();
       rec.key = key.lookup.str();
       monitor.begin(world, target, pr.plan[t].args);
+      moment_action = rec.action;
+      moment.plan = plan_index;
+      moment.step = rec.step;
+      moment.action = moment_action;
+      moment.demonstrated = false;
 
       std::string failure;
       bool diverged = false;
@@ -121,6 +128,7 @@ execution::ProblemReport ExecutionLoop::solve(std::uint64_t seed, const std::vec
                                                               ? std::string()
                                                               : report.actions.back().action + ": " + report.actions.back().cause);
           rec.demonstrated = true;
+          moment.demonstrated = true;
           ++report.demonstrations;
           recorder = std::make_unique<DemonstrationRecorder>(*scene_, robot, target, "oracle");
           const TeacherOutcome taught = teacher_->demonstrate(world, robot, {key.observed.pre, key.observed.now, key.observed.post});

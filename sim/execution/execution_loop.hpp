@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/demonstration/segmenter.hpp"
@@ -51,9 +52,18 @@ struct LoopConfig {
 
 /// Per step observer: world after the action, the record of it. For snapshots and logs.
 using StepObserver = std::function<void(const World&, const execution::ActionRecord&)>;
-/// Per physics step observer (after every mj_step of the robot's, teacher and stored motions
-/// alike), for frame sequences; it may only read the world.
-using PhysicsObserver = std::function<void(const World&)>;
+/// What a physics-step observer sees after every mj_step of the robot's (teacher and stored
+/// motions alike): the world, the robot (its arm's target), and the action the loop is on.
+struct PhysicsMoment {
+  const World& world;
+  const Robot& robot;
+  int plan = 0;             ///< plan index (0: the first plan, then one per replan)
+  int step = -1;            ///< step in that plan; -1 before the first action
+  std::string_view action;  ///< "(pick-side whitec tablem)", empty before the first action
+  bool demonstrated = false;  ///< the teacher is performing it (false: a stored schema)
+};
+/// Per physics step observer, for frame sequences and motion traces; it may only read.
+using PhysicsObserver = std::function<void(const PhysicsMoment&)>;
 
 /// Solves seeded problems of one scenario against one schema database.
 class ExecutionLoop {

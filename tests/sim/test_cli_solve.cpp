@@ -5,6 +5,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <algorithm>
+#include <cmath>
+#include <vector>
 #include <regex>
 #include <string>
 
@@ -110,6 +113,73 @@ TEST(CliSolve, SnapshotsMakeAContactSheetWithoutChangingTheRun) {
   EXPECT_EQ(again.code, 2) << again.out;
   EXPECT_NE(again.out.find("is not an empty folder"), std::string::npos) << again.out;
   EXPECT_EQ(run("solve --task stacking --seed 4 --fps 5").code, 2);
+}
+
+std::vector<std::vector<std::string>> csv_rows(const std::string& path) {
+  std::vector<std::vector<std::string>> rows;
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> fields;
+    std::size_t from = 0;
+    for (std::size_t comma; (comma = line.find(',', from)) != std::string::npos; from = comma + 1)
+      fields.push_back(line.substr(from, comma - from));
+    fields.push_back(line.substr(from));
+    rows.push_back(std::move(fields));
+  }
+  return rows;
+}
+
+TEST(CliSolve, AMotionTraceNamesTaughtAndStoredStepsWithoutChangingTheRun) {
+  const std::string db = octamp::test::scratch_path("traced.sqlite").string();
+  const std::string taught = octamp::test::scratch_path("taught.csv").string();
+  const std::string stored = octamp::test::scratch_path("stored.csv").string();
+  std::filesystem::remove(db);
+  const ProcessResult plain = run("solve --task stacking --seed 4 --json");
+  const ProcessResult learn = run("solve --task stacking --seed 4 --json --db " + db + " --trace " + taught + " --trace-every 10");
+  ASSERT_EQ(plain.code, 0) << plain.out;
+  ASSERT_EQ(learn.code, 0) << learn.out;
+  const std::string json = without_clocks(learn.out.substr(learn.out.find('{')));
+  EXPECT_EQ(without_clocks(plain.out), json.substr(0, without_clocks(plain.out).size()));
+  const double sim_seconds = std::stod(plain.out.substr(plain.out.find("\"sim_seconds\":") + 14));
+
+  const auto rows = csv_rows(taught);
+  ASSERT_GT(rows.size(), 10u);
+  EXPECT_EQ(rows[0].front(), "time");
+  EXPECT_EQ(rows[0].back(), "gripper_width");
+  // one row per 10 steps of 5 ms, from the realised scene's rest on (the run's sim_seconds)
+  EXPECT_NEAR(static_cast<double>(rows.size() - 1), sim_seconds / 0.05, 0.05 * sim_seconds / 0.05 + 5);
+  double widest = 0.0, narrowest = 1.0, far = 0.0;
+  int teacher = 0;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    ASSERT_EQ(rows[i].size(), rows[0].size()) << "row " << i;
+    EXPECT_NE(rows[i][4], "stored") << "row " << i;  // an empty database: every action taught
+    teacher += rows[i][4] == "teacher" ? 1 : 0;
+    const double w = std::stod(rows[i].back());
+    widest = std::max(widest, w);
+    narrowest = std::min(narrowest, w);
+    const double d = std::hypot(std::stod(rows[i][5]) - std::stod(rows[i][12]), std::stod(rows[i][6]) - std::stod(rows[i][13]),
+                                std::stod(rows[i][7]) - std::stod(rows[i][14]));
+    far = std::max(far, d);
+  }
+  EXPECT_GT(teacher, static_cast<int>(rows.size()) / 2);
+  EXPECT_GT(widest - narrowest, 0.02);  // the gripper opened and closed on the boxes
+  EXPECT_GT(far, 0.001);                // the hand follows its target, it is not the target
+  EXPECT_LT(far, 1.5);
+
+  // the same problem replayed from the database: every action's rows say stored
+  const ProcessResult replay = run("solve --task stacking --seed 4 --db " + db + " --teacher off --trace " + stored);
+  ASSERT_EQ(replay.code, 0) << replay.out;
+  const auto replayed = csv_rows(stored);
+  ASSERT_GT(replayed.size(), 10u);
+  int stored_rows = 0;
+  for (std::size_t i = 1; i < replayed.size(); ++i) {
+    EXPECT_NE(replayed[i][4], "teacher") << "row " << i;
+    stored_rows += replayed[i][4] == "stored" ? 1 : 0;
+  }
+  EXPECT_GT(stored_rows, static_cast<int>(replayed.size()) / 2);
+
+  EXPECT_EQ(run("solve --task stacking --seed 4 --trace /nonexistent/dir/trace.csv").code, 31);
+  EXPECT_EQ(run("solve --task stacking --seed 4 --trace-every 5").code, 2);
 }
 
 TEST(CliSolve, AScenarioFileGivesWhatItsTaskGives) {
