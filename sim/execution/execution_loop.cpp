@@ -66,7 +66,7 @@ execution::ProblemReport ExecutionLoop::solve(std::uint64_t seed, const std::vec
   PhysicalMonitor monitor(*scene_, robot);
   PerturbationSchedule schedule(pushes, push_bodies, world.time());
   std::unique_ptr<DemonstrationRecorder> recorder;
-  PhysicsMoment moment{.world = world, .robot = robot};
+  PhysicsMoment moment{.world = world, .robot = robot, .plan = 0, .step = -1, .action = {}, .demonstrated = false};
   std::string moment_action;  // owned here; the moment views it
   robot.setObserver([&](const World&) {
     monitor.sample(world);

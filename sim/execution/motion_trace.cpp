@@ -4,6 +4,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include <mujoco/mujoco.h>
+
 namespace octamp::sim {
 
 MotionTrace::MotionTrace(const std::string& path, int every) : path_(path), every_(every) {
@@ -24,7 +26,9 @@ void MotionTrace::observe(const PhysicsMoment& m) {
   for (const Pose* p : {&tcp, &target})
     std::fprintf(file_.get(), ",%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f", p->position.x(), p->position.y(), p->position.z(),
                  p->orientation.w(), p->orientation.x(), p->orientation.y(), p->orientation.z());
-  std::fprintf(file_.get(), ",%.5f\n", m.robot.gripper().width(m.world));
+  std::fprintf(file_.get(), ",%.5f", m.robot.gripper().width(m.world));
+  for (const int a : m.robot.arm().layout().qpos) std::fprintf(file_.get(), ",%.5f", m.world.raw()->qpos[a]);
+  std::fputc('\n', file_.get());
   if (std::ferror(file_.get())) throw std::runtime_error("motion trace " + path_ + ": write failed");
   ++rows_;
 }

@@ -1,6 +1,8 @@
 #pragma once
 // A CSV trace of the hand during an execution: at every physics step (or every n-th) the TCP
-// pose the arm has, the pose it is commanded to, the gripper's opening, and which action of
+// pose the arm has, the pose it is commanded to, the gripper's opening, the arm's seven joint
+// angles (the redundant arm reaches one TCP pose in many postures, and a replay from the
+// demonstrated pose in another posture can fail to follow the same path), and which action of
 // which plan the loop is on, taught or stored. What `solve --frames` shows as pictures, in
 // numbers: a demonstration and a later replay of its schema can be laid over each other to see
 // where along the path they part (e.g. where a turn of the wrist is made).
@@ -23,7 +25,8 @@ class MotionTrace {
   /// The columns, in order (also the file's first line).
   static constexpr const char* kHeader =
       "time,plan,step,action,source,tcp_x,tcp_y,tcp_z,tcp_qw,tcp_qx,tcp_qy,tcp_qz,"
-      "target_x,target_y,target_z,target_qw,target_qx,target_qy,target_qz,gripper_width";
+      "target_x,target_y,target_z,target_qw,target_qx,target_qy,target_qz,gripper_width,"
+      "q1,q2,q3,q4,q5,q6,q7";
 
   void observe(const PhysicsMoment& moment);
   [[nodiscard]] long rows() const noexcept { return rows_; }

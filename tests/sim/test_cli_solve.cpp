@@ -145,7 +145,8 @@ TEST(CliSolve, AMotionTraceNamesTaughtAndStoredStepsWithoutChangingTheRun) {
   const auto rows = csv_rows(taught);
   ASSERT_GT(rows.size(), 10u);
   EXPECT_EQ(rows[0].front(), "time");
-  EXPECT_EQ(rows[0].back(), "gripper_width");
+  EXPECT_EQ(rows[0][19], "gripper_width");
+  EXPECT_EQ(rows[0].back(), "q7");
   // one row per 10 steps of 5 ms, from the realised scene's rest on (the run's sim_seconds)
   EXPECT_NEAR(static_cast<double>(rows.size() - 1), sim_seconds / 0.05, 0.05 * sim_seconds / 0.05 + 5);
   double widest = 0.0, narrowest = 1.0, far = 0.0;
@@ -154,7 +155,7 @@ TEST(CliSolve, AMotionTraceNamesTaughtAndStoredStepsWithoutChangingTheRun) {
     ASSERT_EQ(rows[i].size(), rows[0].size()) << "row " << i;
     EXPECT_NE(rows[i][4], "stored") << "row " << i;  // an empty database: every action taught
     teacher += rows[i][4] == "teacher" ? 1 : 0;
-    const double w = std::stod(rows[i].back());
+    const double w = std::stod(rows[i][19]);
     widest = std::max(widest, w);
     narrowest = std::min(narrowest, w);
     const double d = std::hypot(std::stod(rows[i][5]) - std::stod(rows[i][12]), std::stod(rows[i][6]) - std::stod(rows[i][13]),
