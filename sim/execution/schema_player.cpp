@@ -37,6 +37,17 @@ std::vector<SegmentPath> segmentPaths(const schema::Schema& schema, Pose hand, c
   return out;
 }
 
+/// The path's pose at fractional sample `at` (positions lerped, orientations slerped).
+Pose poseAt(const motion::Trajectory& path, double at) {
+  const std::size_t i = static_cast<std::size_t>(at);
+  if (i + 1 >= path.size()) return path.back().pose;
+  const double f = at - static_cast<double>(i);
+  if (f <= 0.0) return path[i].pose;
+  const Pose& a = path[i].pose;
+  const Pose& b = path[i + 1].pose;
+  return Pose{a.position + f * (b.position - a.position), a.orientation.slerp(f, b.orientation)};
+}
+
 }  // namespace
 
 // The ways differ in where they take the arm: the demonstrated hand path from another grasp
@@ -242,6 +253,14 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
   const auto frameNow = [&]() { return base_inv * targetFrame(*scene_, world, target) * correction.turn; };
   const Pose d_inv = d.inverse();
   const auto schemaHand = [&]() { return base_inv * robot.arm().tcpPose(world) * d_inv; };
+  // phase stopping: the lag in units of its thresholds; beyond 1 the clock runs at 1 / lag
+  const bool phase_stopping = config_.lag_distance > 0.0 || config_.lag_angle > 0.0;
+  const auto clockRate = [&](const Pose& hand, const Pose& on_path) {
+    double lag = 0.0;
+    if (config_.lag_distance > 0.0) lag = (hand.position - on_path.position).norm() / config_.lag_distance;
+    if (config_.lag_angle > 0.0) lag = std::max(lag, hand.orientation.angularDistance(on_path.orientation) / config_.lag_angle);
+    return lag <= 1.0 ? 1.0 : 1.0 / lag;
+  };
 
   auto tick = [&]() {
     const auto t0 = Clock::now();
@@ -276,8 +295,11 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
     out.timings.trajectory_ms += msSince(t0);
 
     const double start = world.time();
-    for (const auto& point : trajectory) {
-      robot.arm().setTarget(base * point.pose * d);
+    // the path's clock in samples; it runs one sample per control step unless the hand lags
+    const double last = static_cast<double>(trajectory.size() - 1);
+    for (double at = 0.0;;) {
+      const Pose point = poseAt(trajectory, at);
+      robot.arm().setTarget(base * point * d);
       robot.step(world);
       const MotionStatus s = robot.arm().status();
       if (s == MotionStatus::Blocked || s == MotionStatus::NotReachable) {
@@ -292,6 +314,8 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
         out.failure = "segment " + leaf_label + ": timed out";
         return out;
       }
+      if (at >= last) break;
+      at = std::min(last, at + (phase_stopping ? clockRate(schemaHand(), point) : 1.0));
     }
     const Pose end = base * trajectory.back().pose * d;
     if (command != motion::GripperCommand::None) {

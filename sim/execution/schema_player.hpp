@@ -35,6 +35,16 @@ struct PlayerConfig {
   double leaf_timeout = 30.0;   ///< s for one leaf, trajectory included
   double pass_distance = 0.02;  ///< m from a pass-through boundary at which the next segment starts
   double pass_angle = 0.25;     ///< rad, the same for the orientation
+  /// Phase stopping (after Ijspeert et al., 2013): while the hand lags the stored path by more
+  /// than this (m), the path's clock runs at threshold / lag, so the hand retraces the
+  /// demonstrated shape instead of cutting across to where the clock has run on. 0 (the
+  /// default): the clock never waits. Measured with 0.03 m and 0.15 rad over the six pouring
+  /// comparison sequences: AC plans without failure 46 ± 5 % against 49 ± 11 % without, 161
+  /// against 163 failures. The traced replay of a failing side pick (docs/execution.md, session 11)
+  /// fails with it too: there the arm leaves the path as its base joint swings round, it does
+  /// not merely lag.
+  double lag_distance = 0.0;
+  double lag_angle = 0.0;  ///< rad, the same for the orientation (0: orientation lag ignored)
   /// How a schema learned with an object in the hand may be mapped through the present grasp,
   /// in order of preference: the first whose kinematic rehearsal reaches every segment's end is
   /// played (else the one that comes nearest). One entry: that one, unrehearsed unless it

@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
+#include "core/execution/context_keyer.hpp"
 #include "core/execution/task_planner.hpp"
 #include "core/statespace/initial_states.hpp"
 #include "sim/execution/execution_loop.hpp"
@@ -121,4 +123,50 @@ TEST(SchemaPlayer, ASidePickWhoseCorridorIsTakenComesInThroughAnotherSymmetricFr
   EXPECT_TRUE(checked_holds);
   EXPECT_LT(checked_moved, 0.005);
   if (!HasFailure()) std::filesystem::remove(path);
+}
+
+// Phase stopping (PlayerConfig::lag_distance): an arm slowed to a third of the speed its stored
+// pick was taught at falls behind the stored path, and the hand then cuts across to where the
+// path's clock has run on; with the clock waiting for the hand, the hand stays near the point
+// of the path it is given.
+TEST(SchemaPlayer, PhaseStoppingKeepsASlowedHandOnItsStoredPath) {
+  static const sim::TaskScene stacking(scenario::load_task_scenario("stacking", OCTAMP_SOURCE_DIR));
+  const auto states = statespace::enumerate_states("stacking");
+  const std::uint64_t seed = 1;
+  schemadb::OpenOptions open;
+  open.sync_to_disk = false;
+  schemadb::SchemaDatabase db(":memory:", open);
+  sim::TeachingOracle teacher(stacking, seed);
+  (void)sim::ExecutionLoop(stacking, db, &teacher).solve(seed);
+  sim::World probe(stacking.model());
+  const auto realised = sim::ScenarioRealiser(stacking).realise(probe, statespace::draw_state(states, seed), seed);
+  const auto plan = execution::TaskPlanner(stacking.spec()).plan(realised.observed).plan;
+  const execution::ContextKeyer keyer(stacking.spec(), schema::KeyKind::Context);
+  const auto stored = db.find(keyer.key_at(plan, 0).lookup);
+  ASSERT_TRUE(stored.has_value()) << plan.at(0).str();
+  const schema::Schema schema = schema::bind_target(stored->schema, keyer.target_object(plan[0]));
+
+  // the largest distance between the hand and the pose it is given, over the replay
+  const auto largest_lag = [&](const sim::PlayerConfig& config) {
+    sim::World world(stacking.model());
+    (void)sim::ScenarioRealiser(stacking).realise(world, statespace::draw_state(states, seed), seed);
+    sim::Robot robot(stacking.model());
+    const sim::ControllerConfig normal = robot.arm().config();
+    robot.arm().setSpeedLimits(normal.max_linear_speed / 3.0, normal.max_angular_speed / 3.0);
+    double lag = 0.0;
+    robot.setObserver([&](const sim::World& w) {
+      lag = std::max(lag, (robot.arm().tcpPose(w).position - robot.arm().target().position).norm());
+    });
+    const sim::PlayOutcome played = sim::SchemaPlayer(stacking, config).play(world, robot, schema);
+    EXPECT_TRUE(played.completed) << played.failure;
+    return lag;
+  };
+  const double free_running = largest_lag(sim::PlayerConfig{});
+  sim::PlayerConfig waiting;
+  waiting.lag_distance = 0.005;
+  const double phase_stopped = largest_lag(waiting);
+  EXPECT_GT(free_running, 0.05) << "the slowed arm should fall behind a free-running path";
+  EXPECT_LT(phase_stopped, 0.5 * free_running);
+  std::printf("largest lag of the hand behind its path: %.3f m free-running, %.3f m phase-stopped\n", free_running,
+              phase_stopped);
 }
