@@ -45,6 +45,16 @@ struct PlayerConfig {
   /// not merely lag.
   double lag_distance = 0.0;
   double lag_angle = 0.0;  ///< rad, the same for the orientation (0: orientation lag ignored)
+  /// Factor on the controller's Cartesian speed limits while a stored motion plays. The stored
+  /// path runs faster than the arm's limits in places: the teacher's pace varies by up to 15 %
+  /// above them, and a point-to-point (LDS) segment starts at its cap, 1.25 times the
+  /// demonstrated peak speed. At the same limits a hand that fell behind never comes back,
+  /// because each control step restarts the command from the reference; the hand then cuts
+  /// across to a path that has run on. Above 1 the reference may go faster than the path to
+  /// catch up; the joint speed limits stay. 1 is the arm's own limits. Measured over the six
+  /// pouring sequences (AC plans without failure): 1: 89/180, 1.5: 102, 2: 108, 3: 107 with
+  /// more failures (142 against 124).
+  double speed_headroom = 2.0;
   /// How a schema learned with an object in the hand may be mapped through the present grasp,
   /// in order of preference: the first whose kinematic rehearsal reaches every segment's end is
   /// played (else the one that comes nearest). One entry: that one, unrehearsed unless it

@@ -456,9 +456,6 @@ class Lesson {
     Eigen::Vector3d goal = top + Eigen::Vector3d(0, 0, 0.002) + hand_from_bottom;
     goal.z() = std::max(goal.z(), top.z() + kMinPadHeight);
     const Eigen::Vector3d above = goal + Eigen::Vector3d(0, 0, 0.12 + jitter(config_.height_noise));
-    // over what stands between, as any carry: a bottle that has just poured stands beside the
-    // cup it poured into, its bottom below the neighbouring cups' rims, and taken straight back
-    // to its part it swept the red cup off the middle part (5 of the 30 comparison problems)
     // over what stands in the way, as any carry: a bottle that has just poured stands beside
     // the cup it poured into, its bottom below the neighbouring cups' rims, and taken straight
     // back to its part it swept the red cup off the middle part (5 of the 30 comparison
@@ -485,7 +482,11 @@ class Lesson {
       const Pose now = tcp();
       if (auto e = go({now.position + Eigen::Vector3d(0, 0, 0.06), now.orientation}, "retreat")) return e;
       const Eigen::Vector3d over(now.position.x() + 0.06 * dir.x(), now.position.y() + 0.06 * dir.y(), config_.free_height);
-      return go({over, topDownOrientation(centredWristYaw())}, "clear");
+      // the wrist a half turn in the hand has wound up (A3 and A5 near their limits) turns down
+      // only by the controller's joint-space detour, a swing of the open hand high over the
+      // robot that was still on its way after the usual 8 s (pouring, seed 1: 7 of the
+      // teacher's 66 failures over six 30-problem sequences); it is given the player's 20 s
+      return go({over, topDownOrientation(centredWristYaw())}, "clear", 2.5);
     }
     const Eigen::Vector3d back = tcp().position - (0.10 + jitter(0.01)) * dir;
     if (auto e = go({back, hand.orientation}, "retreat")) return e;

@@ -125,48 +125,71 @@ TEST(SchemaPlayer, ASidePickWhoseCorridorIsTakenComesInThroughAnotherSymmetricFr
   if (!HasFailure()) std::filesystem::remove(path);
 }
 
-// Phase stopping (PlayerConfig::lag_distance): an arm slowed to a third of the speed its stored
-// pick was taught at falls behind the stored path, and the hand then cuts across to where the
-// path's clock has run on; with the clock waiting for the hand, the hand stays near the point
-// of the path it is given.
-TEST(SchemaPlayer, PhaseStoppingKeepsASlowedHandOnItsStoredPath) {
+namespace {
+
+// The largest distance between the hand and the pose it is given while the stored first action
+// of stacking seed 1 is replayed with the arm's Cartesian speed limits scaled by `arm_speed`
+// (a teacher that was faster than the replaying arm); the limits must be the arm's again after.
+double largestLagOfAReplay(double arm_speed, const sim::PlayerConfig& config) {
   static const sim::TaskScene stacking(scenario::load_task_scenario("stacking", OCTAMP_SOURCE_DIR));
-  const auto states = statespace::enumerate_states("stacking");
+  static const auto states = statespace::enumerate_states("stacking");
   const std::uint64_t seed = 1;
   schemadb::OpenOptions open;
   open.sync_to_disk = false;
   schemadb::SchemaDatabase db(":memory:", open);
   sim::TeachingOracle teacher(stacking, seed);
   (void)sim::ExecutionLoop(stacking, db, &teacher).solve(seed);
-  sim::World probe(stacking.model());
-  const auto realised = sim::ScenarioRealiser(stacking).realise(probe, statespace::draw_state(states, seed), seed);
+  sim::World world(stacking.model());
+  const auto realised = sim::ScenarioRealiser(stacking).realise(world, statespace::draw_state(states, seed), seed);
   const auto plan = execution::TaskPlanner(stacking.spec()).plan(realised.observed).plan;
   const execution::ContextKeyer keyer(stacking.spec(), schema::KeyKind::Context);
   const auto stored = db.find(keyer.key_at(plan, 0).lookup);
-  ASSERT_TRUE(stored.has_value()) << plan.at(0).str();
+  EXPECT_TRUE(stored.has_value()) << plan.at(0).str();
+  if (!stored) return 0.0;
   const schema::Schema schema = schema::bind_target(stored->schema, keyer.target_object(plan[0]));
+  sim::Robot robot(stacking.model());
+  const sim::ControllerConfig normal = robot.arm().config();
+  robot.arm().setSpeedLimits(normal.max_linear_speed * arm_speed, normal.max_angular_speed * arm_speed);
+  double lag = 0.0;
+  robot.setObserver([&](const sim::World& w) {
+    lag = std::max(lag, (robot.arm().tcpPose(w).position - robot.arm().target().position).norm());
+  });
+  const sim::PlayOutcome played = sim::SchemaPlayer(stacking, config).play(world, robot, schema);
+  EXPECT_TRUE(played.completed) << played.failure;
+  EXPECT_EQ(robot.arm().config().max_linear_speed, normal.max_linear_speed * arm_speed);
+  EXPECT_EQ(robot.arm().config().max_angular_speed, normal.max_angular_speed * arm_speed);
+  return lag;
+}
 
-  // the largest distance between the hand and the pose it is given, over the replay
-  const auto largest_lag = [&](const sim::PlayerConfig& config) {
-    sim::World world(stacking.model());
-    (void)sim::ScenarioRealiser(stacking).realise(world, statespace::draw_state(states, seed), seed);
-    sim::Robot robot(stacking.model());
-    const sim::ControllerConfig normal = robot.arm().config();
-    robot.arm().setSpeedLimits(normal.max_linear_speed / 3.0, normal.max_angular_speed / 3.0);
-    double lag = 0.0;
-    robot.setObserver([&](const sim::World& w) {
-      lag = std::max(lag, (robot.arm().tcpPose(w).position - robot.arm().target().position).norm());
-    });
-    const sim::PlayOutcome played = sim::SchemaPlayer(stacking, config).play(world, robot, schema);
-    EXPECT_TRUE(played.completed) << played.failure;
-    return lag;
-  };
-  const double free_running = largest_lag(sim::PlayerConfig{});
-  sim::PlayerConfig waiting;
+}  // namespace
+
+// Phase stopping (PlayerConfig::lag_distance): an arm slowed to a third of the speed its stored
+// pick was taught at falls behind the stored path, and the hand then cuts across to where the
+// path's clock has run on; with the clock waiting for the hand, the hand stays near the point
+// of the path it is given.
+TEST(SchemaPlayer, PhaseStoppingKeepsASlowedHandOnItsStoredPath) {
+  sim::PlayerConfig free;
+  free.speed_headroom = 1.0;  // the arm's own limits, so that the slowed arm cannot catch up
+  const double free_running = largestLagOfAReplay(1.0 / 3.0, free);
+  sim::PlayerConfig waiting = free;
   waiting.lag_distance = 0.005;
-  const double phase_stopped = largest_lag(waiting);
+  const double phase_stopped = largestLagOfAReplay(1.0 / 3.0, waiting);
   EXPECT_GT(free_running, 0.05) << "the slowed arm should fall behind a free-running path";
   EXPECT_LT(phase_stopped, 0.5 * free_running);
   std::printf("largest lag of the hand behind its path: %.3f m free-running, %.3f m phase-stopped\n", free_running,
               phase_stopped);
+}
+
+// Speed headroom (PlayerConfig::speed_headroom): a path taught faster than the replaying arm's
+// limits (here the arm at 0.8 of the teacher's) leaves the hand ever further behind, since each
+// control step restarts the command from the reference; with the limits raised while the
+// stored motion plays (the default, 2), the hand keeps up.
+TEST(SchemaPlayer, SpeedHeadroomLetsAHandKeepUpWithAPathTaughtFaster) {
+  sim::PlayerConfig same;
+  same.speed_headroom = 1.0;
+  const double same_limits = largestLagOfAReplay(0.8, same);
+  const double raised = largestLagOfAReplay(0.8, sim::PlayerConfig{});
+  EXPECT_LT(raised, 0.8 * same_limits);
+  std::printf("largest lag of the hand behind its path: %.3f m at the arm's limits, %.3f m with %.1fx headroom\n",
+              same_limits, raised, sim::PlayerConfig{}.speed_headroom);
 }

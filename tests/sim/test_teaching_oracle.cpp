@@ -61,3 +61,29 @@ TEST(TeachingOracle, AnotherTeacherSeedVariesTheMotion) {
   for (std::size_t i = 0; i < ta.qpos.size(); ++i) largest = std::max(largest, std::abs(ta.qpos[i] - tb.qpos[i]));
   EXPECT_GT(largest, 1e-4) << "the teacher's seeded variation should move the arm differently";
 }
+
+// A cup set down upside down from the robot's side leaves the wrist wound up by its half turn
+// in the hand; the open hand turns down again over the part only by the controller's joint-space
+// detour, a long swing high over the robot. Pouring seed 8111981907394064: the teacher's
+// `place-side-inverted redc tablem` was still on that swing after the usual 8 s ("clear: timed
+// out") and the action failed with the cup where the plan wanted it.
+TEST(TeachingOracle, AHandWoundUpByAHalfTurnIsGivenTimeToTurnDownAfterLettingGo) {
+  static const sim::TaskScene pouring(scenario::load_task_scenario("pouring", OCTAMP_SOURCE_DIR));
+  const std::uint64_t problem = 8111981907394064ULL;
+  const auto states = statespace::enumerate_states("pouring");
+  sim::World world(pouring.model());
+  const auto realised = sim::ScenarioRealiser(pouring).realise(world, statespace::draw_state(states, problem), problem);
+  const auto plan = execution::TaskPlanner(pouring.spec()).plan(realised.observed);
+  ASSERT_GT(plan.plan.size(), 2u);
+  ASSERT_EQ(plan.plan[1].str(), "place-side-inverted redc tablem");
+  sim::Robot robot(pouring.model());
+  sim::TeachingOracle teacher(pouring, problem);
+  for (std::size_t t = 0; t < 2; ++t) {
+    const sim::TeachingRequest request{t > 0 ? plan.plan[t - 1] : schema::SymbolicAction{}, plan.plan[t], plan.plan[t + 1]};
+    const sim::TeacherOutcome taught = teacher.demonstrate(world, robot, request);
+    ASSERT_TRUE(taught.completed) << plan.plan[t].str() << ": " << taught.failure;
+  }
+  // the hand ends facing down, as the teacher's clearing move intends
+  const Eigen::Vector3d tool = robot.arm().tcpPose(world).orientation * Eigen::Vector3d::UnitZ();
+  EXPECT_LT(tool.z(), -0.95);
+}
