@@ -85,8 +85,9 @@ void add_solve_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(0.1, 1000.0))
       ->needs(frames_option);
   auto* trace_option = cmd->add_option("--trace", o->trace,
-                  "CSV file of the hand at every physics step: TCP pose, commanded pose, gripper width, and the\n"
-                  "action (taught or stored) the loop is on, to lay a replay over its demonstration");
+                  "CSV file of the hand at every physics step: TCP pose, commanded pose, gripper width, the arm's\n"
+                  "joint angles and the action (taught or stored) the loop is on, to lay a replay over its\n"
+                  "demonstration");
   cmd->add_option("--trace-every", o->trace_every, "one trace row every N physics steps (default 1)")
       ->check(CLI::Range(1, 100000))
       ->needs(trace_option);

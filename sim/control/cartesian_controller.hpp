@@ -212,4 +212,22 @@ class CartesianController {
   double detour_duration_ = 0.0;
 };
 
+/// Sets a controller's Cartesian speed limits for as long as it lives and puts back the ones it
+/// found, however the scope is left (a motion that fails returns early, a bad request throws).
+class ScopedSpeedLimits {
+ public:
+  ScopedSpeedLimits(CartesianController& arm, double linear, double angular)
+      : arm_(arm), linear_(arm.config().max_linear_speed), angular_(arm.config().max_angular_speed) {
+    arm_.setSpeedLimits(linear, angular);
+  }
+  ~ScopedSpeedLimits() { arm_.setSpeedLimits(linear_, angular_); }
+  ScopedSpeedLimits(const ScopedSpeedLimits&) = delete;
+  ScopedSpeedLimits& operator=(const ScopedSpeedLimits&) = delete;
+
+ private:
+  CartesianController& arm_;
+  double linear_;
+  double angular_;
+};
+
 }  // namespace octamp::sim

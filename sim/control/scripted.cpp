@@ -180,14 +180,15 @@ ScriptResult pourInto(World& world, Robot& robot, std::string_view cup, const Po
   const Eigen::Vector3d mouth_goal = rim + Eigen::Vector3d(0, 0, pour.mouth_clearance) - pour.lead * ahead;
   const Eigen::Vector3d hand = mouth_goal - tilted * mouth_in_tcp;
   if (auto r = move(world, robot, {hand, tcp.orientation}, "pour transfer", config); !r.ok) return r;
-  const ControllerConfig normal = robot.arm().config();
-  robot.arm().setSpeedLimits(normal.max_linear_speed, pour.angular_speed);
-  ScriptResult result = move(world, robot, {hand, tilted}, "tilt", config);
-  if (result.ok) {
-    robot.wait(world, pour.pour_time);
-    result = move(world, robot, {hand, tcp.orientation}, "upright", config);
+  ScriptResult result;
+  {
+    const ScopedSpeedLimits slow_turn(robot.arm(), robot.arm().config().max_linear_speed, pour.angular_speed);
+    result = move(world, robot, {hand, tilted}, "tilt", config);
+    if (result.ok) {
+      robot.wait(world, pour.pour_time);
+      result = move(world, robot, {hand, tcp.orientation}, "upright", config);
+    }
   }
-  robot.arm().setSpeedLimits(normal.max_linear_speed, normal.max_angular_speed);
   if (result.ok && robot.gripper().graspedBody(world) != bottle) {
     return fail("pour", "the bottle slipped out of the grasp");
   }

@@ -48,24 +48,6 @@ Pose poseAt(const motion::Trajectory& path, double at) {
   return Pose{a.position + f * (b.position - a.position), a.orientation.slerp(f, b.orientation)};
 }
 
-/// Sets the arm's Cartesian speed limits for as long as it lives and puts the previous ones
-/// back however the replay ends (every failure returns early).
-class SpeedLimitsFor {
- public:
-  SpeedLimitsFor(CartesianController& arm, double factor)
-      : arm_(arm), linear_(arm.config().max_linear_speed), angular_(arm.config().max_angular_speed) {
-    arm_.setSpeedLimits(linear_ * factor, angular_ * factor);
-  }
-  ~SpeedLimitsFor() { arm_.setSpeedLimits(linear_, angular_); }
-  SpeedLimitsFor(const SpeedLimitsFor&) = delete;
-  SpeedLimitsFor& operator=(const SpeedLimitsFor&) = delete;
-
- private:
-  CartesianController& arm_;
-  double linear_;
-  double angular_;
-};
-
 }  // namespace
 
 // The ways differ in where they take the arm: the demonstrated hand path from another grasp
@@ -261,7 +243,9 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
   // demonstrated object path whichever side or height it is held by. The schema itself (its
   // releasers, its segments' starts) sees the hand as the demonstration's would be, hand * D^-1.
   // set before the way is chosen: the rehearsal predicts the controller as it will run
-  const SpeedLimitsFor limits(robot.arm(), config_.speed_headroom);
+  const ControllerConfig& arm = robot.arm().config();
+  const ScopedSpeedLimits limits(robot.arm(), arm.max_linear_speed * config_.speed_headroom,
+                                 arm.max_angular_speed * config_.speed_headroom);
   const auto t_choice = Clock::now();
   const ReplayWay way = chooseWay(world, robot, schema);
   out.timings.trajectory_ms += msSince(t_choice);

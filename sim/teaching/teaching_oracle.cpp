@@ -206,17 +206,14 @@ class Lesson {
     if (auto e = go({above, down}, "approach")) return e;
     if (auto e = go({grasp, down}, "descend")) return e;
     if (auto e = closeOn(object)) return e;
-    const ControllerConfig normal = robot_.arm().config();
-    if (lift_speed > 0.0) robot_.arm().setSpeedLimits(lift_speed, normal.max_angular_speed);
     // lifting a cup off what it sits on: straight up, slowly, until its rim is clear, so friction
     // at the rim does not drag or tip what is underneath
-    const double clear = lift_speed > 0.0 ? 0.06 : 0.0;
-    std::optional<std::string> e;
-    if (clear > 0.0) e = go({grasp + Eigen::Vector3d(0, 0, clear), down}, "lift clear");
-    robot_.arm().setSpeedLimits(normal.max_linear_speed, normal.max_angular_speed);
-    if (e) return e;
+    if (lift_speed > 0.0) {
+      const ScopedSpeedLimits slow(robot_.arm(), lift_speed, robot_.arm().config().max_angular_speed);
+      if (auto e = go({grasp + Eigen::Vector3d(0, 0, 0.06), down}, "lift clear")) return e;
+    }
     const Eigen::Vector3d lifted(grasp.x(), grasp.y(), config_.carry_height + jitter(config_.height_noise));
-    if (auto e2 = go({lifted, down}, "lift")) return e2;
+    if (auto e = go({lifted, down}, "lift")) return e;
     return checkHeld(object, "lift");
   }
 
@@ -584,7 +581,7 @@ TeacherOutcome TeachingOracle::demonstrate(World& world, Robot& robot, const Tea
   const ControllerConfig normal = robot.arm().config();
   // a person's pace varies from one demonstration to the next
   const double pace = 1.0 + lesson.jitter(config_.speed_noise);
-  robot.arm().setSpeedLimits(normal.max_linear_speed * pace, normal.max_angular_speed * pace);
+  const ScopedSpeedLimits paced(robot.arm(), normal.max_linear_speed * pace, normal.max_angular_speed * pace);
   const std::string& op = request.now.name;
   const std::string& next = request.next.name;
   std::optional<std::string> failure;
@@ -652,10 +649,8 @@ TeacherOutcome TeachingOracle::demonstrate(World& world, Robot& robot, const Tea
   } else if (op == "pour") {
     failure = lesson.pour(arg(request.now, 0), arg(request.now, 1));
   } else {
-    robot.arm().setSpeedLimits(normal.max_linear_speed, normal.max_angular_speed);
     throw std::invalid_argument("teacher: no demonstration known for operator '" + op + "'");
   }
-  robot.arm().setSpeedLimits(normal.max_linear_speed, normal.max_angular_speed);
   return {!failure.has_value(), failure.value_or("")};
 }
 
