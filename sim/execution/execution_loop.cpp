@@ -115,11 +115,19 @@ execution::ProblemReport ExecutionLoop::solve(std::uint64_t seed, const std::vec
       bool diverged = false;
       const auto query_start = Clock::now();
       const std::optional<schemadb::StoredSchema> stored = database_->find(key.lookup);
+      // a stored turn-over learned holding the object the other way up is no motion for this
+      // grasp: the learner asks for one (and keeps it in its place); without a teacher, what is
+      // stored is all there is, and is played
+      std::optional<schema::Schema> bound;
+      if (stored && stored->schema.is_grounded()) {
+        bound = schema::bind_target(stored->schema, target);
+        if (teacher_ && !player.suitsPresentGrasp(world, robot, *bound)) bound.reset();
+      }
       const double query_ms = std::chrono::duration<double, std::milli>(Clock::now() - query_start).count();
       std::optional<demonstration::DemonstrationRecord> record;
       try {
-        if (stored && stored->schema.is_grounded()) {
-          const PlayOutcome played = player.play(world, robot, schema::bind_target(stored->schema, target));
+        if (bound) {
+          const PlayOutcome played = player.play(world, robot, *bound);
           rec.timings = played.timings;
           if (!played.completed) failure = played.failure;
         } else {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <chrono>
 #include <limits>
+#include <numbers>
 #include <vector>
 
 #include "core/motion/roll_reversal.hpp"
@@ -49,6 +50,26 @@ Pose poseAt(const motion::Trajectory& path, double at) {
 }
 
 }  // namespace
+
+// A turn-over is learned for the way up the teacher held the object: with the fingers the other
+// way up, the demonstrated hand path ends where the hand already is (the object is left as it
+// was, after a turn there and back), and the object path needs the wrist a further half turn
+// round. Whether the stored motion turns the object over is read from the demonstration itself:
+// its primitives run from the hand where the demonstration's stood, in the target's frame now.
+bool SchemaPlayer::suitsPresentGrasp(const World& world, const Robot& robot, const schema::Schema& schema) const {
+  if (!schema.held || config_.turn_grasp_angle >= std::numbers::pi) return true;
+  const std::string& target = schema.root.object;
+  const std::optional<PresentGrasp> now = presentGrasp(*scene_, robot, world, target);
+  if (!now) return true;
+  const Eigen::Vector3d axis_then = schema.held->hand_T_object.orientation * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d axis_now = now->hand_T_object.orientation * Eigen::Vector3d::UnitZ();
+  if (std::acos(std::clamp(axis_then.dot(axis_now), -1.0, 1.0)) <= config_.turn_grasp_angle) return true;
+  const Pose frame = robotBase(world).inverse() * targetFrame(*scene_, world, target);
+  const Pose hand_then = frame * schema.held->target_T_object * schema.held->hand_T_object.inverse();
+  for (const SegmentPath& s : segmentPaths(schema, hand_then, frame, world.model().timestep()))
+    if (std::abs(motion::total_roll(s.path)) >= kHalfTurnRoll) return false;
+  return true;
+}
 
 // The ways differ in where they take the arm: the demonstrated hand path from another grasp
 // swings the object round its axis, the object path from another side may wind the wrist past

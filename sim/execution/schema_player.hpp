@@ -87,6 +87,15 @@ struct PlayerConfig {
   /// (the turned pick goes through, and the held motion after it, mapped through a grasp
   /// turned by 30-90 degrees, strikes or does not reach; docs/execution.md).
   double max_frame_turn = 0.0;
+  /// Largest angle (rad) between the held object's axis in the hand now and in the
+  /// demonstration at which a stored motion that turns the held object over (a segment rolling
+  /// the hand by kHalfTurnRoll or more, as demonstrated) is still taken to apply. Beyond it the
+  /// object is held the other way up: every way of mapping the stored turn through that grasp
+  /// either ends with the object as it was (the hand path: its goal is where the hand already
+  /// is) or winds the wrist past its limits (the object path), measured over the pouring
+  /// sequences (docs/execution.md, session 13), so the learner asks for a demonstration instead
+  /// and keeps that one. pi or more: every stored motion applies, whatever the grasp.
+  double turn_grasp_angle = 1.5707963267948966;
 };
 
 /// Plays grounded schemata in one World.
@@ -101,6 +110,11 @@ class SchemaPlayer {
 
   /// Executes `schema`, whose target is `schema.root.object`, to its end or its first failure.
   PlayOutcome play(World& world, Robot& robot, const schema::Schema& schema) const;
+
+  /// Whether what `schema` stores can say how to move what the hand holds now (see
+  /// PlayerConfig::turn_grasp_angle); true for a schema learned empty-handed and for a hand
+  /// that holds nothing. Reads the scene, moves nothing.
+  [[nodiscard]] bool suitsPresentGrasp(const World& world, const Robot& robot, const schema::Schema& schema) const;
 
  private:
   // how the stored motion is replayed: mapped through the grasp the hand has now (identity: as

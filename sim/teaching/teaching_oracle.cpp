@@ -265,24 +265,29 @@ class Lesson {
   /// fingers 11 cm wide, so an object standing within that corridor on the near side would be
   /// struck. Among free corridors the preferred direction comes first.
   std::optional<double> freeApproach(const std::string& object, const std::vector<double>& preferred) const {
-    const Eigen::Vector3d p = world_.bodyPose(body(object)).position;
-    for (const double yaw : preferred) {
-      const Eigen::Vector2d dir(std::cos(yaw), std::sin(yaw));
-      bool free = true;
-      for (const auto& o : scene_.spec().objects) {
-        if (o.name == object) continue;
-        const int ob = scene_.objectBody(o.name);
-        if (robot_.gripper().graspedBody(world_) == ob) continue;
-        const Eigen::Vector2d q = world_.bodyPose(ob).position.head<2>() - p.head<2>();
-        const double along = -q.dot(dir);             // how far back along the approach it stands
-        const double across = std::abs(q.x() * dir.y() - q.y() * dir.x());
-        const AlignedBox b = world_.localBoundingBox(ob);
-        const double radius = 0.5 * std::max(b.sizes().x(), b.sizes().y());
-        if (along > 0.0 && along < 0.30 && across < radius + 0.075) free = false;
-      }
-      if (free) return yaw;
-    }
+    const int b = body(object);
+    const Eigen::Vector3d p = world_.bodyPose(b).position;
+    for (const double yaw : preferred)
+      if (corridorFree(p, yaw, b)) return yaw;
     return std::nullopt;
+  }
+
+  /// Whether nothing but `own` (and what the hand holds) stands within 30 cm behind `p` along
+  /// the approach `yaw`, in the width of the hand and wrist: where the fingers come in from, or
+  /// where the wrist sits when the hand is at `p`.
+  bool corridorFree(const Eigen::Vector3d& p, double yaw, int own) const {
+    const Eigen::Vector2d dir(std::cos(yaw), std::sin(yaw));
+    for (const auto& o : scene_.spec().objects) {
+      const int ob = scene_.objectBody(o.name);
+      if (ob == own || robot_.gripper().graspedBody(world_) == ob) continue;
+      const Eigen::Vector2d q = world_.bodyPose(ob).position.head<2>() - p.head<2>();
+      const double along = -q.dot(dir);             // how far back along the approach it stands
+      const double across = std::abs(q.x() * dir.y() - q.y() * dir.x());
+      const AlignedBox b = world_.localBoundingBox(ob);
+      const double radius = 0.5 * std::max(b.sizes().x(), b.sizes().y());
+      if (along > 0.0 && along < 0.30 && across < radius + 0.075) return false;
+    }
+    return true;
   }
 
   /// What the teacher will do next with what it picks (pick2place, pick2pour), rehearsed with
@@ -382,6 +387,7 @@ class Lesson {
   struct Turn {
     double angle = 0.0;  ///< roll about the approach axis, rad (0: no turn)
     double lift = 0.12;  ///< pad height over the part while turning, m
+    double yaw = 0.0;    ///< turn of the hand about the vertical on the way to the part, rad
   };
 
   /// Sets a side-held vessel down on the part, upright or upside down, then backs off along
@@ -401,13 +407,29 @@ class Lesson {
     const Eigen::Vector3d w(0.0, 0.0, want_upright ? 1.0 : -1.0);
     const Eigen::Vector3d vp = v - v.dot(a) * a, wp = w - w.dot(a) * a;
     const double roll = std::atan2(a.dot(vp.cross(wp)), vp.dot(wp));
-    if (std::abs(roll) <= 0.35) return placeBySideWith(object, part, Turn{});
-    // a half turn has no shortest way round: first the way that brings A7 back towards its
-    // centre (it has too little travel left for the other), then the other; the vessel turns
-    // about the pads, its far end at most 6 cm from them, so 12 cm of pad height over the part
-    // clears the table, more clears what stands on the neighbouring parts
+    // the wrist sits 18 cm behind the pads along the approach, at the pads' height: set down
+    // with the hand facing the part from a neighbour, it comes down onto what stands there
+    // (the forearm swept the covered bottle off the middle part in 10 of the 66 first failures
+    // of six 30-problem sequences). So the hand turns about the vertical on the way, as little
+    // as frees the part behind the wrist; it keeps its heading when that is free, or when no
+    // turn frees it
+    const Eigen::Vector3d dest = supportTop(part);
+    const double heading = std::atan2(a.y(), a.x());
+    std::vector<double> yaws{0.0};
+    if (!corridorFree(dest, heading, body(object))) {
+      yaws.clear();
+      for (const double t : {kPi / 6.0, -kPi / 6.0, kPi / 3.0, -kPi / 3.0})
+        if (corridorFree(dest, heading + t, body(object))) yaws.push_back(t);
+      yaws.push_back(0.0);
+    }
     std::vector<Turn> ways;
-    if (std::abs(roll) > 2.6) {
+    if (std::abs(roll) <= 0.35) {
+      ways.push_back(Turn{});
+    } else if (std::abs(roll) > 2.6) {
+      // a half turn has no shortest way round: first the way that brings A7 back towards its
+      // centre (it has too little travel left for the other), then the other; the vessel turns
+      // about the pads, its far end at most 6 cm from them, so 12 cm of pad height over the part
+      // clears the table, more clears what stands on the neighbouring parts
       const double centring = robot_.arm().referenceJoints()[6] > 0.0 ? -kPi : kPi;
       for (const double lift : {0.12, 0.20}) {
         ways.push_back({centring, lift});
@@ -421,12 +443,19 @@ class Lesson {
       ways = {{roll, 0.12}, {roll, 0.20}, {roll - std::copysign(2.0 * kPi, roll), 0.12},
               {roll - std::copysign(2.0 * kPi, roll), 0.20}};
     }
+    std::vector<Turn> tried;
+    for (const double y : yaws)
+      for (Turn way : ways) {
+        way.yaw = y;
+        tried.push_back(way);
+      }
+    if (tried.size() == 1) return placeBySideWith(object, part, tried.front());
     // a person feels whether the wrist will go round before going: each way is tried on a copy
     // of the scene (nothing recorded, the same hand-shake), the first that sets the vessel down
     // is performed; when none does, the first is, and fails where the physics says
-    for (const Turn& way : ways)
+    for (const Turn& way : tried)
       if (rehearse([&](Lesson& l) { return l.placeBySideWith(object, part, way); })) return placeBySideWith(object, part, way);
-    return placeBySideWith(object, part, ways.front());
+    return placeBySideWith(object, part, tried.front());
   }
 
   std::optional<std::string> placeBySideWith(const std::string& object, const std::string& part, const Turn& turn) {
@@ -445,10 +474,13 @@ class Lesson {
       if (auto e = checkHeld(object, "turn over")) return e;
     }
     const int b = body(object);
-    const Pose hand = tcp();
+    const Pose held = tcp();
+    // the vessel turns with the hand about the pads
+    const Eigen::Quaterniond heading(Eigen::AngleAxisd(turn.yaw, Eigen::Vector3d::UnitZ()));
+    const Pose hand{held.position, heading * held.orientation};
     const AlignedBox box = world_.worldBoundingBox(b);
     const Eigen::Vector3d origin = world_.bodyPose(b).position;
-    const Eigen::Vector3d hand_from_bottom = hand.position - Eigen::Vector3d(origin.x(), origin.y(), box.min().z());
+    const Eigen::Vector3d hand_from_bottom = heading * (held.position - Eigen::Vector3d(origin.x(), origin.y(), box.min().z()));
     const Eigen::Vector3d top = supportTop(part) + jitterXY(0.002);
     Eigen::Vector3d goal = top + Eigen::Vector3d(0, 0, 0.002) + hand_from_bottom;
     goal.z() = std::max(goal.z(), top.z() + kMinPadHeight);

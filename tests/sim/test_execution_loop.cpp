@@ -207,3 +207,56 @@ TEST(ExecutionLoop, FigureEightPairSingleActionReusesACupMotionContextsDoNot) {
   EXPECT_TRUE(ac.solved) << execution::to_json(ac);
   EXPECT_EQ(ac.failures, 0) << execution::to_json(ac);
 }
+
+// A stored turn-over (the cup taken upside down by its side and turned upright in the hand)
+// says how to turn the cup held as the teacher held it. Held the other way up (the fingers
+// rolled half a turn, as a pick demonstrated in another context may leave it), the stored hand
+// path ends where the hand already is and the cup is set down as it was (six 30-problem pouring
+// sequences: 8 problems of one run failed so). The learner then asks for a demonstration and
+// keeps it in the stored one's place; PlayerConfig::turn_grasp_angle = pi plays it regardless.
+TEST(ExecutionLoop, AStoredTurnOverLearnedHoldingTheCupTheOtherWayUpIsDemonstratedAnew) {
+  static const sim::TaskScene pouring(scenario::load_task_scenario("pouring", OCTAMP_SOURCE_DIR));
+  auto db = scratchDb(test::scratch_path("regrasp.sqlite").string());
+  const auto first = [&] {
+    sim::TeachingOracle teacher(pouring, 2);
+    return sim::ExecutionLoop(pouring, db, &teacher).solve(2);
+  }();
+  ASSERT_TRUE(first.solved) << execution::to_json(first);
+  // the turn-over as stored, and the same with the grasp it remembers rolled half a turn about
+  // the tool axis (the cup's axis the other way round in the hand)
+  std::optional<schema::ActionContextKey> turn_key;
+  for (const auto& a : first.actions)
+    if (a.action.rfind("place-side ", 0) == 0)
+      for (const auto& k : db.keys_for_action(schema::SymbolicAction::parse(a.action)))
+        if (k.str() == a.key) turn_key = k;
+  ASSERT_TRUE(turn_key.has_value()) << execution::to_json(first);
+  const schemadb::StoredSchema stored = *db.find(*turn_key);
+  ASSERT_TRUE(stored.schema.held.has_value()) << "a turn-over starts with the cup in the hand";
+  schema::Schema rolled = stored.schema;
+  rolled.held->hand_T_object = Pose{Eigen::Vector3d::Zero(), Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()))}.inverse() *
+                               rolled.held->hand_T_object;
+  db.replace(*turn_key, rolled);
+
+  const auto again = [&](double turn_grasp_angle) {
+    sim::LoopConfig config;
+    config.player.turn_grasp_angle = turn_grasp_angle;
+    sim::TeachingOracle teacher(pouring, 2);
+    return sim::ExecutionLoop(pouring, db, &teacher, config).solve(2);
+  };
+  // played regardless: nothing is asked, whatever the physics then makes of it
+  const auto regardless = again(M_PI);
+  int played = 0;
+  for (const auto& a : regardless.actions)
+    if (a.plan == 0 && a.key == turn_key->str()) {
+      EXPECT_FALSE(a.demonstrated);
+      ++played;
+    }
+  EXPECT_EQ(played, 1) << execution::to_json(regardless);
+  EXPECT_EQ(db.find(*turn_key)->schema.held, rolled.held);
+  // checked: only the turn-over is demonstrated, and the demonstration takes the stored one's place
+  const auto checked = again(M_PI / 2.0);
+  EXPECT_TRUE(checked.solved) << execution::to_json(checked);
+  for (const auto& a : checked.actions) EXPECT_EQ(a.demonstrated, a.key == turn_key->str()) << a.action;
+  EXPECT_EQ(checked.demonstrations, 1);
+  EXPECT_NE(db.find(*turn_key)->schema.held, rolled.held);
+}

@@ -67,23 +67,61 @@ TEST(TeachingOracle, AnotherTeacherSeedVariesTheMotion) {
 // detour, a long swing high over the robot. Pouring seed 8111981907394064: the teacher's
 // `place-side-inverted redc tablem` was still on that swing after the usual 8 s ("clear: timed
 // out") and the action failed with the cup where the plan wanted it.
-TEST(TeachingOracle, AHandWoundUpByAHalfTurnIsGivenTimeToTurnDownAfterLettingGo) {
-  static const sim::TaskScene pouring(scenario::load_task_scenario("pouring", OCTAMP_SOURCE_DIR));
-  const std::uint64_t problem = 8111981907394064ULL;
+namespace {
+
+const sim::TaskScene& pouring() {
+  static const sim::TaskScene scene(scenario::load_task_scenario("pouring", OCTAMP_SOURCE_DIR));
+  return scene;
+}
+
+// Realises pouring seed `problem` and has the teacher perform the plan's first `steps` actions
+// in order, as the loop would ask for them on an empty database.
+struct TaughtPouring {
+  sim::World world{pouring().model()};
+  sim::Robot robot{pouring().model()};
+  std::vector<schema::SymbolicAction> plan;
+};
+
+void teachFirstSteps(TaughtPouring& run, std::uint64_t problem, std::size_t steps) {
   const auto states = statespace::enumerate_states("pouring");
-  sim::World world(pouring.model());
-  const auto realised = sim::ScenarioRealiser(pouring).realise(world, statespace::draw_state(states, problem), problem);
-  const auto plan = execution::TaskPlanner(pouring.spec()).plan(realised.observed);
-  ASSERT_GT(plan.plan.size(), 2u);
-  ASSERT_EQ(plan.plan[1].str(), "place-side-inverted redc tablem");
-  sim::Robot robot(pouring.model());
-  sim::TeachingOracle teacher(pouring, problem);
-  for (std::size_t t = 0; t < 2; ++t) {
-    const sim::TeachingRequest request{t > 0 ? plan.plan[t - 1] : schema::SymbolicAction{}, plan.plan[t], plan.plan[t + 1]};
-    const sim::TeacherOutcome taught = teacher.demonstrate(world, robot, request);
-    ASSERT_TRUE(taught.completed) << plan.plan[t].str() << ": " << taught.failure;
+  const auto realised = sim::ScenarioRealiser(pouring()).realise(run.world, statespace::draw_state(states, problem), problem);
+  run.plan = execution::TaskPlanner(pouring().spec()).plan(realised.observed).plan;
+  ASSERT_GT(run.plan.size(), steps);
+  sim::TeachingOracle teacher(pouring(), problem);
+  for (std::size_t t = 0; t < steps; ++t) {
+    const sim::TeachingRequest request{t > 0 ? run.plan[t - 1] : schema::SymbolicAction{}, run.plan[t], run.plan[t + 1]};
+    const sim::TeacherOutcome taught = teacher.demonstrate(run.world, run.robot, request);
+    ASSERT_TRUE(taught.completed) << run.plan[t].str() << ": " << taught.failure;
   }
+}
+
+bool holds(const std::vector<std::string>& facts, const std::string& fact) {
+  return std::find(facts.begin(), facts.end(), fact) != facts.end();
+}
+
+}  // namespace
+
+TEST(TeachingOracle, AHandWoundUpByAHalfTurnIsGivenTimeToTurnDownAfterLettingGo) {
+  TaughtPouring run;
+  teachFirstSteps(run, 8111981907394064ULL, 2);
+  ASSERT_EQ(run.plan[1].str(), "place-side-inverted redc tablem");
   // the hand ends facing down, as the teacher's clearing move intends
-  const Eigen::Vector3d tool = robot.arm().tcpPose(world).orientation * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d tool = run.robot.arm().tcpPose(run.world).orientation * Eigen::Vector3d::UnitZ();
   EXPECT_LT(tool.z(), -0.95);
+}
+
+// Pouring seed 6246602021646768: the red cup is taken from the right part facing the left one
+// and set down there upside down, with the covered bottle standing on the middle part. Set down
+// facing on, the wrist (18 cm behind the pads, at their height) came down onto the stack and
+// swept bottle and white cup off the table; the hand now turns on the way until nothing stands
+// behind it.
+TEST(TeachingOracle, ASidePlacementTurnsTheHandSoTheWristMissesWhatStandsBesideThePart) {
+  TaughtPouring run;
+  teachFirstSteps(run, 6246602021646768ULL, 2);
+  ASSERT_EQ(run.plan[1].str(), "place-side-inverted redc tablel");
+  const sim::TaskScene& scene = pouring();
+  const auto facts = scene.readFacts(run.world);
+  EXPECT_TRUE(holds(facts, "(on redc tablel)") && holds(facts, "(on tablel redc)")) << "the red cup is not upside down on the left part";
+  EXPECT_TRUE(holds(facts, "(under bottle tablem)")) << "the bottle was knocked off its part";
+  EXPECT_TRUE(holds(facts, "(on bottle whitec)")) << "the white cup was knocked off the bottle";
 }
