@@ -56,14 +56,19 @@ Pose poseAt(const motion::Trajectory& path, double at) {
 // was, after a turn there and back), and the object path needs the wrist a further half turn
 // round. Whether the stored motion turns the object over is read from the demonstration itself:
 // its primitives run from the hand where the demonstration's stood, in the target's frame now.
+bool SchemaPlayer::heldTheOtherWayUp(const schema::HeldGrasp& demonstrated, const Pose& hand_T_object_now) const {
+  const Eigen::Vector3d axis_then = demonstrated.hand_T_object.orientation * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d axis_now = hand_T_object_now.orientation * Eigen::Vector3d::UnitZ();
+  return config_.turn_grasp_angle < std::numbers::pi &&
+         std::acos(std::clamp(axis_then.dot(axis_now), -1.0, 1.0)) > config_.turn_grasp_angle;
+}
+
 bool SchemaPlayer::suitsPresentGrasp(const World& world, const Robot& robot, const schema::Schema& schema) const {
   if (!schema.held || config_.turn_grasp_angle >= std::numbers::pi) return true;
   const std::string& target = schema.root.object;
   const std::optional<PresentGrasp> now = presentGrasp(*scene_, robot, world, target);
   if (!now) return true;
-  const Eigen::Vector3d axis_then = schema.held->hand_T_object.orientation * Eigen::Vector3d::UnitZ();
-  const Eigen::Vector3d axis_now = now->hand_T_object.orientation * Eigen::Vector3d::UnitZ();
-  if (std::acos(std::clamp(axis_then.dot(axis_now), -1.0, 1.0)) <= config_.turn_grasp_angle) return true;
+  if (!heldTheOtherWayUp(*schema.held, now->hand_T_object)) return true;
   const Pose frame = robotBase(world).inverse() * targetFrame(*scene_, world, target);
   const Pose hand_then = frame * schema.held->target_T_object * schema.held->hand_T_object.inverse();
   for (const SegmentPath& s : segmentPaths(schema, hand_then, frame, world.model().timestep()))
@@ -80,8 +85,8 @@ SchemaPlayer::ReplayWay SchemaPlayer::chooseWay(World& world, Robot& robot, cons
   const std::string& target = schema.root.object;
   const std::optional<PresentGrasp> now = schema.held ? presentGrasp(*scene_, robot, world, target) : std::nullopt;
   // empty-handed, or nothing in the hand to map through: the motion as stored, in the target's
-  // symmetric frame that leaves its way clear
-  if (!now) return {schema::GraspCorrection{.turn = chooseFrameTurn(world, robot, schema), .grasp = Pose{}}, false};
+  // symmetric frame that leaves its way clear (or with the fingers the other way up, below)
+  if (!now) return chooseFingerRoll(world, robot, schema, chooseFrameTurn(world, robot, schema));
   const auto correction = [&](schema::GraspMapping m) {
     return schema::grasp_correction(*schema.held, now->hand_T_object, now->target_T_object, now->yaw_symmetry, m);
   };
@@ -94,7 +99,15 @@ SchemaPlayer::ReplayWay SchemaPlayer::chooseWay(World& world, Robot& robot, cons
   std::vector<schema::GraspCorrection> candidates;
   if (as_demonstrated) candidates.emplace_back();
   else
-    for (const schema::GraspMapping mapping : config_.grasp_mappings) candidates.push_back(correction(mapping));
+    for (const schema::GraspMapping mapping : config_.grasp_mappings) {
+      // held the other way up (the fingers rolled half a turn against the demonstration's), the
+      // demonstrated hand path carries the object the other way up too: a bottle set down that
+      // way lands on its mouth (pouring, run 5 of the six sequences, once the pick before it
+      // could be played with the fingers the other way up)
+      if (mapping == schema::GraspMapping::Hand && heldTheOtherWayUp(*schema.held, now->hand_T_object)) continue;
+      candidates.push_back(correction(mapping));
+    }
+  if (candidates.empty()) candidates.push_back(correction(schema::GraspMapping::Hand));
 
   const double dt = world.model().timestep();
   const Pose base = robotBase(world);
@@ -176,6 +189,45 @@ SchemaPlayer::ReplayWay SchemaPlayer::chooseWay(World& world, Robot& robot, cons
   for (const auto& [c, segments] : half_turning)
     if (weigh(rehearse(segments, c, true), {c, true})) return {c, true};
   return first_reached.value_or(best);
+}
+
+SchemaPlayer::ReplayWay SchemaPlayer::chooseFingerRoll(World& world, Robot& robot, const schema::Schema& schema,
+                                                       const Pose& frame_turn) const {
+  const schema::GraspCorrection as_stored{.turn = frame_turn, .grasp = Pose{}};
+  if (config_.finger_roll_turn >= std::numbers::pi) return {as_stored, false};
+  // only a hand that holds nothing may swap its fingers: a schema learned without a grasp on
+  // record may still start with something in the hand, which the roll would turn over
+  if (robot.gripper().graspedBody(world) >= 0 || !heldObject(*scene_, robot, world, schema.root.object).empty())
+    return {as_stored, false};
+  const double dt = world.model().timestep();
+  const Pose base = robotBase(world);
+  const Pose base_inv = base.inverse();
+  const auto paths = [&](const schema::GraspCorrection& c) {
+    return segmentPaths(schema, base_inv * robot.arm().tcpPose(world) * c.grasp.inverse(),
+                        base_inv * targetFrame(*scene_, world, schema.root.object) * c.turn, dt);
+  };
+  const auto reaches = [&](const std::vector<SegmentPath>& segments, const schema::GraspCorrection& c) {
+    std::vector<Pose> targets;
+    std::vector<bool> stops;
+    for (const SegmentPath& s : segments) {
+      for (const auto& point : s.path) {
+        targets.push_back(base * point.pose * c.grasp);
+        stops.push_back(false);
+      }
+      stops.back() = true;
+    }
+    if (targets.empty()) return true;
+    return robot.arm().rehearse(targets, stops, dt, 0.5, config_.rehearsal_tolerance) < config_.rehearsal_tolerance;
+  };
+  const std::vector<SegmentPath> stored = paths(as_stored);
+  double turn = 0.0;
+  for (const SegmentPath& s : stored)
+    turn = std::max(turn, s.path.front().pose.orientation.angularDistance(s.path.back().pose.orientation));
+  if (turn <= config_.finger_roll_turn || reaches(stored, as_stored)) return {as_stored, false};
+  const schema::GraspCorrection rolled{
+      .turn = frame_turn, .grasp = Pose{Eigen::Vector3d::Zero(), Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitZ()))}};
+  if (reaches(paths(rolled), rolled)) return {rolled, false, true};
+  return {as_stored, false};
 }
 
 // A stored empty-handed motion is expressed in the target's frame, and for a target that looks
@@ -272,6 +324,7 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
   out.timings.trajectory_ms += msSince(t_choice);
   const schema::GraspCorrection& correction = way.correction;
   out.other_way_round = way.other_way_round;
+  out.fingers_rolled = way.fingers_rolled;
   out.frame_turn = schema.held ? 0.0 : 2.0 * std::atan2(correction.turn.orientation.z(), correction.turn.orientation.w());
   const Pose& d = correction.grasp;
   // the target's frame as the motion is replayed in it (turned with the side approach)

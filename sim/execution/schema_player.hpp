@@ -23,6 +23,7 @@ struct PlayOutcome {
   execution::GroundingTimings timings;
   double frame_turn = 0.0;       ///< rad the target's frame was turned by (max_frame_turn)
   bool other_way_round = false;  ///< a half turn of the wrist was played the other way round
+  bool fingers_rolled = false;   ///< an empty-handed motion was played with the fingers the other way up
 };
 
 /// Limits of schema execution.
@@ -94,8 +95,18 @@ struct PlayerConfig {
   /// either ends with the object as it was (the hand path: its goal is where the hand already
   /// is) or winds the wrist past its limits (the object path), measured over the pouring
   /// sequences (docs/execution.md, session 13), so the learner asks for a demonstration instead
-  /// and keeps that one. pi or more: every stored motion applies, whatever the grasp.
+  /// and keeps that one. Held so, no stored motion is replayed along the demonstrated hand path
+  /// (GraspMapping::Hand), which would carry the object the other way up as well. pi or more:
+  /// every stored motion applies, whatever the grasp, in every mapping.
   double turn_grasp_angle = 1.5707963267948966;
+  /// An empty-handed motion with a segment that turns the hand by more than this (rad) is
+  /// rehearsed, and when it does not reach as stored but does with the fingers the other way up
+  /// (the whole path turned half a turn about the tool axis: the two fingers are alike, so the
+  /// grasp closes on the same object the same way), it is played so. What it catches: a side
+  /// pick demonstrated from a hand wound one way, replayed from one wound the other, runs A7
+  /// into its limit where the teacher would have taken the fingers the other way up. Picks
+  /// from above barely turn the hand and are not rehearsed. pi or more: never.
+  double finger_roll_turn = 1.5707963267948966;
 };
 
 /// Plays grounded schemata in one World.
@@ -122,8 +133,13 @@ class SchemaPlayer {
   struct ReplayWay {
     schema::GraspCorrection correction;
     bool other_way_round = false;
+    bool fingers_rolled = false;
   };
   ReplayWay chooseWay(World& world, Robot& robot, const schema::Schema& schema) const;
+  // the held object's axis in the hand now more than turn_grasp_angle off the demonstration's
+  bool heldTheOtherWayUp(const schema::HeldGrasp& demonstrated, const Pose& hand_T_object_now) const;
+  // an empty-handed motion as stored or with the fingers the other way up (see finger_roll_turn)
+  ReplayWay chooseFingerRoll(World& world, Robot& robot, const schema::Schema& schema, const Pose& frame_turn) const;
   // the symmetric frame of the target an empty-handed motion is replayed in (see max_frame_turn)
   Pose chooseFrameTurn(World& world, Robot& robot, const schema::Schema& schema) const;
 

@@ -10,7 +10,10 @@
 #include "core/execution/context_keyer.hpp"
 #include "core/execution/task_planner.hpp"
 #include "core/statespace/initial_states.hpp"
+#include "sim/execution/demonstration_recorder.hpp"
 #include "sim/execution/execution_loop.hpp"
+#include "core/schema/knowledge_base.hpp"
+#include "core/schema/schema_builder.hpp"
 #include "sim/scenario/scenario_realiser.hpp"
 #include "sim/scenario/target_frame.hpp"
 #include "tests/scratch_path.hpp"
@@ -192,4 +195,106 @@ TEST(SchemaPlayer, SpeedHeadroomLetsAHandKeepUpWithAPathTaughtFaster) {
   EXPECT_LT(raised, 0.8 * same_limits);
   std::printf("largest lag of the hand behind its path: %.3f m at the arm's limits, %.3f m with %.1fx headroom\n",
               same_limits, raised, sim::PlayerConfig{}.speed_headroom);
+}
+
+// Fingers the other way up (PlayerConfig::finger_roll_turn): the side pick of the bottle of
+// pouring seed 15, taught with the wrist (A7) wound 2.5 rad one way and replayed with it wound
+// 1 rad the other, turns the hand from down to level the way that runs the arm into a limit: as
+// stored the hand stops short and the fingers close on nothing ("end pose blocked"), as the
+// stored side picks after a placement did in the pouring sequences ("not reachable"). Turned
+// half a turn about the tool axis, the same grasp closes on the bottle, the fingers swapped.
+// Replayed from where it was taught, the stored way reaches and is played.
+TEST(SchemaPlayer, ASidePickThatWouldRunTheWristIntoItsLimitIsPlayedWithTheFingersTheOtherWayUp) {
+  const auto states = statespace::enumerate_states("pouring");
+  const std::uint64_t seed = 15;
+  const auto scene_of = [&](sim::World& world) {
+    return sim::ScenarioRealiser(pouring()).realise(world, statespace::draw_state(states, seed), seed);
+  };
+  const auto wound = [&](sim::World& world, sim::Robot& robot, double a7) {
+    sim::JointVector q = robot.arm().config().posture;
+    q[6] = a7;
+    sim::setArmConfiguration(world, robot.arm().layout(), q);
+    robot.arm().holdCurrent(world);
+  };
+  const int bottle = pouring().objectBody("bottle");
+  // the pick, and the pour after it, as the teacher does them from a wrist wound +2.5 rad
+  std::vector<schema::Schema> taught;
+  {
+    sim::World world(pouring().model());
+    std::vector<std::string> atoms = scene_of(world).observed;
+    const auto planned = execution::TaskPlanner(pouring().spec()).plan(atoms);
+    EXPECT_GT(planned.plan.size(), 3u);
+    EXPECT_EQ(planned.plan.at(0).str(), "pick-side bottle tabler");
+    sim::Robot robot(pouring().model());
+    wound(world, robot, 2.5);
+    sim::TeachingOracle teacher(pouring(), seed);
+    for (std::size_t t = 0; t < 3; ++t) {
+      // each schema in its target's frame (scenario.yaml): the bottle, the cup, the part
+      const std::string target = t == 0 ? "bottle" : t == 1 ? planned.plan[t].args.at(0) : planned.plan[t].args.at(1);
+      sim::DemonstrationRecorder recorder(pouring(), robot, target, "oracle");
+      robot.setObserver([&](const sim::World& w) { recorder.sample(w); });
+      EXPECT_TRUE(teacher.demonstrate(world, robot, {t > 0 ? planned.plan[t - 1] : schema::SymbolicAction{}, planned.plan[t], planned.plan[t + 1]}).completed);
+      robot.setObserver({});
+      std::vector<schema::Condition> post;
+      for (const auto& atom : execution::TaskPlanner::adds(planned.task, planned.plan[t], atoms)) {
+        const schema::SymbolicAction a = schema::SymbolicAction::parse(atom);
+        post.push_back(schema::condition_from_atom(a.name, a.args));
+      }
+      taught.push_back(schema::learn_from_demonstration(schema::make_abstract_schema("step" + std::to_string(t), target, post),
+                                                        recorder.finish()));
+      robot.wait(world, 0.5);
+      atoms = pouring().readFacts(world);
+    }
+  }
+  const schema::Schema& schema = taught.at(0);
+  const auto replay = [&](const sim::PlayerConfig& config, double a7) {
+    sim::World world(pouring().model());
+    (void)scene_of(world);
+    sim::Robot robot(pouring().model());
+    wound(world, robot, a7);
+    const sim::PlayOutcome played = sim::SchemaPlayer(pouring(), config).play(world, robot, schema);
+    return std::make_pair(played, robot.gripper().graspedBody(world) == bottle);
+  };
+  sim::PlayerConfig as_stored;
+  as_stored.finger_roll_turn = M_PI;
+  const auto [stored_play, stored_holds] = replay(as_stored, -1.0);
+  EXPECT_FALSE(stored_play.completed || stored_holds) << "the stored way went through";
+  EXPECT_NE(stored_play.failure.find("end pose"), std::string::npos) << stored_play.failure;
+  EXPECT_FALSE(stored_play.fingers_rolled);
+  const auto [chosen_play, chosen_holds] = replay(sim::PlayerConfig{}, -1.0);
+  EXPECT_TRUE(chosen_play.completed) << chosen_play.failure;
+  EXPECT_TRUE(chosen_holds);
+  EXPECT_TRUE(chosen_play.fingers_rolled);
+  const auto [home_play, home_holds] = replay(sim::PlayerConfig{}, 2.5);
+  EXPECT_TRUE(home_play.completed && home_holds) << home_play.failure;
+  EXPECT_FALSE(home_play.fingers_rolled) << "from where it was taught the stored way reaches";
+
+  // the pour and the placement after the pick with the fingers swapped: the bottle is held the
+  // other way up against the demonstrations, so the placement follows the bottle's demonstrated
+  // path (GraspMapping::TurnedObject / Object) and sets it down upright; along the demonstrated
+  // hand path (allowed with turn_grasp_angle = pi) it comes down on its mouth
+  ASSERT_TRUE(taught[1].held && taught[2].held) << "the pour and the placement begin with the bottle in the hand";
+  const auto after_the_pick = [&](double turn_grasp_angle) {
+    sim::World world(pouring().model());
+    (void)scene_of(world);
+    sim::Robot robot(pouring().model());
+    wound(world, robot, -1.0);
+    sim::PlayerConfig config;
+    config.turn_grasp_angle = turn_grasp_angle;
+    const sim::SchemaPlayer player(pouring(), config);
+    for (const schema::Schema& s : taught) {
+      const sim::PlayOutcome played = player.play(world, robot, s);
+      EXPECT_TRUE(played.completed) << played.failure;
+      robot.wait(world, 0.5);
+    }
+    return pouring().readFacts(world);
+  };
+  const auto holds_fact = [](const std::vector<std::string>& facts, const char* fact) {
+    return std::find(facts.begin(), facts.end(), fact) != facts.end();
+  };
+  const auto mapped = after_the_pick(M_PI / 2.0);
+  EXPECT_TRUE(holds_fact(mapped, "(in whitec water)"));
+  EXPECT_TRUE(holds_fact(mapped, "(under bottle tabler)")) << "the bottle should stand upright on the right part";
+  const auto hand_path = after_the_pick(M_PI);
+  EXPECT_TRUE(holds_fact(hand_path, "(on bottle tabler)")) << "along the demonstrated hand path the bottle lands on its mouth";
 }
