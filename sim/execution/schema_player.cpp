@@ -38,6 +38,22 @@ std::vector<SegmentPath> segmentPaths(const schema::Schema& schema, Pose hand, c
   return out;
 }
 
+/// A turn by `angle` about the z axis of the frame it multiplies (a target's vertical, a tool axis).
+Pose turnAboutZ(double angle) {
+  return Pose{Eigen::Vector3d::Zero(), Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()))};
+}
+
+/// Appends a segment's path to a rehearsal: the controller's world targets `base * P(t) * grasp`,
+/// one per control step, the last a stop (where the rehearsal settles and checks the residual).
+void appendRehearsal(const motion::Trajectory& path, const Pose& base, const Pose& grasp, std::vector<Pose>& targets,
+                     std::vector<bool>& stops) {
+  for (const auto& point : path) {
+    targets.push_back(base * point.pose * grasp);
+    stops.push_back(false);
+  }
+  stops.back() = true;
+}
+
 /// The path's pose at fractional sample `at` (positions lerped, orientations slerped).
 Pose poseAt(const motion::Trajectory& path, double at) {
   const std::size_t i = static_cast<std::size_t>(at);
@@ -148,14 +164,9 @@ SchemaPlayer::ReplayWay SchemaPlayer::chooseWay(World& world, Robot& robot, cons
                             bool other_way_round) {
     std::vector<Pose> targets;
     std::vector<bool> stops;
-    for (const motion::Trajectory& stored : segments) {
-      const motion::Trajectory path = other_way_round ? motion::roll_the_other_way(stored, kHalfTurnRoll) : stored;
-      for (const auto& point : path) {
-        targets.push_back(base * point.pose * c.grasp);
-        stops.push_back(false);
-      }
-      stops.back() = true;
-    }
+    for (const motion::Trajectory& stored : segments)
+      appendRehearsal(other_way_round ? motion::roll_the_other_way(stored, kHalfTurnRoll) : stored, base, c.grasp,
+                      targets, stops);
     if (targets.empty()) return RehearsalResult{};
     // a way no nearer than the best so far can only be played if it reaches and is clear (without
     // the scene check the first that reaches is played, so that bound is the best so far)
@@ -209,13 +220,7 @@ SchemaPlayer::ReplayWay SchemaPlayer::chooseFingerRoll(World& world, Robot& robo
   const auto reaches = [&](const std::vector<SegmentPath>& segments, const schema::GraspCorrection& c) {
     std::vector<Pose> targets;
     std::vector<bool> stops;
-    for (const SegmentPath& s : segments) {
-      for (const auto& point : s.path) {
-        targets.push_back(base * point.pose * c.grasp);
-        stops.push_back(false);
-      }
-      stops.back() = true;
-    }
+    for (const SegmentPath& s : segments) appendRehearsal(s.path, base, c.grasp, targets, stops);
     if (targets.empty()) return true;
     return robot.arm().rehearse(targets, stops, dt, 0.5, config_.rehearsal_tolerance) < config_.rehearsal_tolerance;
   };
@@ -224,8 +229,7 @@ SchemaPlayer::ReplayWay SchemaPlayer::chooseFingerRoll(World& world, Robot& robo
   for (const SegmentPath& s : stored)
     turn = std::max(turn, s.path.front().pose.orientation.angularDistance(s.path.back().pose.orientation));
   if (turn <= config_.finger_roll_turn || reaches(stored, as_stored)) return {as_stored, false};
-  const schema::GraspCorrection rolled{
-      .turn = frame_turn, .grasp = Pose{Eigen::Vector3d::Zero(), Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitZ()))}};
+  const schema::GraspCorrection rolled{.turn = frame_turn, .grasp = turnAboutZ(std::numbers::pi)};
   if (reaches(paths(rolled), rolled)) return {rolled, false, true};
   return {as_stored, false};
 }
@@ -267,11 +271,7 @@ Pose SchemaPlayer::chooseFrameTurn(World& world, Robot& robot, const schema::Sch
     std::vector<bool> stops;
     check.grasped_at = std::numeric_limits<std::size_t>::max();
     for (const SegmentPath& s : segmentPaths(schema, hand_now, frame_now * turn, dt)) {
-      for (const auto& point : s.path) {
-        targets.push_back(base * point.pose);
-        stops.push_back(false);
-      }
-      stops.back() = true;
+      appendRehearsal(s.path, base, Pose{}, targets, stops);
       if (s.at_end == motion::GripperCommand::Close && check.grasped_at == std::numeric_limits<std::size_t>::max())
         check.grasped_at = targets.size() - 1;
     }
@@ -288,12 +288,9 @@ Pose SchemaPlayer::chooseFrameTurn(World& world, Robot& robot, const schema::Sch
   // rehearsal's m + 0.1 m/rad), or as well as the stored one
   const ControllerConfig& arm = robot.arm().config();
   const double good_enough = std::max(arm.position_tolerance + 0.1 * arm.orientation_tolerance, stored.residual);
-  const auto turned = [](double angle) {
-    return Pose{Eigen::Vector3d::Zero(), Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()))};
-  };
   for (int k = 1; k * symmetry <= config_.max_frame_turn + 1e-9; ++k)
     for (const double sign : {1.0, -1.0}) {
-      const Pose turn = turned(sign * k * symmetry);
+      const Pose turn = turnAboutZ(sign * k * symmetry);
       const RehearsalResult r = rehearse(turn, good_enough + 1e-12);
       if (!r.strike && r.residual <= good_enough) return turn;
     }
