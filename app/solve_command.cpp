@@ -167,7 +167,9 @@ void add_solve_command(CLI::App& app, int& exit_code) {
       std::optional<sim::MotionTrace> trace;
       if (!o->trace.empty()) {
         try {
-          trace.emplace(o->trace, o->trace_every);
+          std::vector<sim::MotionTrace::TracedObject> traced;
+          for (const auto& obj : scene.spec().objects) traced.push_back({obj.name, scene.objectBody(obj.name)});
+          trace.emplace(o->trace, o->trace_every, std::move(traced));
         } catch (const std::runtime_error& e) {
           std::cerr << "octamp solve: " << e.what() << "\n";
           exit_code = kBadInput;

@@ -146,7 +146,21 @@ TEST(CliSolve, AMotionTraceNamesTaughtAndStoredStepsWithoutChangingTheRun) {
   ASSERT_GT(rows.size(), 10u);
   EXPECT_EQ(rows[0].front(), "time");
   EXPECT_EQ(rows[0][19], "gripper_width");
-  EXPECT_EQ(rows[0].back(), "q7");
+  EXPECT_EQ(rows[0][26], "q7");
+  // then four columns per object: where it is and how far it is tilted from upright
+  ASSERT_GT(rows[0].size(), 27u);
+  EXPECT_EQ((rows[0].size() - 27) % 4, 0u);
+  EXPECT_EQ(rows[0].back().substr(rows[0].back().size() - 5), "_tilt");
+  double carried = 0.0, tilted = 0.0;
+  for (std::size_t c = 27; c + 3 < rows[0].size(); c += 4)
+    for (std::size_t i = 2; i < rows.size(); ++i) {
+      carried = std::max(carried, std::hypot(std::stod(rows[i][c]) - std::stod(rows[1][c]),
+                                             std::stod(rows[i][c + 1]) - std::stod(rows[1][c + 1]),
+                                             std::stod(rows[i][c + 2]) - std::stod(rows[1][c + 2])));
+      tilted = std::max(tilted, std::stod(rows[i][c + 3]));
+    }
+  EXPECT_GT(carried, 0.05);  // a box was carried to its stack
+  EXPECT_LT(tilted, 0.5);    // and none was knocked over
   // one row per 10 steps of 5 ms, from the realised scene's rest on (the run's sim_seconds)
   EXPECT_NEAR(static_cast<double>(rows.size() - 1), sim_seconds / 0.05, 0.05 * sim_seconds / 0.05 + 5);
   double widest = 0.0, narrowest = 1.0, far = 0.0;
