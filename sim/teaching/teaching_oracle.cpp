@@ -357,9 +357,18 @@ class Lesson {
       // part no height above the table leaves the elbow (A4, 2.06 rad) enough reach. So the hand
       // comes down over the object's own part, turning level on the way, to 6 cm short of it and
       // 2 cm above the grasp, and goes in from there
+      // Over the object the hand first turns about the vertical to the one facing from which
+      // turning level is a pitch about the horizontal axis across the approach: the wrist then
+      // swings back along the corridor found free. Turned level by the shortest turn from the
+      // facing it came with, the tool axis swept sideways on the way down and the wrist (18 cm
+      // behind the pads) passed a few centimetres over the neighbour's top; a replay a little
+      // lower struck it (the bottle beside a cup on the middle part swept off the table in 8 of
+      // 53 first failures of six 30-problem pouring sequences)
       const Pose now = tcp();
       const Eigen::Vector3d over(pose.position.x(), pose.position.y(), std::max(now.position.z(), config_.free_height));
-      if (auto e = go({over, now.orientation}, "over")) return e;
+      const Eigen::Vector3d across(dir.y(), -dir.x(), 0.0);
+      const Eigen::Quaterniond facing = Eigen::Quaterniond(Eigen::AngleAxisd(-kPi / 2.0, across)) * side;
+      if (auto e = go({over, facing}, "over")) return e;
       const Eigen::Vector3d near = grasp - (0.06 + jitter(0.003)) * dir + Eigen::Vector3d(0, 0, 0.02);
       if (auto e = go({near, side}, "approach")) return e;
     } else {

@@ -125,3 +125,34 @@ TEST(TeachingOracle, ASidePlacementTurnsTheHandSoTheWristMissesWhatStandsBesideT
   EXPECT_TRUE(holds(facts, "(under bottle tablem)")) << "the bottle was knocked off its part";
   EXPECT_TRUE(holds(facts, "(on bottle whitec)")) << "the white cup was knocked off the bottle";
 }
+
+// Pouring seed 3961230578085038: the white cup on the middle part, the red cup just set down on
+// the left part, the bottle on the right: the cup is taken from the robot's side. The hand came
+// over the cup facing down with the yaw it brought along and turned level on the way down by the
+// shortest turn, which swept the tool axis sideways: the wrist, 18 cm behind the pads, passed
+// 5 cm from the bottle's axis a few centimetres over its top, and a replay a little lower swept
+// the bottle off the table. Turned level by a pitch across the approach only, the wrist stays in
+// the corridor.
+TEST(TeachingOracle, ASidePickFromTheRobotsSideTurnsTheHandLevelWithoutSwingingTheWristOverANeighbour) {
+  TaughtPouring run;
+  teachFirstSteps(run, 3961230578085038ULL, 2);
+  ASSERT_EQ(run.plan[2].str(), "pick-side-inverted whitec tablem");
+  const sim::TaskScene& scene = pouring();
+  const int bottle = scene.objectBody("bottle");
+  const double bottle_top = run.world.worldBoundingBox(bottle).max().z();
+  double nearest = 1.0;  // the wrist's horizontal distance from the bottle's axis, within 15 cm over its top
+  run.robot.setObserver([&](const sim::World& w) {
+    const Pose tcp = run.robot.arm().tcpPose(w);
+    const Eigen::Vector3d wrist = tcp.position - 0.18 * (tcp.orientation * Eigen::Vector3d::UnitZ());
+    if (wrist.z() < bottle_top + 0.15)
+      nearest = std::min(nearest, (wrist.head<2>() - w.bodyPose(bottle).position.head<2>()).norm());
+  });
+  sim::TeachingOracle teacher(pouring(), 3961230578085038ULL);
+  const sim::TeachingRequest request{run.plan[1], run.plan[2], run.plan[3]};
+  const sim::TeacherOutcome taught = teacher.demonstrate(run.world, run.robot, request);
+  run.robot.setObserver({});
+  ASSERT_TRUE(taught.completed) << taught.failure;
+  // the wrist's sphere (5.5 cm) and the bottle's body (4 cm) with 3 cm to spare
+  EXPECT_GT(nearest, 0.125) << "the wrist swung over the bottle";
+  EXPECT_TRUE(holds(scene.readFacts(run.world), "(under bottle tabler)"));
+}
