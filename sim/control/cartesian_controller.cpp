@@ -241,21 +241,7 @@ void CartesianController::updateStatus(const World& world, double dt) {
       detour_tried_ = true;
       if (const auto q = searchConfiguration(world, target_)) {
         // the straight line is stuck, the target is not: go there in joint space
-        detour_from_ = q_ref_;
-        detour_to_ = *q;
-        detour_elapsed_ = 0.0;
-        detour_duration_ = 0.2;
-        // a smoothstep's peak speed is 1.5 times its mean: the slowest joint at detour_speed of
-        // its limit, and at least as long as the straight line between the end points would
-        // take (the joint-space path itself can be longer), so the arm can follow
-        for (int i = 0; i < kArmJoints; ++i) {
-          const double joint_speed = config_.detour_speed * config_.max_joint_speed[i];
-          detour_duration_ = std::max(detour_duration_, 1.5 * std::abs(detour_to_[i] - detour_from_[i]) / joint_speed);
-        }
-        const double tcp_distance = (kinematics(detour_to_, nullptr).position - reference_tcp_.position).norm();
-        detour_duration_ = std::max(detour_duration_, 1.5 * tcp_distance / config_.max_linear_speed);
-        in_detour_ = true;
-        status_ = MotionStatus::Moving;
+        startDetour(*q);
         return;
       }
     }
@@ -263,6 +249,40 @@ void CartesianController::updateStatus(const World& world, double dt) {
     return;
   }
   status_ = MotionStatus::Moving;
+}
+
+void CartesianController::startDetour(const JointVector& q) {
+  detour_from_ = q_ref_;
+  detour_to_ = q;
+  detour_elapsed_ = 0.0;
+  detour_duration_ = 0.2;
+  // a smoothstep's peak speed is 1.5 times its mean: the slowest joint at detour_speed of its
+  // limit, and at least as long as the straight line between the end points would take (the
+  // joint-space path itself can be longer), so the arm can follow
+  for (int i = 0; i < kArmJoints; ++i) {
+    const double joint_speed = config_.detour_speed * config_.max_joint_speed[i];
+    detour_duration_ = std::max(detour_duration_, 1.5 * std::abs(detour_to_[i] - detour_from_[i]) / joint_speed);
+  }
+  const double tcp_distance = (kinematics(detour_to_, nullptr).position - reference_tcp_.position).norm();
+  detour_duration_ = std::max(detour_duration_, 1.5 * tcp_distance / config_.max_linear_speed);
+  in_detour_ = true;
+  status_ = MotionStatus::Moving;
+}
+
+bool CartesianController::moveJointsTo(const World& world, const JointVector& q) {
+  if (!initialised_) holdCurrent(world);
+  if (!pathIsFree(world, q_ref_, q)) return false;
+  target_ = kinematics(q, nullptr);
+  commanded_ = reference_tcp_;
+  command_at_target_ = false;
+  blocked_for_ = 0.0;
+  stalled_for_ = 0.0;
+  stuck_for_ = 0.0;
+  best_residual_ = 1e9;
+  // a joint-space move is no stalled straight line: the detour it would search for is this one
+  detour_tried_ = true;
+  startDetour(q);
+  return true;
 }
 
 std::optional<JointVector> CartesianController::searchConfiguration(const World& world, const Pose& target) {

@@ -116,6 +116,11 @@ class CartesianController {
   }
   /// Changes the null-space rest posture (e.g. one suited to side grasps).
   void setPosture(const JointVector& posture) { config_.posture = posture; }
+  /// Moves the reference to the joint configuration `q` in joint space (the detours' smoothstep
+  /// at detour_speed), then holds the pose it reaches there; Reached once the arm has settled.
+  /// Only when the straight joint-space path is free in the scene as it is now; returns false,
+  /// changing nothing, when it is not.
+  bool moveJointsTo(const World& world, const JointVector& q);
   /// Allows or forbids joint-space detours. A detour does not keep the hand's orientation or
   /// check its path for collisions, so Robot forbids them while the gripper holds an object
   /// (a held bottle would tilt and spill); a stalled straight line is then NotReachable.
@@ -166,6 +171,8 @@ class CartesianController {
   // a configuration within the working range whose TCP is at `target` (1e-4 m, 1e-3 rad),
   // the one nearest to the reference; nullopt when none of the starts converges
   std::optional<JointVector> searchConfiguration(const World& world, const Pose& target);
+  // begins a joint-space move of the reference from where it is to q
+  void startDetour(const JointVector& q);
   // true when moving the arm from `from` to `to` in a straight joint-space line presses it
   // into nothing (the scene as in `world`, sampled every detour_check_step of joint travel)
   bool pathIsFree(const World& world, const JointVector& from, const JointVector& to);

@@ -37,6 +37,19 @@ MotionResult Robot::moveTo(World& world, const Pose& world_T_tcp, double timeout
   return {MotionStatus::Moving, world.time() - start};
 }
 
+bool Robot::shoulderBentBack(const World& world) const {
+  const double a2 = world.raw()->qpos[arm_.layout().qpos[1]];
+  return (a2 < 0.0) != (arm_.config().posture[1] < 0.0);
+}
+
+bool Robot::returnToRestPosture(World& world, double timeout) {
+  if (gripper_.graspedBody(world) >= 0 || !shoulderBentBack(world)) return false;
+  if (!arm_.moveJointsTo(world, arm_.config().posture)) return false;
+  const double start = world.time();
+  while (world.time() - start < timeout && arm_.status() == MotionStatus::Moving) step(world);
+  return arm_.status() == MotionStatus::Reached;
+}
+
 int Robot::grasp(World& world, double timeout) {
   gripper_.close();
   const double start = world.time();

@@ -32,6 +32,13 @@ class Robot {
   int grasp(World& world, double timeout = 2.0);
   /// Opens the gripper to `width` (fully when negative) and waits until the fingers stop.
   void release(World& world, double width = -1.0, double timeout = 2.0);
+  /// Whether the arm's shoulder is bent the other way from its rest posture's (A2 on the other
+  /// side of zero): the redundant arm reaches most poses so too, and joint-space detours end
+  /// there, but the straight-line motions that follow run A1 into its limit.
+  [[nodiscard]] bool shoulderBentBack(const World& world) const;
+  /// An empty hand on an arm whose shoulder is bent back is brought to the rest posture in joint
+  /// space, when that path is free (CartesianController::moveJointsTo); returns whether it was.
+  bool returnToRestPosture(World& world, double timeout = 15.0);
 
   /// Called after every step, e.g. to record a demonstration.
   void setObserver(std::function<void(const World&)> observer) { observer_ = std::move(observer); }

@@ -126,6 +126,12 @@ execution::ProblemReport ExecutionLoop::solve(std::uint64_t seed, const std::vec
       const double query_ms = std::chrono::duration<double, std::milli>(Clock::now() - query_start).count();
       std::optional<demonstration::DemonstrationRecord> record;
       try {
+        // A stored motion and the teacher alike begin from an arm on its usual shoulder branch:
+        // bent back, the arm reaches the same poses, but its straight-line motions run A1 into
+        // its limit (pouring, two of the six sequences traced: 8 of the 34 actions begun so
+        // failed, 21 of 696 others; the forearm struck the bottle it was to pick). Done before
+        // the teacher's recording begins, so no demonstration holds it.
+        if (config_.return_to_rest != 0.0) robot.returnToRestPosture(world);
         if (bound) {
           const PlayOutcome played = player.play(world, robot, *bound);
           rec.timings = played.timings;

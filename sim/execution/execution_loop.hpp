@@ -45,6 +45,11 @@ struct LoopConfig {
   schema::KeyKind mode = schema::KeyKind::Context;
   int max_replans = 3;
   double settle_time = 0.4;  ///< s the scene rests after an action before its predicates are read
+  /// Non-zero: before each action an empty-handed arm whose shoulder is bent back (a joint-space
+  /// detour of an earlier action ended so; Robot::shoulderBentBack) first returns to its rest
+  /// posture in joint space, when that path is free; 0: it starts as it is. Measured over the
+  /// six pouring sequences (docs/execution.md, session 14).
+  double return_to_rest = 1.0;
   demonstration::SegmenterConfig segmenter;
   schema::GroundingOptions grounding;
   PlayerConfig player;

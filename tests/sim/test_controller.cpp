@@ -391,5 +391,45 @@ TEST_F(Controller, ARehearsalCheckedAgainstTheSceneNamesWhatTheArmWouldStrike) {
   EXPECT_NEAR(world.bodyPose(white).position.y(), -0.18, 1e-3) << "the rehearsal moves nothing in the scene";
 }
 
+// A joint-space detour can end with the shoulder bent back (A2 < 0): in the pouring sequences
+// a stored unstack-cup whose wrist turn met A7's limit detoured so, and the arm stayed bent back
+// for the next four actions until a side pick ran A1 into its limit and the forearm struck the
+// bottle. Robot::returnToRestPosture brings an empty hand back to the rest posture in joint
+// space when that path is free, and leaves the arm as it is when it is not.
+TEST_F(Controller, AnEmptyHandWithTheShoulderBentBackReturnsToTheRestPostureWhenThePathIsFree) {
+  const JointVector bent{-2.16, -1.01, 1.84, -1.40, 0.97, 1.44, 0.10};  // where that detour ended
+  {
+    testing::RestingCell cell("stacking");
+    auto& [model, world, robot] = cell;
+    EXPECT_FALSE(robot.shoulderBentBack(world));
+    EXPECT_FALSE(robot.returnToRestPosture(world)) << "an arm on its usual branch has nothing to return from";
+    setArmConfiguration(world, robot.arm().layout(), bent);
+    robot.arm().holdCurrent(world);
+    ASSERT_TRUE(robot.shoulderBentBack(world));
+    const Pose white = world.bodyPose("whiteB");
+    EXPECT_TRUE(robot.returnToRestPosture(world));
+    EXPECT_FALSE(robot.shoulderBentBack(world));
+    const ArmLayout& arm = robot.arm().layout();
+    for (int i = 0; i < kArmJoints; ++i)
+      EXPECT_NEAR(world.raw()->qpos[arm.qpos[i]], robot.arm().config().posture[i], 0.02) << "A" << i + 1;
+    EXPECT_LT((world.bodyPose("whiteB").position - white.position).norm(), 1e-3);
+  }
+  {
+    // a box where the rest posture's wrist would be (10 cm above the pads of the hand pointing
+    // down): the way is not free, nothing moves
+    testing::RestingCell cell("stacking");
+    auto& [model, world, robot] = cell;
+    const Pose rest_hand = robot.arm().tcpPose(world);
+    setArmConfiguration(world, robot.arm().layout(), bent);
+    robot.arm().holdCurrent(world);
+    world.setBodyPose("whiteB", Pose{rest_hand.position + Eigen::Vector3d(0.0, 0.0, 0.10), Eigen::Quaterniond::Identity()});
+    const Pose bent_hand = robot.arm().tcpPose(world);
+    EXPECT_FALSE(robot.returnToRestPosture(world));
+    EXPECT_TRUE(robot.shoulderBentBack(world));
+    EXPECT_EQ(robot.arm().status(), MotionStatus::Reached);
+    EXPECT_LT((robot.arm().target().position - bent_hand.position).norm(), 1e-9) << "the arm was given somewhere to go";
+  }
+}
+
 }  // namespace
 }  // namespace octamp::sim
