@@ -224,13 +224,29 @@ SchemaPlayer::ReplayWay SchemaPlayer::chooseFingerRoll(World& world, Robot& robo
     if (targets.empty()) return true;
     return robot.arm().rehearse(targets, stops, dt, 0.5, config_.rehearsal_tolerance) < config_.rehearsal_tolerance;
   };
+  const auto largestTurn = [](const std::vector<SegmentPath>& segments) {
+    double turn = 0.0;
+    for (const SegmentPath& s : segments)
+      turn = std::max(turn, s.path.front().pose.orientation.angularDistance(s.path.back().pose.orientation));
+    return turn;
+  };
   const std::vector<SegmentPath> stored = paths(as_stored);
-  double turn = 0.0;
-  for (const SegmentPath& s : stored)
-    turn = std::max(turn, s.path.front().pose.orientation.angularDistance(s.path.back().pose.orientation));
-  if (turn <= config_.finger_roll_turn || reaches(stored, as_stored)) return {as_stored, false};
+  const double turn = largestTurn(stored);
+  if (turn <= config_.finger_roll_turn || stored.empty()) return {as_stored, false};
   const schema::GraspCorrection rolled{.turn = frame_turn, .grasp = turnAboutZ(std::numbers::pi)};
-  if (reaches(paths(rolled), rolled)) return {rolled, false, true};
+  // A hand that ends pointing down closes on the object along its axis, so with the fingers the
+  // other way up it holds the object as stored, turned about its own axis: the way that turns
+  // the wrist less is taken, as the teacher takes the facing that leaves A7 the most travel.
+  // Replayed as stored, a pick from above that turned the wrist by 2.7 rad left A7 at -2.84,
+  // and the placement after it ran A7 into its limit ("not reachable", pouring, 5 of the 31
+  // first failures of the six sequences after session 14's posture return). A side grasp held
+  // the other way up carries the object upside down in the hand, so there the stored way stays
+  // first.
+  const std::vector<SegmentPath> turned = paths(rolled);
+  const Eigen::Vector3d tool_at_end = base.orientation * stored.back().path.back().pose.orientation * Eigen::Vector3d::UnitZ();
+  if (tool_at_end.z() < -0.9 && largestTurn(turned) < turn && reaches(turned, rolled)) return {rolled, false, true};
+  if (reaches(stored, as_stored)) return {as_stored, false};
+  if (reaches(turned, rolled)) return {rolled, false, true};
   return {as_stored, false};
 }
 

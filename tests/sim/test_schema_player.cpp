@@ -298,3 +298,82 @@ TEST(SchemaPlayer, ASidePickThatWouldRunTheWristIntoItsLimitIsPlayedWithTheFinge
   const auto hand_path = after_the_pick(M_PI);
   EXPECT_TRUE(holds_fact(hand_path, "(on bottle tabler)")) << "along the demonstrated hand path the bottle lands on its mouth";
 }
+
+// The fingers the other way up for a pick from above: the hand closes along the object's axis,
+// so turned half a turn about the tool axis it holds the object as stored, turned about its own
+// axis. Of the two, the way that turns the wrist less is played (the stored one ran A7 to -2.84
+// rad in a pouring replay, and the placement after it into A7's limit). Stacking seed 1's first
+// pick, taught from the rest posture, replayed from a wrist wound 2 rad past where it ended.
+TEST(SchemaPlayer, APickFromAboveIsPlayedWithTheFingersTheWayThatTurnsTheWristLess) {
+  static const sim::TaskScene stacking(scenario::load_task_scenario("stacking", OCTAMP_SOURCE_DIR));
+  const auto states = statespace::enumerate_states("stacking");
+  const std::uint64_t seed = 1;
+  const auto scene_of = [&](sim::World& world) {
+    return sim::ScenarioRealiser(stacking).realise(world, statespace::draw_state(states, seed), seed);
+  };
+  const auto a7_of = [](const sim::World& world, const sim::Robot& robot) {
+    return world.raw()->qpos[robot.arm().layout().qpos[6]];
+  };
+  schema::Schema schema;
+  std::string box;
+  double a7_taught = 0.0;  // A7 where the teacher's fingers closed
+  {
+    sim::World world(stacking.model());
+    const auto realised = scene_of(world);
+    const auto planned = execution::TaskPlanner(stacking.spec()).plan(realised.observed);
+    ASSERT_GT(planned.plan.size(), 1u);
+    ASSERT_EQ(planned.plan[0].name, "pick-top");
+    box = planned.plan[0].args.at(0);
+    sim::Robot robot(stacking.model());
+    sim::TeachingOracle teacher(stacking, seed);
+    sim::DemonstrationRecorder recorder(stacking, robot, box, "oracle");
+    robot.setObserver([&](const sim::World& w) {
+      recorder.sample(w);
+      if (robot.gripper().graspedBody(w) < 0) a7_taught = a7_of(w, robot);
+    });
+    ASSERT_TRUE(teacher.demonstrate(world, robot, {{}, planned.plan[0], planned.plan[1]}).completed);
+    robot.setObserver({});
+    std::vector<schema::Condition> post;
+    for (const auto& atom : execution::TaskPlanner::adds(planned.task, planned.plan[0], realised.observed)) {
+      const schema::SymbolicAction a = schema::SymbolicAction::parse(atom);
+      post.push_back(schema::condition_from_atom(a.name, a.args));
+    }
+    schema = schema::learn_from_demonstration(schema::make_abstract_schema("pick", box, post), recorder.finish());
+  }
+  struct Replay {
+    sim::PlayOutcome played;
+    bool holds = false;
+    double a7_travel = 0.0;  // from the start to where the fingers closed
+  };
+  const auto replay = [&](const sim::PlayerConfig& config, double a7_start) {
+    sim::World world(stacking.model());
+    (void)scene_of(world);
+    sim::Robot robot(stacking.model());
+    sim::JointVector q = robot.arm().config().posture;
+    q[6] = a7_start;
+    sim::setArmConfiguration(world, robot.arm().layout(), q);
+    robot.arm().holdCurrent(world);
+    Replay r;
+    robot.setObserver([&](const sim::World& w) {
+      if (robot.gripper().graspedBody(w) < 0) r.a7_travel = std::abs(a7_of(w, robot) - a7_start);
+    });
+    r.played = sim::SchemaPlayer(stacking, config).play(world, robot, schema);
+    r.holds = robot.gripper().graspedBody(world) == stacking.objectBody(box);
+    return r;
+  };
+  const double start = a7_taught + (a7_taught < 0.0 ? 2.0 : -2.0);
+  sim::PlayerConfig as_stored;
+  as_stored.finger_roll_turn = M_PI;
+  const Replay stored = replay(as_stored, start);
+  ASSERT_TRUE(stored.played.completed && stored.holds) << stored.played.failure;
+  EXPECT_FALSE(stored.played.fingers_rolled);
+  EXPECT_GT(stored.a7_travel, 1.7) << "as stored the wrist turns back to where it was taught";
+  const Replay chosen = replay(sim::PlayerConfig{}, start);
+  EXPECT_TRUE(chosen.played.completed) << chosen.played.failure;
+  EXPECT_TRUE(chosen.holds);
+  EXPECT_TRUE(chosen.played.fingers_rolled);
+  EXPECT_LT(chosen.a7_travel, 1.4) << "the fingers the other way up turn the wrist by pi - 2 rad";
+  const Replay home = replay(sim::PlayerConfig{}, 0.0);  // from where it was taught
+  EXPECT_TRUE(home.played.completed && home.holds) << home.played.failure;
+  EXPECT_FALSE(home.played.fingers_rolled);
+}
