@@ -170,13 +170,22 @@ ScriptResult pourInto(World& world, Robot& robot, std::string_view cup, const Po
   const Eigen::Vector3d approach = tcp.orientation * Eigen::Vector3d::UnitZ();
   const Pose cup_pose = world.bodyPose(cup);
   const Eigen::Vector3d rim = cup_pose.position + cup_pose.orientation * Eigen::Vector3d(0, 0, world.localBoundingBox(cup).max().z());
-  // turning about the tool's y (the pinch axis) by -angle swings the bottle's top towards +approach
+  // the pour goes towards the cup along the approach
   const double towards = approach.dot(rim - world.bodyPose(bottle).position) >= 0.0 ? 1.0 : -1.0;
-  const Eigen::Quaterniond tilted =
-      tcp.orientation * Eigen::Quaterniond(Eigen::AngleAxisd(-towards * pour.tilt, Eigen::Vector3d::UnitY()));
   Eigen::Vector3d ahead = towards * approach;
   ahead.z() = 0.0;
   ahead.normalize();
+  // the tilt about the tool's y (the pinch axis) that swings the mouth ahead: which way that is
+  // depends on which way up the fingers hold the bottle. Assumed from the tool's x pointing up,
+  // a bottle taken with the fingers the other way up swung its mouth back and the hand was sent
+  // to beyond the cup, bringing the upright bottle down onto it (pouring, the teacher's "pour
+  // transfer: blocked", 17 first failures of a 10 x 50 batch)
+  const auto tiltedBy = [&](double angle) {
+    return Eigen::Quaterniond(tcp.orientation * Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitY())));
+  };
+  const Eigen::Quaterniond tilted = (tiltedBy(-pour.tilt) * mouth_in_tcp).dot(ahead) >= (tiltedBy(pour.tilt) * mouth_in_tcp).dot(ahead)
+                                        ? tiltedBy(-pour.tilt)
+                                        : tiltedBy(pour.tilt);
   const Eigen::Vector3d mouth_goal = rim + Eigen::Vector3d(0, 0, pour.mouth_clearance) - pour.lead * ahead;
   const Eigen::Vector3d hand = mouth_goal - tilted * mouth_in_tcp;
   if (auto r = move(world, robot, {hand, tcp.orientation}, "pour transfer", config); !r.ok) return r;

@@ -156,3 +156,19 @@ TEST(TeachingOracle, ASidePickFromTheRobotsSideTurnsTheHandLevelWithoutSwingingT
   EXPECT_GT(nearest, 0.125) << "the wrist swung over the bottle";
   EXPECT_TRUE(holds(scene.readFacts(run.world), "(under bottle tabler)"));
 }
+
+// Pouring seed 8713827033842128: the bottle is taken from the right part with the fingers the
+// other way up (the tool's x pointing down), then poured into the white cup on the middle part.
+// The pour's tilt was signed for a tool x pointing up, so it swung the mouth away from the cup
+// and the hand was sent to beyond the cup: the upright bottle came down onto it ("pour transfer:
+// blocked"). The tilt now swings the mouth towards the cup whichever way up the fingers are.
+TEST(TeachingOracle, APourTiltsTheMouthTowardsTheCupWhicheverWayUpTheFingersHoldTheBottle) {
+  TaughtPouring run;
+  teachFirstSteps(run, 8713827033842128ULL, 6);
+  ASSERT_EQ(run.plan[5].str(), "pour whitec bottle tablem");
+  const Eigen::Vector3d tool_x = run.robot.arm().tcpPose(run.world).orientation * Eigen::Vector3d::UnitX();
+  EXPECT_LT(tool_x.z(), -0.9) << "the bottle was expected held with the fingers the other way up";
+  const auto facts = pouring().readFacts(run.world);
+  EXPECT_TRUE(holds(facts, "(in whitec water)"));
+  EXPECT_TRUE(holds(facts, "(under whitec tablem)")) << "the white cup was knocked off its part";
+}
