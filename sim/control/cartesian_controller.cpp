@@ -95,15 +95,19 @@ void CartesianController::setTarget(const Pose& world_T_tcp) {
     rebase_ = true;
     speed_ = 0.0;
   }
+  beginMotion();
+  status_ = MotionStatus::Moving;
+  detour_tried_ = false;
+  in_detour_ = false;
+}
+
+void CartesianController::beginMotion() {
   commanded_ = reference_tcp_;
   command_at_target_ = false;
-  status_ = MotionStatus::Moving;
   blocked_for_ = 0.0;
   stalled_for_ = 0.0;
   stuck_for_ = 0.0;
   best_residual_ = 1e9;
-  detour_tried_ = false;
-  in_detour_ = false;
 }
 
 void CartesianController::setTarget(const Pose& world_T_frame, const Pose& frame_T_tcp) {
@@ -273,12 +277,7 @@ bool CartesianController::moveJointsTo(const World& world, const JointVector& q)
   if (!initialised_) holdCurrent(world);
   if (!pathIsFree(world, q_ref_, q)) return false;
   target_ = kinematics(q, nullptr);
-  commanded_ = reference_tcp_;
-  command_at_target_ = false;
-  blocked_for_ = 0.0;
-  stalled_for_ = 0.0;
-  stuck_for_ = 0.0;
-  best_residual_ = 1e9;
+  beginMotion();
   // a joint-space move is no stalled straight line: the detour it would search for is this one
   detour_tried_ = true;
   startDetour(q);

@@ -171,6 +171,8 @@ class CartesianController {
   // a configuration within the working range whose TCP is at `target` (1e-4 m, 1e-3 rad),
   // the one nearest to the reference; nullopt when none of the starts converges
   std::optional<JointVector> searchConfiguration(const World& world, const Pose& target);
+  // a new motion's command starts at the reference, its progress counters from zero
+  void beginMotion();
   // begins a joint-space move of the reference from where it is to q
   void startDetour(const JointVector& q);
   // true when moving the arm from `from` to `to` in a straight joint-space line presses it

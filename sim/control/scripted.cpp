@@ -183,9 +183,9 @@ ScriptResult pourInto(World& world, Robot& robot, std::string_view cup, const Po
   const auto tiltedBy = [&](double angle) {
     return Eigen::Quaterniond(tcp.orientation * Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitY())));
   };
-  const Eigen::Quaterniond tilted = (tiltedBy(-pour.tilt) * mouth_in_tcp).dot(ahead) >= (tiltedBy(pour.tilt) * mouth_in_tcp).dot(ahead)
-                                        ? tiltedBy(-pour.tilt)
-                                        : tiltedBy(pour.tilt);
+  const Eigen::Quaterniond one_way = tiltedBy(-pour.tilt), other_way = tiltedBy(pour.tilt);
+  const Eigen::Quaterniond tilted =
+      (one_way * mouth_in_tcp).dot(ahead) >= (other_way * mouth_in_tcp).dot(ahead) ? one_way : other_way;
   const Eigen::Vector3d mouth_goal = rim + Eigen::Vector3d(0, 0, pour.mouth_clearance) - pour.lead * ahead;
   const Eigen::Vector3d hand = mouth_goal - tilted * mouth_in_tcp;
   if (auto r = move(world, robot, {hand, tcp.orientation}, "pour transfer", config); !r.ok) return r;

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <vector>
 
 #include "core/motion/roll_reversal.hpp"
@@ -243,10 +244,16 @@ SchemaPlayer::ReplayWay SchemaPlayer::chooseFingerRoll(World& world, Robot& robo
   // the other way up carries the object upside down in the hand, so there the stored way stays
   // first.
   const std::vector<SegmentPath> turned = paths(rolled);
+  // each way rehearsed at most once
+  std::optional<bool> rolled_reaches;
+  const auto rolledReaches = [&] {
+    if (!rolled_reaches) rolled_reaches = reaches(turned, rolled);
+    return *rolled_reaches;
+  };
   const Eigen::Vector3d tool_at_end = base.orientation * stored.back().path.back().pose.orientation * Eigen::Vector3d::UnitZ();
-  if (tool_at_end.z() < -0.9 && largestTurn(turned) < turn && reaches(turned, rolled)) return {rolled, false, true};
+  if (tool_at_end.z() < -0.9 && largestTurn(turned) < turn && rolledReaches()) return {rolled, false, true};
   if (reaches(stored, as_stored)) return {as_stored, false};
-  if (reaches(turned, rolled)) return {rolled, false, true};
+  if (rolledReaches()) return {rolled, false, true};
   return {as_stored, false};
 }
 
