@@ -55,8 +55,12 @@ void print_human(const execution::ProblemReport& r) {
   std::cout << r.task << " seed " << r.seed << " (" << r.mode << "): " << (r.solved ? "solved" : "NOT solved") << ", "
             << r.end << "; plan length " << r.plan_length << ", " << r.actions.size() << " actions, "
             << r.demonstrations << " demonstrations, " << r.failures << " failures, " << r.replans << " replans, "
-            << r.new_acs << " new ACs (" << r.acs_total << " stored); sim " << r.sim_seconds << " s, wall "
+            << r.refusals << " refused, " << r.new_acs << " new ACs (" << r.acs_total << " stored); sim " << r.sim_seconds << " s, wall "
             << r.wall_seconds << " s\n";
+  for (std::size_t i = 0; i < r.plans.size(); ++i)
+    if (r.plans[i].avoided > 0)
+      std::cout << "  plan " << i << (r.plans[i].refusals_ignored ? " could not avoid " : " avoids ") << r.plans[i].avoided
+                << " action" << (r.plans[i].avoided == 1 ? "" : "s") << " the teacher could not perform there\n";
   for (const auto& e : r.events) std::cout << "  event: " << e << "\n";
 }
 

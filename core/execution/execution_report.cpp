@@ -27,6 +27,7 @@ std::string to_json(const ProblemReport& r, JsonTimings timings) {
   o += ", \"demonstrations\": " + std::to_string(r.demonstrations);
   o += ", \"failures\": " + std::to_string(r.failures);
   o += ", \"replans\": " + std::to_string(r.replans);
+  o += ", \"refusals\": " + std::to_string(r.refusals);
   o += ", \"new_acs\": " + std::to_string(r.new_acs);
   o += ", \"acs_total\": " + std::to_string(r.acs_total);
   o += ", \"sim_seconds\": " + number(r.sim_seconds);
@@ -34,6 +35,13 @@ std::string to_json(const ProblemReport& r, JsonTimings timings) {
   o += ", \"end\": " + json_string(r.end);
   o += ", \"events\": [";
   for (std::size_t i = 0; i < r.events.size(); ++i) o += (i ? ", " : "") + json_string(r.events[i]);
+  o += "], \"plans\": [";
+  for (std::size_t i = 0; i < r.plans.size(); ++i) {
+    const PlanRecord& p = r.plans[i];
+    o += (i ? ", {" : "{") + std::string("\"length\": ") + std::to_string(p.length) +
+         ", \"solved\": " + (p.solved ? "true" : "false") + ", \"avoided\": " + std::to_string(p.avoided) +
+         ", \"refusals_ignored\": " + (p.refusals_ignored ? "true" : "false") + "}";
+  }
   o += "], \"initial_state\": [";
   for (std::size_t i = 0; i < r.initial_state.size(); ++i) o += (i ? ", " : "") + json_string(r.initial_state[i]);
   o += "], \"actions\": [";

@@ -35,6 +35,8 @@ struct PlanRecord {
   int length = 0;            ///< actions in the plan found
   double milliseconds = 0.0; ///< planner wall time
   bool solved = false;       ///< false: no plan from the observed state
+  int avoided = 0;           ///< refused actions the search left out
+  bool refusals_ignored = false;  ///< no plan avoided them, so this one does not
 };
 
 /// One problem: realise, plan, execute (with replanning).
@@ -48,6 +50,7 @@ struct ProblemReport {
   int demonstrations = 0;
   int failures = 0;
   int replans = 0;
+  int refusals = 0;                         ///< actions the teacher could not perform, newly stored as refused
   std::int64_t new_acs = 0;                 ///< action contexts stored during this problem
   std::int64_t acs_total = 0;               ///< in the database afterwards
   double plan_ms = 0.0;                     ///< planner time, all plans

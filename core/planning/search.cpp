@@ -53,9 +53,17 @@ struct Node {
 
 class Search {
  public:
-  Search(const GroundTask& t, const SearchConfig& c)
+  Search(const GroundTask& t, const SearchConfig& c, const std::vector<ForbiddenTransition>& forbidden)
       : t_(t), c_(c), layout_(t.num_facts()), registry_(layout_.words()), succ_(t), axioms_(t),
-        scratch_(static_cast<std::size_t>(layout_.words())), start_(Clock::now()) {
+        scratch_(static_cast<std::size_t>(layout_.words())), forbidden_(forbidden), start_(Clock::now()) {
+    for (const auto& f : forbidden_) {
+      if (f.action < 0 || f.action >= static_cast<int>(t.actions.size()))
+        throw std::invalid_argument("forbidden transition names action " + std::to_string(f.action) + " of a task with " +
+                                    std::to_string(t.actions.size()));
+      if (f.facts.size() != static_cast<std::size_t>(layout_.words()))
+        throw std::invalid_argument("forbidden transition's fact set has " + std::to_string(f.facts.size()) +
+                                    " words, the task's states " + std::to_string(layout_.words()));
+    }
     if (c.algorithm != SearchAlgorithm::BreadthFirst) {
       used_ = resolve_heuristic(c.heuristic, t);
       h_ = make_heuristic(used_, t, c.lmcut);
@@ -127,6 +135,19 @@ class Search {
     return false;
   }
 
+  // A handful of entries at most (one per action refused so far), so a scan is cheapest.
+  [[nodiscard]] bool forbidden(int id, int action) const {
+    if (forbidden_.empty()) return false;
+    const std::uint64_t* s = registry_.get(id);
+    for (const auto& f : forbidden_) {
+      if (f.action != action) continue;
+      bool all = true;
+      for (std::size_t w = 0; w < f.facts.size() && all; ++w) all = (s[w] & f.facts[w]) == f.facts[w];
+      if (all) return true;
+    }
+    return false;
+  }
+
   // Generates the successor of `parent` by `action`; returns (id, is_new).
   std::pair<int, bool> generate(int parent, int action) {
     ++stats_.generated;
@@ -149,6 +170,7 @@ class Search {
       ++stats_.expanded;
       succ_.applicable(registry_.get(id), ops_);
       for (int a : ops_) {
+        if (forbidden(id, a)) continue;
         const auto [child, is_new] = generate(id, a);
         if (!is_new) continue;
         Node& n = nodes_[static_cast<std::size_t>(child)];
@@ -181,6 +203,7 @@ class Search {
       succ_.applicable(registry_.get(id), ops_);
       const std::int64_t g = n.g;
       for (int a : ops_) {
+        if (forbidden(id, a)) continue;
         const std::int64_t g_new = g + t_.actions[static_cast<std::size_t>(a)].cost;
         const auto [child, is_new] = generate(id, a);
         Node& c = nodes_[static_cast<std::size_t>(child)];
@@ -249,6 +272,7 @@ class Search {
   std::vector<Node> nodes_;
   std::vector<std::uint64_t> scratch_;
   std::vector<int> ops_;
+  const std::vector<ForbiddenTransition>& forbidden_;
   SearchStatistics stats_;
   int initial_h_ = 0;
   std::uint64_t open_bytes_ = 0;
@@ -257,6 +281,10 @@ class Search {
 
 }  // namespace
 
-SearchResult search(const GroundTask& task, const SearchConfig& config) { return Search(task, config).run(); }
+SearchResult search(const GroundTask& task, const SearchConfig& config) { return search(task, config, {}); }
+
+SearchResult search(const GroundTask& task, const SearchConfig& config, const std::vector<ForbiddenTransition>& forbidden) {
+  return Search(task, config, forbidden).run();
+}
 
 }  // namespace octamp::planning

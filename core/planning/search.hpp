@@ -66,7 +66,21 @@ struct SearchResult {
   HeuristicKind heuristic = HeuristicKind::Blind;  ///< the one used (Auto resolved); Blind for bfs
 };
 
+/// A transition the search leaves out: `action` (an index into the task's actions) applied in
+/// any state where all of `facts` hold (a packed set of the task's facts, StateLayout's words;
+/// a whole state forbids the action in that state alone). It carries what the symbols cannot
+/// say, e.g. that an action failed physically with the table laid out so.
+struct ForbiddenTransition {
+  std::vector<std::uint64_t> facts;
+  int action = -1;
+};
+
 /// Searches `task` from its initial state.
 [[nodiscard]] SearchResult search(const GroundTask& task, const SearchConfig& config);
+/// Searches `task` from its initial state without taking any of the `forbidden` transitions.
+/// Unsolvable then means: no plan avoids them. @throws std::invalid_argument when a
+/// transition's action index or fact set size does not fit the task.
+[[nodiscard]] SearchResult search(const GroundTask& task, const SearchConfig& config,
+                                  const std::vector<ForbiddenTransition>& forbidden);
 
 }  // namespace octamp::planning

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <algorithm>
 #include <map>
 
 #include "core/motion/primitive.hpp"
@@ -75,8 +76,23 @@ constexpr const char* kMigrate2To3 = R"sql(
 ALTER TABLE schemata ADD COLUMN held_grasp TEXT;
 )sql";
 
+// Layout 4 adds the actions the teacher could not perform, with the state each was asked in
+// (core/schemadb/refused_action.hpp), which the planner avoids, and per action context the
+// replays that failed since its schema was demonstrated. Older files have neither.
+constexpr const char* kMigrate3To4 = R"sql(
+ALTER TABLE action_contexts ADD COLUMN failed_replays INTEGER NOT NULL DEFAULT 0;
+CREATE TABLE refused_actions (
+  id INTEGER PRIMARY KEY,
+  state TEXT NOT NULL,
+  action TEXT NOT NULL,
+  cause TEXT NOT NULL,
+  created_at TEXT NOT NULL,
+  UNIQUE (state, action)
+);
+)sql";
+
 // migrations[v - 1] upgrades layout v to v + 1; a new layout appends one entry
-constexpr const char* kMigrations[] = {kMigrate1To2, kMigrate2To3};
+constexpr const char* kMigrations[] = {kMigrate1To2, kMigrate2To3, kMigrate3To4};
 static_assert(std::size(kMigrations) == SchemaDatabase::kLayoutVersion - 1);
 
 // One statement returns the context, its schema, the latest provenance and one row per segment,
@@ -85,7 +101,7 @@ constexpr const char* kSelectStored = R"sql(
 SELECT ac.id, ac.kind, ac.key_pre, ac.key_now, ac.key_post, ac.seen_pre, ac.seen_now, ac.seen_post,
        s.id, s.knowledge_base, s.created_at,
        d.source, d.recorded_at, d.sample_count, d.duration,
-       g.leaf_label, g.primitive, g.gripper_at_end, s.held_grasp
+       g.leaf_label, g.primitive, g.gripper_at_end, s.held_grasp, ac.failed_replays
 FROM action_contexts ac
 JOIN schemata s ON s.id = ac.schema_id
 LEFT JOIN demonstrations d ON d.id = (SELECT max(id) FROM demonstrations WHERE schema_id = s.id)
@@ -132,7 +148,7 @@ struct SchemaDatabase::Impl {
   int version = 0;
   bool read_only = false;
   // prepared once, reused by every call: a query is then only binding and stepping
-  std::optional<Statement> by_key, by_label, keys_by_now, count;
+  std::optional<Statement> by_key, by_label, keys_by_now, count, refusals;
 
   Impl(const std::string& path, int flags, int timeout) : db(path, flags, timeout) {}
 
@@ -152,6 +168,7 @@ struct SchemaDatabase::Impl {
     by_label.emplace(db, (std::string(kSelectStored) + "WHERE s.label = ?1 ORDER BY g.position").c_str());
     keys_by_now.emplace(db, "SELECT kind, key_pre, key_now, key_post FROM action_contexts WHERE key_now = ?1 ORDER BY id");
     count.emplace(db, "SELECT count(*) FROM action_contexts");
+    refusals.emplace(db, "SELECT state, action, cause, created_at FROM refused_actions ORDER BY id");
   }
 
   std::optional<StoredSchema> load(Statement& q) {
@@ -179,6 +196,7 @@ struct SchemaDatabase::Impl {
     kb_text = q.text(9);
     out.created_at = q.text(10);
     const std::string held_text(q.text(18));
+    out.failed_replays = q.integer(19);
     if (!q.text(11).empty() || q.integer(13) != 0)
       out.provenance = Provenance{std::string(q.text(11)), std::string(q.text(12)), q.integer(13), q.real(14)};
     // one row per segment (a single row of NULLs for an abstract schema)
@@ -406,6 +424,9 @@ void SchemaDatabase::replace(const ActionContextKey& key, const schema::Schema& 
   up.bind(1, s.label()).bind(2, s.root.object).bind(3, kb).bind(4, now_utc()).bind(5, schema_id);
   bind_held(up, 6, s);
   up.run();
+  Statement fresh(d.db, "UPDATE action_contexts SET failed_replays = 0 WHERE schema_id = ?1");
+  fresh.bind(1, schema_id);
+  fresh.run();
   Statement del(d.db, "DELETE FROM segments WHERE schema_id = ?1");
   del.bind(1, schema_id);
   del.run();
@@ -442,6 +463,81 @@ std::int64_t SchemaDatabase::size() const {
   const std::int64_t n = q.step() ? q.integer(0) : 0;
   q.reset();
   return n;
+}
+
+std::int64_t SchemaDatabase::count_failed_replay(const ActionContextKey& key) {
+  Impl& d = *impl_;
+  d.require_writable();
+  Transaction t(d.db);
+  Statement up(d.db,
+               "UPDATE action_contexts SET failed_replays = failed_replays + 1 "
+               "WHERE kind = ?1 AND key_pre = ?2 AND key_now = ?3 AND key_post = ?4 RETURNING failed_replays");
+  up.bind(1, kind_text(key.kind)).bind(2, key.pre.str()).bind(3, key.now.str()).bind(4, key.post.str());
+  if (!up.step()) d.fail(Kind::Other, "nothing is stored under '" + key.str() + "' to count a failed replay of");
+  const std::int64_t n = up.integer(0);
+  up.reset();
+  t.commit();
+  return n;
+}
+
+namespace {
+
+// one fact per line: facts hold spaces, never line breaks
+std::string state_text(const std::vector<std::string>& state) {
+  std::string out;
+  for (const auto& f : state) {
+    if (f.find('\n') != std::string::npos || f.empty())
+      throw std::invalid_argument("refused action's state holds a malformed fact '" + f + "'");
+    out += (out.empty() ? "" : "\n") + f;
+  }
+  return out;
+}
+
+}  // namespace
+
+bool SchemaDatabase::refuse(RefusedAction refusal) {
+  Impl& d = *impl_;
+  d.require_writable();
+  std::sort(refusal.state.begin(), refusal.state.end());
+  std::string state;
+  try {
+    state = state_text(refusal.state);
+  } catch (const std::invalid_argument& e) {
+    d.fail(Kind::Other, e.what());
+  }
+  Transaction t(d.db);
+  Statement ins(d.db,
+                "INSERT OR IGNORE INTO refused_actions (state, action, cause, created_at) VALUES (?1, ?2, ?3, ?4)");
+  ins.bind(1, state).bind(2, refusal.action.str()).bind(3, refusal.cause).bind(4, now_utc());
+  ins.run();
+  const bool stored = sqlite3_changes(d.db.get()) > 0;
+  t.commit();
+  return stored;
+}
+
+std::vector<RefusedAction> SchemaDatabase::refusals() const {
+  Statement& q = *impl_->refusals;
+  std::vector<RefusedAction> out;
+  while (q.step()) {
+    RefusedAction r;
+    const std::string state(q.text(0));
+    for (std::size_t begin = 0; begin < state.size();) {
+      const std::size_t end = std::min(state.find('\n', begin), state.size());
+      r.state.emplace_back(state.substr(begin, end - begin));
+      begin = end + 1;
+    }
+    try {
+      r.action = SymbolicAction::parse(q.text(1));
+    } catch (const std::invalid_argument& e) {
+      q.reset();
+      impl_->fail(Kind::Corrupt, std::string("stored refused action is unreadable: ") + e.what());
+    }
+    r.cause = q.text(2);
+    r.created_at = q.text(3);
+    out.push_back(std::move(r));
+  }
+  q.reset();
+  return out;
 }
 
 void SchemaDatabase::copy_to(const std::string& path) const {

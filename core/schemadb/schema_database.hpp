@@ -18,6 +18,7 @@
 #include "core/demonstration/demonstration_record.hpp"
 #include "core/schema/behaviour.hpp"
 #include "core/schema/symbolic_action.hpp"
+#include "core/schemadb/refused_action.hpp"
 #include "core/schemadb/sqlite_handle.hpp"
 
 namespace octamp::schemadb {
@@ -38,6 +39,7 @@ struct StoredSchema {
   schema::Schema schema;               ///< primitives and gripper commands attached
   std::optional<Provenance> provenance;
   std::string created_at;              ///< ISO-8601 UTC when stored
+  std::int64_t failed_replays = 0;     ///< replays that failed since the schema was last demonstrated
 };
 
 /// How to open a database file.
@@ -63,7 +65,7 @@ struct OpenOptions {
 class SchemaDatabase {
  public:
   /// Layout version written by this build; user_version in the file.
-  static constexpr int kLayoutVersion = 3;
+  static constexpr int kLayoutVersion = 4;
   /// PRAGMA application_id marking octamp files ("OCTP").
   static constexpr std::int32_t kApplicationId = 0x4F435450;
 
@@ -81,7 +83,8 @@ class SchemaDatabase {
   /// @throws SchemaDatabaseError Duplicate if the key or the schema label is already stored.
   std::int64_t insert(const schema::ActionContextKey& key, const schema::ActionContextKey& observed,
                       const schema::Schema& schema, const std::optional<Provenance>& provenance = std::nullopt);
-  /// Replaces the schema stored under `key` (e.g. an abstract one, now demonstrated).
+  /// Replaces the schema stored under `key` (e.g. an abstract one, now demonstrated), which
+  /// starts again with no failed replays.
   /// @throws SchemaDatabaseError Other if nothing is stored under `key`.
   void replace(const schema::ActionContextKey& key, const schema::Schema& schema,
                const std::optional<Provenance>& provenance = std::nullopt);
@@ -96,6 +99,17 @@ class SchemaDatabase {
   /// Every stored key whose a_now is `now`, in insertion order.
   [[nodiscard]] std::vector<schema::ActionContextKey> keys_for_action(const schema::SymbolicAction& now) const;
   [[nodiscard]] std::int64_t size() const;
+
+  /// Counts one failed replay of the schema stored under `key`; returns the count since it was
+  /// last demonstrated. @throws SchemaDatabaseError Other if nothing is stored under `key`.
+  std::int64_t count_failed_replay(const schema::ActionContextKey& key);
+
+  /// Stores an action the teacher could not perform in a state (its state sorted here); a
+  /// second refusal of the same action in the same state keeps the first. Returns whether it
+  /// was new. @throws SchemaDatabaseError when read-only or a fact is malformed.
+  bool refuse(RefusedAction refusal);
+  /// Every refused action, in the order stored.
+  [[nodiscard]] std::vector<RefusedAction> refusals() const;
   /// Writes a consistent copy of the whole database to `path` (SQLite's VACUUM INTO), e.g. a
   /// batch's checkpoint after each problem. `path` must not exist.
   /// @throws SchemaDatabaseError naming both files.

@@ -80,9 +80,11 @@ execution::ProblemReport ExecutionLoop::solve(std::uint64_t seed, const std::vec
 
   bool finished = false;
   for (int plan_index = 0; !finished; ++plan_index) {
-    const execution::PlanResult pr = planner_.plan(atoms);
+    const execution::PlanResult pr =
+        config_.avoid_refused != 0.0 ? planner_.plan(atoms, database_->refusals()) : planner_.plan(atoms);
     report.plan_ms += pr.milliseconds;
-    report.plans.push_back({static_cast<int>(pr.plan.size()), pr.milliseconds, pr.status == planning::SearchStatus::Solved});
+    report.plans.push_back({static_cast<int>(pr.plan.size()), pr.milliseconds, pr.status == planning::SearchStatus::Solved,
+                            pr.avoided, pr.refusals_ignored});
     if (plan_index == 0) report.plan_length = static_cast<int>(pr.plan.size());
     if (pr.status != planning::SearchStatus::Solved) {
       report.end = "no plan from the observed state (" + planning::to_string(pr.status) + ")";
@@ -122,6 +124,9 @@ execution::ProblemReport ExecutionLoop::solve(std::uint64_t seed, const std::vec
       if (stored && stored->schema.is_grounded()) {
         bound = schema::bind_target(stored->schema, target);
         if (teacher_ && !player.suitsPresentGrasp(world, robot, *bound)) bound.reset();
+        // a motion that failed here once, physically, is asked for again rather than trusted:
+        // the next demonstration of this context replaces it if it succeeds
+        if (teacher_ && config_.redemonstrate_failed != 0.0 && stored->failed_replays > 0) bound.reset();
       }
       const double query_ms = std::chrono::duration<double, std::milli>(Clock::now() - query_start).count();
       std::optional<demonstration::DemonstrationRecord> record;
@@ -133,10 +138,15 @@ execution::ProblemReport ExecutionLoop::solve(std::uint64_t seed, const std::vec
         // the teacher's recording begins, so no demonstration holds it.
         if (config_.return_to_rest != 0.0) robot.returnToRestPosture(world);
         if (bound) {
-          const PlayOutcome played = player.play(world, robot, *bound);
+          // a stored motion the arm cannot follow from here, as its rehearsal shows before
+          // anything moves, is asked for rather than played into its limits
+          const PlayOutcome played =
+              player.play(world, robot, *bound, teacher_ != nullptr && config_.ask_when_unreachable != 0.0);
           rec.timings = played.timings;
-          if (!played.completed) failure = played.failure;
-        } else {
+          if (played.declined) bound.reset();
+          else if (!played.completed) failure = played.failure;
+        }
+        if (!bound) {
           if (!teacher_)
             throw MissingDemonstration(rec.key, rec.step, report.actions.empty() || report.actions.back().ok
                                                               ? std::string()
@@ -188,6 +198,13 @@ execution::ProblemReport ExecutionLoop::solve(std::uint64_t seed, const std::vec
         const std::string physical = diverged ? "" : monitor.explain(world);
         rec.cause = physical.empty() ? failure : physical + " (" + failure + ")";
         ++report.failures;
+        // The teacher sees the scene and still could not do it: evidence that the action is
+        // out of this cell's reach from here, which no symbol says. A stored motion that fails
+        // is not: another demonstration may do better, and that is what AC and SA are compared on.
+        if (rec.demonstrated && !diverged && config_.avoid_refused != 0.0 &&
+            database_->refuse({atoms, pr.plan[t], rec.cause, {}}))
+          ++report.refusals;
+        if (bound && !diverged) (void)database_->count_failed_replay(key.lookup);
       }
       rec.sim_seconds = world.time() - action_sim;
       rec.wall_seconds = secondsSince(action_wall);

@@ -50,6 +50,22 @@ struct LoopConfig {
   /// posture in joint space, when that path is free; 0: it starts as it is. Measured over the
   /// six pouring sequences (docs/execution.md, session 14).
   double return_to_rest = 1.0;
+  /// Non-zero: an action the teacher was asked for and could not perform is stored as refused
+  /// with the state it was asked in (SchemaDatabase::refuse), and every plan, in this problem and
+  /// later ones, avoids it wherever the table is laid out so (execution::refusal_layout);
+  /// 0: refusals are neither stored nor used (the paper's loop).
+  double avoid_refused = 1.0;
+  /// Non-zero: a stored schema whose replay failed is not replayed again while a teacher is
+  /// there; the next time its context comes, the teacher is asked, and a demonstration that
+  /// succeeds replaces it. 0: a stored schema is replayed however it fared (the paper's loop).
+  double redemonstrate_failed = 1.0;
+  /// Non-zero: while a teacher is there, a stored motion whose kinematic rehearsal reaches in no
+  /// way (SchemaPlayer::play, decline_unreachable) is not played; the teacher is asked, and a
+  /// demonstration that succeeds replaces it. 0 (the default): it is played, and the physics says
+  /// how far it gets. Measured on the six pouring sequences with refusals and re-demonstration
+  /// on: 147/180 plans without failure against 151, 48 failures against 53, 163 solved against
+  /// 160; of about 25 motions declined, the teacher failed 7 (docs/execution.md, session 15).
+  double ask_when_unreachable = 0.0;
   demonstration::SegmenterConfig segmenter;
   schema::GroundingOptions grounding;
   PlayerConfig player;

@@ -200,7 +200,9 @@ SchemaPlayer::ReplayWay SchemaPlayer::chooseWay(World& world, Robot& robot, cons
   }
   for (const auto& [c, segments] : half_turning)
     if (weigh(rehearse(segments, c, true), {c, true})) return {c, true};
-  return first_reached.value_or(best);
+  if (first_reached) return *first_reached;
+  best.unreachable = true;
+  return best;
 }
 
 SchemaPlayer::ReplayWay SchemaPlayer::chooseFingerRoll(World& world, Robot& robot, const schema::Schema& schema,
@@ -254,7 +256,7 @@ SchemaPlayer::ReplayWay SchemaPlayer::chooseFingerRoll(World& world, Robot& robo
   if (tool_at_end.z() < -0.9 && largestTurn(turned) < turn && rolledReaches()) return {rolled, false, true};
   if (reaches(stored, as_stored)) return {as_stored, false};
   if (rolledReaches()) return {rolled, false, true};
-  return {as_stored, false};
+  return {as_stored, false, false, true};
 }
 
 // A stored empty-handed motion is expressed in the target's frame, and for a target that looks
@@ -320,7 +322,7 @@ Pose SchemaPlayer::chooseFrameTurn(World& world, Robot& robot, const schema::Sch
   return {};
 }
 
-PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema& schema) const {
+PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema& schema, bool decline_unreachable) const {
   PlayOutcome out;
   schema::SchemaExecution run(schema);
   const double dt = world.model().timestep();
@@ -342,6 +344,11 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
   const auto t_choice = Clock::now();
   const ReplayWay way = chooseWay(world, robot, schema);
   out.timings.trajectory_ms += msSince(t_choice);
+  if (decline_unreachable && way.unreachable) {
+    out.declined = true;
+    out.failure = "declined: no way of the stored motion reaches in rehearsal";
+    return out;
+  }
   const schema::GraspCorrection& correction = way.correction;
   out.other_way_round = way.other_way_round;
   out.fingers_rolled = way.fingers_rolled;

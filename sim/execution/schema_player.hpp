@@ -24,6 +24,8 @@ struct PlayOutcome {
   double frame_turn = 0.0;       ///< rad the target's frame was turned by (max_frame_turn)
   bool other_way_round = false;  ///< a half turn of the wrist was played the other way round
   bool fingers_rolled = false;   ///< an empty-handed motion was played with the fingers the other way up
+  /// not played at all: asked to decline a motion no way of which reaches in rehearsal, and none did
+  bool declined = false;
 };
 
 /// Limits of schema execution.
@@ -120,7 +122,10 @@ class SchemaPlayer {
   SchemaPlayer(const TaskScene& scene, PlayerConfig config = {}) : scene_(&scene), config_(config) {}
 
   /// Executes `schema`, whose target is `schema.root.object`, to its end or its first failure.
-  PlayOutcome play(World& world, Robot& robot, const schema::Schema& schema) const;
+  /// With `decline_unreachable`, a motion that was rehearsed (a held motion with ways to choose
+  /// from, an empty-handed one that turns the hand) and reached in no way is not played: the
+  /// outcome is `declined`, and nothing has moved.
+  PlayOutcome play(World& world, Robot& robot, const schema::Schema& schema, bool decline_unreachable = false) const;
 
   /// Whether what `schema` stores can say how to move what the hand holds now (see
   /// PlayerConfig::turn_grasp_angle); true for a schema learned empty-handed and for a hand
@@ -134,6 +139,7 @@ class SchemaPlayer {
     schema::GraspCorrection correction;
     bool other_way_round = false;
     bool fingers_rolled = false;
+    bool unreachable = false;  // rehearsed, and no way reached every segment's end
   };
   ReplayWay chooseWay(World& world, Robot& robot, const schema::Schema& schema) const;
   // the held object's axis in the hand now more than turn_grasp_angle off the demonstration's

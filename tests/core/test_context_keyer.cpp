@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <iostream>
 
 #include "core/execution/context_keyer.hpp"
 #include "core/execution/task_planner.hpp"
@@ -173,4 +174,123 @@ TEST(BindTarget, RenamesTheObjectAndKeepsTheSegmentChain) {
   EXPECT_EQ(b.root.children[1].releasers[0], b.root.children[0].done_condition());
   EXPECT_EQ(b.root.children[1].post_conditions[1], "on(whiteb, air)");  // the planner's condition text stays
   EXPECT_EQ(schema::bind_target(s, "whiteb"), s);
+}
+
+namespace {
+
+/// Pouring, run 1's first problem of the six sequences at the moment its pour failed: the
+/// bottle held by its side, the red cup upside down on the middle part, the white cup upright
+/// on the left. The teacher could not carry the bottle over the red cup to pour left.
+const std::vector<std::string>& bottleHeldRedUpsideDownInTheMiddle() {
+  static const std::vector<std::string> atoms = [] {
+    std::vector<std::string> a{"(in bottle water)", "(in hand bottle)",  "(on bottle air)",      "(side bottle hand)",
+                               "(under bottle air)", "(on tabler air)",  "(under redc air)",     "(on redc tablem)",
+                               "(on tablem redc)",   "(side redc air)",  "(under whitec tablel)", "(on tablel whitec)",
+                               "(on whitec air)",    "(side whitec air)"};
+    std::sort(a.begin(), a.end());
+    return a;
+  }();
+  return atoms;
+}
+
+const scenario::ScenarioSpec& pouring() {
+  static const auto spec = scenario::load_task_scenario("pouring", OCTAMP_SOURCE_DIR);
+  return spec;
+}
+
+// Every state the plan passes through, with the action taken there.
+std::vector<std::pair<std::vector<std::string>, SymbolicAction>> transitions(const execution::PlanResult& r,
+                                                                             std::vector<std::string> state) {
+  std::vector<std::pair<std::vector<std::string>, SymbolicAction>> out;
+  for (const auto& a : r.plan) {
+    out.emplace_back(state, a);
+    state = execution::TaskPlanner::predict(r.task, a, state);
+  }
+  EXPECT_TRUE(execution::TaskPlanner::goal_holds(r.task, state));
+  return out;
+}
+
+}  // namespace
+
+TEST(TaskPlanner, ARefusedActionIsAvoidedWhereverTheTableIsLaidOutAsWhenItWasRefused) {
+  const execution::TaskPlanner planner(pouring());
+  const auto& held = bottleHeldRedUpsideDownInTheMiddle();
+  const auto pour_left = SymbolicAction::parse("pour whitec bottle tablel");
+  const std::vector<std::string> layout =
+      execution::refusal_layout(held, pouring().table_parts);
+  EXPECT_EQ(layout, (std::vector<std::string>{"(in hand bottle)", "(on tablel whitec)", "(on tablem redc)",
+                                              "(on tabler air)", "(side bottle hand)"}));
+  const auto first = planner.plan(held);
+  ASSERT_EQ(first.status, planning::SearchStatus::Solved);
+  ASSERT_FALSE(first.plan.empty());
+  ASSERT_EQ(first.plan[0], pour_left) << "the shortest plan pours across the red cup";
+  EXPECT_EQ(first.avoided, 0);
+
+  const schemadb::RefusedAction refused{held, pour_left, "teacher: carry over: not reachable", {}};
+  const auto laid_out_so = [&](const std::vector<std::string>& state) {
+    return std::includes(state.begin(), state.end(), layout.begin(), layout.end());
+  };
+  const auto around = planner.plan(held, {refused});
+  ASSERT_EQ(around.status, planning::SearchStatus::Solved);
+  EXPECT_EQ(around.avoided, 1);
+  EXPECT_FALSE(around.refusals_ignored);
+  EXPECT_GT(around.plan.size(), first.plan.size()) << "the way around is longer";
+  bool poured = false;
+  for (const auto& [state, action] : transitions(around, held)) {
+    EXPECT_FALSE(action == pour_left && laid_out_so(state)) << "the plan pours left across a cup on the middle part";
+    poured = poured || action.name == "pour";
+  }
+  EXPECT_TRUE(poured);
+
+  // the red cup standing upright on the middle part instead: the same layout, avoided too
+  std::vector<std::string> upright = held;
+  std::erase(upright, std::string("(on redc tablem)"));
+  std::erase(upright, std::string("(under redc air)"));
+  upright.insert(upright.end(), {"(under redc tablem)", "(on redc air)"});
+  std::sort(upright.begin(), upright.end());
+  ASSERT_EQ(planner.plan(upright).plan.front(), pour_left);
+  const auto around_upright = planner.plan(upright, {refused});
+  ASSERT_EQ(around_upright.status, planning::SearchStatus::Solved);
+  for (const auto& [state, action] : transitions(around_upright, upright))
+    EXPECT_FALSE(action == pour_left && laid_out_so(state));
+
+  // a refusal with another layout (the middle part free, the red cup on the right) leaves this
+  // plan alone: it never passes through that layout
+  std::vector<std::string> red_right = held;
+  std::erase_if(red_right, [](const std::string& f) { return f.find("redc") != std::string::npos; });
+  std::erase(red_right, std::string("(on tabler air)"));
+  red_right.insert(red_right.end(),
+                   {"(under redc air)", "(on redc tabler)", "(on tabler redc)", "(side redc air)", "(on tablem air)"});
+  std::sort(red_right.begin(), red_right.end());
+  const auto unchanged = planner.plan(held, {{red_right, pour_left, "x", {}}});
+  EXPECT_EQ(unchanged.avoided, 1);
+  EXPECT_EQ(unchanged.plan, first.plan);
+}
+
+TEST(TaskPlanner, WhenNoPlanAvoidsTheRefusalsThePlanIgnoresThemRatherThanGivingUp) {
+  const execution::TaskPlanner planner(pouring());
+  const auto& held = bottleHeldRedUpsideDownInTheMiddle();
+  const auto first = planner.plan(held);
+  ASSERT_EQ(first.status, planning::SearchStatus::Solved);
+  // refuse every action that can be taken from this state
+  std::vector<schemadb::RefusedAction> all;
+  for (const auto& a : first.task.actions) {
+    if (a.internal) continue;
+    const SymbolicAction action{a.name, a.args};
+    try {
+      (void)execution::TaskPlanner::predict(first.task, action, held);
+      all.push_back({held, action, "refused", {}});
+    } catch (const std::invalid_argument&) {
+    }
+  }
+  ASSERT_GE(all.size(), 2U) << "pour left and put the bottle back, at least";
+  const auto r = planner.plan(held, all);
+  ASSERT_EQ(r.status, planning::SearchStatus::Solved);
+  EXPECT_TRUE(r.refusals_ignored);
+  EXPECT_EQ(r.avoided, static_cast<int>(all.size()));
+  EXPECT_EQ(r.plan, first.plan);
+  // a refusal naming an action this task does not have is left out, not an error
+  const auto other = planner.plan(held, {{held, SymbolicAction::parse("pour nocup bottle tablel"), "x", {}}});
+  EXPECT_EQ(other.avoided, 0);
+  EXPECT_EQ(other.plan, first.plan);
 }

@@ -70,6 +70,24 @@ void raw_exec(const fs::path& p, const char* sql) {
   ASSERT_EQ(rc, SQLITE_OK) << msg;
 }
 
+// A file of an older layout (2 or 3) as octamp wrote it before, holding one empty-handed schema
+// "old" under "- | pick-side bottle table | -": the layout-1 DDL plus the migrations of its time.
+void write_old_layout(const fs::path& p, int version) {
+  fs::remove(p);
+  raw_exec(p, layout_v1_sql());
+  raw_exec(p, (std::string("ALTER TABLE schemata ADD COLUMN created_at TEXT NOT NULL DEFAULT ''; "
+                           "CREATE TABLE demonstrations (id INTEGER PRIMARY KEY, schema_id INTEGER NOT NULL REFERENCES "
+                           "schemata(id) ON DELETE CASCADE, source TEXT NOT NULL, recorded_at TEXT NOT NULL, sample_count "
+                           "INTEGER NOT NULL, duration REAL NOT NULL, stored_at TEXT NOT NULL); ") +
+               (version >= 3 ? "ALTER TABLE schemata ADD COLUMN held_grasp TEXT; " : "") + "PRAGMA application_id = " +
+               std::to_string(SchemaDatabase::kApplicationId) + "; PRAGMA user_version = " + std::to_string(version) + ";")
+                  .c_str());
+  raw_exec(p, "INSERT INTO schemata (id, label, target_object, knowledge_base) VALUES (1, 'old', 'bottle', "
+              "'schema(old(bottle), [], holding(hand, bottle))\n'); INSERT INTO action_contexts (kind, key_pre, "
+              "key_now, key_post, seen_pre, seen_now, seen_post, schema_id) VALUES ('context', '', "
+              "'pick-side bottle table', '', '', 'pick-side bottle table', '', 1);");
+}
+
 Kind open_error(const fs::path& p, OpenOptions options = {}) {
   try {
     SchemaDatabase db(p.string(), options);
@@ -557,25 +575,99 @@ TEST_F(SchemaDatabaseTest, TheHeldGraspIsStoredExactlyMigratedAndChecked) {
   }
 
   // a layout-2 file: the layout-1 DDL plus the first migration, as octamp wrote it before
-  fs::remove(path);
-  raw_exec(path, layout_v1_sql());
-  raw_exec(path, ("ALTER TABLE schemata ADD COLUMN created_at TEXT NOT NULL DEFAULT ''; "
-                  "CREATE TABLE demonstrations (id INTEGER PRIMARY KEY, schema_id INTEGER NOT NULL REFERENCES "
-                  "schemata(id) ON DELETE CASCADE, source TEXT NOT NULL, recorded_at TEXT NOT NULL, sample_count "
-                  "INTEGER NOT NULL, duration REAL NOT NULL, stored_at TEXT NOT NULL); PRAGMA application_id = " +
-                  std::to_string(SchemaDatabase::kApplicationId) + "; PRAGMA user_version = 2;")
-                     .c_str());
-  raw_exec(path, "INSERT INTO schemata (id, label, target_object, knowledge_base) VALUES (1, 'old', 'bottle', "
-                 "'schema(old(bottle), [], holding(hand, bottle))\n'); INSERT INTO action_contexts (kind, key_pre, "
-                 "key_now, key_post, seen_pre, seen_now, seen_post, schema_id) VALUES ('context', '', "
-                 "'pick-side bottle table', '', '', 'pick-side bottle table', '', 1);");
+  write_old_layout(path, 2);
   SchemaDatabase db(path.string());
-  EXPECT_EQ(db.layout_version(), 3);
+  EXPECT_EQ(db.layout_version(), SchemaDatabase::kLayoutVersion);
   const auto old = db.find(key_of("-", "pick-side bottle table", "-"));
   ASSERT_TRUE(old.has_value());
   EXPECT_FALSE(old->schema.held.has_value());
   db.insert(key, key, with_cup);
   EXPECT_EQ(db.find(key)->schema, with_cup);
+}
+
+TEST_F(SchemaDatabaseTest, RefusedActionsAreStoredOncePerStateKeptAcrossReopeningAndMigrated) {
+  const std::vector<std::string> state = {"(under whitec tablel)", "(in hand bottle)", "(on tablem redc)"};
+  const auto pour = SymbolicAction::parse("pour whitec bottle tablel");
+  {
+    SchemaDatabase db(path.string());
+    EXPECT_TRUE(db.refusals().empty());
+    EXPECT_TRUE(db.refuse({state, pour, "teacher: carry over: not reachable", {}}));
+    // the same action in the same state (facts in any order) is one refusal, the first cause kept
+    EXPECT_FALSE(db.refuse({{state[2], state[0], state[1]}, pour, "another cause", {}}));
+    // another state, or another action, is another
+    EXPECT_TRUE(db.refuse({{state[0], state[1]}, pour, "teacher: lower: not reachable", {}}));
+    EXPECT_TRUE(db.refuse({state, SymbolicAction::parse("place-side bottle tabler"), "x", {}}));
+    EXPECT_THROW((void)db.refuse({{"(on a\nb)"}, pour, "x", {}}), SchemaDatabaseError);
+    EXPECT_EQ(db.size(), 0) << "refusals are no action contexts";
+  }
+  SchemaDatabase db(path.string());
+  const auto r = db.refusals();
+  ASSERT_EQ(r.size(), 3U);
+  std::vector<std::string> sorted = state;
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_EQ(r[0].state, sorted);
+  EXPECT_EQ(r[0].action, pour);
+  EXPECT_EQ(r[0].cause, "teacher: carry over: not reachable");
+  EXPECT_EQ(r[0].created_at.size(), 20U) << r[0].created_at;
+  EXPECT_EQ(r[1].state.size(), 2U);
+  EXPECT_EQ(r[2].action.str(), "place-side bottle tabler");
+  // a copy carries them
+  const fs::path copy = path.parent_path() / "copy.sqlite";
+  fs::remove(copy);
+  db.copy_to(copy.string());
+  EXPECT_EQ(SchemaDatabase(copy.string()).refusals().size(), 3U);
+  fs::remove(copy);
+
+  OpenOptions ro;
+  ro.read_only = true;
+  SchemaDatabase reader(path.string(), ro);
+  EXPECT_EQ(reader.refusals().size(), 3U);
+  try {
+    (void)reader.refuse({state, SymbolicAction::parse("pick-side redc tablem"), "x", {}});
+    ADD_FAILURE() << "a read-only database stored a refusal";
+  } catch (const SchemaDatabaseError& e) {
+    EXPECT_EQ(e.kind(), Kind::ReadOnly);
+  }
+
+  // a damaged row is named, not read as some other action
+  raw_exec(path, "UPDATE refused_actions SET action = '((' WHERE id = 1;");
+  try {
+    (void)SchemaDatabase(path.string()).refusals();
+    ADD_FAILURE() << "an unreadable refused action was read";
+  } catch (const SchemaDatabaseError& e) {
+    EXPECT_EQ(e.kind(), Kind::Corrupt);
+    EXPECT_NE(std::string(e.what()).find("refused action"), std::string::npos) << e.what();
+  }
+
+  // a layout-3 file, as octamp wrote it before: migrated to one with no refusals and no failed replays
+  write_old_layout(path, 3);
+  SchemaDatabase migrated(path.string());
+  EXPECT_EQ(migrated.layout_version(), 4);
+  EXPECT_TRUE(migrated.refusals().empty());
+  const auto old_key = key_of("-", "pick-side bottle table", "-");
+  ASSERT_TRUE(migrated.find(old_key).has_value());
+  EXPECT_EQ(migrated.find(old_key)->failed_replays, 0);
+  EXPECT_TRUE(migrated.refuse({state, pour, "c", {}}));
+}
+
+TEST_F(SchemaDatabaseTest, FailedReplaysAreCountedUntilTheSchemaIsDemonstratedAgain) {
+  SchemaDatabase db(path.string());
+  db.insert(key, key, grounded("pour"));
+  EXPECT_EQ(db.find(key)->failed_replays, 0);
+  EXPECT_EQ(db.count_failed_replay(key), 1);
+  EXPECT_EQ(db.count_failed_replay(key), 2);
+  EXPECT_EQ(SchemaDatabase(path.string()).find(key)->failed_replays, 2) << "kept in the file";
+  const auto other = key_of("-", "pick-side bottle table", "-");
+  db.insert(other, other, grounded("other"));
+  EXPECT_EQ(db.find(other)->failed_replays, 0) << "counted per context";
+  db.replace(key, grounded("pour", "bottle", 0.1));
+  EXPECT_EQ(db.find(key)->failed_replays, 0) << "a new demonstration starts afresh";
+  try {
+    (void)db.count_failed_replay(key_of("-", "pick-top cup table", "-"));
+    ADD_FAILURE() << "a failed replay of a context never stored was counted";
+  } catch (const SchemaDatabaseError& e) {
+    EXPECT_EQ(e.kind(), Kind::Other);
+  }
 }
 
 }  // namespace

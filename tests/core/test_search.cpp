@@ -15,6 +15,8 @@
 #include "core/planning/heuristics_testing.hpp"
 #include "core/planning/planner.hpp"
 #include "core/planning/search.hpp"
+#include "core/planning/state_registry.hpp"
+#include "core/planning/successor_generator.hpp"
 #include "core/statespace/blocks_world.hpp"
 #include "test_helpers.hpp"
 
@@ -127,6 +129,43 @@ TEST(Search, IsDeterministic) {
   const auto b = run("scenarios/pouring/domain.pddl", "scenarios/pouring/problems/table2.pddl", c);
   EXPECT_EQ(a.plan, b.plan);
   EXPECT_EQ(a.stats.expanded, b.stats.expanded);
+}
+
+TEST(Search, AForbiddenTransitionIsNeverTakenAndLeavesTheOptimumAmongTheRest) {
+  const auto d = test::domain_file("tests/core/data/blocksworld-domain.pddl");
+  const auto p = test::problem_file("tests/core/data/blocksworld-4.pddl", d);
+  const planning::GroundTask task = planning::ground(d, p);
+  const planning::StateLayout layout(task.num_facts());
+  std::vector<std::uint64_t> init(static_cast<std::size_t>(layout.words()), 0);
+  for (const int f : task.init) planning::StateLayout::set(init.data(), f);
+  for (auto alg : {SearchAlgorithm::AStar, SearchAlgorithm::Gbfs, SearchAlgorithm::BreadthFirst}) {
+    const SearchConfig c{alg, alg == SearchAlgorithm::Gbfs ? HeuristicKind::FF : HeuristicKind::HMax, {}};
+    const auto free = planning::search(task, c);
+    ASSERT_EQ(free.status, SearchStatus::Solved) << to_string(alg);
+    // forbid every first step the free searches found, one after the other
+    std::vector<planning::ForbiddenTransition> forbidden{{init, free.plan.front()}};
+    const auto around = planning::search(task, c, forbidden);
+    ASSERT_EQ(around.status, SearchStatus::Solved) << to_string(alg);
+    EXPECT_NE(around.plan.front(), free.plan.front()) << to_string(alg);
+    if (alg != SearchAlgorithm::Gbfs) EXPECT_GE(around.plan.size(), free.plan.size()) << to_string(alg);
+    // the same action elsewhere stays allowed: forbidden only where one more fact holds than at
+    // the start, it is not forbidden at the start
+    std::vector<std::uint64_t> elsewhere = init;
+    int extra = 0;
+    while (planning::StateLayout::test(init.data(), extra)) ++extra;
+    planning::StateLayout::set(elsewhere.data(), extra);
+    const auto same = planning::search(task, c, {{elsewhere, free.plan.front()}});
+    EXPECT_EQ(same.plan, free.plan) << to_string(alg);
+  }
+  // forbidding every applicable action at the root proves the task unsolvable that way
+  const planning::SuccessorGenerator succ(task);
+  std::vector<int> ops;
+  succ.applicable(init.data(), ops);
+  std::vector<planning::ForbiddenTransition> all;
+  for (const int a : ops) all.push_back({init, a});
+  EXPECT_EQ(planning::search(task, {SearchAlgorithm::AStar, HeuristicKind::HMax, {}}, all).status, SearchStatus::Unsolvable);
+  EXPECT_THROW((void)planning::search(task, {}, {{init, static_cast<int>(task.actions.size())}}), std::invalid_argument);
+  EXPECT_THROW((void)planning::search(task, {}, {{{}, 0}}), std::invalid_argument);
 }
 
 TEST(Heuristics, AdmissibleOnesNeverExceedTheOptimumAtTheRoot) {

@@ -29,6 +29,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)db.size();
     (void)db.keys_for_action(schema::SymbolicAction{"pick-top", {"whiteb", "tablel"}});
     (void)db.find_by_label("none__pick-top_whiteb_tablel__place-top_whiteb_blueb");
+    (void)db.refusals();
   } catch (const schemadb::SchemaDatabaseError&) {
   }
   std::filesystem::remove(file);

@@ -38,6 +38,17 @@ schemadb::SchemaDatabase scratchDb(const std::string& path) {
   return schemadb::SchemaDatabase(path, o);
 }
 
+// "pre | now | post" as the report prints a context key, "-" for none
+schema::ActionContextKey keyOf(const std::string& text) {
+  const std::size_t a = text.find(" | "), b = text.find(" | ", a + 3);
+  EXPECT_NE(b, std::string::npos) << text;
+  const auto action = [](const std::string& part) {
+    return part == "-" ? schema::SymbolicAction{} : schema::SymbolicAction::parse(part);
+  };
+  return {action(text.substr(0, a)), action(text.substr(a + 3, b - a - 3)), action(text.substr(b + 3)),
+          schema::KeyKind::Context};
+}
+
 }  // namespace
 
 TEST(ExecutionLoop, LearnsTableTwoThenReusesItWithTheTeacherOff) {
@@ -133,6 +144,37 @@ TEST(ExecutionLoop, AHardPushFailsTheActionWithItsPhysicalCause) {
   EXPECT_FALSE(r.solved);  // a box on the floor is out of every plan's reach
 }
 
+TEST(ExecutionLoop, AStoredMotionThatFailedIsDemonstratedAgainTheNextTimeItsContextComes) {
+  auto db = scratchDb(test::scratch_path("again.sqlite").string());
+  sim::TeachingOracle teacher(stacking(), 1);
+  sim::ExecutionLoop loop(stacking(), db, &teacher);
+  ASSERT_TRUE(loop.solve(1).solved);
+  // the first pick's replay fails: its box is shoved off the table as the hand comes near
+  const auto shoved = loop.solve(1, {sim::parse_perturbation("greenb:0,4,0:0.3@near=0.19")});
+  ASSERT_FALSE(shoved.actions.empty());
+  ASSERT_FALSE(shoved.actions.front().demonstrated);
+  ASSERT_FALSE(shoved.actions.front().ok);
+  const schema::ActionContextKey key = keyOf(shoved.actions.front().key);
+  EXPECT_EQ(db.find(key)->failed_replays, 1);
+  // the same problem undisturbed: that context is asked for again, and only that one
+  const auto again = loop.solve(1);
+  EXPECT_TRUE(again.solved) << execution::to_json(again);
+  ASSERT_FALSE(again.actions.empty());
+  EXPECT_TRUE(again.actions.front().demonstrated);
+  EXPECT_EQ(again.demonstrations, 1) << execution::to_json(again);
+  EXPECT_EQ(again.new_acs, 0);
+  EXPECT_EQ(db.find(key)->failed_replays, 0) << "the new demonstration replaced the schema";
+  // and then it is trusted again; without a teacher a failed schema is what there is, and played
+  EXPECT_EQ(loop.solve(1).demonstrations, 0);
+  (void)db.count_failed_replay(key);
+  const auto alone = sim::ExecutionLoop(stacking(), db, nullptr).solve(1);
+  EXPECT_TRUE(alone.solved) << execution::to_json(alone);
+  // the paper's loop replays it however it fared
+  sim::LoopConfig paper;
+  paper.redemonstrate_failed = 0.0;
+  EXPECT_EQ(sim::ExecutionLoop(stacking(), db, &teacher, paper).solve(1).demonstrations, 0);
+}
+
 TEST(ExecutionLoop, TheSameSeedsGiveTheSameReport) {
   auto once = [](const std::string& path) {
     auto db = scratchDb(path);
@@ -173,6 +215,47 @@ TEST(ExecutionLoop, APouringProblemIsSolvedInThePhysicsFromAnEmptyDatabase) {
   for (const auto& a : r.actions) ops += a.action.substr(0, a.action.find(' ')) + " ";
   for (const char* op : {"pick-side-inverted ", "place-side ", "pour ", "cover "})
     EXPECT_NE(ops.find(op), std::string::npos) << op << "in " << ops;
+}
+
+TEST(ExecutionLoop, APourTheTeacherCannotReachIsRefusedAndPlannedAroundThenAndLater) {
+  // pouring seed 3077141286834115 (the first problem of run 1 of the six sequences): the plan
+  // pours into the white cup on the left with the red cup upside down on the middle part, and
+  // the teacher cannot carry the bottle over it. Without refusals the replans asked for the
+  // same pour three times and the problem failed
+  static const sim::TaskScene pouring(scenario::load_task_scenario("pouring", OCTAMP_SOURCE_DIR));
+  const std::uint64_t seed = 3077141286834115;
+  auto db = scratchDb(test::scratch_path("refused.sqlite").string());
+  sim::TeachingOracle teacher(pouring, seed);
+  sim::ExecutionLoop loop(pouring, db, &teacher);
+  const auto r = loop.solve(seed);
+  EXPECT_TRUE(r.solved) << execution::to_json(r, execution::JsonTimings::Omit);
+  EXPECT_EQ(r.failures, 1);
+  EXPECT_EQ(r.refusals, 1);
+  const std::string pour_left = "pour whitec bottle tablel";
+  int attempts = 0;
+  for (const auto& a : r.actions)
+    if (a.action == pour_left) {
+      ++attempts;
+      EXPECT_FALSE(a.ok);
+      EXPECT_TRUE(a.demonstrated);
+      EXPECT_NE(a.cause.find("not reachable"), std::string::npos) << a.cause;
+    }
+  EXPECT_EQ(attempts, 1);
+  ASSERT_EQ(r.plans.size(), 2U);
+  EXPECT_EQ(r.plans[1].avoided, 1);
+  EXPECT_FALSE(r.plans[1].refusals_ignored);
+  const auto refused = db.refusals();
+  ASSERT_EQ(refused.size(), 1U);
+  EXPECT_EQ(refused[0].action.str(), pour_left);
+  EXPECT_TRUE(std::binary_search(refused[0].state.begin(), refused[0].state.end(), std::string("(on tablem redc)")));
+  // the same problem again on that database: planned around from the start, so the pour
+  // across the red cup is never tried (the way around has physics of its own: a stored
+  // motion on it may fail, as it does here once, and is planned past)
+  const auto again = loop.solve(seed);
+  EXPECT_TRUE(again.solved) << execution::to_json(again, execution::JsonTimings::Omit);
+  EXPECT_EQ(again.plans.front().avoided, 1);
+  EXPECT_EQ(again.refusals, 0);
+  for (const auto& a : again.actions) EXPECT_NE(a.action, pour_left);
 }
 
 TEST(ExecutionLoop, FigureEightPairSingleActionReusesACupMotionContextsDoNot) {

@@ -269,6 +269,46 @@ TEST(SchemaPlayer, ASidePickThatWouldRunTheWristIntoItsLimitIsPlayedWithTheFinge
   EXPECT_TRUE(home_play.completed && home_holds) << home_play.failure;
   EXPECT_FALSE(home_play.fingers_rolled) << "from where it was taught the stored way reaches";
 
+  // the bottle 0.35 m further from the robot than it stands (beyond the arm, within the
+  // schema's reach radius, so not preempted): no way of the pick reaches in
+  // rehearsal. Asked to decline such a motion, the player leaves everything as it is; else it
+  // plays it, and the arm stops short of it. A motion that reaches is played either way.
+  const auto out_of_reach = [&](bool decline) {
+    sim::World world(pouring().model());
+    (void)scene_of(world);
+    sim::Robot robot(pouring().model());
+    wound(world, robot, -1.0);
+    Pose far = world.bodyPose("bottle");
+    Eigen::Vector3d away = far.position - world.bodyPose(robot.arm().layout().base_body).position;
+    away.z() = 0.0;
+    far.position += 0.35 * away.normalized();
+    world.setBodyPose("bottle", far);
+    world.forward();
+    const double t0 = world.time();
+    const Eigen::Vector3d hand = robot.arm().tcpPose(world).position;
+    const sim::PlayOutcome played = sim::SchemaPlayer(pouring(), sim::PlayerConfig{}).play(world, robot, schema, decline);
+    const double moved = (robot.arm().tcpPose(world).position - hand).norm();
+    return std::make_tuple(played, world.time() - t0, moved);
+  };
+  const auto [declined, declined_dt, declined_moved] = out_of_reach(true);
+  EXPECT_TRUE(declined.declined);
+  EXPECT_FALSE(declined.completed);
+  EXPECT_EQ(declined_dt, 0.0);
+  EXPECT_EQ(declined_moved, 0.0);
+  const auto [played_far, played_dt, played_moved] = out_of_reach(false);
+  EXPECT_FALSE(played_far.declined);
+  EXPECT_FALSE(played_far.completed);
+  EXPECT_NE(played_far.failure.find("end pose"), std::string::npos) << played_far.failure;
+  EXPECT_GT(played_dt, 0.0);
+  {
+    sim::World world(pouring().model());
+    (void)scene_of(world);
+    sim::Robot robot(pouring().model());
+    wound(world, robot, 2.5);
+    const sim::PlayOutcome reached = sim::SchemaPlayer(pouring(), sim::PlayerConfig{}).play(world, robot, schema, true);
+    EXPECT_TRUE(reached.completed && !reached.declined) << reached.failure;
+  }
+
   // the pour and the placement after the pick with the fingers swapped: the bottle is held the
   // other way up against the demonstrations, so the placement follows the bottle's demonstrated
   // path (GraspMapping::TurnedObject / Object) and sets it down upright; along the demonstrated
