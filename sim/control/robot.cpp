@@ -1,5 +1,6 @@
 #include "sim/control/robot.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace octamp::sim {
@@ -42,8 +43,20 @@ bool Robot::shoulderBentBack(const World& world) const {
   return (a2 < 0.0) != (arm_.config().posture[1] < 0.0);
 }
 
-bool Robot::returnToRestPosture(World& world, double timeout) {
-  if (gripper_.graspedBody(world) >= 0 || !shoulderBentBack(world)) return false;
+bool Robot::wristFlipped(const World& world) const {
+  const double a6 = world.raw()->qpos[arm_.layout().qpos[5]];
+  return (a6 < 0.0) != (arm_.config().posture[5] < 0.0);
+}
+
+bool Robot::returnToRestPosture(World& world, RestReturn when, double timeout) {
+  if (when == RestReturn::Never || gripper_.graspedBody(world) >= 0) return false;
+  const mjData* d = world.raw();
+  double off_rest = 0.0;
+  for (int i = 0; i < kArmJoints; ++i)
+    off_rest = std::max(off_rest, std::abs(d->qpos[arm_.layout().qpos[i]] - arm_.config().posture[i]));
+  const bool go = shoulderBentBack(world) || (when >= RestReturn::OffRestBranch && wristFlipped(world)) ||
+                  (when == RestReturn::Always && off_rest > 0.05);
+  if (!go) return false;
   if (!arm_.moveJointsTo(world, arm_.config().posture)) return false;
   const double start = world.time();
   while (world.time() - start < timeout && arm_.status() == MotionStatus::Moving) step(world);

@@ -36,9 +36,16 @@ class Robot {
   /// side of zero): the redundant arm reaches most poses so too, and joint-space detours end
   /// there, but the straight-line motions that follow run A1 into its limit.
   [[nodiscard]] bool shoulderBentBack(const World& world) const;
-  /// An empty hand on an arm whose shoulder is bent back is brought to the rest posture in joint
-  /// space, when that path is free (CartesianController::moveJointsTo); returns whether it was.
-  bool returnToRestPosture(World& world, double timeout = 15.0);
+  /// Whether the wrist is flipped against its rest posture's (A6 on the other side of zero): the
+  /// spherical wrist reaches every hand orientation both ways (A5 and A7 half a turn round), and
+  /// a motion learned on one branch, replayed from the other, runs A2 or A7 into its limit.
+  [[nodiscard]] bool wristFlipped(const World& world) const;
+  /// When an arm with an empty hand is sent back to its rest posture before an action.
+  enum class RestReturn { Never, ShoulderBentBack, OffRestBranch, Always };
+  /// An empty hand on an arm `when` says is off its rest posture is brought to the rest posture
+  /// in joint space, when that path is free (CartesianController::moveJointsTo); returns whether
+  /// it was.
+  bool returnToRestPosture(World& world, RestReturn when = RestReturn::ShoulderBentBack, double timeout = 15.0);
 
   /// Called after every step, e.g. to record a demonstration.
   void setObserver(std::function<void(const World&)> observer) { observer_ = std::move(observer); }

@@ -134,9 +134,13 @@ execution::ProblemReport ExecutionLoop::solve(std::uint64_t seed, const std::vec
         // A stored motion and the teacher alike begin from an arm on its usual shoulder branch:
         // bent back, the arm reaches the same poses, but its straight-line motions run A1 into
         // its limit (pouring, two of the six sequences traced: 8 of the 34 actions begun so
-        // failed, 21 of 696 others; the forearm struck the bottle it was to pick). Done before
-        // the teacher's recording begins, so no demonstration holds it.
-        if (config_.return_to_rest != 0.0) robot.returnToRestPosture(world);
+        // failed, 21 of 696 others; the forearm struck the bottle it was to pick). And from the
+        // same joints: the arm's redundancy (the elbow, the wrist's two branches) follows the
+        // path it came by, so a stored motion begun from where earlier replays left the arm took
+        // another branch than its demonstration (the wrist flipped, A2 run into its limit before
+        // the fingers reached the cup). Done before the teacher's recording begins, so no
+        // demonstration holds it.
+        robot.returnToRestPosture(world, static_cast<Robot::RestReturn>(std::clamp(static_cast<int>(config_.return_to_rest), 0, 3)));
         if (bound) {
           // a stored motion the arm cannot follow from here, as its rehearsal shows before
           // anything moves, is asked for rather than played into its limits

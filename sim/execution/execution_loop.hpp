@@ -45,11 +45,13 @@ struct LoopConfig {
   schema::KeyKind mode = schema::KeyKind::Context;
   int max_replans = 3;
   double settle_time = 0.4;  ///< s the scene rests after an action before its predicates are read
-  /// Non-zero: before each action an empty-handed arm whose shoulder is bent back (a joint-space
-  /// detour of an earlier action ended so; Robot::shoulderBentBack) first returns to its rest
-  /// posture in joint space, when that path is free; 0: it starts as it is. Measured over the
-  /// six pouring sequences (docs/execution.md, session 14).
-  double return_to_rest = 1.0;
+  /// When an empty-handed arm first returns to its rest posture in joint space before an action
+  /// (when that path is free), as a Robot::RestReturn: 0 never (it starts as it is), 1 with its
+  /// shoulder bent back, 2 also with its wrist flipped, 3 whenever it is off the rest posture.
+  /// At 3 every empty-handed demonstration and every replay of it begin from the same joints, so
+  /// the redundant arm takes the same branch in both. Measured over the six pouring sequences
+  /// (docs/execution.md, sessions 14 and 16).
+  double return_to_rest = 3.0;
   /// Non-zero: an action the teacher was asked for and could not perform is stored as refused
   /// with the state it was asked in (SchemaDatabase::refuse), and every plan, in this problem and
   /// later ones, avoids it wherever the table is laid out so (execution::refusal_layout);

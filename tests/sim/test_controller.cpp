@@ -431,5 +431,46 @@ TEST_F(Controller, AnEmptyHandWithTheShoulderBentBackReturnsToTheRestPostureWhen
   }
 }
 
+// The spherical wrist reaches every hand orientation two ways (A5 and A7 half a turn round, A6
+// negated), and stored motions that pass through A7's far range leave the arm on the flipped
+// branch. In pouring run 0, problem 12, a stored side pick demonstrated from near the rest
+// posture was replayed from the flipped wrist (A5 -2.17, A6 -1.38, A7 2.58) at the same hand
+// pose, and ran A2 into its limit before the fingers reached the cup. The configuration below
+// is where a stored stack-cup there began. RestReturn::OffRestBranch also brings such an arm
+// back; RestReturn::Always brings back any empty-handed arm off its rest posture.
+TEST_F(Controller, AnEmptyHandOnTheFlippedWristReturnsToTheRestPostureWhenAskedTo) {
+  const JointVector flipped{0.30, 0.76, -0.97, -1.47, -2.50, -1.25, -0.04};
+  testing::RestingCell cell("pouring");
+  auto& [model, world, robot] = cell;
+  const ArmLayout& arm = robot.arm().layout();
+  const auto at_rest = [&] {
+    double off = 0.0;
+    for (int i = 0; i < kArmJoints; ++i)
+      off = std::max(off, std::abs(world.raw()->qpos[arm.qpos[i]] - robot.arm().config().posture[i]));
+    return off;
+  };
+  EXPECT_FALSE(robot.wristFlipped(world));
+  setArmConfiguration(world, arm, flipped);
+  robot.arm().holdCurrent(world);
+  ASSERT_TRUE(robot.wristFlipped(world));
+  ASSERT_FALSE(robot.shoulderBentBack(world));
+  EXPECT_FALSE(robot.returnToRestPosture(world, Robot::RestReturn::ShoulderBentBack)) << "the shoulder is not bent back";
+  EXPECT_FALSE(robot.returnToRestPosture(world, Robot::RestReturn::Never));
+  EXPECT_GT(at_rest(), 2.0);
+  EXPECT_TRUE(robot.returnToRestPosture(world, Robot::RestReturn::OffRestBranch));
+  EXPECT_FALSE(robot.wristFlipped(world));
+  EXPECT_LT(at_rest(), 0.02);
+
+  // on the usual branch, a quarter turn of the base off rest: only Always brings it back
+  JointVector turned = robot.arm().config().posture;
+  turned[0] += 0.4;
+  setArmConfiguration(world, arm, turned);
+  robot.arm().holdCurrent(world);
+  EXPECT_FALSE(robot.returnToRestPosture(world, Robot::RestReturn::OffRestBranch));
+  EXPECT_NEAR(at_rest(), 0.4, 1e-6);
+  EXPECT_TRUE(robot.returnToRestPosture(world, Robot::RestReturn::Always));
+  EXPECT_LT(at_rest(), 0.02);
+}
+
 }  // namespace
 }  // namespace octamp::sim

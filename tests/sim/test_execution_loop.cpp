@@ -300,9 +300,14 @@ TEST(ExecutionLoop, FigureEightPairSingleActionReusesACupMotionContextsDoNot) {
 TEST(ExecutionLoop, AStoredTurnOverLearnedHoldingTheCupTheOtherWayUpIsDemonstratedAnew) {
   static const sim::TaskScene pouring(scenario::load_task_scenario("pouring", OCTAMP_SOURCE_DIR));
   auto db = scratchDb(test::scratch_path("regrasp.sqlite").string());
+  // the arm returns to rest only with its shoulder bent back, as when this was found: returned
+  // whenever off rest (the default), this problem's replays go another way, the turn-over finds
+  // the cup held as the rolled record below says and is played, and nothing tests the check
+  sim::LoopConfig shoulder_only;
+  shoulder_only.return_to_rest = 1.0;
   const auto first = [&] {
     sim::TeachingOracle teacher(pouring, 2);
-    return sim::ExecutionLoop(pouring, db, &teacher).solve(2);
+    return sim::ExecutionLoop(pouring, db, &teacher, shoulder_only).solve(2);
   }();
   ASSERT_TRUE(first.solved) << execution::to_json(first);
   // the turn-over as stored, and the same with the grasp it remembers rolled half a turn about
@@ -321,7 +326,7 @@ TEST(ExecutionLoop, AStoredTurnOverLearnedHoldingTheCupTheOtherWayUpIsDemonstrat
   db.replace(*turn_key, rolled);
 
   const auto again = [&](double turn_grasp_angle) {
-    sim::LoopConfig config;
+    sim::LoopConfig config = shoulder_only;
     config.player.turn_grasp_angle = turn_grasp_angle;
     sim::TeachingOracle teacher(pouring, 2);
     return sim::ExecutionLoop(pouring, db, &teacher, config).solve(2);
