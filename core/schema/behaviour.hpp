@@ -64,6 +64,12 @@ struct Schema {
   /// What the hand held when the demonstration began (none for a schema that starts empty-handed):
   /// a replay maps the motion through the grasp it has then (held_grasp.hpp).
   std::optional<HeldGrasp> held{};
+  /// Yaw (rad, robot base frame) of the target's frame when the demonstration began. A target
+  /// that looks the same turned by its symmetry has several frames; a replay takes the one
+  /// nearest this, so the learned approach comes back within half a symmetry step of the
+  /// demonstrated one (sim/scenario/target_frame.hpp). None (schemata stored before layout 5):
+  /// the frame nearest the table's x axis, as the demonstration's was taken.
+  std::optional<double> frame_yaw{};
 
   [[nodiscard]] const std::string& label() const { return root.label; }
   /// Leaves in depth-first order (the demonstrated order of segments).
@@ -73,7 +79,9 @@ struct Schema {
   /// Node with `label`, or nullptr.
   [[nodiscard]] const Behaviour* find(std::string_view label) const;
 
-  friend bool operator==(const Schema& a, const Schema& b) { return a.held == b.held && same_schema_node(a.root, b.root); }
+  friend bool operator==(const Schema& a, const Schema& b) {
+    return a.held == b.held && a.frame_yaw == b.frame_yaw && same_schema_node(a.root, b.root);
+  }
 };
 
 /// The schema with every node's object set to `target`: a stored schema is learned on one

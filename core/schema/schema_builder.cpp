@@ -1,5 +1,6 @@
 #include "core/schema/schema_builder.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "core/schema/knowledge_base.hpp"
@@ -60,6 +61,8 @@ Schema learn_from_demonstration(const Schema& abstract, const demonstration::Dem
     throw std::invalid_argument("learn_from_demonstration: the demonstration monitors '" + record.target_object +
                                 "' but schema '" + abstract.label() + "' targets '" + abstract.root.object + "'");
   Schema s = ground_schema(abstract, segmenter.segment(record), options);
+  const Eigen::Vector3d frame_x = record.samples.front().target.orientation * Eigen::Vector3d::UnitX();
+  s.frame_yaw = std::atan2(frame_x.y(), frame_x.x());
   if (!record.held_object.empty()) {
     const auto* held = record.track(record.held_object);
     if (held == nullptr) throw std::invalid_argument("learn_from_demonstration: held object '" + record.held_object + "' has no track");

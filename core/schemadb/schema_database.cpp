@@ -3,6 +3,7 @@
 #include <sqlite3.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -91,8 +92,14 @@ CREATE TABLE refused_actions (
 );
 )sql";
 
+// Layout 5 adds the yaw of the target's frame when a schema's demonstration began (NULL for
+// older schemata, which replay in the frame nearest the table's x axis as before).
+constexpr const char* kMigrate4To5 = R"sql(
+ALTER TABLE schemata ADD COLUMN frame_yaw REAL;
+)sql";
+
 // migrations[v - 1] upgrades layout v to v + 1; a new layout appends one entry
-constexpr const char* kMigrations[] = {kMigrate1To2, kMigrate2To3, kMigrate3To4};
+constexpr const char* kMigrations[] = {kMigrate1To2, kMigrate2To3, kMigrate3To4, kMigrate4To5};
 static_assert(std::size(kMigrations) == SchemaDatabase::kLayoutVersion - 1);
 
 // One statement returns the context, its schema, the latest provenance and one row per segment,
@@ -101,7 +108,7 @@ constexpr const char* kSelectStored = R"sql(
 SELECT ac.id, ac.kind, ac.key_pre, ac.key_now, ac.key_post, ac.seen_pre, ac.seen_now, ac.seen_post,
        s.id, s.knowledge_base, s.created_at,
        d.source, d.recorded_at, d.sample_count, d.duration,
-       g.leaf_label, g.primitive, g.gripper_at_end, s.held_grasp, ac.failed_replays
+       g.leaf_label, g.primitive, g.gripper_at_end, s.held_grasp, ac.failed_replays, s.frame_yaw
 FROM action_contexts ac
 JOIN schemata s ON s.id = ac.schema_id
 LEFT JOIN demonstrations d ON d.id = (SELECT max(id) FROM demonstrations WHERE schema_id = s.id)
@@ -119,6 +126,11 @@ std::string now_utc() {
 
 void bind_held(Statement& st, int index, const schema::Schema& s) {
   if (s.held) st.bind(index, schema::serialize(*s.held));
+  else st.bind_null(index);
+}
+
+void bind_frame_yaw(Statement& st, int index, const schema::Schema& s) {
+  if (s.frame_yaw) st.bind(index, *s.frame_yaw);
   else st.bind_null(index);
 }
 
@@ -197,6 +209,7 @@ struct SchemaDatabase::Impl {
     out.created_at = q.text(10);
     const std::string held_text(q.text(18));
     out.failed_replays = q.integer(19);
+    const std::optional<double> frame_yaw = q.is_null(20) ? std::nullopt : std::optional<double>(q.real(20));
     if (!q.text(11).empty() || q.integer(13) != 0)
       out.provenance = Provenance{std::string(q.text(11)), std::string(q.text(12)), q.integer(13), q.real(14)};
     // one row per segment (a single row of NULLs for an abstract schema)
@@ -210,6 +223,9 @@ struct SchemaDatabase::Impl {
     } catch (const schema::KnowledgeBaseError& e) {
       fail(Kind::Corrupt, std::string("stored schema text is malformed: ") + e.what());
     }
+    if (frame_yaw && !std::isfinite(*frame_yaw))
+      fail(Kind::Corrupt, "schema '" + out.schema.label() + "': the frame yaw is not a finite number");
+    out.schema.frame_yaw = frame_yaw;
     if (!held_text.empty()) {
       try {
         out.schema.held = schema::parse_held_grasp(held_text);
@@ -387,9 +403,11 @@ std::int64_t SchemaDatabase::insert(const ActionContextKey& key, const ActionCon
     if (q.step()) d.fail(Kind::Duplicate, "a schema labelled '" + s.label() + "' is already stored");
   }
   Statement ins(d.db,
-                "INSERT INTO schemata (label, target_object, knowledge_base, created_at, held_grasp) VALUES (?1, ?2, ?3, ?4, ?5)");
+                "INSERT INTO schemata (label, target_object, knowledge_base, created_at, held_grasp, frame_yaw) "
+                "VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
   ins.bind(1, s.label()).bind(2, s.root.object).bind(3, kb).bind(4, now_utc());
   bind_held(ins, 5, s);
+  bind_frame_yaw(ins, 6, s);
   ins.run();
   const std::int64_t schema_id = sqlite3_last_insert_rowid(d.db.get());
   Statement ac(d.db,
@@ -419,10 +437,11 @@ void SchemaDatabase::replace(const ActionContextKey& key, const schema::Schema& 
   other.bind(1, s.label()).bind(2, schema_id);
   if (other.step()) d.fail(Kind::Duplicate, "a different action context already uses schema label '" + s.label() + "'");
   Statement up(d.db,
-               "UPDATE schemata SET label = ?1, target_object = ?2, knowledge_base = ?3, created_at = ?4, held_grasp = ?6 "
-               "WHERE id = ?5");
+               "UPDATE schemata SET label = ?1, target_object = ?2, knowledge_base = ?3, created_at = ?4, held_grasp = ?6, "
+               "frame_yaw = ?7 WHERE id = ?5");
   up.bind(1, s.label()).bind(2, s.root.object).bind(3, kb).bind(4, now_utc()).bind(5, schema_id);
   bind_held(up, 6, s);
+  bind_frame_yaw(up, 7, s);
   up.run();
   Statement fresh(d.db, "UPDATE action_contexts SET failed_replays = 0 WHERE schema_id = ?1");
   fresh.bind(1, schema_id);

@@ -65,7 +65,7 @@ struct OpenOptions {
 class SchemaDatabase {
  public:
   /// Layout version written by this build; user_version in the file.
-  static constexpr int kLayoutVersion = 4;
+  static constexpr int kLayoutVersion = 5;
   /// PRAGMA application_id marking octamp files ("OCTP").
   static constexpr std::int32_t kApplicationId = 0x4F435450;
 

@@ -121,6 +121,8 @@ std::int64_t Statement::integer(int column) const { return sqlite3_column_int64(
 
 double Statement::real(int column) const { return sqlite3_column_double(stmt_.get(), column); }
 
+bool Statement::is_null(int column) const { return sqlite3_column_type(stmt_.get(), column) == SQLITE_NULL; }
+
 Transaction::Transaction(const Connection& connection) : connection_(connection) {
   // IMMEDIATE takes the write lock now, so a locked file fails before any work is done
   connection_.exec("BEGIN IMMEDIATE");

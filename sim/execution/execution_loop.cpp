@@ -139,7 +139,9 @@ execution::ProblemReport ExecutionLoop::solve(std::uint64_t seed, const std::vec
         // path it came by, so a stored motion begun from where earlier replays left the arm took
         // another branch than its demonstration (the wrist flipped, A2 run into its limit before
         // the fingers reached the cup). Done before the teacher's recording begins, so no
-        // demonstration holds it.
+        // demonstration holds it. Its steps belong to the action they prepare: a trace labels
+        // them taught or stored as that action is.
+        moment.demonstrated = !bound;
         robot.returnToRestPosture(world, static_cast<Robot::RestReturn>(std::clamp(static_cast<int>(config_.return_to_rest), 0, 3)));
         if (bound) {
           // a stored motion the arm cannot follow from here, as its rehearsal shows before

@@ -73,6 +73,10 @@ Pose poseAt(const motion::Trajectory& path, double at) {
 // was, after a turn there and back), and the object path needs the wrist a further half turn
 // round. Whether the stored motion turns the object over is read from the demonstration itself:
 // its primitives run from the hand where the demonstration's stood, in the target's frame now.
+std::optional<double> SchemaPlayer::frameReference(const World& world, const schema::Schema& schema) const {
+  return config_.demonstration_frame != 0.0 ? worldYaw(world, schema.frame_yaw) : std::nullopt;
+}
+
 bool SchemaPlayer::heldTheOtherWayUp(const schema::HeldGrasp& demonstrated, const Pose& hand_T_object_now) const {
   const Eigen::Vector3d axis_then = demonstrated.hand_T_object.orientation * Eigen::Vector3d::UnitZ();
   const Eigen::Vector3d axis_now = hand_T_object_now.orientation * Eigen::Vector3d::UnitZ();
@@ -83,10 +87,10 @@ bool SchemaPlayer::heldTheOtherWayUp(const schema::HeldGrasp& demonstrated, cons
 bool SchemaPlayer::suitsPresentGrasp(const World& world, const Robot& robot, const schema::Schema& schema) const {
   if (!schema.held || config_.turn_grasp_angle >= std::numbers::pi) return true;
   const std::string& target = schema.root.object;
-  const std::optional<PresentGrasp> now = presentGrasp(*scene_, robot, world, target);
+  const std::optional<PresentGrasp> now = presentGrasp(*scene_, robot, world, target, frameReference(world, schema));
   if (!now) return true;
   if (!heldTheOtherWayUp(*schema.held, now->hand_T_object)) return true;
-  const Pose frame = robotBase(world).inverse() * targetFrame(*scene_, world, target);
+  const Pose frame = robotBase(world).inverse() * targetFrame(*scene_, world, target, frameReference(world, schema));
   const Pose hand_then = frame * schema.held->target_T_object * schema.held->hand_T_object.inverse();
   for (const SegmentPath& s : segmentPaths(schema, hand_then, frame, world.model().timestep()))
     if (std::abs(motion::total_roll(s.path)) >= kHalfTurnRoll) return false;
@@ -100,7 +104,7 @@ bool SchemaPlayer::suitsPresentGrasp(const World& world, const Robot& robot, con
 // only) and plays the first that reaches every segment's end, the stored way round first.
 SchemaPlayer::ReplayWay SchemaPlayer::chooseWay(World& world, Robot& robot, const schema::Schema& schema) const {
   const std::string& target = schema.root.object;
-  const std::optional<PresentGrasp> now = schema.held ? presentGrasp(*scene_, robot, world, target) : std::nullopt;
+  const std::optional<PresentGrasp> now = schema.held ? presentGrasp(*scene_, robot, world, target, frameReference(world, schema)) : std::nullopt;
   // empty-handed, or nothing in the hand to map through: the motion as stored, in the target's
   // symmetric frame that leaves its way clear (or with the fingers the other way up, below)
   if (!now) return chooseFingerRoll(world, robot, schema, chooseFrameTurn(world, robot, schema));
@@ -133,7 +137,7 @@ SchemaPlayer::ReplayWay SchemaPlayer::chooseWay(World& world, Robot& robot, cons
   const auto paths = [&](const schema::GraspCorrection& c) {
     std::vector<motion::Trajectory> out;
     for (SegmentPath& s : segmentPaths(schema, base_inv * robot.arm().tcpPose(world) * c.grasp.inverse(),
-                                       base_inv * targetFrame(*scene_, world, target) * c.turn, dt))
+                                       base_inv * targetFrame(*scene_, world, target, frameReference(world, schema)) * c.turn, dt))
       out.push_back(std::move(s.path));
     return out;
   };
@@ -218,7 +222,7 @@ SchemaPlayer::ReplayWay SchemaPlayer::chooseFingerRoll(World& world, Robot& robo
   const Pose base_inv = base.inverse();
   const auto paths = [&](const schema::GraspCorrection& c) {
     return segmentPaths(schema, base_inv * robot.arm().tcpPose(world) * c.grasp.inverse(),
-                        base_inv * targetFrame(*scene_, world, schema.root.object) * c.turn, dt);
+                        base_inv * targetFrame(*scene_, world, schema.root.object, frameReference(world, schema)) * c.turn, dt);
   };
   const auto reaches = [&](const std::vector<SegmentPath>& segments, const schema::GraspCorrection& c) {
     std::vector<Pose> targets;
@@ -290,7 +294,7 @@ Pose SchemaPlayer::chooseFrameTurn(World& world, Robot& robot, const schema::Sch
   const Pose base = robotBase(world);
   const Pose base_inv = base.inverse();
   const Pose hand_now = base_inv * robot.arm().tcpPose(world);
-  const Pose frame_now = base_inv * targetFrame(*scene_, world, target);
+  const Pose frame_now = base_inv * targetFrame(*scene_, world, target, frameReference(world, schema));
   const auto rehearse = [&](const Pose& turn, double give_up_at) {
     std::vector<Pose> targets;
     std::vector<bool> stops;
@@ -355,7 +359,7 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
   out.frame_turn = schema.held ? 0.0 : 2.0 * std::atan2(correction.turn.orientation.z(), correction.turn.orientation.w());
   const Pose& d = correction.grasp;
   // the target's frame as the motion is replayed in it (turned with the side approach)
-  const auto frameNow = [&]() { return base_inv * targetFrame(*scene_, world, target) * correction.turn; };
+  const auto frameNow = [&]() { return base_inv * targetFrame(*scene_, world, target, frameReference(world, schema)) * correction.turn; };
   const Pose d_inv = d.inverse();
   const auto schemaHand = [&]() { return base_inv * robot.arm().tcpPose(world) * d_inv; };
   // phase stopping: the lag in units of its thresholds; beyond 1 the clock runs at 1 / lag

@@ -6,6 +6,7 @@
 // the motion ends. Uses only the schema and the scene: no teacher code.
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -109,6 +110,10 @@ struct PlayerConfig {
   /// into its limit where the teacher would have taken the fingers the other way up. Picks
   /// from above barely turn the hand and are not rehearsed. pi or more: never.
   double finger_roll_turn = 1.5707963267948966;
+  /// Non-zero: a schema that stores its demonstration's frame yaw (schema::Schema::frame_yaw) is
+  /// replayed in the target's symmetric frame nearest it; 0: in the one nearest the table's x
+  /// axis, as before session 16 (and as schemata without one always are).
+  double demonstration_frame = 1.0;
 };
 
 /// Plays grounded schemata in one World.
@@ -142,6 +147,8 @@ class SchemaPlayer {
     bool unreachable = false;  // rehearsed, and no way reached every segment's end
   };
   ReplayWay chooseWay(World& world, Robot& robot, const schema::Schema& schema) const;
+  // the yaw (world) the target's frame is taken nearest to (see demonstration_frame)
+  [[nodiscard]] std::optional<double> frameReference(const World& world, const schema::Schema& schema) const;
   // the held object's axis in the hand now more than turn_grasp_angle off the demonstration's
   bool heldTheOtherWayUp(const schema::HeldGrasp& demonstrated, const Pose& hand_T_object_now) const;
   // an empty-handed motion as stored or with the fingers the other way up (see finger_roll_turn)

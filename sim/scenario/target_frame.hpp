@@ -10,6 +10,7 @@
 // vertical as its frame's z, so "above the object" means above it. A table part's frame is the
 // centre of its top surface.
 
+#include <optional>
 #include <string>
 
 #include "sim/scenario/task_scene.hpp"
@@ -19,9 +20,18 @@ namespace octamp::sim {
 /// Yaw symmetry of a scenario object type, radians: boxes pi/2, the 12-sided containers pi/6.
 [[nodiscard]] double yawSymmetry(const std::string& type);
 
-/// World pose of the target frame of `name` (an object or a table part of the scene).
+/// World pose of the target frame of `name` (an object or a table part of the scene): among the
+/// object's symmetric yaws the one nearest `near_yaw` (rad, world), or nearest the table's x axis
+/// without it. A replay passes its demonstration's frame yaw (schema::Schema::frame_yaw), so the
+/// two frames differ by at most half a symmetry step rather than a whole one: both taken nearest
+/// the table's x, a cup jittered by +14 degrees in one scene and -14 in the other gave frames
+/// 28 degrees apart, and a side pick came in 24 degrees round from where it was taught.
 /// @throws scenario::ScenarioError when the name is neither.
-[[nodiscard]] Pose targetFrame(const TaskScene& scene, const World& world, const std::string& name);
+[[nodiscard]] Pose targetFrame(const TaskScene& scene, const World& world, const std::string& name,
+                               std::optional<double> near_yaw = std::nullopt);
+
+/// The world yaw of a frame yaw given in the robot base frame (as schema::Schema::frame_yaw is).
+[[nodiscard]] std::optional<double> worldYaw(const World& world, std::optional<double> base_yaw);
 
 /// Pose of the robot base (the frame demonstrations and primitives are expressed in).
 [[nodiscard]] Pose robotBase(const World& world);

@@ -70,7 +70,7 @@ void raw_exec(const fs::path& p, const char* sql) {
   ASSERT_EQ(rc, SQLITE_OK) << msg;
 }
 
-// A file of an older layout (2 or 3) as octamp wrote it before, holding one empty-handed schema
+// A file of an older layout (2 to 4) as octamp wrote it before, holding one empty-handed schema
 // "old" under "- | pick-side bottle table | -": the layout-1 DDL plus the migrations of its time.
 void write_old_layout(const fs::path& p, int version) {
   fs::remove(p);
@@ -79,7 +79,12 @@ void write_old_layout(const fs::path& p, int version) {
                            "CREATE TABLE demonstrations (id INTEGER PRIMARY KEY, schema_id INTEGER NOT NULL REFERENCES "
                            "schemata(id) ON DELETE CASCADE, source TEXT NOT NULL, recorded_at TEXT NOT NULL, sample_count "
                            "INTEGER NOT NULL, duration REAL NOT NULL, stored_at TEXT NOT NULL); ") +
-               (version >= 3 ? "ALTER TABLE schemata ADD COLUMN held_grasp TEXT; " : "") + "PRAGMA application_id = " +
+               (version >= 3 ? "ALTER TABLE schemata ADD COLUMN held_grasp TEXT; " : "") +
+               (version >= 4 ? "ALTER TABLE action_contexts ADD COLUMN failed_replays INTEGER NOT NULL DEFAULT 0; "
+                               "CREATE TABLE refused_actions (id INTEGER PRIMARY KEY, state TEXT NOT NULL, action TEXT "
+                               "NOT NULL, cause TEXT NOT NULL, created_at TEXT NOT NULL, UNIQUE (state, action)); "
+                             : "") +
+               "PRAGMA application_id = " +
                std::to_string(SchemaDatabase::kApplicationId) + "; PRAGMA user_version = " + std::to_string(version) + ";")
                   .c_str());
   raw_exec(p, "INSERT INTO schemata (id, label, target_object, knowledge_base) VALUES (1, 'old', 'bottle', "
@@ -585,6 +590,50 @@ TEST_F(SchemaDatabaseTest, TheHeldGraspIsStoredExactlyMigratedAndChecked) {
   EXPECT_EQ(db.find(key)->schema, with_cup);
 }
 
+TEST_F(SchemaDatabaseTest, TheDemonstrationsFrameYawIsStoredExactlyMigratedAndChecked) {
+  schema::Schema turned = grounded("turned");
+  turned.frame_yaw = -0.2468013579;
+  {
+    SchemaDatabase db(path.string());
+    db.insert(key, key, turned);
+    const auto other = key_of("-", "pick-side cup table", "-");
+    db.insert(other, other, grounded("by-hand"));
+  }
+  {
+    SchemaDatabase db(path.string());
+    const auto found = db.find(key);
+    ASSERT_TRUE(found && found->schema.frame_yaw);
+    EXPECT_EQ(*found->schema.frame_yaw, *turned.frame_yaw) << "stored to the bit";
+    EXPECT_EQ(found->schema, turned);
+    EXPECT_FALSE(db.find(key_of("-", "pick-side cup table", "-"))->schema.frame_yaw.has_value());
+    // replacing with a schema made without one clears it
+    db.replace(key, grounded("turned"));
+    EXPECT_FALSE(db.find(key)->schema.frame_yaw.has_value());
+    db.replace(key, turned);
+    EXPECT_EQ(db.find(key)->schema, turned);
+  }
+  raw_exec(path, "UPDATE schemata SET frame_yaw = 1e999 WHERE label = 'turned';");
+  try {
+    SchemaDatabase db(path.string());
+    (void)db.find(key);
+    ADD_FAILURE() << "an infinite frame yaw was read";
+  } catch (const SchemaDatabaseError& e) {
+    EXPECT_EQ(e.kind(), Kind::Corrupt);
+    EXPECT_NE(std::string(e.what()).find("'turned'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("frame yaw"), std::string::npos) << e.what();
+  }
+
+  // a layout-4 file: its schemata have none and replay in the frame nearest the table's x
+  write_old_layout(path, 4);
+  SchemaDatabase db(path.string());
+  EXPECT_EQ(db.layout_version(), SchemaDatabase::kLayoutVersion);
+  const auto old = db.find(key_of("-", "pick-side bottle table", "-"));
+  ASSERT_TRUE(old.has_value());
+  EXPECT_FALSE(old->schema.frame_yaw.has_value());
+  db.insert(key, key, turned);
+  EXPECT_EQ(db.find(key)->schema, turned);
+}
+
 TEST_F(SchemaDatabaseTest, RefusedActionsAreStoredOncePerStateKeptAcrossReopeningAndMigrated) {
   const std::vector<std::string> state = {"(under whitec tablel)", "(in hand bottle)", "(on tablem redc)"};
   const auto pour = SymbolicAction::parse("pour whitec bottle tablel");
@@ -642,7 +691,7 @@ TEST_F(SchemaDatabaseTest, RefusedActionsAreStoredOncePerStateKeptAcrossReopenin
   // a layout-3 file, as octamp wrote it before: migrated to one with no refusals and no failed replays
   write_old_layout(path, 3);
   SchemaDatabase migrated(path.string());
-  EXPECT_EQ(migrated.layout_version(), 4);
+  EXPECT_EQ(migrated.layout_version(), SchemaDatabase::kLayoutVersion);
   EXPECT_TRUE(migrated.refusals().empty());
   const auto old_key = key_of("-", "pick-side bottle table", "-");
   ASSERT_TRUE(migrated.find(old_key).has_value());

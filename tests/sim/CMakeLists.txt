@@ -27,6 +27,7 @@ octamp_add_test(test_teaching_oracle test_teaching_oracle.cpp LIBS octamp::sim Q
 octamp_add_test(test_execution_loop test_execution_loop.cpp LIBS octamp::sim QUICK_SIM)
 octamp_add_test(test_physical_monitor test_physical_monitor.cpp LIBS octamp::sim QUICK_SIM)
 octamp_add_test(test_schema_player test_schema_player.cpp LIBS octamp::sim)
+octamp_add_test(test_target_frame test_target_frame.cpp LIBS octamp::sim QUICK_SIM)
 if(TARGET octamp)
   octamp_add_test(test_cli_solve test_cli_solve.cpp LIBS octamp::sim)
   target_compile_definitions(test_cli_solve PRIVATE OCTAMP_BINARY="$<TARGET_FILE:octamp>")

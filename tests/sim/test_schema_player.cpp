@@ -73,7 +73,7 @@ TEST(SchemaPlayer, ASidePickWhoseCorridorIsTakenComesInThroughAnotherSymmetricFr
   sim::Robot probe_robot(pouring().model());
   const Pose base = sim::robotBase(probe);
   Pose hand = base.inverse() * probe_robot.arm().tcpPose(probe);
-  const Pose frame = base.inverse() * sim::targetFrame(pouring(), probe, cup);
+  const Pose frame = base.inverse() * sim::targetFrame(pouring(), probe, cup, sim::worldYaw(probe, schema.frame_yaw));
   Pose grasp;
   for (const schema::Behaviour* leaf : schema.leaves()) {
     const motion::Trajectory t = leaf->primitive->generate_in_world(hand, frame, dt);
