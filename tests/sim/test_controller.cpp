@@ -441,7 +441,9 @@ TEST_F(Controller, AnEmptyHandWithTheShoulderBentBackReturnsToTheRestPostureWhen
 TEST_F(Controller, AnEmptyHandOnTheFlippedWristReturnsToTheRestPostureWhenAskedTo) {
   const JointVector flipped{0.30, 0.76, -0.97, -1.47, -2.50, -1.25, -0.04};
   testing::RestingCell cell("pouring");
-  auto& [model, world, robot] = cell;
+  // named references, not structured bindings: clang 14 (the sanitizer build) cannot capture those
+  World& world = cell.world;
+  Robot& robot = cell.robot;
   const ArmLayout& arm = robot.arm().layout();
   const auto at_rest = [&] {
     double off = 0.0;
