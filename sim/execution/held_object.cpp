@@ -24,11 +24,11 @@ std::string heldObject(const TaskScene& scene, const Robot& robot, const World& 
 }
 
 std::optional<PresentGrasp> presentGrasp(const TaskScene& scene, const Robot& robot, const World& world,
-                                         const std::string& target, std::optional<double> near_yaw) {
+                                         const std::string& target, std::optional<double> near_yaw, bool round_vessels) {
   const auto* o = heldSpec(scene, robot, world, target);
   if (o == nullptr) return std::nullopt;
   const Pose object = world.bodyPose(scene.objectBody(o->name));
-  return PresentGrasp{robot.arm().tcpPose(world).inverse() * object, targetFrame(scene, world, target, near_yaw).inverse() * object,
+  return PresentGrasp{robot.arm().tcpPose(world).inverse() * object, targetFrame(scene, world, target, near_yaw, round_vessels).inverse() * object,
                       yawSymmetry(o->type)};
 }
 

@@ -25,10 +25,11 @@ struct PresentGrasp {
 
 /// The present grasp, or nullopt when the hand holds nothing other than `target` (the grasp
 /// was lost, or the action starts empty-handed): a replay then plays the motion as stored.
-/// `near_yaw` chooses the target's frame among its symmetric ones (targetFrame).
+/// `near_yaw` and `round_vessels` choose the target's frame among its symmetric ones (targetFrame).
 [[nodiscard]] std::optional<PresentGrasp> presentGrasp(const TaskScene& scene, const Robot& robot, const World& world,
                                                        const std::string& target,
-                                                       std::optional<double> near_yaw = std::nullopt);
+                                                       std::optional<double> near_yaw = std::nullopt,
+                                                       bool round_vessels = false);
 
 /// Whether the object in the hand (both fingers touch it) rests on something that is not the
 /// robot: a part, or another object, pressing against it from below. What a hand lowering an

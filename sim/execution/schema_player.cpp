@@ -87,10 +87,10 @@ bool SchemaPlayer::heldTheOtherWayUp(const schema::HeldGrasp& demonstrated, cons
 bool SchemaPlayer::suitsPresentGrasp(const World& world, const Robot& robot, const schema::Schema& schema) const {
   if (!schema.held || config_.turn_grasp_angle >= std::numbers::pi) return true;
   const std::string& target = schema.root.object;
-  const std::optional<PresentGrasp> now = presentGrasp(*scene_, robot, world, target, frameReference(world, schema));
+  const std::optional<PresentGrasp> now = presentGrasp(*scene_, robot, world, target, frameReference(world, schema), roundVessels());
   if (!now) return true;
   if (!heldTheOtherWayUp(*schema.held, now->hand_T_object)) return true;
-  const Pose frame = robotBase(world).inverse() * targetFrame(*scene_, world, target, frameReference(world, schema));
+  const Pose frame = robotBase(world).inverse() * targetFrame(*scene_, world, target, frameReference(world, schema), roundVessels());
   const Pose hand_then = frame * schema.held->target_T_object * schema.held->hand_T_object.inverse();
   for (const SegmentPath& s : segmentPaths(schema, hand_then, frame, world.model().timestep()))
     if (std::abs(motion::total_roll(s.path)) >= kHalfTurnRoll) return false;
@@ -104,7 +104,7 @@ bool SchemaPlayer::suitsPresentGrasp(const World& world, const Robot& robot, con
 // only) and plays the first that reaches every segment's end, the stored way round first.
 SchemaPlayer::ReplayWay SchemaPlayer::chooseWay(World& world, Robot& robot, const schema::Schema& schema) const {
   const std::string& target = schema.root.object;
-  const std::optional<PresentGrasp> now = schema.held ? presentGrasp(*scene_, robot, world, target, frameReference(world, schema)) : std::nullopt;
+  const std::optional<PresentGrasp> now = schema.held ? presentGrasp(*scene_, robot, world, target, frameReference(world, schema), roundVessels()) : std::nullopt;
   // empty-handed, or nothing in the hand to map through: the motion as stored, in the target's
   // symmetric frame that leaves its way clear (or with the fingers the other way up, below)
   if (!now) return chooseFingerRoll(world, robot, schema, chooseFrameTurn(world, robot, schema));
@@ -137,7 +137,7 @@ SchemaPlayer::ReplayWay SchemaPlayer::chooseWay(World& world, Robot& robot, cons
   const auto paths = [&](const schema::GraspCorrection& c) {
     std::vector<motion::Trajectory> out;
     for (SegmentPath& s : segmentPaths(schema, base_inv * robot.arm().tcpPose(world) * c.grasp.inverse(),
-                                       base_inv * targetFrame(*scene_, world, target, frameReference(world, schema)) * c.turn, dt))
+                                       base_inv * targetFrame(*scene_, world, target, frameReference(world, schema), roundVessels()) * c.turn, dt))
       out.push_back(std::move(s.path));
     return out;
   };
@@ -222,7 +222,7 @@ SchemaPlayer::ReplayWay SchemaPlayer::chooseFingerRoll(World& world, Robot& robo
   const Pose base_inv = base.inverse();
   const auto paths = [&](const schema::GraspCorrection& c) {
     return segmentPaths(schema, base_inv * robot.arm().tcpPose(world) * c.grasp.inverse(),
-                        base_inv * targetFrame(*scene_, world, schema.root.object, frameReference(world, schema)) * c.turn, dt);
+                        base_inv * targetFrame(*scene_, world, schema.root.object, frameReference(world, schema), roundVessels()) * c.turn, dt);
   };
   const auto reaches = [&](const std::vector<SegmentPath>& segments, const schema::GraspCorrection& c) {
     std::vector<Pose> targets;
@@ -294,7 +294,7 @@ Pose SchemaPlayer::chooseFrameTurn(World& world, Robot& robot, const schema::Sch
   const Pose base = robotBase(world);
   const Pose base_inv = base.inverse();
   const Pose hand_now = base_inv * robot.arm().tcpPose(world);
-  const Pose frame_now = base_inv * targetFrame(*scene_, world, target, frameReference(world, schema));
+  const Pose frame_now = base_inv * targetFrame(*scene_, world, target, frameReference(world, schema), roundVessels());
   const auto rehearse = [&](const Pose& turn, double give_up_at) {
     std::vector<Pose> targets;
     std::vector<bool> stops;
@@ -358,8 +358,10 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
   out.fingers_rolled = way.fingers_rolled;
   out.frame_turn = schema.held ? 0.0 : 2.0 * std::atan2(correction.turn.orientation.z(), correction.turn.orientation.w());
   const Pose& d = correction.grasp;
-  // the target's frame as the motion is replayed in it (turned with the side approach)
-  const auto frameNow = [&]() { return base_inv * targetFrame(*scene_, world, target, frameReference(world, schema)) * correction.turn; };
+  // the target's frame as the motion is replayed in it (turned with the side approach); the yaw
+  // it is taken near is the demonstration's, fixed over the play
+  const std::optional<double> reference = frameReference(world, schema);
+  const auto frameNow = [&]() { return base_inv * targetFrame(*scene_, world, target, reference, roundVessels()) * correction.turn; };
   const Pose d_inv = d.inverse();
   const auto schemaHand = [&]() { return base_inv * robot.arm().tcpPose(world) * d_inv; };
   // phase stopping: the lag in units of its thresholds; beyond 1 the clock runs at 1 / lag
@@ -406,6 +408,11 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
     const double start = world.time();
     // the path's clock in samples; it runs one sample per control step unless the hand lags
     const double last = static_cast<double>(trajectory.size() - 1);
+    const Pose end = base * trajectory.back().pose * d;
+    const bool letting_go = command == motion::GripperCommand::Open && config_.let_go_on_contact != 0.0 &&
+                            robot.gripper().graspedBody(world) >= 0;
+    bool set_down_early = false;
+    std::optional<ScopedSpeedLimits> careful;  // over the last centimetres of a set-down
     for (double at = 0.0;;) {
       const Pose point = poseAt(trajectory, at);
       robot.arm().setTarget(base * point * d);
@@ -414,6 +421,15 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
       if (s == MotionStatus::Blocked || s == MotionStatus::NotReachable) {
         out.failure = "segment " + leaf_label + ": the arm is " + toString(s);
         return out;
+      }
+      const bool near_end = letting_go && (robot.arm().tcpPose(world).position - end.position).norm() < config_.set_down_distance;
+      if (near_end && !careful && config_.set_down_speed > 0.0)
+        careful.emplace(robot.arm(), config_.set_down_speed, robot.arm().config().max_angular_speed);
+      if (near_end && heldObjectIsSupported(robot, world)) {
+        // felt set down: the hand stays where it is and opens
+        robot.arm().setTarget(robot.arm().tcpPose(world));
+        set_down_early = true;
+        break;
       }
       if (tick() == schema::ExecutionStatus::Preempted) {
         out.failure = std::string("schema preempted during ") + leaf_label + ": " + schema::to_string(run.cause());
@@ -426,8 +442,26 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
       if (at >= last) break;
       at = std::min(last, at + (phase_stopping ? clockRate(schemaHand(), point) : 1.0));
     }
-    const Pose end = base * trajectory.back().pose * d;
-    if (command != motion::GripperCommand::None) {
+    if (letting_go && !set_down_early) {
+      // the path's clock ran out with the hand still on its way (it lags the path): the rest of
+      // the way down is as careful, and stops as soon, as on the path
+      if (!careful && config_.set_down_speed > 0.0)
+        careful.emplace(robot.arm(), config_.set_down_speed, robot.arm().config().max_angular_speed);
+      robot.arm().setTarget(end);
+      for (const double since = world.time(); world.time() - since < config_.settle_timeout;) {
+        robot.step(world);
+        if ((robot.arm().tcpPose(world).position - end.position).norm() < config_.set_down_distance &&
+            heldObjectIsSupported(robot, world)) {
+          robot.arm().setTarget(robot.arm().tcpPose(world));
+          set_down_early = true;
+          break;
+        }
+        if (robot.arm().status() != MotionStatus::Moving) break;
+      }
+    }
+    if (set_down_early) {
+      // the object stands; the fingers open below
+    } else if (command != motion::GripperCommand::None) {
       // the fingers open or close here: the hand must be at rest where the teacher's was
       const MotionResult settled = robot.moveTo(world, end, config_.settle_timeout);
       // A set-down stopped a few millimetres short because the object already stands on its

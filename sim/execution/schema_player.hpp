@@ -74,6 +74,19 @@ struct PlayerConfig {
   /// m: a segment that ends in letting go, held back from its end pose by less than this
   /// while the held object rests on something, has set the object down (the hand opens there).
   double set_down_distance = 0.02;
+  /// Non-zero: such a segment stops where the held object comes to rest on something, within
+  /// set_down_distance of its end, and the hand opens there, as a person lets go when they feel
+  /// the object set down. The stored end is the demonstrating hand's, 2 mm over contact; a cup
+  /// held 2 mm lower by the replayed pick was pressed onto the bottle's mouth by the arm's
+  /// full stiffness until it was judged blocked, and the press drove a pad through the cup's
+  /// wall (a stored cover, 317 N at finger_r, the hand kept the cup on opening). 0: the
+  /// segment is played to its end pose as before session 17.
+  double let_go_on_contact = 1.0;
+  /// m/s: with let_go_on_contact, the hand's speed limit over the last set_down_distance of a
+  /// set-down, so that it meets the support gently enough to feel it: at the controller's
+  /// speed (0.13 m/s at 2 mm from the end pose) a cup met the bottle's mouth within one 5 ms
+  /// physics step, before any feeling could stop the hand.
+  double set_down_speed = 0.03;
   /// m of overlap with the scene a rehearsed configuration may have before it counts as a
   /// strike; 0 (the default): rehearsals are not checked against the scene. When > 0 the
   /// kinematic rehearsals also run MuJoCo's collision detection with the arm at the rehearsed
@@ -112,7 +125,11 @@ struct PlayerConfig {
   double finger_roll_turn = 1.5707963267948966;
   /// Non-zero: a schema that stores its demonstration's frame yaw (schema::Schema::frame_yaw) is
   /// replayed in the target's symmetric frame nearest it; 0: in the one nearest the table's x
-  /// axis, as before session 16 (and as schemata without one always are).
+  /// axis, as before session 16 (and as schemata without one always are); 2: as 1, but a
+  /// 12-sided container's frame keeps the demonstration's yaw itself (targetFrame's
+  /// round_vessels), so the motion replays turned by nothing, only moved. Measured worse and
+  /// kept off (session 17: 105 against 109 of the first 120 pouring problems without failure,
+  /// 24 against 17 failures); why was not traced.
   double demonstration_frame = 1.0;
 };
 
@@ -149,6 +166,8 @@ class SchemaPlayer {
   ReplayWay chooseWay(World& world, Robot& robot, const schema::Schema& schema) const;
   // the yaw (world) the target's frame is taken nearest to (see demonstration_frame)
   [[nodiscard]] std::optional<double> frameReference(const World& world, const schema::Schema& schema) const;
+  // containers replayed in their demonstration's own yaw (demonstration_frame 2)
+  [[nodiscard]] bool roundVessels() const { return config_.demonstration_frame >= 2.0; }
   // the held object's axis in the hand now more than turn_grasp_angle off the demonstration's
   bool heldTheOtherWayUp(const schema::HeldGrasp& demonstrated, const Pose& hand_T_object_now) const;
   // an empty-handed motion as stored or with the fingers the other way up (see finger_roll_turn)

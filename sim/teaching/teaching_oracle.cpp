@@ -25,8 +25,15 @@ constexpr double kPadHalfHeight = 0.0225;
 // the neck, which widens from 0.025 m at the mouth to the bottle's 0.040 m 5 cm lower: the cup's
 // wall (0.037 m) is the outermost thing for the top 3.5 cm of the neck. Fingers closing on the
 // cup lower down would stop on the bottle, so a covering cup is held with the pads' lower edges
-// at most this far below its top
-constexpr double kCoverBand = 0.006 + 0.035;
+// at most this far below its top. Not the whole 3.5 cm: the neck's twelve plates reach
+// 0.0252 + 0.3 d m out at d below the mouth, 3.5 % more at their corners, and a cup lands up
+// to 3 mm off the bottle's axis. With the pads' lower edges 3.2 cm below the mouth (a 4.1 cm
+// band) the neck came through the cup's wall onto both pads as the cup landed, pressed the
+// thin pad of finger_r through the wall (the wall then met the finger's body behind it, 118 N)
+// and on opening the hand dragged the cup off the mouth (the covers of pouring run 5 problem 0,
+// run 2 problem 23, run 3 problem 18). 1.9 cm below the mouth leaves the pads 5 mm outside
+// the neck's corners there and 2.2 cm of wall between them
+constexpr double kCoverBand = 0.006 + 0.019;
 // m the carried object's lowest point keeps above everything it is carried across, and the
 // least it keeps where the arm cannot reach higher (carryTo)
 constexpr double kCarryClearance = 0.08;

@@ -6,6 +6,7 @@
 #include <regex>
 
 #include "core/execution/execution_report.hpp"
+#include "core/experiments/batch_config.hpp"
 #include "core/statespace/initial_states.hpp"
 #include "sim/execution/execution_loop.hpp"
 #include "tests/scratch_path.hpp"
@@ -217,6 +218,53 @@ TEST(ExecutionLoop, APouringProblemIsSolvedInThePhysicsFromAnEmptyDatabase) {
     EXPECT_NE(ops.find(op), std::string::npos) << op << "in " << ops;
 }
 
+namespace {
+
+// The action of `report` that is `action`, the first time it was performed (nullptr if never).
+const execution::ActionRecord* firstOf(const execution::ProblemReport& report, const std::string& action) {
+  for (const auto& a : report.actions)
+    if (a.action == action) return &a;
+  return nullptr;
+}
+
+// Problems 0 … last of run 0 of the six pouring sequences (batch seed 1) on one database, each
+// with a teacher seeded by its problem as the batch has it; the last problem's report.
+execution::ProblemReport runZeroUpTo(int last, schema::KeyKind mode, const std::string& file) {
+  static const sim::TaskScene pouring(scenario::load_task_scenario("pouring", OCTAMP_SOURCE_DIR));
+  auto db = scratchDb(test::scratch_path(file).string());
+  sim::LoopConfig config;
+  config.mode = mode;
+  execution::ProblemReport report;
+  for (int p = 0; p <= last; ++p) {
+    const std::uint64_t seed = experiments::problem_seed(1, 0, p);
+    sim::TeachingOracle teacher(pouring, seed);
+    report = sim::ExecutionLoop(pouring, db, &teacher, config).solve(seed);
+  }
+  return report;
+}
+
+}  // namespace
+
+TEST(ExecutionLoop, ACupHeldAboveTheBottlesNeckIsLetGoOfOverItsMouth) {
+  // pouring seed 1696611207684608 (run 5, problem 0 of the six sequences): the teacher takes
+  // the red cup by its floor end and puts it over the bottle's neck. Held with the pads' lower
+  // edges 3.2 cm below the mouth, the neck (wider there than the cup is at the pads, once the cup
+  // lands a few millimetres off the bottle's axis) came through the cup's wall onto both pads,
+  // the thin pad of finger_r was pressed through the wall (326 N), and the opening hand dragged
+  // the cup off the mouth. Held by its top 2.5 cm, the pads stay clear of the neck
+  static const sim::TaskScene pouring(scenario::load_task_scenario("pouring", OCTAMP_SOURCE_DIR));
+  const std::uint64_t seed = 1696611207684608;
+  auto db = scratchDb(test::scratch_path("cover.sqlite").string());
+  sim::TeachingOracle teacher(pouring, seed);
+  sim::ExecutionLoop loop(pouring, db, &teacher);
+  const auto r = loop.solve(seed);
+  const auto* cover = firstOf(r, "cover redc bottle tabler");
+  ASSERT_NE(cover, nullptr) << execution::to_json(r, execution::JsonTimings::Omit);
+  EXPECT_TRUE(cover->demonstrated);
+  EXPECT_TRUE(cover->ok) << cover->cause;
+  EXPECT_TRUE(r.solved) << execution::to_json(r, execution::JsonTimings::Omit);
+}
+
 TEST(ExecutionLoop, APourTheTeacherCannotReachIsRefusedAndPlannedAroundThenAndLater) {
   // pouring seed 3077141286834115 (the first problem of run 1 of the six sequences): the plan
   // pours into the white cup on the left with the red cup upside down on the middle part, and
@@ -259,36 +307,38 @@ TEST(ExecutionLoop, APourTheTeacherCannotReachIsRefusedAndPlannedAroundThenAndLa
 }
 
 TEST(ExecutionLoop, FigureEightPairSingleActionReusesACupMotionContextsDoNot) {
-  // pouring seed 5 then seed 2 on one database. SA keys the motions by the action alone, so
-  // problem 2 reuses the white cup's placement upside down demonstrated in problem 5's context,
-  // and the hand strikes the cup on its way; AC keys it by its neighbours in the plan,
-  // demonstrates anew where the context differs, and solves problem 2 without a failure
-  // (paper Fig. 8)
-  static const sim::TaskScene pouring(scenario::load_task_scenario("pouring", OCTAMP_SOURCE_DIR));
-  auto run = [&](schema::KeyKind mode, const std::string& file) {
-    auto db = scratchDb(test::scratch_path(file).string());
-    sim::LoopConfig config;
-    config.mode = mode;
-    sim::TeachingOracle first(pouring, 5);
-    (void)sim::ExecutionLoop(pouring, db, &first, config).solve(5);
-    sim::TeachingOracle second(pouring, 2);
-    return sim::ExecutionLoop(pouring, db, &second, config).solve(2);
-  };
-  const auto sa = run(schema::KeyKind::SingleAction, "fig8-sa.sqlite");
+  // The first five problems of run 0 of the six pouring sequences on one database. Problem 0
+  // teaches `place-bottom whitec tablem` after `unstack-cup whitec redc`, the white cup taken by
+  // its floor 2.5 cm below its top; problem 4 sets the cup down there after `uncover whitec
+  // bottle`, which takes it by its top 2.5 cm (the pads clear of the bottle's neck), so the cup
+  // hangs 2.75 cm lower in the hand. SA keys motions by the action alone and replays the set-down
+  // as taught: the cup meets the part 2.75 cm before the stored end and the hand drives it on
+  // until the arm is held back (the log names the strike, at finger_r). AC keys it by its
+  // neighbours in the plan and demonstrates anew (paper Fig. 8). (Session 16's pair, pouring
+  // seeds 5 then 2, failed the same way; with stored set-downs slowed and let go where the
+  // object comes to rest, that reuse, 2 mm off, now succeeds.) Problem 4 also replays a stored
+  // cover (AC): its set-down ends 2 mm under where the cup meets the mouth, and at the
+  // controller's pace the press drove finger_r's pad through the cup's wall (317 N); slowed and
+  // let go on contact it holds
+  const auto sa = runZeroUpTo(4, schema::KeyKind::SingleAction, "fig8-sa.sqlite");
   const execution::ActionRecord* reused_failure = nullptr;
   for (const auto& a : sa.actions)
     if (!a.demonstrated && !a.ok && !reused_failure) reused_failure = &a;
   ASSERT_NE(reused_failure, nullptr) << execution::to_json(sa);
-  EXPECT_NE(reused_failure->action.find("whitec"), std::string::npos) << reused_failure->action;
+  EXPECT_EQ(reused_failure->action, "place-bottom whitec tablem");
   EXPECT_NE(reused_failure->cause.find("struck whitec"), std::string::npos) << reused_failure->cause;
   // the cause names the force and the part of the robot that struck
   EXPECT_TRUE(std::regex_search(reused_failure->cause,
                                 std::regex(R"(struck whitec \(peak [0-9.]+ N, its (lwr_link[1-7]|gripper|finger_[lr])\))")))
       << reused_failure->cause;
 
-  const auto ac = run(schema::KeyKind::Context, "fig8-ac.sqlite");
+  const auto ac = runZeroUpTo(4, schema::KeyKind::Context, "fig8-ac.sqlite");
   EXPECT_TRUE(ac.solved) << execution::to_json(ac);
   EXPECT_EQ(ac.failures, 0) << execution::to_json(ac);
+  const auto* cover = firstOf(ac, "cover redc bottle tabler");
+  ASSERT_NE(cover, nullptr) << execution::to_json(ac, execution::JsonTimings::Omit);
+  EXPECT_FALSE(cover->demonstrated) << "the cover was meant to be a stored motion";
+  EXPECT_TRUE(cover->ok) << cover->cause;
 }
 
 // A stored turn-over (the cup taken upside down by its side and turned upright in the hand)
