@@ -10,6 +10,7 @@
 
 #include "core/statespace/seed_mixing.hpp"
 #include "sim/control/scripted.hpp"
+#include "sim/execution/held_object.hpp"
 
 namespace octamp::sim {
 
@@ -38,6 +39,9 @@ constexpr double kCoverBand = 0.006 + 0.019;
 // least it keeps where the arm cannot reach higher (carryTo)
 constexpr double kCarryClearance = 0.08;
 constexpr double kMinCarryClearance = 0.03;
+// m from its goal within which a lowering held back with the object resting on something has set
+// it down (the stored replay's PlayerConfig::set_down_distance)
+constexpr double kSetDownDistance = 0.02;
 
 double toolYaw(const Pose& tcp) {
   // the pinch direction of a top-down tool, as an angle about the vertical
@@ -123,7 +127,7 @@ class Lesson {
     if (tcp().position.z() < safeHeight(held, hand_from_bottom.z(), kCarryClearance) &&
         !rehearse([&](Lesson& l) -> std::optional<std::string> {
           if (auto e = l.carryWith(held, hand_from_bottom, above, kCarryClearance)) return e;
-          return l.go(lower, "lower");
+          return l.lower(lower);
         }))
       return carryWith(held, hand_from_bottom, above, kMinCarryClearance);
     return carryWith(held, hand_from_bottom, above, kCarryClearance);
@@ -141,6 +145,19 @@ class Lesson {
     return go(above, "transfer");
   }
 
+  /// Lowers the held object to `goal`. A person lowering an object stops when they feel it
+  /// set down: held back near the goal with the object resting on what is below, the hand is
+  /// there. The goal is 2 mm over contact as the grasp was when the carry began, and a bottle
+  /// held by its conical neck creeps down in the fingers over a carry (3.5 mm over 5 s, the pads
+  /// closing after it): it stood on the part 2.4 mm before the hand reached its goal, and the
+  /// arm, held back, was "lower: blocked" (pouring, the teacher's `place-top bottle tabler`
+  /// before an unstack, 2 first failures of six 30-problem sequences)
+  std::optional<std::string> lower(const Pose& goal) {
+    auto e = go(goal, "lower");
+    if (e && (tcp().position - goal.position).norm() < kSetDownDistance && heldObjectIsSupported(robot_, world_))
+      return std::nullopt;
+    return e;
+  }
   double approachAbove() { return config_.approach_height + jitter(config_.height_noise); }
 
   /// The free top surface a held object is set down on: a part's centre, or the top of an
@@ -258,7 +275,7 @@ class Lesson {
     // keeps it over the same place
     if (auto e = carryTo(b, hand_from_bottom, {above + jitterXY(config_.position_noise), orientation}, {goal, orientation}))
       return e;
-    if (auto e = go({goal, orientation}, "lower")) return e;
+    if (auto e = lower({goal, orientation})) return e;
     robot_.release(world_);
     const Pose now = tcp();
     return go({Eigen::Vector3d(now.position.x(), now.position.y(),
@@ -514,7 +531,7 @@ class Lesson {
       return e;
     }
     if (auto e = go({above, hand.orientation}, "approach")) return e;
-    if (auto e = go({goal, hand.orientation}, "lower")) return e;
+    if (auto e = lower({goal, hand.orientation})) return e;
     // imagined, a placing ends with the vessel set down in the hand: the ways being weighed
     // differ in the turn and the lowering, and letting go and backing off are what they are
     if (imagining_) return std::nullopt;

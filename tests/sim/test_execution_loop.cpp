@@ -265,6 +265,25 @@ TEST(ExecutionLoop, ACupHeldAboveTheBottlesNeckIsLetGoOfOverItsMouth) {
   EXPECT_TRUE(r.solved) << execution::to_json(r, execution::JsonTimings::Omit);
 }
 
+TEST(ExecutionLoop, ABottleThatCreptDownInTheTeachersFingersIsLetGoOfWhereItStands) {
+  // pouring seed 2927809976218278 (run 3, problem 3 of the six sequences), fresh database: the
+  // bottle, taken from above by its conical neck, creeps down in the fingers over the carry
+  // across the stacked cups (3.5 mm over 5 s, the pads closing after it) and stands on the
+  // right part 2.4 mm before the teacher's hand reaches its goal. Held back there, the arm was
+  // "lower: blocked"; the teacher now feels the bottle set down and lets go, as a stored
+  // set-down does
+  static const sim::TaskScene pouring(scenario::load_task_scenario("pouring", OCTAMP_SOURCE_DIR));
+  const std::uint64_t seed = 2927809976218278;
+  auto db = scratchDb(test::scratch_path("crept.sqlite").string());
+  sim::TeachingOracle teacher(pouring, seed);
+  sim::ExecutionLoop loop(pouring, db, &teacher);
+  const auto r = loop.solve(seed);
+  const auto* place = firstOf(r, "place-top bottle tabler");
+  ASSERT_NE(place, nullptr) << execution::to_json(r, execution::JsonTimings::Omit);
+  EXPECT_TRUE(place->demonstrated);
+  EXPECT_TRUE(place->ok) << place->cause;
+}
+
 TEST(ExecutionLoop, APourTheTeacherCannotReachIsRefusedAndPlannedAroundThenAndLater) {
   // pouring seed 3077141286834115 (the first problem of run 1 of the six sequences): the plan
   // pours into the white cup on the left with the red cup upside down on the middle part, and
