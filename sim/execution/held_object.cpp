@@ -32,6 +32,10 @@ std::optional<PresentGrasp> presentGrasp(const TaskScene& scene, const Robot& ro
                       yawSymmetry(o->type)};
 }
 
+bool feltSetDown(const Robot& robot, const World& world, const Eigen::Vector3d& goal, double within) {
+  return (robot.arm().tcpPose(world).position - goal).norm() < within && heldObjectIsSupported(robot, world);
+}
+
 bool heldObjectIsSupported(const Robot& robot, const World& world) {
   const int held = robot.gripper().graspedBody(world);
   if (held < 0) return false;

@@ -36,4 +36,9 @@ struct PresentGrasp {
 /// object feels when the object has been set down.
 [[nodiscard]] bool heldObjectIsSupported(const Robot& robot, const World& world);
 
+/// Whether the hand, within `within` m of the pose it lowers the held object to, already feels
+/// the object set down (heldObjectIsSupported): the one rule the teacher's lowering and a
+/// stored set-down both stop by.
+[[nodiscard]] bool feltSetDown(const Robot& robot, const World& world, const Eigen::Vector3d& goal, double within);
+
 }  // namespace octamp::sim

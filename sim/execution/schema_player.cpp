@@ -413,6 +413,17 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
                             robot.gripper().graspedBody(world) >= 0;
     bool set_down_early = false;
     std::optional<ScopedSpeedLimits> careful;  // over the last centimetres of a set-down
+    const auto slowNearEnd = [&] {
+      if (!careful && config_.set_down_speed > 0.0 &&
+          (robot.arm().tcpPose(world).position - end.position).norm() < config_.set_down_distance)
+        careful.emplace(robot.arm(), config_.set_down_speed, robot.arm().config().max_angular_speed);
+    };
+    // felt set down: the hand stays where it is and opens
+    const auto setDownHere = [&] {
+      if (!feltSetDown(robot, world, end.position, config_.set_down_distance)) return false;
+      robot.arm().setTarget(robot.arm().tcpPose(world));
+      return set_down_early = true;
+    };
     for (double at = 0.0;;) {
       const Pose point = poseAt(trajectory, at);
       robot.arm().setTarget(base * point * d);
@@ -422,14 +433,9 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
         out.failure = "segment " + leaf_label + ": the arm is " + toString(s);
         return out;
       }
-      const bool near_end = letting_go && (robot.arm().tcpPose(world).position - end.position).norm() < config_.set_down_distance;
-      if (near_end && !careful && config_.set_down_speed > 0.0)
-        careful.emplace(robot.arm(), config_.set_down_speed, robot.arm().config().max_angular_speed);
-      if (near_end && heldObjectIsSupported(robot, world)) {
-        // felt set down: the hand stays where it is and opens
-        robot.arm().setTarget(robot.arm().tcpPose(world));
-        set_down_early = true;
-        break;
+      if (letting_go) {
+        slowNearEnd();
+        if (setDownHere()) break;
       }
       if (tick() == schema::ExecutionStatus::Preempted) {
         out.failure = std::string("schema preempted during ") + leaf_label + ": " + schema::to_string(run.cause());
@@ -450,13 +456,7 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
       robot.arm().setTarget(end);
       for (const double since = world.time(); world.time() - since < config_.settle_timeout;) {
         robot.step(world);
-        if ((robot.arm().tcpPose(world).position - end.position).norm() < config_.set_down_distance &&
-            heldObjectIsSupported(robot, world)) {
-          robot.arm().setTarget(robot.arm().tcpPose(world));
-          set_down_early = true;
-          break;
-        }
-        if (robot.arm().status() != MotionStatus::Moving) break;
+        if (setDownHere() || robot.arm().status() != MotionStatus::Moving) break;
       }
     }
     if (set_down_early) {
@@ -471,8 +471,7 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
       // held back, was judged blocked (pouring: `place-top bottle tabler`, the first failure
       // of 8 of 90 AC problems). Whether it stands where the plan wants is for the predicates.
       const bool set_down = command == motion::GripperCommand::Open && settled.status == MotionStatus::Blocked &&
-                            (robot.arm().tcpPose(world).position - end.position).norm() < config_.set_down_distance &&
-                            heldObjectIsSupported(robot, world);
+                            feltSetDown(robot, world, end.position, config_.set_down_distance);
       if (settled.status != MotionStatus::Reached && !set_down) {
         out.failure = "segment " + leaf_label + ": end pose " +
                       (settled.status == MotionStatus::Moving ? std::string("not reached in time") : toString(settled.status));

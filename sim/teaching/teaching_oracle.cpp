@@ -154,7 +154,7 @@ class Lesson {
   /// before an unstack, 2 first failures of six 30-problem sequences)
   std::optional<std::string> lower(const Pose& goal) {
     auto e = go(goal, "lower");
-    if (e && (tcp().position - goal.position).norm() < kSetDownDistance && heldObjectIsSupported(robot_, world_))
+    if (e && feltSetDown(robot_, world_, goal.position, kSetDownDistance))
       return std::nullopt;
     return e;
   }
