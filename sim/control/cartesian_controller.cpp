@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <vector>
 
@@ -191,6 +192,27 @@ void CartesianController::solveIkStep(double dt) {
     qd_ref_[i] = (next - q_ref_[i]) / dt;
     q_ref_[i] = next;
   }
+}
+
+std::string explainStatus(const CartesianController& arm, MotionStatus status) {
+  std::string text = toString(status);
+  if (status != MotionStatus::NotReachable) return text;
+  const std::string limits = arm.jointsAtLimit();
+  return limits.empty() ? text : text + " (" + limits + ")";
+}
+
+std::string CartesianController::jointsAtLimit(double within) const {
+  std::string out;
+  for (int i = 0; i < kArmJoints; ++i) {
+    const bool at_lower = q_ref_[i] <= lower_[i] + config_.limit_margin + within;
+    const bool at_upper = q_ref_[i] >= upper_[i] - config_.limit_margin - within;
+    if (!at_lower && !at_upper) continue;
+    char text[64];
+    std::snprintf(text, sizeof text, "A%d at %.3f of %.3f rad", i + 1, q_ref_[i], at_lower ? lower_[i] : upper_[i]);
+    if (!out.empty()) out += ", ";
+    out += text;
+  }
+  return out;
 }
 
 void CartesianController::updateStatus(const World& world, double dt) {

@@ -5,6 +5,7 @@
 
 #include <limits>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -134,6 +135,10 @@ class CartesianController {
   /// The reference pose the TCP is being pulled to at this instant.
   [[nodiscard]] const Pose& commanded() const noexcept { return commanded_; }
   [[nodiscard]] const JointVector& referenceJoints() const noexcept { return q_ref_; }
+  /// The joints whose reference stands within `within` rad of where the IK clamps it (the
+  /// working range less limit_margin), as "A7 at 2.937 of 2.967 rad" (the mechanical limit of the
+  /// working range), comma-separated; empty when none. What holds a NotReachable arm back.
+  [[nodiscard]] std::string jointsAtLimit(double within = 0.01) const;
   [[nodiscard]] const ArmLayout& layout() const noexcept { return layout_; }
   [[nodiscard]] const ControllerConfig& config() const noexcept { return config_; }
   /// Measured TCP pose.
@@ -220,6 +225,10 @@ class CartesianController {
   double detour_elapsed_ = 0.0;
   double detour_duration_ = 0.0;
 };
+
+/// `status` as a failure names it: a NotReachable arm with what holds it back, as
+/// "not reachable (A7 at 2.937 of 2.967 rad)", when a joint stands at its limit.
+[[nodiscard]] std::string explainStatus(const CartesianController& arm, MotionStatus status);
 
 /// Sets a controller's Cartesian speed limits for as long as it lives and puts back the ones it
 /// found, however the scope is left (a motion that fails returns early, a bad request throws).

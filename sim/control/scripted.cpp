@@ -14,7 +14,7 @@ ScriptResult move(World& world, Robot& robot, const Pose& target, const std::str
                   const ScriptConfig& config) {
   const MotionResult r = robot.moveTo(world, target, config.timeout);
   if (r.status != MotionStatus::Reached) {
-    return fail(phase, r.status == MotionStatus::Moving ? "timed out" : toString(r.status));
+    return fail(phase, r.status == MotionStatus::Moving ? std::string("timed out") : explainStatus(robot.arm(), r.status));
   }
   return {};
 }

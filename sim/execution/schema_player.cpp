@@ -413,10 +413,12 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
                             robot.gripper().graspedBody(world) >= 0;
     bool set_down_early = false;
     std::optional<ScopedSpeedLimits> careful;  // over the last centimetres of a set-down
-    const auto slowNearEnd = [&] {
-      if (!careful && config_.set_down_speed > 0.0 &&
-          (robot.arm().tcpPose(world).position - end.position).norm() < config_.set_down_distance)
+    const auto slowDown = [&] {
+      if (!careful && config_.set_down_speed > 0.0)
         careful.emplace(robot.arm(), config_.set_down_speed, robot.arm().config().max_angular_speed);
+    };
+    const auto slowNearEnd = [&] {
+      if (!careful && (robot.arm().tcpPose(world).position - end.position).norm() < config_.set_down_distance) slowDown();
     };
     // felt set down: the hand stays where it is and opens
     const auto setDownHere = [&] {
@@ -430,7 +432,7 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
       robot.step(world);
       const MotionStatus s = robot.arm().status();
       if (s == MotionStatus::Blocked || s == MotionStatus::NotReachable) {
-        out.failure = "segment " + leaf_label + ": the arm is " + toString(s);
+        out.failure = "segment " + leaf_label + ": the arm is " + explainStatus(robot.arm(), s);
         return out;
       }
       if (letting_go) {
@@ -451,8 +453,7 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
     if (letting_go && !set_down_early) {
       // the path's clock ran out with the hand still on its way (it lags the path): the rest of
       // the way down is as careful, and stops as soon, as on the path
-      if (!careful && config_.set_down_speed > 0.0)
-        careful.emplace(robot.arm(), config_.set_down_speed, robot.arm().config().max_angular_speed);
+      slowDown();
       robot.arm().setTarget(end);
       for (const double since = world.time(); world.time() - since < config_.settle_timeout;) {
         robot.step(world);
@@ -474,7 +475,7 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
                             feltSetDown(robot, world, end.position, config_.set_down_distance);
       if (settled.status != MotionStatus::Reached && !set_down) {
         out.failure = "segment " + leaf_label + ": end pose " +
-                      (settled.status == MotionStatus::Moving ? std::string("not reached in time") : toString(settled.status));
+                      (settled.status == MotionStatus::Moving ? std::string("not reached in time") : explainStatus(robot.arm(), settled.status));
         return out;
       }
     } else {
@@ -490,7 +491,7 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
         const MotionStatus s = robot.arm().status();
         if (s == MotionStatus::Blocked || s == MotionStatus::NotReachable || world.time() - since > config_.settle_timeout) {
           out.failure = "segment " + leaf_label + ": end pose " +
-                        (s == MotionStatus::Moving || s == MotionStatus::Reached ? std::string("not reached in time") : toString(s));
+                        (s == MotionStatus::Moving || s == MotionStatus::Reached ? std::string("not reached in time") : explainStatus(robot.arm(), s));
           return out;
         }
         robot.step(world);

@@ -176,7 +176,7 @@ class Lesson {
   std::optional<std::string> go(const Pose& target, const std::string& phase, double timeout_factor = 1.0) {
     const MotionResult r = robot_.moveTo(world_, target, timeout_factor * config_.timeout);
     if (r.status == MotionStatus::Reached) return std::nullopt;
-    return phase + ": " + (r.status == MotionStatus::Moving ? std::string("timed out") : toString(r.status));
+    return phase + ": " + (r.status == MotionStatus::Moving ? std::string("timed out") : explainStatus(robot_.arm(), r.status));
   }
 
   /// A person lifts the hand clear of everything before crossing the table.
@@ -537,22 +537,41 @@ class Lesson {
     if (imagining_) return std::nullopt;
     robot_.release(world_);
     const Eigen::Vector3d dir = hand.orientation * Eigen::Vector3d::UnitZ();
-    if (std::abs(std::atan2(dir.y(), dir.x())) < kPi / 4.0) {
-      // placed from the robot's side: backing off towards the robot folds the elbow past its
-      // limit, so the open fingers (11 cm apart round a 7.4 cm cup) rise straight off it, and
-      // the hand turns down again over the part
-      const Pose now = tcp();
-      if (auto e = go({now.position + Eigen::Vector3d(0, 0, 0.06), now.orientation}, "retreat")) return e;
-      const Eigen::Vector3d over(now.position.x() + 0.06 * dir.x(), now.position.y() + 0.06 * dir.y(), config_.free_height);
-      // the wrist a half turn in the hand has wound up (A3 and A5 near their limits) turns down
-      // only by the controller's joint-space detour, a swing of the open hand high over the
-      // robot that was still on its way after the usual 8 s (pouring, seed 1: 7 of the
-      // teacher's 66 failures over six 30-problem sequences); it is given the player's 20 s
-      return go({over, topDownOrientation(centredWristYaw())}, "clear", 2.5);
-    }
+    // placed from the robot's side: backing off towards the robot folds the elbow past its
+    // limit, so the open fingers rise straight off the vessel first. From elsewhere the hand
+    // backs off along its approach, unless the wrist cannot: a half turn that left A7 at
+    // -2.90 rad ran it into its limit (-2.937) a few centimetres back (pouring, the teacher's
+    // `place-side-inverted whitec tablel` before an uncover, 2 first failures of six 30-problem
+    // sequences); a person whose hand will not go back that way lifts it off. And the other
+    // way round: a hand rising off a cup set down beside the covered bottle that touches it
+    // backs off instead. Felt in rehearsal, as any way a person is unsure of
+    const bool robot_side = std::abs(std::atan2(dir.y(), dir.x())) < kPi / 4.0;
+    const auto rise = [&](Lesson& l) { return l.riseOff(dir); };
+    const auto back = [&](Lesson& l) { return l.backOff(dir, hand.orientation); };
+    // the usual way when it goes, the other when only that does, the usual one when neither does
+    const bool rise_off = robot_side ? rehearse(rise) || !rehearse(back) : !rehearse(back) && rehearse(rise);
+    return rise_off ? riseOff(dir) : backOff(dir, hand.orientation);
+  }
+
+  /// Leaves a vessel just let go of: the open fingers (11 cm apart round a 7.4 cm cup) rise
+  /// straight off it, and the hand turns down again over the part.
+  std::optional<std::string> riseOff(const Eigen::Vector3d& dir) {
+    const Pose now = tcp();
+    if (auto e = go({now.position + Eigen::Vector3d(0, 0, 0.06), now.orientation}, "retreat")) return e;
+    const Eigen::Vector3d over(now.position.x() + 0.06 * dir.x(), now.position.y() + 0.06 * dir.y(), config_.free_height);
+    // the wrist a half turn in the hand has wound up (A3 and A5 near their limits) turns down
+    // only by the controller's joint-space detour, a swing of the open hand high over the
+    // robot that was still on its way after the usual 8 s (pouring, seed 1: 7 of the
+    // teacher's 66 failures over six 30-problem sequences); it is given the player's 20 s
+    return go({over, topDownOrientation(centredWristYaw())}, "clear", 2.5);
+  }
+
+  /// Leaves a vessel just let go of by backing the hand, held at `orientation`, off along its
+  /// approach `dir`, then up.
+  std::optional<std::string> backOff(const Eigen::Vector3d& dir, const Eigen::Quaterniond& orientation) {
     const Eigen::Vector3d back = tcp().position - (0.10 + jitter(0.01)) * dir;
-    if (auto e = go({back, hand.orientation}, "retreat")) return e;
-    return go({Eigen::Vector3d(back.x(), back.y(), std::max(back.z() + 0.08, config_.free_height)), hand.orientation},
+    if (auto e = go({back, orientation}, "retreat")) return e;
+    return go({Eigen::Vector3d(back.x(), back.y(), std::max(back.z() + 0.08, config_.free_height)), orientation},
               "clear");
   }
 

@@ -262,11 +262,18 @@ TEST_F(Controller, AHalfTurnThatRunsTheWristIntoItsLimitGoesThroughTheOtherWayRo
     }
     return robot.moveTo(world, path.back().pose, 4.0);
   };
+  EXPECT_EQ(robot.arm().jointsAtLimit(), "") << "the start is inside the working range";
   const MotionResult stuck = play(stored);
   EXPECT_NE(stuck.status, MotionStatus::Reached);
   EXPECT_LT(world.raw()->qpos[robot.arm().layout().qpos[6]], -2.8);
+  // what holds the arm back, as a failure names it: A7's reference at the IK's clamp
+  const std::string held_back = robot.arm().jointsAtLimit();
+  EXPECT_NE(held_back.find("A7 at -2.93"), std::string::npos) << held_back;
+  EXPECT_NE(held_back.find(" of -2.967 rad"), std::string::npos) << held_back;
+  EXPECT_EQ(explainStatus(robot.arm(), MotionStatus::NotReachable), "not reachable (" + held_back + ")");
   const MotionResult through = play(other);
   EXPECT_EQ(through.status, MotionStatus::Reached) << toString(through.status);
+  EXPECT_EQ(explainStatus(robot.arm(), through.status), toString(MotionStatus::Reached));
   EXPECT_LT(robot.arm().tcpPose(world).orientation.angularDistance(stored.back().pose.orientation), 0.035);
 }
 

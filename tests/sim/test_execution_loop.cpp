@@ -20,6 +20,11 @@ const sim::TaskScene& stacking() {
   return scene;
 }
 
+const sim::TaskScene& pouringScene() {
+  static const sim::TaskScene scene(scenario::load_task_scenario("pouring", OCTAMP_SOURCE_DIR));
+  return scene;
+}
+
 // the seed whose drawn state is the paper's Table II stacking state (tablem-greenB-blueB-whiteB)
 std::uint64_t table2Seed() {
   const auto states = statespace::enumerate_states("stacking");
@@ -205,10 +210,9 @@ TEST(ExecutionLoop, SingleActionKeysShareOneSchemaPerAction) {
 TEST(ExecutionLoop, APouringProblemIsSolvedInThePhysicsFromAnEmptyDatabase) {
   // seed 2: a cup turned upright in the hand, the bottle poured into it, the other cup taken by
   // its bottom and put over the bottle's neck; every effect read off the settled physics
-  static const sim::TaskScene pouring(scenario::load_task_scenario("pouring", OCTAMP_SOURCE_DIR));
   auto db = scratchDb(test::scratch_path("pouring.sqlite").string());
-  sim::TeachingOracle teacher(pouring, 2);
-  sim::ExecutionLoop loop(pouring, db, &teacher);
+  sim::TeachingOracle teacher(pouringScene(), 2);
+  sim::ExecutionLoop loop(pouringScene(), db, &teacher);
   const auto r = loop.solve(2);
   EXPECT_TRUE(r.solved) << execution::to_json(r);
   EXPECT_EQ(r.failures, 0) << execution::to_json(r);
@@ -230,17 +234,31 @@ const execution::ActionRecord* firstOf(const execution::ProblemReport& report, c
 // Problems 0 … last of run 0 of the six pouring sequences (batch seed 1) on one database, each
 // with a teacher seeded by its problem as the batch has it; the last problem's report.
 execution::ProblemReport runZeroUpTo(int last, schema::KeyKind mode, const std::string& file) {
-  static const sim::TaskScene pouring(scenario::load_task_scenario("pouring", OCTAMP_SOURCE_DIR));
   auto db = scratchDb(test::scratch_path(file).string());
   sim::LoopConfig config;
   config.mode = mode;
   execution::ProblemReport report;
   for (int p = 0; p <= last; ++p) {
     const std::uint64_t seed = experiments::problem_seed(1, 0, p);
-    sim::TeachingOracle teacher(pouring, seed);
-    report = sim::ExecutionLoop(pouring, db, &teacher, config).solve(seed);
+    sim::TeachingOracle teacher(pouringScene(), seed);
+    report = sim::ExecutionLoop(pouringScene(), db, &teacher, config).solve(seed);
   }
   return report;
+}
+
+// Pouring problem `seed` solved on an empty database, the teacher seeded by it.
+execution::ProblemReport solveOnAFreshDatabase(std::uint64_t seed, const std::string& file) {
+  auto db = scratchDb(test::scratch_path(file).string());
+  sim::TeachingOracle teacher(pouringScene(), seed);
+  return sim::ExecutionLoop(pouringScene(), db, &teacher).solve(seed);
+}
+
+// The first time `action` came in `report`, the teacher performed it and its effects were observed.
+void expectTaughtAndDone(const execution::ProblemReport& report, const std::string& action) {
+  const auto* first = firstOf(report, action);
+  ASSERT_NE(first, nullptr) << execution::to_json(report, execution::JsonTimings::Omit);
+  EXPECT_TRUE(first->demonstrated);
+  EXPECT_TRUE(first->ok) << first->cause;
 }
 
 }  // namespace
@@ -252,16 +270,8 @@ TEST(ExecutionLoop, ACupHeldAboveTheBottlesNeckIsLetGoOfOverItsMouth) {
   // lands a few millimetres off the bottle's axis) came through the cup's wall onto both pads,
   // the thin pad of finger_r was pressed through the wall (326 N), and the opening hand dragged
   // the cup off the mouth. Held by its top 2.5 cm, the pads stay clear of the neck
-  static const sim::TaskScene pouring(scenario::load_task_scenario("pouring", OCTAMP_SOURCE_DIR));
-  const std::uint64_t seed = 1696611207684608;
-  auto db = scratchDb(test::scratch_path("cover.sqlite").string());
-  sim::TeachingOracle teacher(pouring, seed);
-  sim::ExecutionLoop loop(pouring, db, &teacher);
-  const auto r = loop.solve(seed);
-  const auto* cover = firstOf(r, "cover redc bottle tabler");
-  ASSERT_NE(cover, nullptr) << execution::to_json(r, execution::JsonTimings::Omit);
-  EXPECT_TRUE(cover->demonstrated);
-  EXPECT_TRUE(cover->ok) << cover->cause;
+  const auto r = solveOnAFreshDatabase(1696611207684608, "cover.sqlite");
+  expectTaughtAndDone(r, "cover redc bottle tabler");
   EXPECT_TRUE(r.solved) << execution::to_json(r, execution::JsonTimings::Omit);
 }
 
@@ -272,16 +282,23 @@ TEST(ExecutionLoop, ABottleThatCreptDownInTheTeachersFingersIsLetGoOfWhereItStan
   // right part 2.4 mm before the teacher's hand reaches its goal. Held back there, the arm was
   // "lower: blocked"; the teacher now feels the bottle set down and lets go, as a stored
   // set-down does
-  static const sim::TaskScene pouring(scenario::load_task_scenario("pouring", OCTAMP_SOURCE_DIR));
-  const std::uint64_t seed = 2927809976218278;
-  auto db = scratchDb(test::scratch_path("crept.sqlite").string());
-  sim::TeachingOracle teacher(pouring, seed);
-  sim::ExecutionLoop loop(pouring, db, &teacher);
-  const auto r = loop.solve(seed);
-  const auto* place = firstOf(r, "place-top bottle tabler");
-  ASSERT_NE(place, nullptr) << execution::to_json(r, execution::JsonTimings::Omit);
-  EXPECT_TRUE(place->demonstrated);
-  EXPECT_TRUE(place->ok) << place->cause;
+  expectTaughtAndDone(solveOnAFreshDatabase(2927809976218278, "crept.sqlite"), "place-top bottle tabler");
+}
+
+TEST(ExecutionLoop, AHandThatCannotBackOffACupItTurnedOverLiftsOffIt) {
+  // pouring seed 8401920440435877 (run 5, problem 23 of the six sequences; the first two
+  // actions are taught on any database): the white cup, turned upside down in the hand, is set
+  // down on the left part from the far side with A7 at -2.90 rad. Backing off along the
+  // approach ran A7 into its limit (-2.937) a few centimetres back, "retreat: not reachable",
+  // and the plans after it failed too; the teacher now feels that and lifts the hand off
+  expectTaughtAndDone(solveOnAFreshDatabase(8401920440435877, "backoff.sqlite"), "place-side-inverted whitec tablel");
+}
+
+TEST(ExecutionLoop, AHandThatCannotRiseOffACupItTurnedOverBacksOffIt) {
+  // pouring seed 3990014397506509 (run 1, problem 29): the same placement from the robot's
+  // side, beside the covered bottle; rising off the cup and turning down, the open hand touched
+  // the bottle and the red cup over it and was "clear: not reachable". Backing off goes
+  expectTaughtAndDone(solveOnAFreshDatabase(3990014397506509, "riseoff.sqlite"), "place-side-inverted whitec tablel");
 }
 
 TEST(ExecutionLoop, APourTheTeacherCannotReachIsRefusedAndPlannedAroundThenAndLater) {
@@ -289,11 +306,10 @@ TEST(ExecutionLoop, APourTheTeacherCannotReachIsRefusedAndPlannedAroundThenAndLa
   // pours into the white cup on the left with the red cup upside down on the middle part, and
   // the teacher cannot carry the bottle over it. Without refusals the replans asked for the
   // same pour three times and the problem failed
-  static const sim::TaskScene pouring(scenario::load_task_scenario("pouring", OCTAMP_SOURCE_DIR));
   const std::uint64_t seed = 3077141286834115;
   auto db = scratchDb(test::scratch_path("refused.sqlite").string());
-  sim::TeachingOracle teacher(pouring, seed);
-  sim::ExecutionLoop loop(pouring, db, &teacher);
+  sim::TeachingOracle teacher(pouringScene(), seed);
+  sim::ExecutionLoop loop(pouringScene(), db, &teacher);
   const auto r = loop.solve(seed);
   EXPECT_TRUE(r.solved) << execution::to_json(r, execution::JsonTimings::Omit);
   EXPECT_EQ(r.failures, 1);
@@ -367,7 +383,6 @@ TEST(ExecutionLoop, FigureEightPairSingleActionReusesACupMotionContextsDoNot) {
 // sequences: 8 problems of one run failed so). The learner then asks for a demonstration and
 // keeps it in the stored one's place; PlayerConfig::turn_grasp_angle = pi plays it regardless.
 TEST(ExecutionLoop, AStoredTurnOverLearnedHoldingTheCupTheOtherWayUpIsDemonstratedAnew) {
-  static const sim::TaskScene pouring(scenario::load_task_scenario("pouring", OCTAMP_SOURCE_DIR));
   auto db = scratchDb(test::scratch_path("regrasp.sqlite").string());
   // the arm returns to rest only with its shoulder bent back, as when this was found: returned
   // whenever off rest (the default), this problem's replays go another way, the turn-over finds
@@ -375,8 +390,8 @@ TEST(ExecutionLoop, AStoredTurnOverLearnedHoldingTheCupTheOtherWayUpIsDemonstrat
   sim::LoopConfig shoulder_only;
   shoulder_only.return_to_rest = 1.0;
   const auto first = [&] {
-    sim::TeachingOracle teacher(pouring, 2);
-    return sim::ExecutionLoop(pouring, db, &teacher, shoulder_only).solve(2);
+    sim::TeachingOracle teacher(pouringScene(), 2);
+    return sim::ExecutionLoop(pouringScene(), db, &teacher, shoulder_only).solve(2);
   }();
   ASSERT_TRUE(first.solved) << execution::to_json(first);
   // the turn-over as stored, and the same with the grasp it remembers rolled half a turn about
@@ -397,8 +412,8 @@ TEST(ExecutionLoop, AStoredTurnOverLearnedHoldingTheCupTheOtherWayUpIsDemonstrat
   const auto again = [&](double turn_grasp_angle) {
     sim::LoopConfig config = shoulder_only;
     config.player.turn_grasp_angle = turn_grasp_angle;
-    sim::TeachingOracle teacher(pouring, 2);
-    return sim::ExecutionLoop(pouring, db, &teacher, config).solve(2);
+    sim::TeachingOracle teacher(pouringScene(), 2);
+    return sim::ExecutionLoop(pouringScene(), db, &teacher, config).solve(2);
   };
   // played regardless: nothing is asked, whatever the physics then makes of it
   const auto regardless = again(M_PI);

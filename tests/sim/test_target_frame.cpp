@@ -35,25 +35,37 @@ struct Jittered {
   double symmetry_deg;
 };
 
-class TargetFrame : public ::testing::TestWithParam<Jittered> {};
+// The parameter's object in its scene, turned about the vertical where it stands.
+class TargetFrame : public ::testing::TestWithParam<Jittered> {
+ protected:
+  TargetFrame()
+      : s_(scene(GetParam().task)),
+        world_(s_.model()),
+        body_(s_.model().bodyName(s_.objectBody(GetParam().object))),
+        at_(world_.bodyPose(body_).position) {}
+
+  void turnBy(double deg) {
+    world_.setBodyPose(body_, Pose{at_, Eigen::Quaterniond(Eigen::AngleAxisd(deg * std::numbers::pi / 180.0, Eigen::Vector3d::UnitZ()))});
+    world_.forward();
+  }
+
+  const sim::TaskScene& s_;
+  sim::World world_;
+  std::string body_;
+  Eigen::Vector3d at_;
+};
 
 TEST_P(TargetFrame, NearestTheDemonstrationsFrameItLiesWithinHalfASymmetryStepOfIt) {
   const auto& [task, object, symmetry] = GetParam();
-  const sim::TaskScene& s = scene(task);
-  sim::World world(s.model());
-  const std::string body = s.model().bodyName(s.objectBody(object));
-  const Eigen::Vector3d at = world.bodyPose(body).position;
-  const auto turnedBy = [&](double deg) {
-    world.setBodyPose(body, Pose{at, Eigen::Quaterniond(Eigen::AngleAxisd(deg * std::numbers::pi / 180.0, Eigen::Vector3d::UnitZ()))});
-    world.forward();
-  };
+  const sim::TaskScene& s = s_;
+  sim::World& world = world_;
   EXPECT_DOUBLE_EQ(degrees(sim::yawSymmetry(s.spec().object(object).type)), symmetry);
   // the demonstration's scene: turned 14 degrees, the frame nearest the table's x
-  turnedBy(14.0);
+  turnBy(14.0);
   const double demonstrated = yawOf(sim::targetFrame(s, world, object));
   EXPECT_NEAR(degrees(demonstrated), 14.0, 1e-6);
   for (const double now : {-14.0, -7.0, 0.0, 7.0, 14.0}) {
-    turnedBy(now);
+    turnBy(now);
     const double plain = yawOf(sim::targetFrame(s, world, object));
     const double near = yawOf(sim::targetFrame(s, world, object, demonstrated));
     // both are frames of the object: its yaw up to its symmetry
@@ -64,7 +76,7 @@ TEST_P(TargetFrame, NearestTheDemonstrationsFrameItLiesWithinHalfASymmetryStepOf
   }
   // the case that fails a side pick of the 12-sided cup: -14 against +14 is 28 degrees as the
   // table's x has it, and 2 the other way round
-  turnedBy(-14.0);
+  turnBy(-14.0);
   EXPECT_NEAR(std::abs(apart(yawOf(sim::targetFrame(s, world, object)), demonstrated)), 28.0, 1e-6);
   EXPECT_NEAR(std::abs(apart(yawOf(sim::targetFrame(s, world, object, demonstrated)), demonstrated)),
               symmetry == 30.0 ? 2.0 : 28.0, 1e-6);
@@ -77,14 +89,11 @@ TEST_P(TargetFrame, NearestTheDemonstrationsFrameItLiesWithinHalfASymmetryStepOf
 // yaw itself, whatever its own turn; a box keeps to its own frames
 TEST_P(TargetFrame, RoundVesselsKeepTheDemonstrationsYawAndBoxesTheirOwnFrames) {
   const auto& [task, object, symmetry] = GetParam();
-  const sim::TaskScene& s = scene(task);
-  sim::World world(s.model());
-  const std::string body = s.model().bodyName(s.objectBody(object));
-  const Eigen::Vector3d at = world.bodyPose(body).position;
+  const sim::TaskScene& s = s_;
+  sim::World& world = world_;
   const double demonstrated = 11.0 * std::numbers::pi / 180.0;
   for (const double now : {-14.0, -3.0, 9.0}) {
-    world.setBodyPose(body, Pose{at, Eigen::Quaterniond(Eigen::AngleAxisd(now * std::numbers::pi / 180.0, Eigen::Vector3d::UnitZ()))});
-    world.forward();
+    turnBy(now);
     const double round = yawOf(sim::targetFrame(s, world, object, demonstrated, true));
     if (s.spec().object(object).type == "box") {
       EXPECT_NEAR(std::remainder(degrees(round) - now, symmetry), 0.0, 1e-6) << now;
