@@ -147,7 +147,8 @@ execution::ProblemReport ExecutionLoop::solve(std::uint64_t seed, const std::vec
           // a stored motion the arm cannot follow from here, as its rehearsal shows before
           // anything moves, is asked for rather than played into its limits
           const PlayOutcome played =
-              player.play(world, robot, *bound, teacher_ != nullptr && config_.ask_when_unreachable != 0.0);
+              player.play(world, robot, *bound, teacher_ != nullptr && config_.ask_when_unreachable != 0.0,
+                          teacher_ != nullptr && config_.ask_when_struck != 0.0);
           rec.timings = played.timings;
           if (played.declined) bound.reset();
           else if (!played.completed) failure = played.failure;

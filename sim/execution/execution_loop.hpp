@@ -68,6 +68,14 @@ struct LoopConfig {
   /// on: 147/180 plans without failure against 151, 48 failures against 53, 163 solved against
   /// 160; of about 25 motions declined, the teacher failed 7 (docs/execution.md, session 15).
   double ask_when_unreachable = 0.0;
+  /// Non-zero (the default): while a teacher is there, a stored empty-handed motion whose
+  /// rehearsal in the scene as it stands presses the arm into something (more than
+  /// PlayerConfig::decline_struck_clearance of overlap) is not played; the teacher is asked, and
+  /// a demonstration that succeeds replaces it. The context does not say where the other
+  /// objects stand: a side pick learned with its corridor free was replayed through the other
+  /// cup standing there (2 first failures of six 30-problem pouring sequences, 96-174 N). 0: it
+  /// is played, and the physics says what happens.
+  double ask_when_struck = 1.0;
   demonstration::SegmenterConfig segmenter;
   schema::GroundingOptions grounding;
   PlayerConfig player;

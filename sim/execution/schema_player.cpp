@@ -102,12 +102,18 @@ bool SchemaPlayer::suitsPresentGrasp(const World& world, const Robot& robot, con
 // its limit, and a half turn of the wrist the stored way round may run A7 into its limit where
 // the other way round does not. The robot rehearses each on its own reference (kinematics
 // only) and plays the first that reaches every segment's end, the stored way round first.
-SchemaPlayer::ReplayWay SchemaPlayer::chooseWay(World& world, Robot& robot, const schema::Schema& schema) const {
+SchemaPlayer::ReplayWay SchemaPlayer::chooseWay(World& world, Robot& robot, const schema::Schema& schema,
+                                                bool check_strike) const {
   const std::string& target = schema.root.object;
   const std::optional<PresentGrasp> now = schema.held ? presentGrasp(*scene_, robot, world, target, frameReference(world, schema), roundVessels()) : std::nullopt;
   // empty-handed, or nothing in the hand to map through: the motion as stored, in the target's
   // symmetric frame that leaves its way clear (or with the fingers the other way up, below)
-  if (!now) return chooseFingerRoll(world, robot, schema, chooseFrameTurn(world, robot, schema));
+  if (!now) {
+    const FrameChoice frame = chooseFrameTurn(world, robot, schema, check_strike);
+    ReplayWay way = chooseFingerRoll(world, robot, schema, frame.turn);
+    way.strike = frame.strike;
+    return way;
+  }
   const auto correction = [&](schema::GraspMapping m) {
     return schema::grasp_correction(*schema.held, now->hand_T_object, now->target_T_object, now->yaw_symmetry, m);
   };
@@ -274,22 +280,24 @@ SchemaPlayer::ReplayWay SchemaPlayer::chooseFingerRoll(World& world, Robot& robo
 // frame turn is no rotation of the target's shape, so the pick still closes on the same
 // object; but the grasp is turned with it, and the held motion that follows, mapped through
 // it, was what failed when this was measured (AC 64 -> 54 %, docs/execution.md).
-Pose SchemaPlayer::chooseFrameTurn(World& world, Robot& robot, const schema::Schema& schema) const {
+SchemaPlayer::FrameChoice SchemaPlayer::chooseFrameTurn(World& world, Robot& robot, const schema::Schema& schema,
+                                                        bool check_strike) const {
   const std::string& target = schema.root.object;
   const auto& objects = scene_->spec().objects;
   const auto it = std::find_if(objects.begin(), objects.end(), [&](const auto& o) { return o.name == target; });
-  // a table part has no symmetric frames
-  if (config_.max_frame_turn <= 0.0 || config_.scene_check_clearance <= 0.0 || it == objects.end()) return {};
+  const bool turning = config_.max_frame_turn > 0.0 && config_.scene_check_clearance > 0.0;
+  // a table part has no symmetric frames, and a pick onto one is not checked
+  const bool striking = check_strike && config_.decline_struck_clearance > 0.0;
+  if ((!turning && !striking) || it == objects.end()) return {};
   const double symmetry = yawSymmetry(it->type);
 
   RehearsalScene check;
   check.world = &world;
-  check.clearance = config_.scene_check_clearance;
+  check.clearance = turning ? config_.scene_check_clearance : config_.decline_struck_clearance;
   check.grasped = scene_->objectBody(target);
   for (const auto& o : objects)
     if (o.name != target) check.obstacles.push_back(scene_->objectBody(o.name));
   for (const auto& p : scene_->spec().table_parts) check.obstacles.push_back(scene_->partBody(p));
-
   const double dt = world.model().timestep();
   const Pose base = robotBase(world);
   const Pose base_inv = base.inverse();
@@ -312,6 +320,14 @@ Pose SchemaPlayer::chooseFrameTurn(World& world, Robot& robot, const schema::Sch
   // grasp that merely reaches a little better left the next, held motion out of reach
   // (measured: pours and place-tops "not reachable" for the teacher too).
   const RehearsalResult stored = rehearse(Pose{}, std::numeric_limits<double>::infinity());
+  if (!turning) {
+    // asked for (loop.ask_when_struck) only for the way to the object: once the hand has it,
+    // a lifted box rehearsed 4 mm into the one it stood on (the stored lift, a little
+    // sideways) is no corridor taken, and judged so 264 of the stacking batch's picks were
+    // asked for again (797 demonstrations against 533), none of which had failed
+    if (stored.strike && stored.strike->at < check.grasped_at) return {Pose{}, stored.strike};
+    return {};
+  }
   if (!stored.strike) return {};
   // a turned frame must reach as the controller counts a pose reached (its residual in the
   // rehearsal's m + 0.1 m/rad), or as well as the stored one
@@ -321,12 +337,13 @@ Pose SchemaPlayer::chooseFrameTurn(World& world, Robot& robot, const schema::Sch
     for (const double sign : {1.0, -1.0}) {
       const Pose turn = turnAboutZ(sign * k * symmetry);
       const RehearsalResult r = rehearse(turn, good_enough + 1e-12);
-      if (!r.strike && r.residual <= good_enough) return turn;
+      if (!r.strike && r.residual <= good_enough) return {turn, std::nullopt};
     }
-  return {};
+  return {Pose{}, stored.strike};
 }
 
-PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema& schema, bool decline_unreachable) const {
+PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema& schema, bool decline_unreachable,
+                               bool decline_struck) const {
   PlayOutcome out;
   schema::SchemaExecution run(schema);
   const double dt = world.model().timestep();
@@ -346,11 +363,17 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
   const ScopedSpeedLimits limits(robot.arm(), arm.max_linear_speed * config_.speed_headroom,
                                  arm.max_angular_speed * config_.speed_headroom);
   const auto t_choice = Clock::now();
-  const ReplayWay way = chooseWay(world, robot, schema);
+  const ReplayWay way = chooseWay(world, robot, schema, decline_struck);
   out.timings.trajectory_ms += msSince(t_choice);
   if (decline_unreachable && way.unreachable) {
     out.declined = true;
     out.failure = "declined: no way of the stored motion reaches in rehearsal";
+    return out;
+  }
+  if (decline_struck && way.strike) {
+    out.declined = true;
+    out.failure = "declined: the stored motion's rehearsal presses " + world.model().bodyName(way.strike->by) + " into " +
+                  world.model().bodyName(way.strike->body);
     return out;
   }
   const schema::GraspCorrection& correction = way.correction;

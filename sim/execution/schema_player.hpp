@@ -131,6 +131,12 @@ struct PlayerConfig {
   /// kept off (session 17: 105 against 109 of the first 120 pouring problems without failure,
   /// 24 against 17 failures); why was not traced.
   double demonstration_frame = 1.0;
+  /// m of overlap that counts as a strike when an empty-handed stored motion (a pick) is
+  /// rehearsed in the scene as it stands before it is played (0: not rehearsed so). With a
+  /// teacher there and loop.ask_when_struck, a pick whose stored corridor now holds another
+  /// object (the context does not say where the others stand) is asked for instead. 3 mm, as
+  /// the scene check's (a pad may brush the object it closes on).
+  double decline_struck_clearance = 0.003;
 };
 
 /// Plays grounded schemata in one World.
@@ -146,8 +152,11 @@ class SchemaPlayer {
   /// Executes `schema`, whose target is `schema.root.object`, to its end or its first failure.
   /// With `decline_unreachable`, a motion that was rehearsed (a held motion with ways to choose
   /// from, an empty-handed one that turns the hand) and reached in no way is not played: the
-  /// outcome is `declined`, and nothing has moved.
-  PlayOutcome play(World& world, Robot& robot, const schema::Schema& schema, bool decline_unreachable = false) const;
+  /// outcome is `declined`, and nothing has moved. With `decline_struck` (and
+  /// PlayerConfig::decline_struck_clearance), neither is an empty-handed motion whose rehearsal
+  /// in the scene as it stands presses the arm into something.
+  PlayOutcome play(World& world, Robot& robot, const schema::Schema& schema, bool decline_unreachable = false,
+                   bool decline_struck = false) const;
 
   /// Whether what `schema` stores can say how to move what the hand holds now (see
   /// PlayerConfig::turn_grasp_angle); true for a schema learned empty-handed and for a hand
@@ -162,8 +171,10 @@ class SchemaPlayer {
     bool other_way_round = false;
     bool fingers_rolled = false;
     bool unreachable = false;  // rehearsed, and no way reached every segment's end
+    std::optional<RehearsalStrike> strike = std::nullopt;  // empty-handed: what the played frame's rehearsal presses into
   };
-  ReplayWay chooseWay(World& world, Robot& robot, const schema::Schema& schema) const;
+  // check_strike: an empty-handed motion is also rehearsed in the scene for what it would strike
+  ReplayWay chooseWay(World& world, Robot& robot, const schema::Schema& schema, bool check_strike) const;
   // the yaw (world) the target's frame is taken nearest to (see demonstration_frame)
   [[nodiscard]] std::optional<double> frameReference(const World& world, const schema::Schema& schema) const;
   // containers replayed in their demonstration's own yaw (demonstration_frame 2)
@@ -173,7 +184,11 @@ class SchemaPlayer {
   // an empty-handed motion as stored or with the fingers the other way up (see finger_roll_turn)
   ReplayWay chooseFingerRoll(World& world, Robot& robot, const schema::Schema& schema, const Pose& frame_turn) const;
   // the symmetric frame of the target an empty-handed motion is replayed in (see max_frame_turn)
-  Pose chooseFrameTurn(World& world, Robot& robot, const schema::Schema& schema) const;
+  struct FrameChoice {
+    Pose turn;                              // of the target's frame (identity: as stored)
+    std::optional<RehearsalStrike> strike;  // what the rehearsal in that frame presses into
+  };
+  FrameChoice chooseFrameTurn(World& world, Robot& robot, const schema::Schema& schema, bool check_strike) const;
 
   const TaskScene* scene_;
   PlayerConfig config_;

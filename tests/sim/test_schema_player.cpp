@@ -97,7 +97,7 @@ TEST(SchemaPlayer, ASidePickWhoseCorridorIsTakenComesInThroughAnotherSymmetricFr
   ASSERT_LT(in_the_way.x(), 0.67);
   ASSERT_LT(std::abs(in_the_way.y()), 0.24) << "the corridor leaves the table at the side";
 
-  const auto replay = [&](const sim::PlayerConfig& config) {
+  const auto replay = [&](const sim::PlayerConfig& config, bool decline_struck = false) {
     sim::World world(pouring().model());
     (void)scene_of(world);
     const std::string body = pouring().model().bodyName(pouring().objectBody(other));
@@ -105,7 +105,7 @@ TEST(SchemaPlayer, ASidePickWhoseCorridorIsTakenComesInThroughAnotherSymmetricFr
     sim::Robot robot(pouring().model());
     robot.wait(world, 0.5);  // the moved cup settles on the part
     const Eigen::Vector3d before = world.bodyPose(body).position;
-    const sim::PlayOutcome played = sim::SchemaPlayer(pouring(), config).play(world, robot, schema);
+    const sim::PlayOutcome played = sim::SchemaPlayer(pouring(), config).play(world, robot, schema, false, decline_struck);
     robot.wait(world, 0.5);
     const double moved = (world.bodyPose(body).position - before).norm();
     const bool holds = robot.gripper().graspedBody(world) == pouring().objectBody(cup);
@@ -125,6 +125,21 @@ TEST(SchemaPlayer, ASidePickWhoseCorridorIsTakenComesInThroughAnotherSymmetricFr
   EXPECT_TRUE(checked_play.completed) << checked_play.failure << " (frame turned " << checked_play.frame_turn << " rad)";
   EXPECT_TRUE(checked_holds);
   EXPECT_LT(checked_moved, 0.005);
+  // rehearsed for strikes, with a teacher there to ask (loop.ask_when_struck): the stored pick
+  // is not played, nothing moves, and the reason names what the arm would have pressed into
+  sim::PlayerConfig asking;
+  asking.decline_struck_clearance = 0.003;
+  const auto [asked_play, asked_moved, asked_holds] = replay(asking, true);
+  EXPECT_TRUE(asked_play.declined) << asked_play.failure;
+  EXPECT_NE(asked_play.failure.find("into " + pouring().model().bodyName(pouring().objectBody(other))), std::string::npos)
+      << asked_play.failure;
+  EXPECT_LT(asked_moved, 1e-3);
+  EXPECT_FALSE(asked_holds);
+  // with nobody to ask, the same check changes nothing: played as stored
+  const auto [unasked_play, unasked_moved, unasked_holds] = replay(asking, false);
+  EXPECT_FALSE(unasked_play.declined);
+  EXPECT_EQ(unasked_play.completed, stored_play.completed);
+  EXPECT_NEAR(unasked_moved, stored_moved, 1e-9);
   if (!HasFailure()) std::filesystem::remove(path);
 }
 
