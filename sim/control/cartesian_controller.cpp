@@ -470,7 +470,7 @@ double CartesianController::rehearseImpl(const std::vector<Pose>& world_targets,
       if (contact.dist >= -scene->clearance) continue;
       int a = m->geom_bodyid[contact.geom1], b = m->geom_bodyid[contact.geom2];
       const auto mover = [&](int body) {
-        return on_robot_[static_cast<std::size_t>(body)] || (carrying && body == scene->grasped);
+        return on_robot_[static_cast<std::size_t>(body)] || (carrying && scene->carried_strikes && body == scene->grasped);
       };
       const auto blocks = [&](int body) {
         return obstacle[static_cast<std::size_t>(body)] && !(carrying && body == scene->grasped);

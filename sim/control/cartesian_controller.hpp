@@ -74,6 +74,9 @@ struct RehearsalScene {
   int grasped = -1;
   std::size_t grasped_at = std::numeric_limits<std::size_t>::max();
   bool carried = false;  ///< `grasped` is in the hand from the start (a schema learned holding it)
+  /// whether the carried body's own contacts count (false: once the hand holds it, only what
+  /// the robot's links press into does)
+  bool carried_strikes = true;
   int check_every = 4;     ///< targets between checks (4 control steps: 5 mm at 0.25 m/s)
   double clearance = 0.003;  ///< m of overlap that is still touching
 };

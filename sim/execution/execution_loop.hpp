@@ -68,18 +68,19 @@ struct LoopConfig {
   /// on: 147/180 plans without failure against 151, 48 failures against 53, 163 solved against
   /// 160; of about 25 motions declined, the teacher failed 7 (docs/execution.md, session 15).
   double ask_when_unreachable = 0.0;
-  /// Non-zero: while a teacher is there, a stored empty-handed motion whose rehearsal in the
-  /// scene as it stands presses the arm into something on its way to the grasp (more than
-  /// PlayerConfig::decline_struck_clearance of overlap) is not played; the teacher is asked, and
-  /// a demonstration that succeeds replaces it. The context does not say where the other
-  /// objects stand: a side pick learned with its corridor free was replayed through the other
-  /// cup standing there (2 first failures of six 30-problem pouring sequences, 96-174 N). 0 (the
-  /// default): it is played, and the physics says what happens. Measured on those sequences: AC
-  /// 170/180 plans without failure either way (16 failures against 15; the two picks strike
-  /// after the grasp, as they lift, which this does not judge: judged over the lift too, 172/180,
-  /// but a box lifted off a tower was rehearsed 4 mm into the one it stood on and 264 of the
-  /// stacking batch's picks were asked for again); docs/execution.md, session 18.
-  double ask_when_struck = 0.0;
+  /// Non-zero (the default): while a teacher is there, a stored empty-handed motion (a pick) is
+  /// first rehearsed in the scene as it stands, and when that presses the hand or the arm into
+  /// something on its way to the grasp, or the arm's links into something as it lifts (more
+  /// than PlayerConfig::decline_struck_clearance of overlap), it is not played; the teacher is
+  /// asked, and a demonstration that succeeds replaces it. The context does not say where the
+  /// other objects stand: a side pick learned with its corridor free was replayed with the other
+  /// cup where the wrist goes as the hand closes and rises (2 first failures of six 30-problem
+  /// pouring sequences, 96-174 N). Measured on those sequences: AC 172/180 plans without
+  /// failure against 170, 14 failures against 15; the stacking batch unchanged (533
+  /// demonstrations; the lifted box's own brushes are not counted). 0: the stored motion is
+  /// played, and the physics says what happens. Without a teacher it is played either way, and
+  /// not rehearsed so. docs/execution.md, session 19.
+  double ask_when_struck = 1.0;
   demonstration::SegmenterConfig segmenter;
   schema::GroundingOptions grounding;
   PlayerConfig player;

@@ -109,9 +109,8 @@ SchemaPlayer::ReplayWay SchemaPlayer::chooseWay(World& world, Robot& robot, cons
   // empty-handed, or nothing in the hand to map through: the motion as stored, in the target's
   // symmetric frame that leaves its way clear (or with the fingers the other way up, below)
   if (!now) {
-    const FrameChoice frame = chooseFrameTurn(world, robot, schema, check_strike);
-    ReplayWay way = chooseFingerRoll(world, robot, schema, frame.turn);
-    way.strike = frame.strike;
+    ReplayWay way = chooseFingerRoll(world, robot, schema, chooseFrameTurn(world, robot, schema));
+    if (check_strike) way.strike = strikeOnTheStoredWay(world, robot, schema, way.correction);
     return way;
   }
   const auto correction = [&](schema::GraspMapping m) {
@@ -269,6 +268,47 @@ SchemaPlayer::ReplayWay SchemaPlayer::chooseFingerRoll(World& world, Robot& robo
   return {as_stored, false, false, true};
 }
 
+RehearsalScene SchemaPlayer::emptyHandedScene(const World& world, const std::string& target, double clearance) const {
+  RehearsalScene check;
+  check.world = &world;
+  check.clearance = clearance;
+  check.grasped = scene_->objectBody(target);
+  for (const auto& o : scene_->spec().objects)
+    if (o.name != target) check.obstacles.push_back(scene_->objectBody(o.name));
+  for (const auto& p : scene_->spec().table_parts) check.obstacles.push_back(scene_->partBody(p));
+  return check;
+}
+
+RehearsalResult SchemaPlayer::rehearseInScene(World& world, Robot& robot, const schema::Schema& schema,
+                                              const schema::GraspCorrection& way, RehearsalScene check,
+                                              double give_up_at) const {
+  const double dt = world.model().timestep();
+  const Pose base = robotBase(world);
+  const Pose base_inv = base.inverse();
+  const Pose hand_now = base_inv * robot.arm().tcpPose(world) * way.grasp.inverse();
+  const Pose frame_now =
+      base_inv * targetFrame(*scene_, world, schema.root.object, frameReference(world, schema), roundVessels()) * way.turn;
+  std::vector<Pose> targets;
+  std::vector<bool> stops;
+  check.grasped_at = std::numeric_limits<std::size_t>::max();
+  for (const SegmentPath& s : segmentPaths(schema, hand_now, frame_now, dt)) {
+    appendRehearsal(s.path, base, way.grasp, targets, stops);
+    if (s.at_end == motion::GripperCommand::Close && check.grasped_at == std::numeric_limits<std::size_t>::max())
+      check.grasped_at = targets.size() - 1;
+  }
+  if (targets.empty()) return RehearsalResult{};
+  return robot.arm().rehearse(targets, stops, dt, 0.5, check, give_up_at);
+}
+
+namespace {
+// the scene's object called `name`, or nothing (a table part)
+const auto* objectNamed(const TaskScene& scene, const std::string& name) {
+  const auto& objects = scene.spec().objects;
+  const auto it = std::find_if(objects.begin(), objects.end(), [&](const auto& o) { return o.name == name; });
+  return it == objects.end() ? nullptr : &*it;
+}
+}  // namespace
+
 // A stored empty-handed motion is expressed in the target's frame, and for a target that looks
 // the same turned by its symmetry that frame is a choice (target_frame.hpp takes the turn nearest
 // the table's x axis). What the teacher meant by its approach is a corridor free of neighbours
@@ -280,54 +320,18 @@ SchemaPlayer::ReplayWay SchemaPlayer::chooseFingerRoll(World& world, Robot& robo
 // frame turn is no rotation of the target's shape, so the pick still closes on the same
 // object; but the grasp is turned with it, and the held motion that follows, mapped through
 // it, was what failed when this was measured (AC 64 -> 54 %, docs/execution.md).
-SchemaPlayer::FrameChoice SchemaPlayer::chooseFrameTurn(World& world, Robot& robot, const schema::Schema& schema,
-                                                        bool check_strike) const {
+Pose SchemaPlayer::chooseFrameTurn(World& world, Robot& robot, const schema::Schema& schema) const {
   const std::string& target = schema.root.object;
-  const auto& objects = scene_->spec().objects;
-  const auto it = std::find_if(objects.begin(), objects.end(), [&](const auto& o) { return o.name == target; });
-  const bool turning = config_.max_frame_turn > 0.0 && config_.scene_check_clearance > 0.0;
-  // a table part has no symmetric frames, and a pick onto one is not checked
-  const bool striking = check_strike && config_.decline_struck_clearance > 0.0;
-  if ((!turning && !striking) || it == objects.end()) return {};
-  const double symmetry = yawSymmetry(it->type);
-
-  RehearsalScene check;
-  check.world = &world;
-  check.clearance = turning ? config_.scene_check_clearance : config_.decline_struck_clearance;
-  check.grasped = scene_->objectBody(target);
-  for (const auto& o : objects)
-    if (o.name != target) check.obstacles.push_back(scene_->objectBody(o.name));
-  for (const auto& p : scene_->spec().table_parts) check.obstacles.push_back(scene_->partBody(p));
-  const double dt = world.model().timestep();
-  const Pose base = robotBase(world);
-  const Pose base_inv = base.inverse();
-  const Pose hand_now = base_inv * robot.arm().tcpPose(world);
-  const Pose frame_now = base_inv * targetFrame(*scene_, world, target, frameReference(world, schema), roundVessels());
-  const auto rehearse = [&](const Pose& turn, double give_up_at) {
-    std::vector<Pose> targets;
-    std::vector<bool> stops;
-    check.grasped_at = std::numeric_limits<std::size_t>::max();
-    for (const SegmentPath& s : segmentPaths(schema, hand_now, frame_now * turn, dt)) {
-      appendRehearsal(s.path, base, Pose{}, targets, stops);
-      if (s.at_end == motion::GripperCommand::Close && check.grasped_at == std::numeric_limits<std::size_t>::max())
-        check.grasped_at = targets.size() - 1;
-    }
-    if (targets.empty()) return RehearsalResult{};
-    return robot.arm().rehearse(targets, stops, dt, 0.5, check, give_up_at);
-  };
+  // a table part has no symmetric frames
+  const auto* object = objectNamed(*scene_, target);
+  if (config_.max_frame_turn <= 0.0 || config_.scene_check_clearance <= 0.0 || !object) return {};
+  const double symmetry = yawSymmetry(object->type);
+  const RehearsalScene check = emptyHandedScene(world, target, config_.scene_check_clearance);
   // The stored frame unless its way strikes something: the grasp a motion ends in was chosen by
   // the teacher for what follows (a bottle held facing the cup it pours into), and a turned
   // grasp that merely reaches a little better left the next, held motion out of reach
   // (measured: pours and place-tops "not reachable" for the teacher too).
-  const RehearsalResult stored = rehearse(Pose{}, std::numeric_limits<double>::infinity());
-  if (!turning) {
-    // asked for (loop.ask_when_struck) only for the way to the object: once the hand has it,
-    // a lifted box rehearsed 4 mm into the one it stood on (the stored lift, a little
-    // sideways) is no corridor taken, and judged so 264 of the stacking batch's picks were
-    // asked for again (797 demonstrations against 533), none of which had failed
-    if (stored.strike && stored.strike->at < check.grasped_at) return {Pose{}, stored.strike};
-    return {};
-  }
+  const RehearsalResult stored = rehearseInScene(world, robot, schema, {}, check, std::numeric_limits<double>::infinity());
   if (!stored.strike) return {};
   // a turned frame must reach as the controller counts a pose reached (its residual in the
   // rehearsal's m + 0.1 m/rad), or as well as the stored one
@@ -336,10 +340,28 @@ SchemaPlayer::FrameChoice SchemaPlayer::chooseFrameTurn(World& world, Robot& rob
   for (int k = 1; k * symmetry <= config_.max_frame_turn + 1e-9; ++k)
     for (const double sign : {1.0, -1.0}) {
       const Pose turn = turnAboutZ(sign * k * symmetry);
-      const RehearsalResult r = rehearse(turn, good_enough + 1e-12);
-      if (!r.strike && r.residual <= good_enough) return {turn, std::nullopt};
+      const RehearsalResult r = rehearseInScene(world, robot, schema, {.turn = turn, .grasp = Pose{}}, check, good_enough + 1e-12);
+      if (!r.strike && r.residual <= good_enough) return turn;
     }
-  return {Pose{}, stored.strike};
+  return {};
+}
+
+// What counts: on the way to the grasp, whatever the hand or the arm presses into (the target
+// included: the fingers may touch it, not push it); from the grasp on, only what the arm's
+// links press into. The rehearsal carries the lifted object rigidly from where it rests, not as
+// the fingers will hold it, and so counted, 62 of the picks of two 50-problem stacking runs
+// brushed the box below, a neighbour or a table part by 3-11 mm as they lifted (none of which
+// failed when played); a wrist swung into the cup beside the target as the hand rises is the
+// side pick learned with that place free (pouring, run 5 problem 13: lwr_link6 4 mm into the red
+// cup, 96-98 N when played).
+std::optional<RehearsalStrike> SchemaPlayer::strikeOnTheStoredWay(World& world, Robot& robot, const schema::Schema& schema,
+                                                                  const schema::GraspCorrection& way) const {
+  const std::string& target = schema.root.object;
+  // a motion onto a table part (a place) is not checked
+  if (config_.decline_struck_clearance <= 0.0 || !objectNamed(*scene_, target)) return std::nullopt;
+  RehearsalScene check = emptyHandedScene(world, target, config_.decline_struck_clearance);
+  check.carried_strikes = false;
+  return rehearseInScene(world, robot, schema, way, check, std::numeric_limits<double>::infinity()).strike;
 }
 
 PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema& schema, bool decline_unreachable,

@@ -132,10 +132,11 @@ struct PlayerConfig {
   /// 24 against 17 failures); why was not traced.
   double demonstration_frame = 1.0;
   /// m of overlap that counts as a strike when an empty-handed stored motion (a pick) is
-  /// rehearsed in the scene as it stands before it is played (0: not rehearsed so). With a
-  /// teacher there and loop.ask_when_struck, a pick whose stored corridor now holds another
-  /// object (the context does not say where the others stand) is asked for instead. 3 mm, as
-  /// the scene check's (a pad may brush the object it closes on).
+  /// rehearsed in the scene as it stands before it is played (0: not rehearsed so): on the way
+  /// to the grasp whatever the hand or the arm presses into, from the grasp on what the arm's
+  /// links do. With a teacher there and loop.ask_when_struck, a pick whose stored corridor now
+  /// holds another object (the context does not say where the others stand) is asked for
+  /// instead. 3 mm, as the scene check's (a pad may brush the object it closes on).
   double decline_struck_clearance = 0.003;
 };
 
@@ -154,7 +155,7 @@ class SchemaPlayer {
   /// from, an empty-handed one that turns the hand) and reached in no way is not played: the
   /// outcome is `declined`, and nothing has moved. With `decline_struck` (and
   /// PlayerConfig::decline_struck_clearance), neither is an empty-handed motion whose rehearsal
-  /// in the scene as it stands presses the arm into something.
+  /// in the scene as it stands presses the arm into something (see decline_struck_clearance).
   PlayOutcome play(World& world, Robot& robot, const schema::Schema& schema, bool decline_unreachable = false,
                    bool decline_struck = false) const;
 
@@ -183,12 +184,20 @@ class SchemaPlayer {
   bool heldTheOtherWayUp(const schema::HeldGrasp& demonstrated, const Pose& hand_T_object_now) const;
   // an empty-handed motion as stored or with the fingers the other way up (see finger_roll_turn)
   ReplayWay chooseFingerRoll(World& world, Robot& robot, const schema::Schema& schema, const Pose& frame_turn) const;
-  // the symmetric frame of the target an empty-handed motion is replayed in (see max_frame_turn)
-  struct FrameChoice {
-    Pose turn;                              // of the target's frame (identity: as stored)
-    std::optional<RehearsalStrike> strike;  // what the rehearsal in that frame presses into
-  };
-  FrameChoice chooseFrameTurn(World& world, Robot& robot, const schema::Schema& schema, bool check_strike) const;
+  // the scene an empty-handed motion onto `target` is rehearsed in: the other objects and the
+  // table's parts are obstacles, the target too until the hand closes on it
+  [[nodiscard]] RehearsalScene emptyHandedScene(const World& world, const std::string& target, double clearance) const;
+  // an empty-handed motion rehearsed in `check` from the hand as it is, replayed the way `way`
+  // (a frame turn, a finger roll) says
+  RehearsalResult rehearseInScene(World& world, Robot& robot, const schema::Schema& schema,
+                                  const schema::GraspCorrection& way, RehearsalScene check, double give_up_at) const;
+  // the turn of the target's symmetric frame an empty-handed motion is replayed in (identity: as
+  // stored; see max_frame_turn)
+  Pose chooseFrameTurn(World& world, Robot& robot, const schema::Schema& schema) const;
+  // what an empty-handed motion played the way `way` would strike in the scene as it stands (see
+  // decline_struck_clearance), or nothing
+  std::optional<RehearsalStrike> strikeOnTheStoredWay(World& world, Robot& robot, const schema::Schema& schema,
+                                                      const schema::GraspCorrection& way) const;
 
   const TaskScene* scene_;
   PlayerConfig config_;

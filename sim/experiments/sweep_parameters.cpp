@@ -58,7 +58,7 @@ const std::vector<SweepParameter>& sweep_parameters() {
        "non-zero: a stored motion replays in the target's symmetric frame nearest its demonstration's (0: nearest the table's x axis; 2: a container's in the demonstration's own yaw)",
        [](RunSettings& s) -> double& { return s.loop.player.demonstration_frame; }},
       {"loop.ask_when_struck", 0.0, 1.0, "1",
-       "non-zero: with a teacher, a stored pick whose rehearsal in the scene as it stands strikes something is asked for instead (needs player.decline_struck_clearance)",
+       "non-zero (default): with a teacher, a stored pick whose rehearsal in the scene as it stands presses the arm into something (the lifted object's own brushes aside) is asked for instead (needs player.decline_struck_clearance)",
        [](RunSettings& s) -> double& { return s.loop.ask_when_struck; }},
       {"player.decline_struck_clearance", 0.0, 0.05, "m",
        "overlap that counts as a strike when a stored pick is rehearsed in the scene before it is played (0: not rehearsed so)",

@@ -393,6 +393,14 @@ TEST_F(Controller, ARehearsalCheckedAgainstTheSceneNamesWhatTheArmWouldStrike) {
   ASSERT_TRUE(carried.strike.has_value());
   EXPECT_EQ(carried.strike->by, white);
   EXPECT_EQ(carried.strike->body, model.bodyId("tablem")) << model.bodyName(carried.strike->body);
+  // with only the arm's strikes counted once the cup is in the hand, the cup pressed into the
+  // middle part is no strike, and the hand pressed into the covered bottle still is, by the arm
+  RehearsalScene arm_only = carrying;
+  arm_only.carried_strikes = false;
+  EXPECT_FALSE(robot.arm().rehearse(over_and_down, stops(over_and_down), dt, 0.5, arm_only).strike.has_value());
+  const RehearsalResult arm_struck = robot.arm().rehearse(into, into_stops, dt, 0.5, arm_only);
+  ASSERT_TRUE(arm_struck.strike.has_value());
+  EXPECT_TRUE(robot.arm().isRobotBody(arm_struck.strike->by)) << model.bodyName(arm_struck.strike->by);
   // the same way with the cup left where it stands: the arm alone passes over everything
   EXPECT_FALSE(robot.arm().rehearse(over_and_down, stops(over_and_down), dt, 0.5, scene).strike.has_value());
   EXPECT_NEAR(world.bodyPose(white).position.y(), -0.18, 1e-3) << "the rehearsal moves nothing in the scene";
