@@ -546,11 +546,13 @@ class Lesson {
     // way round: a hand rising off a cup set down beside the covered bottle that touches it
     // backs off instead. Felt in rehearsal, as any way a person is unsure of
     const bool robot_side = std::abs(std::atan2(dir.y(), dir.x())) < kPi / 4.0;
-    const auto rise = [&](Lesson& l) { return l.riseOff(dir); };
-    const auto back = [&](Lesson& l) { return l.backOff(dir, hand.orientation); };
+    const FollowUp rise = [&](Lesson& l) { return l.riseOff(dir); };
+    const FollowUp back = [&](Lesson& l) { return l.backOff(dir, hand.orientation); };
+    const FollowUp& usual = robot_side ? rise : back;
+    const FollowUp& other = robot_side ? back : rise;
     // the usual way when it goes, the other when only that does, the usual one when neither does
-    const bool rise_off = robot_side ? rehearse(rise) || !rehearse(back) : !rehearse(back) && rehearse(rise);
-    return rise_off ? riseOff(dir) : backOff(dir, hand.orientation);
+    const FollowUp& way_off = rehearse(usual) || !rehearse(other) ? usual : other;
+    return way_off(*this);
   }
 
   /// Leaves a vessel just let go of: the open fingers (11 cm apart round a 7.4 cm cup) rise
