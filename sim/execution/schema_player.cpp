@@ -351,9 +351,9 @@ Pose SchemaPlayer::chooseFrameTurn(World& world, Robot& robot, const schema::Sch
 // links press into. The rehearsal carries the lifted object rigidly from where it rests, not as
 // the fingers will hold it, and so counted, 62 of the picks of two 50-problem stacking runs
 // brushed the box below, a neighbour or a table part by 3-11 mm as they lifted (none of which
-// failed when played); a wrist swung into the cup beside the target as the hand rises is the
-// side pick learned with that place free (pouring, run 5 problem 13: lwr_link6 4 mm into the red
-// cup, 96-98 N when played).
+// failed when played); a wrist swung into the cup beside the target as the hand settles onto
+// its grasp is the side pick learned with that place free (pouring, run 5 problem 13: lwr_link6
+// 4 mm into the red cup, 96-98 N when played).
 std::optional<RehearsalStrike> SchemaPlayer::strikeOnTheStoredWay(World& world, Robot& robot, const schema::Schema& schema,
                                                                   const schema::GraspCorrection& way) const {
   const std::string& target = schema.root.object;
