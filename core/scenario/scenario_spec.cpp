@@ -94,9 +94,14 @@ std::vector<pddl::PddlWarning> check_goal(const ScenarioSpec& spec, const pddl::
 
 }  // namespace
 
-const ScenarioObject& ScenarioSpec::object(const std::string& name) const {
+const ScenarioObject* ScenarioSpec::find_object(const std::string& name) const {
   for (const auto& o : objects)
-    if (o.name == name) return o;
+    if (o.name == name) return &o;
+  return nullptr;
+}
+
+const ScenarioObject& ScenarioSpec::object(const std::string& name) const {
+  if (const ScenarioObject* o = find_object(name)) return *o;
   throw ScenarioError(file + ": error: unknown object '" + name + "'");
 }
 

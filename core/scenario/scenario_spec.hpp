@@ -69,6 +69,8 @@ struct ScenarioSpec {
 
   /// The object of a PDDL name. @throws ScenarioError naming the file when unknown.
   [[nodiscard]] const ScenarioObject& object(const std::string& name) const;
+  /// The object of a PDDL name, or nullptr (a table part, the hand, air).
+  [[nodiscard]] const ScenarioObject* find_object(const std::string& name) const;
   /// The goal section text, "(:goal ...)".
   [[nodiscard]] std::string goal_text() const;
 };

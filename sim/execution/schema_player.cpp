@@ -102,15 +102,14 @@ bool SchemaPlayer::suitsPresentGrasp(const World& world, const Robot& robot, con
 // its limit, and a half turn of the wrist the stored way round may run A7 into its limit where
 // the other way round does not. The robot rehearses each on its own reference (kinematics
 // only) and plays the first that reaches every segment's end, the stored way round first.
-SchemaPlayer::ReplayWay SchemaPlayer::chooseWay(World& world, Robot& robot, const schema::Schema& schema,
-                                                bool check_strike) const {
+SchemaPlayer::ReplayWay SchemaPlayer::chooseWay(World& world, Robot& robot, const schema::Schema& schema) const {
   const std::string& target = schema.root.object;
   const std::optional<PresentGrasp> now = schema.held ? presentGrasp(*scene_, robot, world, target, frameReference(world, schema), roundVessels()) : std::nullopt;
   // empty-handed, or nothing in the hand to map through: the motion as stored, in the target's
   // symmetric frame that leaves its way clear (or with the fingers the other way up, below)
   if (!now) {
     ReplayWay way = chooseFingerRoll(world, robot, schema, chooseFrameTurn(world, robot, schema));
-    if (check_strike) way.strike = strikeOnTheStoredWay(world, robot, schema, way.correction);
+    way.empty_handed = true;
     return way;
   }
   const auto correction = [&](schema::GraspMapping m) {
@@ -300,15 +299,6 @@ RehearsalResult SchemaPlayer::rehearseInScene(World& world, Robot& robot, const 
   return robot.arm().rehearse(targets, stops, dt, 0.5, check, give_up_at);
 }
 
-namespace {
-// the scene's object called `name`, or nothing (a table part)
-const auto* objectNamed(const TaskScene& scene, const std::string& name) {
-  const auto& objects = scene.spec().objects;
-  const auto it = std::find_if(objects.begin(), objects.end(), [&](const auto& o) { return o.name == name; });
-  return it == objects.end() ? nullptr : &*it;
-}
-}  // namespace
-
 // A stored empty-handed motion is expressed in the target's frame, and for a target that looks
 // the same turned by its symmetry that frame is a choice (target_frame.hpp takes the turn nearest
 // the table's x axis). What the teacher meant by its approach is a corridor free of neighbours
@@ -323,7 +313,7 @@ const auto* objectNamed(const TaskScene& scene, const std::string& name) {
 Pose SchemaPlayer::chooseFrameTurn(World& world, Robot& robot, const schema::Schema& schema) const {
   const std::string& target = schema.root.object;
   // a table part has no symmetric frames
-  const auto* object = objectNamed(*scene_, target);
+  const scenario::ScenarioObject* object = scene_->spec().find_object(target);
   if (config_.max_frame_turn <= 0.0 || config_.scene_check_clearance <= 0.0 || !object) return {};
   const double symmetry = yawSymmetry(object->type);
   const RehearsalScene check = emptyHandedScene(world, target, config_.scene_check_clearance);
@@ -358,7 +348,7 @@ std::optional<RehearsalStrike> SchemaPlayer::strikeOnTheStoredWay(World& world, 
                                                                   const schema::GraspCorrection& way) const {
   const std::string& target = schema.root.object;
   // a motion onto a table part (a place) is not checked
-  if (config_.decline_struck_clearance <= 0.0 || !objectNamed(*scene_, target)) return std::nullopt;
+  if (config_.decline_struck_clearance <= 0.0 || !scene_->spec().find_object(target)) return std::nullopt;
   RehearsalScene check = emptyHandedScene(world, target, config_.decline_struck_clearance);
   check.carried_strikes = false;
   return rehearseInScene(world, robot, schema, way, check, std::numeric_limits<double>::infinity()).strike;
@@ -385,17 +375,19 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
   const ScopedSpeedLimits limits(robot.arm(), arm.max_linear_speed * config_.speed_headroom,
                                  arm.max_angular_speed * config_.speed_headroom);
   const auto t_choice = Clock::now();
-  const ReplayWay way = chooseWay(world, robot, schema, decline_struck);
+  const ReplayWay way = chooseWay(world, robot, schema);
+  const std::optional<RehearsalStrike> strike =
+      decline_struck && way.empty_handed ? strikeOnTheStoredWay(world, robot, schema, way.correction) : std::nullopt;
   out.timings.trajectory_ms += msSince(t_choice);
   if (decline_unreachable && way.unreachable) {
     out.declined = true;
     out.failure = "declined: no way of the stored motion reaches in rehearsal";
     return out;
   }
-  if (decline_struck && way.strike) {
+  if (strike) {
     out.declined = true;
-    out.failure = "declined: the stored motion's rehearsal presses " + world.model().bodyName(way.strike->by) + " into " +
-                  world.model().bodyName(way.strike->body);
+    out.failure = "declined: the stored motion's rehearsal presses " + world.model().bodyName(strike->by) + " into " +
+                  world.model().bodyName(strike->body);
     return out;
   }
   const schema::GraspCorrection& correction = way.correction;

@@ -172,10 +172,9 @@ class SchemaPlayer {
     bool other_way_round = false;
     bool fingers_rolled = false;
     bool unreachable = false;  // rehearsed, and no way reached every segment's end
-    std::optional<RehearsalStrike> strike = std::nullopt;  // empty-handed: what the played frame's rehearsal presses into
+    bool empty_handed = false;  // nothing in the hand to map through: the motion as stored (turned, rolled)
   };
-  // check_strike: an empty-handed motion is also rehearsed in the scene for what it would strike
-  ReplayWay chooseWay(World& world, Robot& robot, const schema::Schema& schema, bool check_strike) const;
+  ReplayWay chooseWay(World& world, Robot& robot, const schema::Schema& schema) const;
   // the yaw (world) the target's frame is taken nearest to (see demonstration_frame)
   [[nodiscard]] std::optional<double> frameReference(const World& world, const schema::Schema& schema) const;
   // containers replayed in their demonstration's own yaw (demonstration_frame 2)
