@@ -39,6 +39,11 @@ constexpr double kCoverBand = 0.006 + 0.019;
 // least it keeps where the arm cannot reach higher (carryTo)
 constexpr double kCarryClearance = 0.08;
 constexpr double kMinCarryClearance = 0.03;
+// how far (m) and how much (rad) an object the hand neither held nor took may have moved when a
+// rehearsed way counts as having left it alone: a brush that shifts a cup a few millimetres
+// leaves it standing, one that moves it a centimetre has pushed it
+constexpr double kDisturbedDistance = 0.01;
+constexpr double kDisturbedAngle = 0.2;
 // m from its goal within which a lowering held back with the object resting on something has set
 // it down (the stored replay's PlayerConfig::set_down_distance)
 constexpr double kSetDownDistance = 0.02;
@@ -324,6 +329,10 @@ class Lesson {
   /// usual (first) way. Nesting multiplied the cost of a pick by the follow-up's alternatives
   /// (up to 10 picks x 5 placements, 55 % of a pouring batch's wall time) for the rare pick that
   /// only a second-choice turn would have saved.
+  /// Getting through is also leaving everything else where it stood: a way off a cup just set
+  /// down whose wrist swept the bottle off its part beside it (pouring run 1 problem 2, the
+  /// teacher asked for the turn-over there) got through as far as the hand was concerned, and
+  /// is no way a person who watched it would take.
   template <typename Act>
   bool rehearse(Act&& act) {
     if (imagining_) return true;
@@ -333,7 +342,20 @@ class Lesson {
     std::mt19937_64 same_rng = rng_;
     Lesson rehearsal(scene_, imagined, hand, config_, same_rng);
     rehearsal.imagining_ = true;
-    return !act(rehearsal).has_value();
+    const int held_before = hand.gripper().graspedBody(imagined);
+    std::vector<std::pair<int, Pose>> standing;
+    for (const auto& o : scene_.spec().objects)
+      if (const int b = scene_.objectBody(o.name); b != held_before) standing.emplace_back(b, imagined.bodyPose(b));
+    if (act(rehearsal).has_value()) return false;
+    const int held_after = hand.gripper().graspedBody(imagined);
+    for (const auto& [b, was] : standing) {
+      if (b == held_after) continue;
+      const Pose now = imagined.bodyPose(b);
+      if ((now.position - was.position).norm() > kDisturbedDistance ||
+          now.orientation.angularDistance(was.orientation) > kDisturbedAngle)
+        return false;
+    }
+    return true;
   }
 
   /// Side pick: the first free corridor (in the order of `preferred`) and wrist roll (the
@@ -445,16 +467,18 @@ class Lesson {
     // (the forearm swept the covered bottle off the middle part in 10 of the 66 first failures
     // of six 30-problem sequences). So the hand turns about the vertical on the way, as little
     // as frees the part behind the wrist; it keeps its heading when that is free, or when no
-    // turn frees it
+    // turn frees it. Kept, the heading may not go at all: a bottle that poured across the middle
+    // part, the hand turned 30 degrees towards the cup on the way (pour), brought back to the
+    // right part pointing along the table ran A6 into its limit on the transfer (pouring run 3
+    // problem 3); then the turns that keep the part behind the wrist free are tried after it
     const Eigen::Vector3d dest = supportTop(part);
     const double heading = std::atan2(a.y(), a.x());
-    std::vector<double> yaws{0.0};
-    if (!corridorFree(dest, heading, body(object))) {
-      yaws.clear();
-      for (const double t : {kPi / 6.0, -kPi / 6.0, kPi / 3.0, -kPi / 3.0})
-        if (corridorFree(dest, heading + t, body(object))) yaws.push_back(t);
-      yaws.push_back(0.0);
-    }
+    std::vector<double> yaws;
+    const bool kept_free = corridorFree(dest, heading, body(object));
+    if (kept_free) yaws.push_back(0.0);
+    for (const double t : {kPi / 6.0, -kPi / 6.0, kPi / 3.0, -kPi / 3.0})
+      if (corridorFree(dest, heading + t, body(object))) yaws.push_back(t);
+    if (!kept_free) yaws.push_back(0.0);
     std::vector<Turn> ways;
     if (std::abs(roll) <= 0.35) {
       ways.push_back(Turn{});
@@ -550,8 +574,13 @@ class Lesson {
     const FollowUp back = [&](Lesson& l) { return l.backOff(dir, hand.orientation); };
     const FollowUp& usual = robot_side ? rise : back;
     const FollowUp& other = robot_side ? back : rise;
-    // the usual way when it goes, the other when only that does, the usual one when neither does
-    const FollowUp& way_off = rehearse(usual) || !rehearse(other) ? usual : other;
+    // When neither leaves the scene standing -- a cup set down upright on the middle part with
+    // the bottle on the right one: rising off it turned the hand down with the wrist through
+    // the bottle, backing off brought the forearm onto it (pouring run 1 problem 2) -- the hand
+    // rises level until the wrist is over everything and turns down only there
+    const FollowUp high = [&](Lesson& l) { return l.riseHigh(); };
+    // the usual way when it goes, else the other, else straight up; the usual one when none does
+    const FollowUp& way_off = rehearse(usual) ? usual : rehearse(other) ? other : rehearse(high) ? high : usual;
     return way_off(*this);
   }
 
@@ -568,6 +597,18 @@ class Lesson {
     return go({over, topDownOrientation(centredWristYaw())}, "clear", 2.5);
   }
 
+  /// Leaves a vessel just let go of: the open fingers rise straight off it and on up, the hand
+  /// still level, until the wrist is over everything on the table, and only there turn down.
+  std::optional<std::string> riseHigh() {
+    const Pose now = tcp();
+    if (auto e = go({now.position + Eigen::Vector3d(0, 0, 0.06), now.orientation}, "retreat")) return e;
+    double top = 0.0;
+    for (const auto& o : scene_.spec().objects) top = std::max(top, world_.worldBoundingBox(scene_.objectBody(o.name)).max().z());
+    const Eigen::Vector3d high(now.position.x(), now.position.y(), std::max(config_.free_height, top + 0.12));
+    if (auto e = go({high, now.orientation}, "rise")) return e;
+    return go({high, topDownOrientation(centredWristYaw())}, "clear", 2.5);
+  }
+
   /// Leaves a vessel just let go of by backing the hand, held at `orientation`, off along its
   /// approach `dir`, then up.
   std::optional<std::string> backOff(const Eigen::Vector3d& dir, const Eigen::Quaterniond& orientation) {
@@ -581,28 +622,51 @@ class Lesson {
   struct PourWay {
     double beside = 0.13;     ///< m from the cup's axis to the hand, back along the approach
     double clearance = 0.03;  ///< m from the rim up to the mouth at full tilt
+    double lead = 0.04;       ///< m the mouth stays short of the cup's axis (the stream carries on)
+    /// rad the hand turns about the vertical on the carry, towards the line from the bottle to
+    /// the cup (at most the angle to it): the upright bottle turns about its own axis
+    double turn = 0.0;
   };
 
   /// Pours the held bottle into the cup: the first way that, in rehearsal, gets the water into
   /// the cup (a person sees where the stream goes and corrects the next try), the usual one
   /// when none does.
   std::optional<std::string> pour(const std::string& cup, const std::string& bottle) {
-    const std::vector<PourWay> ways{{0.13, 0.03}, {0.16, 0.03}, {0.13, 0.05}, {0.10, 0.03}, {0.16, 0.05}};
-    for (const PourWay& way : ways) {
-      const bool through = rehearse([&](Lesson& l) -> std::optional<std::string> {
-        if (auto e = l.pourWith(cup, bottle, way)) return e;
-        l.robot_.wait(l.world_, 0.4);
-        try {
-          const auto facts = l.scene_.readFacts(l.world_);
-          if (std::find(facts.begin(), facts.end(), "(in " + cup + " water)") == facts.end()) return "the water missed";
-        } catch (const std::exception& e) {
-          return std::string(e.what());
-        }
-        return std::nullopt;
-      });
-      if (through) return pourWith(cup, bottle, way);
-    }
+    // The last three turn the hand on the way. A bottle taken from the right part for a cup on
+    // the left one is held with the hand pointing 60 degrees to the left (the corridor over the
+    // middle part is where a third vessel stands); carried over as taken, the hand comes to the
+    // cup pointing outwards with the wrist so near the shoulder that the elbow runs out (A4 at
+    // -2.064 of -2.094 rad: all five ways above, the teacher's pour across the red cup, 4 of the
+    // 8 first failures of six 30-problem AC sequences). Turned 30 degrees towards the cup, the
+    // wrist is 10 cm further out, and the forearm, which then lies over the middle part, passes
+    // over the vessel there only with the mouth 7 cm over the rim (at 6 cm it knocked the red
+    // cup over); from that height the stream carries on further, and with the usual 4 cm lead
+    // half of it fell beyond the cup (15 of 30 beads in it), with 6 cm all 30 (pouring seed
+    // 3077141286834115)
+    const std::vector<PourWay> ways{{0.13, 0.03},
+                                    {0.16, 0.03},
+                                    {0.13, 0.05},
+                                    {0.10, 0.03},
+                                    {0.16, 0.05},
+                                    {0.13, 0.07, 0.06, kPi / 6.0},
+                                    {0.13, 0.08, 0.06, kPi / 6.0},
+                                    {0.13, 0.07, 0.06, kPi / 4.0}};
+    for (const PourWay& way : ways)
+      if (rehearse([&](Lesson& l) { return l.pourAndSee(cup, bottle, way); })) return pourWith(cup, bottle, way);
     return pourWith(cup, bottle, ways.front());
+  }
+
+  /// Pours and looks where the water went: into the cup, as the task says it must.
+  std::optional<std::string> pourAndSee(const std::string& cup, const std::string& bottle, const PourWay& way) {
+    if (auto e = pourWith(cup, bottle, way)) return e;
+    robot_.wait(world_, 0.4);
+    try {
+      const auto facts = scene_.readFacts(world_);
+      if (std::find(facts.begin(), facts.end(), "(in " + cup + " water)") == facts.end()) return "the water missed";
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+    return std::nullopt;
   }
 
   std::optional<std::string> pourWith(const std::string& cup, const std::string& bottle_name, const PourWay& way) {
@@ -610,12 +674,17 @@ class Lesson {
     // line at pouring height, which from the far part sweeps the bottle through the middle one)
     // to beside the cup, on the side the hand faces it from, then pour
     const Pose hand = tcp();
-    Eigen::Vector3d ahead = hand.orientation * Eigen::Vector3d::UnitZ();
-    ahead.z() = 0.0;
-    ahead.normalize();
     const int bottle = body(bottle_name);
     const Eigen::Vector3d c = world_.bodyPose(body(cup)).position;
     const Eigen::Vector3d b = world_.bodyPose(bottle).position;
+    const Eigen::Vector3d taken = hand.orientation * Eigen::Vector3d::UnitZ();
+    const double off = std::remainder(std::atan2(c.y() - b.y(), c.x() - b.x()) - std::atan2(taken.y(), taken.x()), 2.0 * kPi);
+    const double heading = std::copysign(std::min(way.turn, std::abs(off)), off);
+    // turned about the vertical through the pads, the upright bottle turns about its own axis
+    const Eigen::Quaterniond over = Eigen::Quaterniond(Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitZ())) * hand.orientation;
+    Eigen::Vector3d ahead = over * Eigen::Vector3d::UnitZ();
+    ahead.z() = 0.0;
+    ahead.normalize();
     const double towards = ahead.dot(c - b) >= 0.0 ? 1.0 : -1.0;
     const Eigen::Vector3d beside = c - towards * way.beside * ahead;
     // as carryTo: a hand's width over everything, or (felt in rehearsal) the least clearance
@@ -623,13 +692,14 @@ class Lesson {
     const auto carry = [&](Lesson& l, double clearance) -> std::optional<std::string> {
       const double high = std::max(hand.position.z(), l.safeHeight(bottle, hand_above_bottom, clearance));
       if (auto e = l.go({Eigen::Vector3d(hand.position.x(), hand.position.y(), high), hand.orientation}, "carry up")) return e;
-      return l.go({Eigen::Vector3d(beside.x(), beside.y(), high), hand.orientation}, "carry over");
+      return l.go({Eigen::Vector3d(beside.x(), beside.y(), high), over}, "carry over");
     };
     const double clearance =
         rehearse([&](Lesson& l) { return carry(l, kCarryClearance); }) ? kCarryClearance : kMinCarryClearance;
     if (auto e = carry(*this, clearance)) return e;
     PourConfig config;
     config.mouth_clearance = way.clearance;
+    config.lead = way.lead;
     const ScriptResult r = pourInto(world_, robot_, scene_.spec().object(cup).body, config);
     if (!r.ok) return r.failure;
     return std::nullopt;

@@ -172,3 +172,50 @@ TEST(TeachingOracle, APourTiltsTheMouthTowardsTheCupWhicheverWayUpTheFingersHold
   EXPECT_TRUE(holds(facts, "(in whitec water)"));
   EXPECT_TRUE(holds(facts, "(under whitec tablem)")) << "the white cup was knocked off its part";
 }
+
+// Pouring seed 2412787484419032: the white cup is turned upright in the hand and set down on the
+// middle part with the bottle standing on the right one. Both usual ways off the cup, rising off
+// it while turning the hand down and backing off along the approach, swept the bottle off the
+// table with the wrist, and the rehearsal that should have shown it only asked whether the hand
+// got there. Rehearsed ways now count only when they leave the rest of the scene standing, and
+// the hand that has neither rises level until the wrist is over everything before it turns down.
+TEST(TeachingOracle, AWayThatWouldSweepANeighbourOffTheTableIsNotTheOneTaken) {
+  TaughtPouring run;
+  teachFirstSteps(run, 2412787484419032ULL, 6);
+  ASSERT_EQ(run.plan[5].str(), "place-side whitec tablem");
+  const auto facts = pouring().readFacts(run.world);
+  EXPECT_TRUE(holds(facts, "(under bottle tabler)")) << "the bottle was knocked off its part";
+  EXPECT_TRUE(holds(facts, "(under whitec tablem)") && holds(facts, "(side whitec air)"))
+      << "the white cup is not upright on the middle part";
+}
+
+// Pouring seed 3309281573415049: the bottle is taken from the right part for the white cup on
+// the left one, with the red cup upside down on the middle part between them. Carried over as
+// it was taken (the hand pointing 60 degrees left), the hand came to the cup with the wrist so
+// near the shoulder that the elbow ran out ("carry over: not reachable (A4 at -2.064 of -2.094
+// rad)") in every way the teacher had; turned towards the cup on the way, the pour goes over
+// the red cup and gets the water in.
+TEST(TeachingOracle, APourAcrossTheMiddlePartTurnsTheHandTowardsTheCup) {
+  TaughtPouring run;
+  teachFirstSteps(run, 3309281573415049ULL, 10);
+  ASSERT_EQ(run.plan[9].str(), "pour whitec bottle tablel");
+  const sim::TaskScene& scene = pouring();
+  const auto facts = scene.readFacts(run.world);
+  EXPECT_TRUE(holds(facts, "(in whitec water)"));
+  EXPECT_GE(scene.water().countInside(run.world, scene.spec().object("whitec").body), 20) << "most of the water missed";
+  EXPECT_TRUE(holds(facts, "(under redc tablem)") || holds(facts, "(on redc tablem)")) << "the red cup was knocked off the middle part";
+}
+
+// Pouring seed 2927809976218278: after such a pour, turned 30 degrees towards the cup, the bottle
+// goes back to the right part. Carried back with the heading the pour left it, the hand would
+// come to the part pointing along the table, where A6 runs out on the transfer ("not reachable
+// (A6 at 1.715 of 1.745 rad)"); the heading is kept only where it goes, and turned where not.
+TEST(TeachingOracle, ABottleBroughtBackFromAPourAcrossTheTableIsTurnedWhereItsHeadingWillNotGo) {
+  TaughtPouring run;
+  teachFirstSteps(run, 2927809976218278ULL, 13);
+  ASSERT_EQ(run.plan[11].str(), "pour whitec bottle tablel");
+  ASSERT_EQ(run.plan[12].str(), "place-side bottle tabler");
+  const auto facts = pouring().readFacts(run.world);
+  EXPECT_TRUE(holds(facts, "(under bottle tabler)") && holds(facts, "(side bottle air)"))
+      << "the bottle is not standing on the right part";
+}
