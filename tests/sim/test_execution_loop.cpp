@@ -233,17 +233,17 @@ const execution::ActionRecord* firstOf(const execution::ProblemReport& report, c
 
 // Problems 0 … last of run 0 of the six pouring sequences (batch seed 1) on one database, each
 // with a teacher seeded by its problem as the batch has it; the last problem's report.
-execution::ProblemReport runZeroUpTo(int last, schema::KeyKind mode, const std::string& file) {
+std::vector<execution::ProblemReport> runZeroUpTo(int last, schema::KeyKind mode, const std::string& file) {
   auto db = scratchDb(test::scratch_path(file).string());
   sim::LoopConfig config;
   config.mode = mode;
-  execution::ProblemReport report;
+  std::vector<execution::ProblemReport> reports;
   for (int p = 0; p <= last; ++p) {
     const std::uint64_t seed = experiments::problem_seed(1, 0, p);
     sim::TeachingOracle teacher(pouringScene(), seed);
-    report = sim::ExecutionLoop(pouringScene(), db, &teacher, config).solve(seed);
+    reports.push_back(sim::ExecutionLoop(pouringScene(), db, &teacher, config).solve(seed));
   }
-  return report;
+  return reports;
 }
 
 // Pouring problem `seed` solved on an empty database, the teacher seeded by it.
@@ -301,77 +301,86 @@ TEST(ExecutionLoop, AHandThatCannotRiseOffACupItTurnedOverBacksOffIt) {
   expectTaughtAndDone(solveOnAFreshDatabase(3990014397506509, "riseoff.sqlite"), "place-side-inverted whitec tablel");
 }
 
-TEST(ExecutionLoop, APourTheTeacherCannotReachIsRefusedAndPlannedAroundThenAndLater) {
-  // pouring seed 3077141286834115 (the first problem of run 1 of the six sequences): the plan
-  // pours into the white cup on the left with the red cup upside down on the middle part, and
-  // the teacher cannot carry the bottle over it. Without refusals the replans asked for the
-  // same pour three times and the problem failed
-  const std::uint64_t seed = 3077141286834115;
+TEST(ExecutionLoop, AnActionTheTeacherCouldNotPerformIsRefusedAndPlannedAroundLater) {
+  // pouring seed 6474469273826351 (run 2, problem 26 of the six sequences; every action before
+  // it is taught on any database): the teacher sets the white cup upside down on the red one on
+  // the left part, and it lands off the red cup's axis with its rim against the red cup's wall,
+  // the two read as standing side by side. No plan leads on from there. (Until session 20 this
+  // test was the pour across the red cup of seed 3077141286834115, which the teacher now
+  // performs.) The teacher saw the scene and could not do it: the next time the problem comes
+  // the plan goes around that action from the start
+  const std::uint64_t seed = 6474469273826351;
   auto db = scratchDb(test::scratch_path("refused.sqlite").string());
   sim::TeachingOracle teacher(pouringScene(), seed);
   sim::ExecutionLoop loop(pouringScene(), db, &teacher);
   const auto r = loop.solve(seed);
-  EXPECT_TRUE(r.solved) << execution::to_json(r, execution::JsonTimings::Omit);
+  const std::string stack = "stack-cup whitec redc tablel";
+  EXPECT_FALSE(r.solved) << execution::to_json(r, execution::JsonTimings::Omit);
   EXPECT_EQ(r.failures, 1);
   EXPECT_EQ(r.refusals, 1);
-  const std::string pour_left = "pour whitec bottle tablel";
-  int attempts = 0;
-  for (const auto& a : r.actions)
-    if (a.action == pour_left) {
-      ++attempts;
-      EXPECT_FALSE(a.ok);
-      EXPECT_TRUE(a.demonstrated);
-      EXPECT_NE(a.cause.find("not reachable"), std::string::npos) << a.cause;
-    }
-  EXPECT_EQ(attempts, 1);
-  ASSERT_EQ(r.plans.size(), 2U);
-  EXPECT_EQ(r.plans[1].avoided, 1);
-  EXPECT_FALSE(r.plans[1].refusals_ignored);
+  const auto* attempt = firstOf(r, stack);
+  ASSERT_NE(attempt, nullptr) << execution::to_json(r, execution::JsonTimings::Omit);
+  EXPECT_TRUE(attempt->demonstrated);
+  EXPECT_FALSE(attempt->ok);
+  EXPECT_NE(attempt->cause.find("(side whitec redc)"), std::string::npos) << attempt->cause;
   const auto refused = db.refusals();
   ASSERT_EQ(refused.size(), 1U);
-  EXPECT_EQ(refused[0].action.str(), pour_left);
-  EXPECT_TRUE(std::binary_search(refused[0].state.begin(), refused[0].state.end(), std::string("(on tablem redc)")));
-  // the same problem again on that database: planned around from the start, so the pour
-  // across the red cup is never tried (the way around has physics of its own: a stored
-  // motion on it may fail, as it does here once, and is planned past)
+  EXPECT_EQ(refused[0].action.str(), stack);
+  // the same problem again on that database: planned around from the start
   const auto again = loop.solve(seed);
   EXPECT_TRUE(again.solved) << execution::to_json(again, execution::JsonTimings::Omit);
+  EXPECT_EQ(again.failures, 0);
   EXPECT_EQ(again.plans.front().avoided, 1);
+  EXPECT_FALSE(again.plans.front().refusals_ignored);
   EXPECT_EQ(again.refusals, 0);
-  for (const auto& a : again.actions) EXPECT_NE(a.action, pour_left);
+  for (const auto& a : again.actions) EXPECT_NE(a.action, stack);
 }
 
-TEST(ExecutionLoop, FigureEightPairSingleActionReusesACupMotionContextsDoNot) {
-  // The first five problems of run 0 of the six pouring sequences on one database. Problem 0
-  // teaches `place-bottom whitec tablem` after `unstack-cup whitec redc`, the white cup taken by
-  // its floor 2.5 cm below its top; problem 4 sets the cup down there after `uncover whitec
-  // bottle`, which takes it by its top 2.5 cm (the pads clear of the bottle's neck), so the cup
-  // hangs 2.75 cm lower in the hand. SA keys motions by the action alone and replays the set-down
-  // as taught: the cup meets the part 2.75 cm before the stored end and the hand drives it on
-  // until the arm is held back (the log names the strike, at finger_r). AC keys it by its
-  // neighbours in the plan and demonstrates anew (paper Fig. 8). (Session 16's pair, pouring
-  // seeds 5 then 2, failed the same way; with stored set-downs slowed and let go where the
-  // object comes to rest, that reuse, 2 mm off, now succeeds.) Problem 4 also replays a stored
-  // cover (AC): its set-down ends 2 mm under where the cup meets the mouth, and at the
-  // controller's pace the press drove finger_r's pad through the cup's wall (317 N); slowed and
-  // let go on contact it holds
-  const auto sa = runZeroUpTo(4, schema::KeyKind::SingleAction, "fig8-sa.sqlite");
+TEST(ExecutionLoop, FigureEightPairSingleActionReusesABottleMotionContextsDoNot) {
+  // The first five problems of run 0 of the six pouring sequences on one database. Problems 0
+  // to 2 teach `place-side bottle tabler` after a pour into a cup on the neighbouring part, and
+  // problem 2 reuses it. Problem 3 pours across the red cup on the middle part into the white
+  // cup on the left, the hand turned towards the cup on the way (session 20), and then puts the
+  // bottle back on the right part: SA keys motions by the action alone and replays the stored
+  // put-back from there, the bottle swings into the red cup and knocks it over (the log names
+  // the strike and the cup). AC keys it by its neighbours in the plan (after this pour) and
+  // demonstrates anew (paper Fig. 8). (Until session 19 the pair was a cup's set-down, problem
+  // 4's `place-bottom whitec tablem`; with the teacher's pour across the table problem 3 comes
+  // first.) Problem 4 also replays a stored cover (AC): its set-down ends 2 mm under where the
+  // cup meets the mouth, and at the controller's pace the press drove finger_r's pad through
+  // the cup's wall (317 N); slowed and let go on contact it holds
+  const auto sa = runZeroUpTo(3, schema::KeyKind::SingleAction, "fig8-sa.sqlite");
+  const std::string put_back = "place-side bottle tabler";
+  const auto* reused_before = firstOf(sa[2], put_back);
+  ASSERT_NE(reused_before, nullptr) << execution::to_json(sa[2], execution::JsonTimings::Omit);
+  EXPECT_FALSE(reused_before->demonstrated);
+  EXPECT_TRUE(reused_before->ok) << reused_before->cause;
   const execution::ActionRecord* reused_failure = nullptr;
-  for (const auto& a : sa.actions)
+  for (const auto& a : sa[3].actions)
     if (!a.demonstrated && !a.ok && !reused_failure) reused_failure = &a;
-  ASSERT_NE(reused_failure, nullptr) << execution::to_json(sa);
-  EXPECT_EQ(reused_failure->action, "place-bottom whitec tablem");
-  EXPECT_NE(reused_failure->cause.find("struck whitec"), std::string::npos) << reused_failure->cause;
-  // the cause names the force and the part of the robot that struck
+  ASSERT_NE(reused_failure, nullptr) << execution::to_json(sa[3]);
+  EXPECT_EQ(reused_failure->action, put_back);
+  EXPECT_NE(reused_failure->cause.find("redc was knocked over"), std::string::npos) << reused_failure->cause;
+  // the cause names the force and what struck
+  EXPECT_TRUE(std::regex_search(reused_failure->cause, std::regex(R"(the held bottle struck redc \(peak [0-9.]+ N\))")))
+      << reused_failure->cause;
   EXPECT_TRUE(std::regex_search(reused_failure->cause,
-                                std::regex(R"(struck whitec \(peak [0-9.]+ N, its (lwr_link[1-7]|gripper|finger_[lr])\))")))
+                                std::regex(R"(struck [a-z]+ \(peak [0-9.]+ N, its (lwr_link[1-7]|gripper|finger_[lr])\))")))
       << reused_failure->cause;
 
   const auto ac = runZeroUpTo(4, schema::KeyKind::Context, "fig8-ac.sqlite");
-  EXPECT_TRUE(ac.solved) << execution::to_json(ac);
-  EXPECT_EQ(ac.failures, 0) << execution::to_json(ac);
-  const auto* cover = firstOf(ac, "cover redc bottle tabler");
-  ASSERT_NE(cover, nullptr) << execution::to_json(ac, execution::JsonTimings::Omit);
+  for (int p : {2, 3}) {
+    EXPECT_TRUE(ac[p].solved) << execution::to_json(ac[p]);
+    EXPECT_EQ(ac[p].failures, 0) << execution::to_json(ac[p]);
+  }
+  const auto* taught = firstOf(ac[3], put_back);
+  ASSERT_NE(taught, nullptr) << execution::to_json(ac[3], execution::JsonTimings::Omit);
+  EXPECT_TRUE(taught->demonstrated) << "after the pour across the table AC's context is new";
+  EXPECT_TRUE(taught->ok) << taught->cause;
+  EXPECT_TRUE(ac[4].solved) << execution::to_json(ac[4]);
+  EXPECT_EQ(ac[4].failures, 0) << execution::to_json(ac[4]);
+  const auto* cover = firstOf(ac[4], "cover redc bottle tabler");
+  ASSERT_NE(cover, nullptr) << execution::to_json(ac[4], execution::JsonTimings::Omit);
   EXPECT_FALSE(cover->demonstrated) << "the cover was meant to be a stored motion";
   EXPECT_TRUE(cover->ok) << cover->cause;
 }
