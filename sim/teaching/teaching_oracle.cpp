@@ -638,7 +638,8 @@ class Lesson {
     // cup pointing outwards with the wrist so near the shoulder that the elbow runs out (A4 at
     // -2.064 of -2.094 rad: all five ways above, the teacher's pour across the red cup, 4 of the
     // 8 first failures of six 30-problem AC sequences). Turned 30 degrees towards the cup, the
-    // wrist is 10 cm further out, and the forearm, which then lies over the middle part, passes
+    // wrist (18 cm behind the pads) comes from 0.40 m to 0.57 m from the robot's axis for a cup
+    // at the part's centre, and the forearm, which then lies over the middle part, passes
     // over the vessel there only with the mouth 7 cm over the rim (at 6 cm it knocked the red
     // cup over); from that height the stream carries on further, and with the usual 4 cm lead
     // half of it fell beyond the cup (15 of 30 beads in it), with 6 cm all 30 (pouring seed

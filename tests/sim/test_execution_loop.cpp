@@ -304,8 +304,8 @@ TEST(ExecutionLoop, AHandThatCannotRiseOffACupItTurnedOverBacksOffIt) {
 TEST(ExecutionLoop, AnActionTheTeacherCouldNotPerformIsRefusedAndPlannedAroundLater) {
   // pouring seed 6474469273826351 (run 2, problem 26 of the six sequences; every action before
   // it is taught on any database): the teacher sets the white cup upside down on the red one on
-  // the left part, and it lands off the red cup's axis with its rim against the red cup's wall,
-  // the two read as standing side by side. No plan leads on from there. (Until session 20 this
+  // the left part, and it comes to rest on it touching the red cup's wall as well, read as
+  // (side whitec redc) besides the stack: a state no operator makes, from which no plan leads on. (Until session 20 this
   // test was the pour across the red cup of seed 3077141286834115, which the teacher now
   // performs.) The teacher saw the scene and could not do it: the next time the problem comes
   // the plan goes around that action from the start
