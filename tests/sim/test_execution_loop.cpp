@@ -337,9 +337,9 @@ TEST(ExecutionLoop, AnActionTheTeacherCouldNotPerformIsRefusedAndPlannedAroundLa
 }
 
 TEST(ExecutionLoop, FigureEightPairSingleActionReusesABottleMotionContextsDoNot) {
-  // The first five problems of run 0 of the six pouring sequences on one database. Problems 0
-  // to 2 teach `place-side bottle tabler` after a pour into a cup on the neighbouring part, and
-  // problem 2 reuses it. Problem 3 pours across the red cup on the middle part into the white
+  // The first five problems of run 0 of the six pouring sequences on one database. Problem 0
+  // teaches SA `place-side bottle tabler` after a pour into the white cup on the middle part,
+  // and problems 1 and 2 reuse it. Problem 3 pours across the red cup on the middle part into the white
   // cup on the left, the hand turned towards the cup on the way (session 20), and then puts the
   // bottle back on the right part: SA keys motions by the action alone and replays the stored
   // put-back from there, the bottle swings into the red cup and knocks it over (the log names
