@@ -602,9 +602,8 @@ class Lesson {
   std::optional<std::string> riseHigh() {
     const Pose now = tcp();
     if (auto e = go({now.position + Eigen::Vector3d(0, 0, 0.06), now.orientation}, "retreat")) return e;
-    double top = 0.0;
-    for (const auto& o : scene_.spec().objects) top = std::max(top, world_.worldBoundingBox(scene_.objectBody(o.name)).max().z());
-    const Eigen::Vector3d high(now.position.x(), now.position.y(), std::max(config_.free_height, top + 0.12));
+    // nothing held: 12 cm over the tallest thing on the table
+    const Eigen::Vector3d high(now.position.x(), now.position.y(), std::max(config_.free_height, safeHeight(-1, 0.0, 0.12)));
     if (auto e = go({high, now.orientation}, "rise")) return e;
     return go({high, topDownOrientation(centredWristYaw())}, "clear", 2.5);
   }
