@@ -33,8 +33,8 @@ struct PlanResult {
 /// Which way up a vessel stands, and what is nested on it or poured into it, are left out:
 /// whether the arm reaches past a neighbour is a matter of where things stand, so one failed
 /// pour across the cup on the middle part holds for that cup turned over too (matched on the
-/// whole state, the way around a refused pour turned the red cup upright and poured across it
-/// again). Sorted.
+/// whole state, a plan gets round a refused pour by turning that cup over and pouring across
+/// it again). Sorted.
 [[nodiscard]] std::vector<std::string> refusal_layout(const std::vector<std::string>& state,
                                                       const std::vector<std::string>& table_parts);
 

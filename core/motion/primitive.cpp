@@ -111,9 +111,9 @@ Trajectory generate_shaped(const ShapedPrimitive& s, const Pose& start, double d
   Eigen::Vector3d scale = s.position.amplitude_scale(x.position, goal_p);
   // Run from wherever the hand is (no reach first), the start-to-goal drop differs from the
   // demonstrated one, and scaling the vertical forcing by its ratio scales the lift the teacher
-  // made to clear what stood in the way (a bottle carried over a two-cup stack, started 5 cm
-  // lower, cleared it by half as much and swept the top cup off; a start below the goal would
-  // even turn the lift into a dip). A clearance is a height over the table, not a fraction of
+  // made to clear what stood in the way (a bottle carried over a two-cup stack from a lower
+  // start clears it by less, in proportion; a start below the goal would even turn the lift
+  // into a dip). A clearance is a height over the table, not a fraction of
   // the drop: the vertical keeps the demonstrated forcing, and the spring absorbs the offsets.
   if (!s.reach_first) scale.z() = 1.0;
   DmpState ps;
@@ -260,8 +260,8 @@ class Reader {
     expect(k);
     return num();
   }
-  /// A bound on how long a reach may run: a stored 1e90 s would replay as an endless reach
-  /// (fuzz_primitive_text found one), so the text is refused instead.
+  /// A bound on how long a reach may run: a stored 1e90 s would replay as an endless reach,
+  /// so the text is refused instead.
   double reach_bound(std::string_view k) {
     const double v = number(k);
     if (!std::isfinite(v) || !(v > 0.0) || v > kMaxReachSeconds)

@@ -1,9 +1,9 @@
 #pragma once
 // A stored half turn of the hand about its own tool axis has no preferred way round: the held
 // cup ends the same way up whichever way the wrist turns it. The last wrist joint (A7, ±170°)
-// does not share that symmetry: replayed from A7 = -0.65 rad, the stored way round ran A7 into
-// its limit (stopped at -2.94 of -2.97 rad) a quarter turn short, in pouring seeds 7, 8 and 27
-// of the 30-problem comparison; the other way round reaches the same end pose with A7 at 2.47.
+// does not share that symmetry: replayed from A7 = -0.65 rad, the stored way round runs A7 into
+// its limit a quarter turn short, while the other way round reaches the same end pose with A7
+// at 2.47 rad.
 
 #include "core/motion/trajectory.hpp"
 

@@ -117,7 +117,7 @@ struct Axiom {
 };
 
 /// A construct that was read although its file does not declare the requirement it needs.
-/// Fast Downward reads such files without a word; octamp reads them too (issue 13) and says
+/// Fast Downward reads such files without a word; octamp reads them too and says
 /// which declaration is missing, once per requirement and file, at its first use.
 struct PddlWarning {
   SourceLocation where;     ///< the first use of the construct

@@ -102,10 +102,9 @@ struct CompiledAction {
 };
 
 /// How many enumeration steps of a naive round cost about as much as one entry of the joins'
-/// setup: at 1 the small test domains (gripper, blocks world of 4) turned semi-naive and spent
-/// 11-14 % more grounding instructions, at 16 a reversed tower of 20 blocks stayed naive for 17
-/// of its 21 rounds and spent 9 % more (both with the first switch test, a round against this
-/// setup alone; docs/planner.md).
+/// setup: much less turns the small test domains (gripper, blocks world of 4) semi-naive where
+/// naive rounds are cheaper, much more keeps a long reversed tower naive for most of its rounds
+/// (docs/planner.md).
 constexpr std::size_t kJoinCostPerEntry = 4;
 
 /// What a step of a semi-naive join costs in naive enumeration steps: it also goes through

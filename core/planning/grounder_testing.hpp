@@ -14,7 +14,7 @@ namespace octamp::planning::detail {
 struct Fixpoint {
   enum class Mode {
     Auto,         ///< what ground() does: naive rounds until switching is cheaper even if the next round were the last
-    Naive,        ///< naive rounds to the end (what octamp did before; the tests' reference)
+    Naive,        ///< naive rounds to the end (the tests' reference)
     SwitchAfter,  ///< `switch_after` naive rounds, then semi-naive (a task needing fewer stays naive)
   };
   Mode mode = Mode::Auto;

@@ -34,11 +34,10 @@ enum class HeuristicKind { Blind, HMax, LmCut, FF, Auto };
 /// Parses "blind", "hmax", "lmcut", "ff", "auto". @throws std::invalid_argument otherwise.
 [[nodiscard]] HeuristicKind heuristic_from_string(const std::string& s);
 
-/// Where the automatic choice switches from h^max to LM-cut. Measured (docs/planner.md):
-/// h^max's cheaper evaluations win on the paper's domains (30 and 82 ground actions: pouring
-/// 0.49 ms against 2.5 ms), the two tie on blocks world with 6 blocks (84 actions), and
-/// LM-cut's fewer expansions win from 8 blocks (144 actions: 0.36 ms against 1.7 ms; 10
-/// blocks, 220 actions: 0.78 ms against 36 ms).
+/// Where the automatic choice switches from h^max to LM-cut: h^max's cheaper evaluations win
+/// on the paper's domains (30 and 82 ground actions), the two tie on blocks world with 6
+/// blocks (84 actions), and LM-cut's fewer expansions win from 8 blocks (144 actions) on
+/// (docs/planner.md has the timings).
 inline constexpr int kAutoLmCutFromActions = 100;
 
 /// `kind`, with Auto replaced by the heuristic it stands for on `task`.
@@ -60,9 +59,8 @@ class Heuristic {
 enum class LmCutConditionalEffects {
   /// The action pays once and all its effects get cheaper, those outside the cut too; the
   /// sum can then fall below h^max, so the larger of the two is returned. The default: on the
-  /// IPC tasks measured it expands as many states as BestOfBoth (fewer than ContextSplitting
-  /// alone on miconic) at 40-60 % of BestOfBoth's instructions where pieces split
-  /// (docs/planner.md). First, so that a value-initialised one is the default.
+  /// IPC tasks of docs/planner.md it expands as many states as BestOfBoth, for fewer
+  /// instructions where pieces split. First, so that a value-initialised one is the default.
   PerAction,
   /// The larger of ContextSplitting and PerAction (one h^max exploration, two cut loops):
   /// neither dominates the other state by state.

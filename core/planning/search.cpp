@@ -124,8 +124,8 @@ class Search {
       return true;
     }
     // Checked on every expansion: an expansion of a large task (many successors, each
-    // evaluated) can take a millisecond, so checking every 256th overshot a limit by 0.25 s;
-    // a steady_clock read costs tens of nanoseconds, and only when a time limit is set.
+    // evaluated) can take a millisecond, so a sparser check overshoots a limit; a steady_clock
+    // read costs tens of nanoseconds, and only when a time limit is set.
     if (c_.limits.max_seconds < std::numeric_limits<double>::infinity()) {
       if (std::chrono::duration<double>(Clock::now() - start_).count() > c_.limits.max_seconds) {
         r.limit_hit = "time";

@@ -1,4 +1,4 @@
-# Speed of the execution loop (issue 9): one problem end to end, the loop's share of each
+# Speed of the execution loop: one problem end to end, the loop's share of each
 # control step, grounding an action context.
 if(NOT OCTAMP_BUILD_SIM)
   return()

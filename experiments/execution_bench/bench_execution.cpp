@@ -6,7 +6,7 @@
 //   time MuJoCo's own timers measured inside its step functions, per control step;
 // - grounding one action context inside the loop: schema query, traversal ticks, trajectory
 //   generation (paper: 5.7 / 10 / 10.6 ms).
-// Targets (issue 9): <= 1.5 s all known, <= 3 s all demonstrated, loop <= 10 % of mj_step,
+// Targets: <= 1.5 s all known, <= 3 s all demonstrated, loop <= 10 % of mj_step,
 // query + traversal + trajectory <= 2 ms per action context.
 
 #include <time.h>

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Sharding adds no work (issue 12): the CPU time of a batch run whole and of the same batch run
+# Sharding adds no work: the CPU time of a batch run whole and of the same batch run
 # as N shards one after the other (each --jobs 1, so CPU time is the figure, not the wall
 # clock), and the wall time of merging 100 shard folders. Prints the figures.
 #   experiments/shard_bench/bench_shards.sh [OCTAMP] [RUNS] [PROBLEMS] [SHARDS]

@@ -1,7 +1,7 @@
 // Speed of the MuJoCo world with the controller in the loop, single-threaded: steps per second
 // and real-time factor of each scene, at rest and during a scripted task.
 //   bench_sim [repeats]
-// Targets (issue 3): stacking >= 100x real time, pouring with water >= 20x real time.
+// Targets: stacking >= 100x real time, pouring with water >= 20x real time.
 
 #include <CLI/CLI.hpp>
 #include <time.h>

@@ -176,10 +176,10 @@ ScriptResult pourInto(World& world, Robot& robot, std::string_view cup, const Po
   ahead.z() = 0.0;
   ahead.normalize();
   // the tilt about the tool's y (the pinch axis) that swings the mouth ahead: which way that is
-  // depends on which way up the fingers hold the bottle. Assumed from the tool's x pointing up,
-  // a bottle taken with the fingers the other way up swung its mouth back and the hand was sent
-  // to beyond the cup, bringing the upright bottle down onto it (pouring, the teacher's "pour
-  // transfer: blocked", 17 first failures of a 10 x 50 batch)
+  // depends on which way up the fingers hold the bottle, so of the two tilts the one that
+  // brings the mouth further ahead is taken. A tilt assumed from the tool's x pointing up
+  // swings back the mouth of a bottle held the other way up, and sends the hand beyond the
+  // cup, bringing the upright bottle down onto it
   const auto tiltedBy = [&](double angle) {
     return Eigen::Quaterniond(tcp.orientation * Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitY())));
   };

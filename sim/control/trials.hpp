@@ -22,8 +22,8 @@ struct TrialSpec {
   [[nodiscard]] std::string label() const;
 };
 
-/// The trials the issue asks for: every box move part -> other part, a box onto another box,
-/// the bottle by its side and a cup by its side; and pouring the bottle into a cup.
+/// The standard trials: every box move part -> other part, a box onto another box, the bottle
+/// by its side and a cup by its side; and pouring the bottle into a cup.
 [[nodiscard]] std::vector<TrialSpec> standardTrials();
 
 /// Result of one trial.

@@ -137,7 +137,7 @@ RealisedState ScenarioRealiser::realise(World& world, const statespace::Symbolic
       // stacked boxes get a little of the jitter; a covering cup is centred on the bottle's mouth,
       // and a cup nested on a cup on the lower one's bottom: the cups' square bottom plates and
       // rims stand in for discs, and with an offset the lower plate's edge meets the upper cup's
-      // walls sideways, which reads as a lateral contact (1 of 200 pouring seeds did)
+      // walls sideways, which reads as a lateral contact
       if (!pl.covering && !spec.object(name).holds_objects) {
         const double dx = perturb(object, 0, rnd.position_jitter / 2);
         const double dy = perturb(object, 1, rnd.position_jitter / 2);

@@ -24,8 +24,8 @@ namespace octamp::sim {
 /// object's symmetric yaws the one nearest `near_yaw` (rad, world), or nearest the table's x axis
 /// without it. A replay passes its demonstration's frame yaw (schema::Schema::frame_yaw), so the
 /// two frames differ by at most half a symmetry step rather than a whole one: both taken nearest
-/// the table's x, a cup jittered by +14 degrees in one scene and -14 in the other gave frames
-/// 28 degrees apart, and a side pick came in 24 degrees round from where it was taught.
+/// the table's x, a cup jittered by +14 degrees in one scene and -14 in the other gets frames
+/// 28 degrees apart, and the learned approach comes back turned by about that much.
 /// `round_vessels` (with `near_yaw`): a 12-sided container takes `near_yaw` itself, as if it
 /// were round. Its 30-degree faces matter little to a hand (the pads close on a flat or on a
 /// corner, 2.6 mm wider), while the nearest symmetric frame still leaves a replay up to 15

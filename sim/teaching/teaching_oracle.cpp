@@ -28,12 +28,9 @@ constexpr double kPadHalfHeight = 0.0225;
 // cup lower down would stop on the bottle, so a covering cup is held with the pads' lower edges
 // at most this far below its top. Not the whole 3.5 cm: the neck's twelve plates reach
 // 0.0252 + 0.3 d m out at d below the mouth, 3.5 % more at their corners, and a cup lands up
-// to 3 mm off the bottle's axis. With the pads' lower edges 3.2 cm below the mouth (a 4.1 cm
-// band) the neck came through the cup's wall onto both pads as the cup landed, pressed the
-// thin pad of finger_r through the wall (the wall then met the finger's body behind it, 118 N)
-// and on opening the hand dragged the cup off the mouth (the covers of pouring run 5 problem 0,
-// run 2 problem 23, run 3 problem 18). 1.9 cm below the mouth leaves the pads 5 mm outside
-// the neck's corners there and 2.2 cm of wall between them
+// to 3 mm off the bottle's axis. 1.9 cm below the mouth leaves the pads 5 mm outside the
+// neck's corners there and 2.2 cm of wall between them; lower, the neck presses a pad through
+// the cup's wall as the cup lands, and opening the hand drags the cup off the mouth
 constexpr double kCoverBand = 0.006 + 0.019;
 // m the carried object's lowest point keeps above everything it is carried across, and the
 // least it keeps where the arm cannot reach higher (carryTo)
@@ -61,9 +58,11 @@ class Lesson {
   Lesson(const TaskScene& scene, World& world, Robot& robot, const OracleConfig& config, std::mt19937_64& rng)
       : scene_(scene), world_(world), robot_(robot), config_(config), rng_(rng) {}
 
+  /// Uniform in [-a, a]: the small variation by which no two demonstrations are alike.
   double jitter(double a) { return a * std::uniform_real_distribution<double>(-1.0, 1.0)(rng_); }
   Eigen::Vector3d jitterXY(double a) { return {jitter(a), jitter(a), 0.0}; }
 
+  /// The body of a scenario object or a table part, by its PDDL name.
   int body(const std::string& name) const {
     for (const auto& p : scene_.spec().table_parts)
       if (p == name) return scene_.partBody(p);
@@ -119,14 +118,12 @@ class Lesson {
   /// Carries the held object to `above` (then the caller lowers it): straight when that line
   /// passes over everything, else up to the safe height first and across at it. A person lifts
   /// a bottle over a stack of cups rather than through it, with a hand's width to spare
-  /// (kCarryClearance: with 3 cm, the learned replay of the up-over-down carry -- a fitted DMP
-  /// rounds its corners, and the stack it meets later stands a few millimetres differently --
-  /// swept the top cup off the stack in 5 of 30 pouring problems). Where that does not go
-  /// through, felt in rehearsal together with `lower`, the set-down that follows, it carries
-  /// with the least clearance (kMinCarryClearance): out of reach (a bottle over a two-cup stack
-  /// puts the hand at 1.14 m, the wrist at its limit), or, in pouring seed 2, a set-down that
-  /// was blocked after the higher carry and not after the lower one (the contact was not
-  /// traced further).
+  /// (kCarryClearance: the learned replay of the up-over-down carry rounds its corners, a fitted
+  /// DMP does, and the stack it meets later stands a few millimetres differently). Where that
+  /// does not go through, felt in rehearsal together with `lower`, the set-down that follows,
+  /// it carries with the least clearance (kMinCarryClearance): out of reach (a bottle over a
+  /// two-cup stack puts the hand at 1.14 m, the wrist at its limit), or a set-down that the
+  /// higher carry leaves blocked and the lower one does not.
   std::optional<std::string> carryTo(int held, const Eigen::Vector3d& hand_from_bottom, const Pose& above,
                                      const Pose& lower) {
     if (tcp().position.z() < safeHeight(held, hand_from_bottom.z(), kCarryClearance) &&
@@ -138,6 +135,8 @@ class Lesson {
     return carryWith(held, hand_from_bottom, above, kCarryClearance);
   }
 
+  /// carryTo at a given `clearance`: up to the safe height where the hand is below it, across
+  /// at that height, then to `above`.
   std::optional<std::string> carryWith(int held, const Eigen::Vector3d& hand_from_bottom, const Pose& above,
                                        double clearance) {
     const Pose now = tcp();
@@ -154,9 +153,8 @@ class Lesson {
   /// set down: held back near the goal with the object resting on what is below, the hand is
   /// there. The goal is 2 mm over contact as the grasp was when the carry began, and a bottle
   /// held by its conical neck creeps down in the fingers over a carry (3.5 mm over 5 s, the pads
-  /// closing after it): it stood on the part 2.4 mm before the hand reached its goal, and the
-  /// arm, held back, was "lower: blocked" (pouring, the teacher's `place-top bottle tabler`
-  /// before an unstack, 2 first failures of six 30-problem sequences)
+  /// closing after it), so it may stand on the support a few millimetres before the hand
+  /// reaches its goal: the arm held back there is not blocked, the object is down.
   std::optional<std::string> lower(const Pose& goal) {
     auto e = go(goal, "lower");
     if (e && feltSetDown(robot_, world_, goal.position, kSetDownDistance))
@@ -178,6 +176,7 @@ class Lesson {
     return {p.x(), p.y(), box.max().z()};
   }
 
+  /// One guided motion of the hand to `target`; a failure is named "phase: what stopped it".
   std::optional<std::string> go(const Pose& target, const std::string& phase, double timeout_factor = 1.0) {
     const MotionResult r = robot_.moveTo(world_, target, timeout_factor * config_.timeout);
     if (r.status == MotionStatus::Reached) return std::nullopt;
@@ -191,6 +190,7 @@ class Lesson {
     return go({Eigen::Vector3d(now.position.x(), now.position.y(), height), now.orientation}, phase);
   }
 
+  /// Closes the hand; a failure when the fingers do not end up holding `object`.
   std::optional<std::string> closeOn(const std::string& object) {
     const int b = body(object);
     if (robot_.grasp(world_) != b) {
@@ -201,12 +201,15 @@ class Lesson {
     return std::nullopt;
   }
 
+  /// A failure of `phase` when `object` is no longer in the hand.
   std::optional<std::string> checkHeld(const std::string& object, const std::string& phase) {
     if (robot_.gripper().graspedBody(world_) != body(object)) return phase + ": " + object + " slipped out of the grasp";
     return std::nullopt;
   }
 
   // ---- grasps from above (boxes; vessels by the rim; upside-down cups by their bottom) ----
+  /// Top pick: over the object, straight down, close, lift to carry height. A vessel is taken
+  /// `grasp_below_top` under its top; `lift_speed` > 0 lifts it clear of its support slowly first.
   std::optional<std::string> pickFromAbove(const std::string& object, double grasp_below_top, double lift_speed) {
     const int b = body(object);
     const Pose pose = world_.bodyPose(b);
@@ -227,9 +230,9 @@ class Lesson {
     const Eigen::Vector3d above = grasp + Eigen::Vector3d(0, 0, approachAbove()) + jitterXY(config_.position_noise);
     // A hand left facing sideways by a side placement is first turned to face down where it
     // is, up in the free space, and given the time that takes: from such a posture (A2 at its
-    // limit, the wrist straight, seen after place-side-inverted) the turn stalls and the
+    // limit, the wrist straight, as place-side-inverted leaves it) the turn stalls and the
     // controller's joint-space detour swings the base joint half a turn at half speed, about
-    // 6 s before the hand can turn; within the usual 8 s for the whole approach it timed out.
+    // 6 s before the hand can turn, more than the usual 8 s for the whole approach leaves.
     if (const Pose hand = tcp(); hand.orientation.angularDistance(down) > kPi / 4.0)
       if (auto e = go({hand.position, down}, "turn down", 2.5)) return e;
     if (auto e = go({above, down}, "approach")) return e;
@@ -326,13 +329,12 @@ class Lesson {
   /// Tries `act` on a copy of the scene — nothing recorded, the same hand-shake — and says
   /// whether it got through: a person feels whether the wrist will go a way before going it.
   /// Inside a rehearsal nothing is rehearsed again: the imagined follow-up of a pick goes its
-  /// usual (first) way. Nesting multiplied the cost of a pick by the follow-up's alternatives
-  /// (up to 10 picks x 5 placements, 55 % of a pouring batch's wall time) for the rare pick that
-  /// only a second-choice turn would have saved.
+  /// usual (first) way: nesting would multiply the cost of a pick by the follow-up's
+  /// alternatives (up to 10 picks x 5 placements) for the rare pick that only a second-choice
+  /// turn would save.
   /// Getting through is also leaving everything else where it stood: a way off a cup just set
-  /// down whose wrist swept the bottle off its part beside it (pouring run 1 problem 2, the
-  /// teacher asked for the turn-over there) got through as far as the hand was concerned, and
-  /// is no way a person who watched it would take.
+  /// down whose wrist sweeps the bottle off its part beside it gets through as far as the hand
+  /// is concerned, and is no way a person who watched it would take.
   template <typename Act>
   bool rehearse(Act&& act) {
     if (imagining_) return true;
@@ -387,6 +389,8 @@ class Lesson {
     return pickBySideWith(object, way.first, way.second, height_above_table);
   }
 
+  /// Side pick along corridor `yaw` with wrist roll `roll`, the pads `height_above_table` over
+  /// the object's bottom: in level beside it, close, lift.
   std::optional<std::string> pickBySideWith(const std::string& object, double yaw, double roll, double height_above_table) {
     const int b = body(object);
     const Pose pose = world_.bodyPose(b);
@@ -406,10 +410,9 @@ class Lesson {
       // Over the object the hand first turns about the vertical to the one facing from which
       // turning level is a pitch about the horizontal axis across the approach: the wrist then
       // swings back along the corridor found free. Turned level by the shortest turn from the
-      // facing it came with, the tool axis swept sideways on the way down and the wrist (18 cm
-      // behind the pads) passed a few centimetres over the neighbour's top; a replay a little
-      // lower struck it (the bottle beside a cup on the middle part swept off the table in 8 of
-      // 53 first failures of six 30-problem pouring sequences)
+      // facing it came with, the tool axis would sweep sideways on the way down and the wrist
+      // (18 cm behind the pads) pass a few centimetres over the neighbour's top, where a replay
+      // a little lower strikes it
       const Pose now = tcp();
       const Eigen::Vector3d over(pose.position.x(), pose.position.y(), std::max(now.position.z(), config_.free_height));
       const Eigen::Vector3d across(dir.y(), -dir.x(), 0.0);
@@ -463,14 +466,13 @@ class Lesson {
     const Eigen::Vector3d vp = v - v.dot(a) * a, wp = w - w.dot(a) * a;
     const double roll = std::atan2(a.dot(vp.cross(wp)), vp.dot(wp));
     // the wrist sits 18 cm behind the pads along the approach, at the pads' height: set down
-    // with the hand facing the part from a neighbour, it comes down onto what stands there
-    // (the forearm swept the covered bottle off the middle part in 10 of the 66 first failures
-    // of six 30-problem sequences). So the hand turns about the vertical on the way, as little
-    // as frees the part behind the wrist; it keeps its heading when that is free, or when no
-    // turn frees it. Kept, the heading may not go at all: a bottle that poured across the middle
-    // part, the hand turned 30 degrees towards the cup on the way (pour), brought back to the
-    // right part pointing along the table ran A6 into its limit on the transfer (pouring run 3
-    // problem 3); then the turns that keep the part behind the wrist free are tried after it
+    // with the hand facing the part from a neighbour, it comes down onto what stands there.
+    // So the hand turns about the vertical on the way, as little as frees the part behind the
+    // wrist; it keeps its heading when that is free, or when no turn frees it. Kept, the
+    // heading may not go at all: a bottle that poured across the middle part, the hand turned
+    // 30 degrees towards the cup on the way (pour), brought back to the right part pointing
+    // along the table runs A6 into its limit on the transfer; then the turns that keep the
+    // part behind the wrist free are tried after it
     const Eigen::Vector3d dest = supportTop(part);
     const double heading = std::atan2(a.y(), a.x());
     std::vector<double> yaws;
@@ -494,9 +496,8 @@ class Lesson {
       }
     } else {
       // the rest of a turn a stored motion began and left unfinished: the short way first,
-      // then the long way round, back through where the vessel started. A wrist that stopped
-      // the turn at A7's limit (-2.94 of -2.97 rad, pouring seeds 7, 8 and 27) cannot go on the
-      // short way; three replans asked the teacher, and the teacher failed the same way thrice
+      // then the long way round, back through where the vessel started: a wrist that stopped
+      // the turn at A7's limit cannot go on the short way
       ways = {{roll, 0.12}, {roll, 0.20}, {roll - std::copysign(2.0 * kPi, roll), 0.12},
               {roll - std::copysign(2.0 * kPi, roll), 0.20}};
     }
@@ -515,6 +516,8 @@ class Lesson {
     return placeBySideWith(object, part, tried.front());
   }
 
+  /// placeBySide in one way `turn`: turn the vessel in the hand, carry it over the part, lower
+  /// it, let go and leave it by the first way off that leaves the scene standing.
   std::optional<std::string> placeBySideWith(const std::string& object, const std::string& part, const Turn& turn) {
     if (turn.angle != 0.0) {
       const Pose hand = tcp();
@@ -544,10 +547,9 @@ class Lesson {
     const Eigen::Vector3d above = goal + Eigen::Vector3d(0, 0, 0.12 + jitter(config_.height_noise));
     // over what stands in the way, as any carry: a bottle that has just poured stands beside
     // the cup it poured into, its bottom below the neighbouring cups' rims, and taken straight
-    // back to its part it swept the red cup off the middle part (5 of the 30 comparison
-    // problems). Only then: lifting over everything on the table whenever anything there is
-    // taller took the hand half a metre up for a cup set down where it was turned, and the
-    // arm's posture after it left the next pour blocked (pouring seed 5)
+    // back to its part it sweeps a cup off the middle part. Only then: lifting over everything
+    // on the table whenever anything there is taller takes the hand half a metre up for a cup
+    // set down where it was turned, and leaves the arm in a posture that blocks the next pour
     const Pose transfer{Eigen::Vector3d(above.x(), above.y(), std::max(above.z(), hand.position.z())), hand.orientation};
     if (standsInTheWay(b, origin, transfer.position - hand_from_bottom, box.min().z())) {
       if (auto e = carryTo(b, hand_from_bottom, transfer, {goal, hand.orientation})) return e;
@@ -563,21 +565,20 @@ class Lesson {
     const Eigen::Vector3d dir = hand.orientation * Eigen::Vector3d::UnitZ();
     // placed from the robot's side: backing off towards the robot folds the elbow past its
     // limit, so the open fingers rise straight off the vessel first. From elsewhere the hand
-    // backs off along its approach, unless the wrist cannot: a half turn that left A7 at
-    // -2.90 rad ran it into its limit (-2.937) a few centimetres back (pouring, the teacher's
-    // `place-side-inverted whitec tablel` before an uncover, 2 first failures of six 30-problem
-    // sequences); a person whose hand will not go back that way lifts it off. And the other
-    // way round: a hand rising off a cup set down beside the covered bottle that touches it
-    // backs off instead. Felt in rehearsal, as any way a person is unsure of
+    // backs off along its approach, unless the wrist cannot: a half turn can leave A7 so near
+    // its limit that a few centimetres back run it in, and a person whose hand will not go
+    // back that way lifts it off. And the other way round: a hand rising off a cup set down
+    // beside the covered bottle that touches it backs off instead. Felt in rehearsal, as any
+    // way a person is unsure of
     const bool robot_side = std::abs(std::atan2(dir.y(), dir.x())) < kPi / 4.0;
     const FollowUp rise = [&](Lesson& l) { return l.riseOff(dir); };
     const FollowUp back = [&](Lesson& l) { return l.backOff(dir, hand.orientation); };
     const FollowUp& usual = robot_side ? rise : back;
     const FollowUp& other = robot_side ? back : rise;
     // When neither leaves the scene standing -- a cup set down upright on the middle part with
-    // the bottle on the right one: rising off it turned the hand down with the wrist through
-    // the bottle, backing off brought the forearm onto it (pouring run 1 problem 2) -- the hand
-    // rises level until the wrist is over everything and turns down only there
+    // the bottle on the right one: rising off it turns the hand down with the wrist through
+    // the bottle, backing off brings the forearm onto it -- the hand rises level until the
+    // wrist is over everything and turns down only there
     const FollowUp high = [&](Lesson& l) { return l.riseHigh(); };
     // the usual way when it goes, else the other, else straight up; the usual one when none does
     const FollowUp& way_off = rehearse(usual) ? usual : rehearse(other) ? other : rehearse(high) ? high : usual;
@@ -592,8 +593,7 @@ class Lesson {
     const Eigen::Vector3d over(now.position.x() + 0.06 * dir.x(), now.position.y() + 0.06 * dir.y(), config_.free_height);
     // the wrist a half turn in the hand has wound up (A3 and A5 near their limits) turns down
     // only by the controller's joint-space detour, a swing of the open hand high over the
-    // robot that was still on its way after the usual 8 s (pouring, seed 1: 7 of the
-    // teacher's 66 failures over six 30-problem sequences); it is given the player's 20 s
+    // robot that takes longer than the usual 8 s; it is given the player's 20 s
     return go({over, topDownOrientation(centredWristYaw())}, "clear", 2.5);
   }
 
@@ -635,14 +635,11 @@ class Lesson {
     // the left one is held with the hand pointing 60 degrees to the left (the corridor over the
     // middle part is where a third vessel stands); carried over as taken, the hand comes to the
     // cup pointing outwards with the wrist so near the shoulder that the elbow runs out (A4 at
-    // -2.064 of -2.094 rad: all five ways above, the teacher's pour across the red cup, 4 of the
-    // 8 first failures of six 30-problem AC sequences). Turned 30 degrees towards the cup, the
-    // wrist (18 cm behind the pads) comes from 0.40 m to 0.57 m from the robot's axis for a cup
-    // at the part's centre, and the forearm, which then lies over the middle part, passes
-    // over the vessel there only with the mouth 7 cm over the rim (at 6 cm it knocked the red
-    // cup over); from that height the stream carries on further, and with the usual 4 cm lead
-    // half of it fell beyond the cup (15 of 30 beads in it), with 6 cm all 30 (pouring seed
-    // 3077141286834115)
+    // its limit) in all five ways above. Turned 30 degrees towards the cup, the wrist (18 cm
+    // behind the pads) comes from 0.40 m to 0.57 m from the robot's axis for a cup at the
+    // part's centre, and the forearm, which then lies over the middle part, passes over the
+    // vessel there only with the mouth 7 cm over the rim; from that height the stream carries
+    // on further, so the mouth stays 6 cm short of the cup's axis instead of the usual 4 cm
     const std::vector<PourWay> ways{{0.13, 0.03},
                                     {0.16, 0.03},
                                     {0.13, 0.05},
@@ -669,6 +666,7 @@ class Lesson {
     return std::nullopt;
   }
 
+  /// Pours in one way `way`: carries the bottle beside the cup, then tilts it (pourInto).
   std::optional<std::string> pourWith(const std::string& cup, const std::string& bottle_name, const PourWay& way) {
     // carry the bottle high over whatever stands between (the pour's own transfer is a straight
     // line at pouring height, which from the far part sweeps the bottle through the middle one)
