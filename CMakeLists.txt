@@ -3,6 +3,7 @@ project(octamp VERSION 0.1.0 LANGUAGES CXX)
 
 # octamp: object-centered task and motion planning testbed (see docs/ and ../shared/DESIGN.md).
 # Dependencies point one way: app -> experiments -> sim -> core. core builds without MuJoCo.
+# (experiments/batch's tables need only core, so they build and test without MuJoCo too.)
 
 option(OCTAMP_BUILD_SIM "Build the MuJoCo side (sim/, experiments that need it)" ON)
 option(OCTAMP_BUILD_TESTS "Build the GoogleTest suites" ${PROJECT_IS_TOP_LEVEL})
@@ -57,6 +58,8 @@ endforeach()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(SQLite3 REQUIRED)
+# every JSON file octamp reads or writes (reports, batch.json, summaries) goes through it
+find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(core)
 
@@ -71,10 +74,12 @@ add_subdirectory(app)
 # ---- install tree, package config, Debian package ----
 set_target_properties(octamp_planning PROPERTIES EXPORT_NAME planning)
 set_target_properties(octamp_core PROPERTIES EXPORT_NAME core)
-set(_octamp_libraries octamp_planning octamp_core)
+set_target_properties(octamp_experiments PROPERTIES EXPORT_NAME experiments)
+set(_octamp_libraries octamp_planning octamp_core octamp_experiments)
 if(TARGET octamp_sim)
   set_target_properties(octamp_sim PROPERTIES EXPORT_NAME sim)
-  list(APPEND _octamp_libraries octamp_sim)
+  set_target_properties(octamp_batch PROPERTIES EXPORT_NAME batch)
+  list(APPEND _octamp_libraries octamp_sim octamp_batch)
 endif()
 install(TARGETS ${_octamp_libraries} EXPORT octampTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -87,6 +92,7 @@ endif()
 # *_testing.hpp are the tests' view of a module's internals, not API
 install(DIRECTORY core DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/octamp FILES_MATCHING PATTERN "*.hpp"
         PATTERN "*_testing.hpp" EXCLUDE)
+install(DIRECTORY experiments/batch DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/octamp/experiments FILES_MATCHING PATTERN "*.hpp")
 if(TARGET octamp_sim)
   install(DIRECTORY sim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/octamp FILES_MATCHING PATTERN "*.hpp")
 endif()

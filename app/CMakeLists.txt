@@ -9,7 +9,7 @@ find_package(CLI11 REQUIRED)
 option(OCTAMP_STATIC_PLANNER "Link the octamp planner executable statically" ON)
 
 add_executable(octamp main.cpp planning_commands.cpp)
-target_link_libraries(octamp PRIVATE octamp::planning CLI11::CLI11 octamp_warnings)
+target_link_libraries(octamp PRIVATE octamp::planning CLI11::CLI11 nlohmann_json::nlohmann_json octamp_warnings)
 target_include_directories(octamp PRIVATE ${OCTAMP_SOURCE_ROOT})
 
 if(OCTAMP_STATIC_PLANNER)
@@ -18,8 +18,8 @@ endif()
 
 if(TARGET octamp_sim)
   add_executable(octamp-sim main.cpp planning_commands.cpp scene_commands.cpp render_commands.cpp solve_command.cpp
-                           batch_commands.cpp figure_plotter.cpp folder_lock.cpp process_pool.cpp)
-  target_link_libraries(octamp-sim PRIVATE octamp::sim CLI11::CLI11 octamp_warnings)
+                           batch_commands.cpp)
+  target_link_libraries(octamp-sim PRIVATE octamp::batch octamp::sim CLI11::CLI11 nlohmann_json::nlohmann_json octamp_warnings)
   target_include_directories(octamp-sim PRIVATE ${OCTAMP_SOURCE_ROOT})
   target_compile_definitions(octamp-sim PRIVATE OCTAMP_WITH_SIM=1)
   target_compile_definitions(octamp PRIVATE OCTAMP_SIM_SIBLING=1)

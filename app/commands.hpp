@@ -5,23 +5,9 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
-namespace octamp::app {
+#include "core/installation/exit_code.hpp"
 
-/// Process exit codes, in Fast Downward's style of fixed ranges.
-enum ExitCode : int {
-  kSuccess = 0,
-  kInternalError = 1,
-  kUsageError = 2,
-  kSceneMismatch = 3,  ///< the settled scene is not the intended symbolic state
-  kSimulationFailure = 4,  ///< the physics diverged
-  kExecutionFailed = 5,    ///< a plan was found but its execution did not reach the goal
-  kMissingDemonstration = 6,  ///< an unknown action context with the teacher switched off
-  kOutputError = 7,           ///< results could not be written (disk full, unwritable folder)
-  kBusy = 8,                  ///< the batch folder or schema database is in use by another octamp process
-  kNoPlan = 12,        ///< the problem is proved unsolvable
-  kLimitReached = 23,  ///< a node or time limit ended the search
-  kBadInput = 31,      ///< malformed or inconsistent input file
-};
+namespace octamp::app {
 
 /// Adds plan, validate, states and examples. `exit_code` receives the command's result.
 void add_planning_commands(CLI::App& app, int& exit_code);

@@ -69,6 +69,7 @@ constexpr std::array<std::string_view, 8> kSimCommands = {"scene", "render", "so
 }  // namespace octamp::app
 
 int main(int argc, char** argv) {
+  using namespace octamp;
   using namespace octamp::app;
   [[maybe_unused]] const int command = apply_data_dir(argc, argv);
 #if defined(OCTAMP_SIM_SIBLING)
@@ -120,6 +121,10 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);
+    return kUsageError;
+  } catch (const octamp::UsageError& e) {
+    // thrown where a command finds it; the message names the command
+    std::cerr << e.what() << "\n";
     return kUsageError;
   } catch (const octamp::installation::DataNotFound& e) {
     std::cerr << "octamp: " << e.what() << "\n";

@@ -8,10 +8,11 @@
 #include <stdexcept>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "core/installation/data_location.hpp"
 #include "app/commands.hpp"
 #include "app/seed_option.hpp"
-#include "app/json_text.hpp"
 #include "core/pddl/parser.hpp"
 #include "core/pddl/pddl_error.hpp"
 #include "core/planning/planner.hpp"
@@ -42,24 +43,27 @@ const char* lmcut_effects_name(planning::LmCutConditionalEffects e) {
 }
 
 std::string outcome_json(const planning::PlanningOutcome& o, const planning::SearchConfig& c) {
-  std::ostringstream j;
-  j << std::setprecision(9);
-  j << "{\"status\": \"" << to_string(o.status) << "\", \"search\": \"" << to_string(c.algorithm)
-    << "\", \"heuristic\": \"" << (c.algorithm == planning::SearchAlgorithm::BreadthFirst ? "none" : to_string(o.heuristic))
-    << "\", \"plan\": [";
-  for (std::size_t i = 0; i < o.plan.size(); ++i) j << (i ? ", " : "") << "\"" << json_escape(o.plan[i].str()) << "\"";
-  j << "], \"length\": " << o.plan.size() << ", \"cost\": " << o.cost
-    << ", \"unit_cost\": " << (o.unit_cost ? "true" : "false") << ", \"expanded\": " << o.stats.expanded
-    << ", \"generated\": " << o.stats.generated << ", \"evaluated\": " << o.stats.evaluated
-    << ", \"initial_h\": " << o.stats.initial_h << ", \"facts\": " << o.num_facts << ", \"actions\": " << o.num_actions
-    << ", \"time_s\": {\"parse\": " << o.times.parse << ", \"ground\": " << o.times.ground
-    << ", \"search\": " << o.times.search << ", \"total\": " << o.times.total() << "}"
-    << ", \"search_memory_bytes\": " << o.peak_search_memory_bytes;
+  nlohmann::ordered_json j;
+  j["status"] = to_string(o.status);
+  j["search"] = to_string(c.algorithm);
+  j["heuristic"] = c.algorithm == planning::SearchAlgorithm::BreadthFirst ? "none" : to_string(o.heuristic);
+  j["plan"] = nlohmann::ordered_json::array();
+  for (const auto& a : o.plan) j["plan"].push_back(a.str());
+  j["length"] = o.plan.size();
+  j["cost"] = o.cost;
+  j["unit_cost"] = o.unit_cost;
+  j["expanded"] = o.stats.expanded;
+  j["generated"] = o.stats.generated;
+  j["evaluated"] = o.stats.evaluated;
+  j["initial_h"] = o.stats.initial_h;
+  j["facts"] = o.num_facts;
+  j["actions"] = o.num_actions;
+  j["time_s"] = {{"parse", o.times.parse}, {"ground", o.times.ground}, {"search", o.times.search}, {"total", o.times.total()}};
+  j["search_memory_bytes"] = o.peak_search_memory_bytes;
   if (c.algorithm != planning::SearchAlgorithm::BreadthFirst && o.heuristic == planning::HeuristicKind::LmCut)
-    j << ", \"lmcut_effects\": \"" << lmcut_effects_name(c.lmcut) << "\"";
-  if (!o.limit_hit.empty()) j << ", \"limit\": \"" << o.limit_hit << "\"";
-  j << "}\n";
-  return j.str();
+    j["lmcut_effects"] = lmcut_effects_name(c.lmcut);
+  if (!o.limit_hit.empty()) j["limit"] = o.limit_hit;
+  return j.dump() + "\n";
 }
 
 /// A search option's value is out of its range: a usage error, not bad input.

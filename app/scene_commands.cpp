@@ -7,8 +7,8 @@
 #include "core/installation/data_location.hpp"
 #include "app/commands.hpp"
 #include "app/seed_option.hpp"
-#include "app/json_text.hpp"
-#include "app/sim_command_errors.hpp"
+#include <nlohmann/json.hpp>
+#include "experiments/batch/exit_status.hpp"
 #include "core/pddl/pddl_error.hpp"
 #include "core/predicates/predicate_reader.hpp"
 #include "core/scenario/scenario_spec.hpp"
@@ -60,12 +60,16 @@ void add_scene_commands(CLI::App& app, int& exit_code) {
       const auto t2 = Clock::now();
       const std::string problem = scenario::problem_text(scene.spec(), r.observed, name + "-seed" + std::to_string(*seed));
       if (*json) {
-        std::cout << std::setprecision(6) << "{\"task\": \"" << name << "\", \"seed\": " << *seed
-                  << ", \"matches\": " << (r.matches() ? "true" : "false")
-                  << ", \"intended\": " << json_list(r.intended) << ", \"observed\": " << json_list(r.observed)
-                  << ", \"settled_sim_s\": " << r.settled_time
-                  << ", \"load_s\": " << std::chrono::duration<double>(t1 - t0).count()
-                  << ", \"realise_s\": " << std::chrono::duration<double>(t2 - t1).count() << "}\n";
+        nlohmann::ordered_json j;
+        j["task"] = name;
+        j["seed"] = *seed;
+        j["matches"] = r.matches();
+        j["intended"] = r.intended;
+        j["observed"] = r.observed;
+        j["settled_sim_s"] = r.settled_time;
+        j["load_s"] = std::chrono::duration<double>(t1 - t0).count();
+        j["realise_s"] = std::chrono::duration<double>(t2 - t1).count();
+        std::cout << j.dump() << "\n";
       } else {
         std::cout << problem;
       }
@@ -86,7 +90,7 @@ void add_scene_commands(CLI::App& app, int& exit_code) {
       std::cerr << "octamp scene: cannot read the settled state: " << e.what() << "\n";
       exit_code = kSceneMismatch;
     } catch (...) {
-      exit_code = report_sim_command_error("scene", std::current_exception());
+      exit_code = experiments::report_sim_command_error("scene", std::current_exception());
     }
   });
 }

@@ -9,7 +9,6 @@
 #include "core/installation/data_location.hpp"
 #include "app/commands.hpp"
 #include "app/seed_option.hpp"
-#include "app/sim_command_errors.hpp"
 #include "core/execution/context_keyer.hpp"
 #include "core/pddl/pddl_error.hpp"
 #include "core/scenario/scenario_spec.hpp"
@@ -19,6 +18,8 @@
 #include "sim/render/frame_sequence.hpp"
 #include "sim/render/snapshot_recorder.hpp"
 #include "sim/world/error.hpp"
+#include "experiments/batch/exit_status.hpp"
+#include "experiments/batch/run_settings.hpp"
 
 namespace octamp::app {
 
@@ -39,6 +40,7 @@ struct SolveOptions {
   std::string trace;
   int trace_every = 1;
   int max_replans = 3;
+  std::vector<std::string> sets;  ///< KEY=VALUE, as `octamp run --set`
   bool json = false;
 };
 
@@ -64,6 +66,169 @@ void print_human(const execution::ProblemReport& r) {
   for (const auto& e : r.events) std::cout << "  event: " << e << "\n";
 }
 
+
+// What the run is watched by: a contact sheet per action, frames of the whole execution, a
+// motion trace. Rendering and tracing only read the data, so the numbers are those without them.
+class SolveRecorders {
+ public:
+  SolveRecorders(const SolveOptions& o, const sim::TaskScene& scene) : o_(&o) {
+    if (!o.snapshots.empty() || !o.frames.empty()) renderer_ = std::make_unique<sim::OffscreenRenderer>(*scene.model().raw());
+    if (!o.snapshots.empty()) {
+      std::filesystem::create_directories(o.snapshots);
+      snapshots_ = std::make_unique<sim::SnapshotRecorder>(*renderer_);
+    }
+    if (!o.frames.empty()) {
+      sim::FrameSequenceOptions f;
+      f.directory = o.frames;
+      f.frames_per_second = o.fps;
+      f.overlay_time = true;
+      frames_ = std::make_unique<sim::FrameSequenceRecorder>(*renderer_, f);
+    }
+    if (!o.trace.empty()) {
+      // an unwritable trace file is bad input, found before the run
+      std::vector<sim::MotionTrace::TracedObject> traced;
+      for (const auto& obj : scene.spec().objects) traced.push_back({obj.name, scene.objectBody(obj.name)});
+      try {
+        trace_.emplace(o.trace, o.trace_every, std::move(traced));
+      } catch (const std::runtime_error& e) {
+        throw TraceFileError(e.what());
+      }
+    }
+  }
+
+  /// An unwritable trace file.
+  class TraceFileError : public std::runtime_error {
+   public:
+    using std::runtime_error::runtime_error;
+  };
+
+  [[nodiscard]] sim::StepObserver stepObserver() {
+    if (!snapshots_) return {};
+    return [this](const sim::World& w, const execution::ActionRecord& a) {
+      snapshots_->after_action(*w.raw(), a.action + (a.ok ? "" : " (failed)"));
+    };
+  }
+
+  [[nodiscard]] sim::PhysicsObserver physicsObserver() {
+    if (!frames_ && !trace_) return {};
+    return [this](const sim::PhysicsMoment& m) {
+      if (frames_) frames_->observe(*m.world.raw());
+      if (trace_) trace_->observe(m);
+    };
+  }
+
+  /// The frames encoded, reported also when the run ends in an error: a diverging simulation is
+  /// what one most wants to watch.
+  void finishFrames() {
+    if (!frames_) return;
+    const sim::VideoResult video =
+        sim::encode_mp4(frames_->frame_pattern(), o_->fps, (std::filesystem::path(o_->frames) / "execution.mp4").string());
+    std::cerr << "octamp solve: " << frames_->frames_written() << " frames in " << o_->frames << "; " << video.message << "\n";
+    frames_.reset();
+  }
+
+  /// The trace closed and the contact sheet written, after a run that ended.
+  void finish() {
+    if (trace_) std::cerr << "octamp solve: " << trace_->rows() << " trace rows in " << o_->trace << "\n";
+    trace_.reset();
+    if (snapshots_ && !snapshots_->snapshots().empty())
+      snapshots_->write_contact_sheet((std::filesystem::path(o_->snapshots) / "execution.png").string());
+  }
+
+ private:
+  const SolveOptions* o_;
+  std::unique_ptr<sim::OffscreenRenderer> renderer_;
+  std::unique_ptr<sim::SnapshotRecorder> snapshots_;
+  std::unique_ptr<sim::FrameSequenceRecorder> frames_;
+  std::optional<sim::MotionTrace> trace_;
+};
+
+// The options checked before anything is loaded; a bad one is a usage error.
+struct CheckedSolve {
+  std::uint64_t seed = 0;
+  std::uint64_t teacher_seed = 0;
+  std::vector<sim::Perturbation> pushes;
+  experiments::RunSettings settings;
+};
+
+CheckedSolve check(const SolveOptions& o) {
+  const auto seed = parse_seed(o.seed);
+  const auto teacher_seed = o.teacher_seed.empty() ? seed : parse_seed(o.teacher_seed);
+  if (!seed || !teacher_seed)
+    throw UsageError("octamp solve: --seed and --teacher-seed take a non-negative integer below 2^64, got '" +
+                     (!seed ? o.seed : o.teacher_seed) + "'");
+  CheckedSolve c{*seed, *teacher_seed, {}, {}};
+  try {
+    for (const auto& p : o.perturb) c.pushes.push_back(sim::parse_perturbation(p));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("octamp solve: ") + e.what());
+  }
+  try {
+    // the loop a batch problem runs with: `octamp solve --set` rebuilds any of them alone
+    c.settings = experiments::run_settings(experiments::parse_settings(o.sets), o.mode, o.max_replans);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("octamp solve: --set ") + e.what());
+  }
+  if (o.task.empty() == o.scenario.empty()) throw UsageError("octamp solve: give --task or --scenario (one of them)");
+  // frames of an earlier run left in the folder would run on after this run's in the video
+  if (!o.frames.empty() && std::filesystem::exists(o.frames) &&
+      (!std::filesystem::is_directory(o.frames) || !std::filesystem::is_empty(o.frames)))
+    throw UsageError("octamp solve: --frames " + o.frames + " is not an empty folder; choose a new one");
+  return c;
+}
+
+schemadb::SchemaDatabase open_database(const std::string& file) {
+  schemadb::OpenOptions open;
+  if (file.empty()) open.sync_to_disk = false;
+  // a learner must be the only one writing its database: a batch or another solve on the same
+  // file is refused, not interleaved
+  open.exclusive = !file.empty();
+  // an in-memory database is SQLite's ":memory:"; a file is created when missing
+  return schemadb::SchemaDatabase(file.empty() ? ":memory:" : file, open);
+}
+
+int solve_problem(const SolveOptions& o) {
+  const CheckedSolve c = check(o);
+  try {
+    const sim::TaskScene scene(o.scenario.empty() ? scenario::load_task_scenario(o.task, installation::data_dir())
+                                                  : scenario::load_scenario(o.scenario, installation::data_dir()));
+    // on stderr, as `octamp plan` shows them: a user's own scenario learns what to declare
+    for (const auto& w : scene.spec().pddl_warnings) std::cerr << w << "\n";
+    for (const auto& p : c.pushes) (void)scene.spec().object(p.object);  // unknown object: bad input
+    schemadb::SchemaDatabase db = open_database(o.db);
+    std::optional<sim::TeachingOracle> teacher;
+    if (o.teacher == "on") teacher.emplace(scene, c.teacher_seed, c.settings.teacher);
+    sim::ExecutionLoop loop(scene, db, teacher ? &*teacher : nullptr, c.settings.loop);
+    std::optional<SolveRecorders> recorders;
+    try {
+      recorders.emplace(o, scene);
+    } catch (const SolveRecorders::TraceFileError& e) {
+      std::cerr << "octamp solve: " << e.what() << "\n";
+      return kBadInput;
+    }
+    std::optional<execution::ProblemReport> solved;
+    try {
+      solved = loop.solve(c.seed, c.pushes, recorders->stepObserver(), recorders->physicsObserver());
+    } catch (...) {
+      recorders->finishFrames();
+      throw;
+    }
+    recorders->finishFrames();
+    recorders->finish();
+    if (o.json) std::cout << execution::to_json(*solved) << "\n";
+    else print_human(*solved);
+    return solved->solved ? kSuccess : kExecutionFailed;
+  } catch (const sim::MissingDemonstration& e) {
+    std::cerr << "octamp solve: " << e.what() << "\n";
+    return kMissingDemonstration;
+  } catch (const schemadb::SchemaDatabaseError& e) {
+    std::cerr << "octamp solve: " << e.what() << "\n";
+    return e.kind() == schemadb::SchemaDatabaseError::Kind::Locked ? kBusy : kBadInput;
+  } catch (...) {
+    return experiments::report_sim_command_error("solve", std::current_exception());
+  }
+}
+
 }  // namespace
 
 void add_solve_command(CLI::App& app, int& exit_code) {
@@ -83,144 +248,24 @@ void add_solve_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--perturb", o->perturb, "push an object: OBJECT:FX,FY,FZ[:DURATION]@t=S|near=D (repeatable)");
   cmd->add_option("--snapshots", o->snapshots, "folder for a contact sheet of the execution, one tile per action");
   auto* frames_option = cmd->add_option("--frames", o->frames,
-                  "folder for a frame sequence of the whole execution (front camera, numbered PNGs with the\n"
-                  "simulated time; an mp4 beside them when ffmpeg is installed), to see how an action failed");
-  cmd->add_option("--fps", o->fps, "frames per simulated second for --frames (default 10)")
-      ->check(CLI::Range(0.1, 1000.0))
-      ->needs(frames_option);
+                                        "folder for a frame sequence of the whole execution (front camera, numbered PNGs with the\n"
+                                        "simulated time; an mp4 beside them when ffmpeg is installed), to see how an action failed");
+  cmd->add_option("--fps", o->fps, "frames per simulated second for --frames (default 10)")->check(CLI::Range(0.1, 1000.0))->needs(frames_option);
   auto* trace_option = cmd->add_option("--trace", o->trace,
-                  "CSV file of the hand at every physics step: TCP pose, commanded pose, gripper width, the arm's\n"
-                  "joint angles and the action (taught or stored) the loop is on, to lay a replay over its\n"
-                  "demonstration");
+                                       "CSV file of the hand at every physics step: TCP pose, commanded pose, gripper width, the arm's\n"
+                                       "joint angles and the action (taught or stored) the loop is on, to lay a replay over its\n"
+                                       "demonstration");
   cmd->add_option("--trace-every", o->trace_every, "one trace row every N physics steps (default 1)")
       ->check(CLI::Range(1, 100000))
       ->needs(trace_option);
   cmd->add_option("--max-replans", o->max_replans, "replans allowed after failures (default 3)")->check(CLI::Range(0, 100));
+  cmd->add_option("--set", o->sets,
+                  "KEY=VALUE: an experiment parameter (repeatable), as `octamp run --set`, so a batch's problem is rebuilt alone "
+                  "with its settings:\n" + experiments::setting_help())
+      ->take_all()
+      ->allow_extra_args(false);
   cmd->add_flag("--json", o->json, "print the report as JSON");
-  cmd->callback([o, &exit_code] {
-    const auto seed = parse_seed(o->seed);
-    const auto teacher_seed = o->teacher_seed.empty() ? seed : parse_seed(o->teacher_seed);
-    if (!seed || !teacher_seed) {
-      std::cerr << "octamp solve: --seed and --teacher-seed take a non-negative integer below 2^64, got '"
-                << (!seed ? o->seed : o->teacher_seed) << "'\n";
-      exit_code = kUsageError;
-      return;
-    }
-    std::vector<sim::Perturbation> pushes;
-    try {
-      for (const auto& p : o->perturb) pushes.push_back(sim::parse_perturbation(p));
-    } catch (const std::invalid_argument& e) {
-      std::cerr << "octamp solve: " << e.what() << "\n";
-      exit_code = kUsageError;
-      return;
-    }
-    if (o->task.empty() == o->scenario.empty()) {
-      std::cerr << "octamp solve: give --task or --scenario (one of them)\n";
-      exit_code = kUsageError;
-      return;
-    }
-    // frames of an earlier run left in the folder would run on after this run's in the video
-    if (!o->frames.empty() && std::filesystem::exists(o->frames) &&
-        (!std::filesystem::is_directory(o->frames) || !std::filesystem::is_empty(o->frames))) {
-      std::cerr << "octamp solve: --frames " << o->frames << " is not an empty folder; choose a new one\n";
-      exit_code = kUsageError;
-      return;
-    }
-    try {
-      const sim::TaskScene scene(o->scenario.empty() ? scenario::load_task_scenario(o->task, installation::data_dir())
-                                                     : scenario::load_scenario(o->scenario, installation::data_dir()));
-      // on stderr, as `octamp plan` shows them: a user's own scenario learns what to declare
-      for (const auto& w : scene.spec().pddl_warnings) std::cerr << w << "\n";
-      for (const auto& p : pushes) (void)scene.spec().object(p.object);  // unknown object: bad input
-      schemadb::OpenOptions open;
-      if (o->db.empty()) open.sync_to_disk = false;
-      // a learner must be the only one writing its database: a batch or another solve on the
-      // same file is refused, not interleaved
-      open.exclusive = !o->db.empty();
-      // an in-memory database is SQLite's ":memory:"; a file is created when missing
-      schemadb::SchemaDatabase db(o->db.empty() ? ":memory:" : o->db, open);
-      std::optional<sim::TeachingOracle> teacher;
-      if (o->teacher == "on") teacher.emplace(scene, *teacher_seed);
-      sim::LoopConfig config;
-      config.mode = execution::key_kind_from_string(o->mode);
-      config.max_replans = o->max_replans;
-      sim::ExecutionLoop loop(scene, db, teacher ? &*teacher : nullptr, config);
-
-      std::unique_ptr<sim::OffscreenRenderer> renderer;
-      std::unique_ptr<sim::SnapshotRecorder> snapshots;
-      sim::StepObserver observer;
-      if (!o->snapshots.empty() || !o->frames.empty())
-        renderer = std::make_unique<sim::OffscreenRenderer>(*scene.model().raw());
-      if (!o->snapshots.empty()) {
-        std::filesystem::create_directories(o->snapshots);
-        snapshots = std::make_unique<sim::SnapshotRecorder>(*renderer);
-        observer = [&](const sim::World& w, const execution::ActionRecord& a) {
-          snapshots->after_action(*w.raw(), a.action + (a.ok ? "" : " (failed)"));
-        };
-      }
-      // rendering only reads the data, so the run's numbers are those without --frames
-      std::unique_ptr<sim::FrameSequenceRecorder> frames;
-      if (!o->frames.empty()) {
-        sim::FrameSequenceOptions f;
-        f.directory = o->frames;
-        f.frames_per_second = o->fps;
-        f.overlay_time = true;
-        frames = std::make_unique<sim::FrameSequenceRecorder>(*renderer, f);
-      }
-      // an unwritable trace file is bad input, found before the run
-      std::optional<sim::MotionTrace> trace;
-      if (!o->trace.empty()) {
-        try {
-          std::vector<sim::MotionTrace::TracedObject> traced;
-          for (const auto& obj : scene.spec().objects) traced.push_back({obj.name, scene.objectBody(obj.name)});
-          trace.emplace(o->trace, o->trace_every, std::move(traced));
-        } catch (const std::runtime_error& e) {
-          std::cerr << "octamp solve: " << e.what() << "\n";
-          exit_code = kBadInput;
-          return;
-        }
-      }
-      sim::PhysicsObserver physics;
-      if (frames || trace)
-        physics = [&](const sim::PhysicsMoment& m) {
-          if (frames) frames->observe(*m.world.raw());
-          if (trace) trace->observe(m);
-        };
-      // the frames are kept and reported also when the run ends in an error: a diverging
-      // simulation is what one most wants to watch
-      const auto finish_frames = [&] {
-        if (!frames) return;
-        const sim::VideoResult video =
-            sim::encode_mp4(frames->frame_pattern(), o->fps, (std::filesystem::path(o->frames) / "execution.mp4").string());
-        std::cerr << "octamp solve: " << frames->frames_written() << " frames in " << o->frames << "; " << video.message << "\n";
-        frames.reset();
-      };
-      std::optional<execution::ProblemReport> solved;
-      try {
-        solved = loop.solve(*seed, pushes, observer, physics);
-      } catch (...) {
-        finish_frames();
-        throw;
-      }
-      finish_frames();
-      if (trace) std::cerr << "octamp solve: " << trace->rows() << " trace rows in " << o->trace << "\n";
-      trace.reset();
-      const execution::ProblemReport& report = *solved;
-      if (snapshots && !snapshots->snapshots().empty())
-        snapshots->write_contact_sheet((std::filesystem::path(o->snapshots) / "execution.png").string());
-      if (o->json) std::cout << execution::to_json(report) << "\n";
-      else print_human(report);
-      exit_code = report.solved ? kSuccess : kExecutionFailed;
-    } catch (const sim::MissingDemonstration& e) {
-      std::cerr << "octamp solve: " << e.what() << "\n";
-      exit_code = kMissingDemonstration;
-    } catch (const schemadb::SchemaDatabaseError& e) {
-      std::cerr << "octamp solve: " << e.what() << "\n";
-      exit_code = e.kind() == schemadb::SchemaDatabaseError::Kind::Locked ? kBusy : kBadInput;
-    } catch (...) {
-      exit_code = report_sim_command_error("solve", std::current_exception());
-    }
-  });
+  cmd->callback([o, &exit_code] { exit_code = solve_problem(*o); });
 }
 
 }  // namespace octamp::app

@@ -14,7 +14,8 @@ add_library(octamp_core)
 add_library(octamp::core ALIAS octamp_core)
 target_compile_features(octamp_core PUBLIC cxx_std_20)
 target_include_directories(octamp_core PUBLIC $<BUILD_INTERFACE:${OCTAMP_SOURCE_ROOT}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/octamp>)
-target_link_libraries(octamp_core PUBLIC octamp::planning Eigen3::Eigen SQLite::SQLite3 PRIVATE $<BUILD_INTERFACE:octamp_warnings>)
+target_link_libraries(octamp_core PUBLIC octamp::planning Eigen3::Eigen SQLite::SQLite3 PRIVATE nlohmann_json::nlohmann_json
+                                                                                             $<BUILD_INTERFACE:octamp_warnings>)
 
 # One folder per module; each folder's CMakeLists.txt adds its sources with target_sources()
 # to octamp_core, or to octamp_planning for the modules listed above.

@@ -1,67 +1,54 @@
 #include "core/execution/execution_report.hpp"
 
-#include "core/execution/json_text.hpp"
-
-#include <charconv>
-#include <cstdio>
+#include <nlohmann/json.hpp>
 
 namespace octamp::execution {
 
-namespace {
-
-std::string number(double v) {
-  char buf[32];
-  // shortest round-trip digits: the same run prints the same text on every machine
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
-}  // namespace
 
 std::string to_json(const ProblemReport& r, JsonTimings timings) {
+  // one line, keys in this order: a report is read by eye as often as by a program
   const bool t = timings == JsonTimings::Include;
-  std::string o = "{";
-  o += "\"task\": " + json_string(r.task) + ", \"seed\": " + std::to_string(r.seed) + ", \"mode\": " + json_string(r.mode);
-  o += ", \"solved\": " + std::string(r.solved ? "true" : "false");
-  o += ", \"plan_length\": " + std::to_string(r.plan_length);
-  o += ", \"demonstrations\": " + std::to_string(r.demonstrations);
-  o += ", \"failures\": " + std::to_string(r.failures);
-  o += ", \"replans\": " + std::to_string(r.replans);
-  o += ", \"refusals\": " + std::to_string(r.refusals);
-  o += ", \"new_acs\": " + std::to_string(r.new_acs);
-  o += ", \"acs_total\": " + std::to_string(r.acs_total);
-  o += ", \"sim_seconds\": " + number(r.sim_seconds);
-  if (t) o += ", \"wall_seconds\": " + number(r.wall_seconds) + ", \"plan_ms\": " + number(r.plan_ms);
-  o += ", \"end\": " + json_string(r.end);
-  o += ", \"events\": [";
-  for (std::size_t i = 0; i < r.events.size(); ++i) o += (i ? ", " : "") + json_string(r.events[i]);
-  o += "], \"plans\": [";
-  for (std::size_t i = 0; i < r.plans.size(); ++i) {
-    const PlanRecord& p = r.plans[i];
-    o += (i ? ", {" : "{") + std::string("\"length\": ") + std::to_string(p.length) +
-         ", \"solved\": " + (p.solved ? "true" : "false") + ", \"avoided\": " + std::to_string(p.avoided) +
-         ", \"refusals_ignored\": " + (p.refusals_ignored ? "true" : "false") + "}";
+  nlohmann::ordered_json o;
+  o["task"] = r.task;
+  o["seed"] = r.seed;
+  o["mode"] = r.mode;
+  o["solved"] = r.solved;
+  o["plan_length"] = r.plan_length;
+  o["demonstrations"] = r.demonstrations;
+  o["failures"] = r.failures;
+  o["replans"] = r.replans;
+  o["refusals"] = r.refusals;
+  o["new_acs"] = r.new_acs;
+  o["acs_total"] = r.acs_total;
+  o["sim_seconds"] = r.sim_seconds;
+  if (t) {
+    o["wall_seconds"] = r.wall_seconds;
+    o["plan_ms"] = r.plan_ms;
   }
-  o += "], \"initial_state\": [";
-  for (std::size_t i = 0; i < r.initial_state.size(); ++i) o += (i ? ", " : "") + json_string(r.initial_state[i]);
-  o += "], \"actions\": [";
-  for (std::size_t i = 0; i < r.actions.size(); ++i) {
-    const ActionRecord& a = r.actions[i];
-    o += i ? ", {" : "{";
-    o += "\"step\": " + std::to_string(a.step) + ", \"plan\": " + std::to_string(a.plan);
-    o += ", \"action\": " + json_string(a.action) + ", \"key\": " + json_string(a.key);
-    o += ", \"demonstrated\": " + std::string(a.demonstrated ? "true" : "false");
-    o += ", \"outcome\": " + std::string(a.ok ? "\"ok\"" : "\"failed\"");
-    o += ", \"cause\": " + (a.cause.empty() ? std::string("null") : json_string(a.cause));
-    o += ", \"sim_seconds\": " + number(a.sim_seconds);
+  o["end"] = r.end;
+  o["events"] = r.events;
+  o["plans"] = nlohmann::ordered_json::array();
+  for (const PlanRecord& p : r.plans)
+    o["plans"].push_back({{"length", p.length}, {"solved", p.solved}, {"avoided", p.avoided}, {"refusals_ignored", p.refusals_ignored}});
+  o["initial_state"] = r.initial_state;
+  o["actions"] = nlohmann::ordered_json::array();
+  for (const ActionRecord& a : r.actions) {
+    nlohmann::ordered_json j;
+    j["step"] = a.step;
+    j["plan"] = a.plan;
+    j["action"] = a.action;
+    j["key"] = a.key;
+    j["demonstrated"] = a.demonstrated;
+    j["outcome"] = a.ok ? "ok" : "failed";
+    j["cause"] = a.cause.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(a.cause);
+    j["sim_seconds"] = a.sim_seconds;
     if (t) {
-      o += ", \"wall_seconds\": " + number(a.wall_seconds);
-      o += ", \"timings_ms\": {\"query\": " + number(a.timings.query_ms) + ", \"traversal\": " +
-           number(a.timings.traversal_ms) + ", \"trajectory\": " + number(a.timings.trajectory_ms) + "}";
+      j["wall_seconds"] = a.wall_seconds;
+      j["timings_ms"] = {{"query", a.timings.query_ms}, {"traversal", a.timings.traversal_ms}, {"trajectory", a.timings.trajectory_ms}};
     }
-    o += "}";
+    o["actions"].push_back(std::move(j));
   }
-  return o + "]}";
+  return o.dump();
 }
 
 }  // namespace octamp::execution

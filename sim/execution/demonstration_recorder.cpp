@@ -4,7 +4,7 @@
 #include <ctime>
 
 #include "sim/scenario/target_frame.hpp"
-#include "sim/execution/held_object.hpp"
+#include "sim/grasp/held_object.hpp"
 
 namespace octamp::sim {
 

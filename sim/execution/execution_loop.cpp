@@ -38,6 +38,247 @@ std::string factDifference(const std::vector<std::string>& expected, const std::
   return out;
 }
 
+
+// What one step of a plan came to, for the plan loop to go on, replan or stop.
+enum class StepEnd { Done, Replan, Stop };
+
+// One problem as solve() runs it: its world, robot and observers, the facts believed, and the
+// report being written. Each step of a plan: look the context up, replay or demonstrate,
+// observe the effects, learn from a demonstration that worked, record.
+class Episode {
+ public:
+  Episode(const ExecutionLoop::Parts& parts, const std::vector<Perturbation>& pushes, const StepObserver& observer,
+          const PhysicsObserver& physics_observer)
+      : p_(parts), pushes_(pushes), observer_(observer), physics_observer_(physics_observer), world_(parts.scene.model()),
+        robot_(parts.scene.model()), monitor_(parts.scene, robot_), player_(parts.scene, parts.config.player) {}
+
+  execution::ProblemReport run(std::uint64_t seed, const std::vector<statespace::SymbolicState>& states) {
+    const auto wall_start = Clock::now();
+    report_.task = p_.scene.spec().task;
+    report_.seed = seed;
+    report_.mode = execution::to_string(p_.config.mode);
+    std::vector<int> push_bodies;
+    for (const auto& push : pushes_) push_bodies.push_back(p_.scene.objectBody(push.object));  // unknown object: throws
+    const RealisedState realised = ScenarioRealiser(p_.scene).realise(world_, statespace::draw_state(states, seed), seed);
+    report_.initial_state = realised.observed;
+    atoms_ = realised.observed;
+    PerturbationSchedule schedule(pushes_, push_bodies, world_.time());
+    robot_.setObserver([&](const World&) {
+      monitor_.sample(world_);
+      if (recorder_) recorder_->sample(world_);
+      if (!pushes_.empty()) schedule.update(world_, robot_.arm().tcpPose(world_).position);
+      if (physics_observer_) physics_observer_(moment_);
+    });
+    const std::int64_t acs_before = p_.database.size();
+    const double sim_start = world_.time();
+    for (int plan_index = 0; runPlan(plan_index); ++plan_index) {
+    }
+    robot_.wait(world_, 0.6);  // a push late in the last action gets its displacement measured
+    report_.events = schedule.fired();
+    robot_.setObserver({});
+    report_.acs_total = p_.database.size();
+    report_.new_acs = report_.acs_total - acs_before;
+    report_.sim_seconds = world_.time() - sim_start;
+    report_.wall_seconds = secondsSince(wall_start);
+    return report_;
+  }
+
+ private:
+  // Plans from the facts believed and executes the plan; whether to plan again.
+  bool runPlan(int plan_index) {
+    const execution::PlanResult pr =
+        p_.config.avoid_refused ? p_.planner.plan(atoms_, p_.database.refusals()) : p_.planner.plan(atoms_);
+    report_.plan_ms += pr.milliseconds;
+    report_.plans.push_back({static_cast<int>(pr.plan.size()), pr.milliseconds, pr.status == planning::SearchStatus::Solved,
+                             pr.avoided, pr.refusals_ignored});
+    if (plan_index == 0) report_.plan_length = static_cast<int>(pr.plan.size());
+    if (pr.status != planning::SearchStatus::Solved) {
+      report_.end = "no plan from the observed state (" + planning::to_string(pr.status) + ")";
+      return false;
+    }
+    if (pr.plan.empty()) {
+      report_.solved = execution::TaskPlanner::goal_holds(pr.task, atoms_);
+      report_.end = "goal reached";
+      return false;
+    }
+    for (std::size_t t = 0; t < pr.plan.size(); ++t) {
+      const StepEnd end = runStep(pr, plan_index, t);
+      if (end == StepEnd::Replan) return true;
+      if (end == StepEnd::Stop) return false;
+    }
+    report_.solved = execution::TaskPlanner::goal_holds(pr.task, atoms_);
+    report_.end = report_.solved ? "goal reached" : "plan executed, goal not observed";
+    return false;
+  }
+
+  // The stored schema of the context, bound to this step's target, when it is to be played.
+  // A stored turn-over learned holding the object the other way up is no motion for this grasp,
+  // and a motion that failed here once, physically, is asked for again rather than trusted: the
+  // learner asks for a demonstration, which replaces it if it succeeds. Without a teacher, what
+  // is stored is all there is, and is played.
+  std::optional<schema::Schema> motionToPlay(const std::optional<schemadb::StoredSchema>& stored, const std::string& target) const {
+    if (!stored || !stored->schema.is_grounded()) return std::nullopt;
+    std::optional<schema::Schema> bound = schema::bind_target(stored->schema, target);
+    if (p_.teacher && !player_.suitsPresentGrasp(world_, robot_, *bound)) return std::nullopt;
+    if (p_.teacher && p_.config.redemonstrate_failed && stored->failed_replays > 0) return std::nullopt;
+    return bound;
+  }
+
+  // The teacher performs the action in its context while the robot records it.
+  std::string demonstrate(const execution::StepKey& key, const std::string& target, execution::ActionRecord& rec,
+                          std::optional<demonstration::DemonstrationRecord>& record) {
+    if (!p_.teacher)
+      throw MissingDemonstration(rec.key, rec.step, report_.actions.empty() || report_.actions.back().ok
+                                                        ? std::string()
+                                                        : report_.actions.back().action + ": " + report_.actions.back().cause);
+    rec.demonstrated = true;
+    moment_.demonstrated = true;
+    ++report_.demonstrations;
+    recorder_ = std::make_unique<DemonstrationRecorder>(p_.scene, robot_, target, "oracle");
+    const TeacherOutcome taught = p_.teacher->demonstrate(world_, robot_, {key.observed.pre, key.observed.now, key.observed.post});
+    record = recorder_->finish();
+    recorder_.reset();
+    return taught.completed ? std::string() : "teacher: " + taught.failure;
+  }
+
+  // Replays `bound` or, when there is none (or the player declines it), has the teacher
+  // demonstrate; then lets the scene settle. The failure's text, "" when it went through.
+  std::string perform(std::optional<schema::Schema>& bound, const execution::StepKey& key, const std::string& target,
+                      double query_ms, execution::ActionRecord& rec, std::optional<demonstration::DemonstrationRecord>& record) {
+    std::string failure;
+    // A stored motion and the teacher alike begin from the arm's rest posture: the arm's
+    // redundancy (the elbow, the wrist's two branches) follows the path it came by, so a stored
+    // motion begun from where earlier replays left the arm can take another branch than its
+    // demonstration. Done before the teacher's recording begins, so no demonstration holds it;
+    // its steps belong to the action they prepare.
+    moment_.demonstrated = !bound;
+    robot_.returnToRestPosture(world_, p_.config.return_to_rest);
+    if (bound) {
+      const PlayOutcome played = player_.play(world_, robot_, *bound, p_.teacher != nullptr && p_.config.ask_when_struck);
+      rec.timings = played.timings;
+      if (played.declined) bound.reset();
+      else if (!played.completed) failure = played.failure;
+    }
+    if (!bound) failure = demonstrate(key, target, rec, record);
+    rec.timings.query_ms = query_ms;
+    robot_.wait(world_, p_.config.settle_time);
+    return failure;
+  }
+
+  // Learns the schema of a demonstration whose effects were observed.
+  void learn(const execution::PlanResult& pr, std::size_t t, const execution::StepKey& key, const std::string& target,
+             bool was_stored, const demonstration::DemonstrationRecord& record) {
+    std::vector<schema::Condition> post;
+    for (const auto& a : execution::TaskPlanner::adds(pr.task, pr.plan[t], atoms_)) post.push_back(conditionOf(a));
+    const schema::Schema abstract = schema::make_abstract_schema(schema::schema_label(key.lookup), target, post);
+    const schema::Schema learned = schema::learn_from_demonstration(abstract, record, p_.segmenter, p_.config.grounding);
+    if (was_stored) p_.database.replace(key.lookup, learned, schemadb::provenance_of(record));
+    else p_.database.insert(key.lookup, key.observed, learned, schemadb::provenance_of(record));
+  }
+
+  // A failed step: its physical cause, and what the database keeps of it. The teacher sees the
+  // scene and still could not do it: evidence that the action is out of this cell's reach from
+  // here, which no symbol says. A stored motion that fails is not: another demonstration may do
+  // better, and that is what AC and SA are compared on.
+  void recordFailure(const execution::PlanResult& pr, std::size_t t, const execution::StepKey& key, const std::string& failure,
+                     bool diverged, bool replayed, execution::ActionRecord& rec) {
+    const std::string physical = diverged ? "" : monitor_.explain(world_);
+    rec.cause = physical.empty() ? failure : physical + " (" + failure + ")";
+    ++report_.failures;
+    if (rec.demonstrated && !diverged && p_.config.avoid_refused && p_.database.refuse({atoms_, pr.plan[t], rec.cause, {}}))
+      ++report_.refusals;
+    if (replayed && !diverged) (void)p_.database.count_failed_replay(key.lookup);
+  }
+
+  StepEnd runStep(const execution::PlanResult& pr, int plan_index, std::size_t t) {
+    const auto action_wall = Clock::now();
+    const double action_sim = world_.time();
+    const execution::StepKey key = p_.keyer.key_at(pr.plan, t);
+    const std::string target = p_.keyer.target_object(pr.plan[t]);
+    execution::ActionRecord rec;
+    rec.step = static_cast<int>(t);
+    rec.plan = plan_index;
+    rec.action = pr.plan[t].str();
+    rec.key = key.lookup.str();
+    monitor_.begin(world_, target, pr.plan[t].args);
+    moment_action_ = rec.action;
+    moment_.plan = plan_index;
+    moment_.step = rec.step;
+    moment_.action = moment_action_;
+    moment_.demonstrated = false;
+
+    const auto query_start = Clock::now();
+    const std::optional<schemadb::StoredSchema> stored = p_.database.find(key.lookup);
+    std::optional<schema::Schema> bound = motionToPlay(stored, target);
+    const double query_ms = std::chrono::duration<double, std::milli>(Clock::now() - query_start).count();
+
+    std::string failure;
+    bool diverged = false;
+    std::optional<demonstration::DemonstrationRecord> record;
+    try {
+      failure = perform(bound, key, target, query_ms, rec, record);
+    } catch (const DivergenceError& e) {
+      recorder_.reset();
+      failure = std::string("the simulation diverged: ") + e.what();
+      diverged = true;
+    }
+
+    // the effects read off the settled scene against the operator's
+    std::vector<std::string> observed;
+    bool readable = !diverged;
+    if (readable) {
+      try {
+        observed = p_.scene.readFacts(world_);
+      } catch (const predicates::PredicateError& e) {
+        readable = false;
+        if (failure.empty()) failure = std::string("the scene is no state of the domain: ") + e.what();
+      }
+    }
+    if (readable) {
+      const std::vector<std::string> expected = execution::TaskPlanner::predict(pr.task, pr.plan[t], atoms_);
+      if (failure.empty() && observed != expected) failure = factDifference(expected, observed);
+    }
+    // only a demonstration whose effects were observed is learned
+    if (failure.empty() && record) learn(pr, t, key, target, stored.has_value(), *record);
+    rec.ok = failure.empty();
+    if (!rec.ok) recordFailure(pr, t, key, failure, diverged, bound.has_value(), rec);
+    rec.sim_seconds = world_.time() - action_sim;
+    rec.wall_seconds = secondsSince(action_wall);
+    report_.actions.push_back(rec);
+    if (observer_ && !diverged) observer_(world_, rec);
+
+    if (rec.ok) {
+      atoms_ = std::move(observed);
+      return StepEnd::Done;
+    }
+    if (!readable) {
+      report_.end = diverged ? "simulation diverged" : "failed: the observed scene is no state of the domain";
+      return StepEnd::Stop;
+    }
+    if (report_.replans >= p_.config.max_replans) {
+      report_.end = "failed: " + std::to_string(report_.replans) + " replans used";
+      return StepEnd::Stop;
+    }
+    ++report_.replans;
+    atoms_ = std::move(observed);
+    return StepEnd::Replan;
+  }
+
+  const ExecutionLoop::Parts& p_;
+  const std::vector<Perturbation>& pushes_;
+  const StepObserver& observer_;
+  const PhysicsObserver& physics_observer_;
+  World world_;
+  Robot robot_;
+  PhysicalMonitor monitor_;
+  const SchemaPlayer player_;
+  std::unique_ptr<DemonstrationRecorder> recorder_;
+  std::string moment_action_;  // owned here; the moment views it
+  PhysicsMoment moment_{.world = world_, .robot = robot_, .plan = 0, .step = -1, .action = {}, .demonstrated = false};
+  std::vector<std::string> atoms_;  // the facts believed: the last ones observed
+  execution::ProblemReport report_;
+};
+
 }  // namespace
 
 ExecutionLoop::ExecutionLoop(const TaskScene& scene, schemadb::SchemaDatabase& database, TeachingOracle* teacher,
@@ -48,206 +289,10 @@ ExecutionLoop::ExecutionLoop(const TaskScene& scene, schemadb::SchemaDatabase& d
 
 execution::ProblemReport ExecutionLoop::solve(std::uint64_t seed, const std::vector<Perturbation>& pushes,
                                               const StepObserver& observer, const PhysicsObserver& physics_observer) {
-  const auto wall_start = Clock::now();
-  execution::ProblemReport report;
-  report.task = scene_->spec().task;
-  report.seed = seed;
-  report.mode = execution::to_string(config_.mode);
-
-  std::vector<int> push_bodies;
-  for (const auto& p : pushes) push_bodies.push_back(scene_->objectBody(p.object));  // unknown object: throws
-
-  World world(scene_->model());
-  const RealisedState realised = ScenarioRealiser(*scene_).realise(world, statespace::draw_state(states_, seed), seed);
-  report.initial_state = realised.observed;
-  std::vector<std::string> atoms = realised.observed;
-
-  Robot robot(scene_->model());
-  PhysicalMonitor monitor(*scene_, robot);
-  PerturbationSchedule schedule(pushes, push_bodies, world.time());
-  std::unique_ptr<DemonstrationRecorder> recorder;
-  PhysicsMoment moment{.world = world, .robot = robot, .plan = 0, .step = -1, .action = {}, .demonstrated = false};
-  std::string moment_action;  // owned here; the moment views it
-  robot.setObserver([&](const World&) {
-    monitor.sample(world);
-    if (recorder) recorder->sample(world);
-    if (!pushes.empty()) schedule.update(world, robot.arm().tcpPose(world).position);
-    if (physics_observer) physics_observer(moment);
-  });
-  const SchemaPlayer player(*scene_, config_.player);
-  const std::int64_t acs_before = database_->size();
-  const double sim_start = world.time();
-
-  bool finished = false;
-  for (int plan_index = 0; !finished; ++plan_index) {
-    const execution::PlanResult pr =
-        config_.avoid_refused != 0.0 ? planner_.plan(atoms, database_->refusals()) : planner_.plan(atoms);
-    report.plan_ms += pr.milliseconds;
-    report.plans.push_back({static_cast<int>(pr.plan.size()), pr.milliseconds, pr.status == planning::SearchStatus::Solved,
-                            pr.avoided, pr.refusals_ignored});
-    if (plan_index == 0) report.plan_length = static_cast<int>(pr.plan.size());
-    if (pr.status != planning::SearchStatus::Solved) {
-      report.end = "no plan from the observed state (" + planning::to_string(pr.status) + ")";
-      break;
-    }
-    if (pr.plan.empty()) {
-      report.solved = execution::TaskPlanner::goal_holds(pr.task, atoms);
-      report.end = "goal reached";
-      break;
-    }
-    bool failed = false;
-    for (std::size_t t = 0; t < pr.plan.size() && !failed; ++t) {
-      const auto action_wall = Clock::now();
-      const double action_sim = world.time();
-      const execution::StepKey key = keyer_.key_at(pr.plan, t);
-      const std::string target = keyer_.target_object(pr.plan[t]);
-      execution::ActionRecord rec;
-      rec.step = static_cast<int>(t);
-      rec.plan = plan_index;
-      rec.action = pr.plan[t].str();
-      rec.key = key.lookup.str();
-      monitor.begin(world, target, pr.plan[t].args);
-      moment_action = rec.action;
-      moment.plan = plan_index;
-      moment.step = rec.step;
-      moment.action = moment_action;
-      moment.demonstrated = false;
-
-      std::string failure;
-      bool diverged = false;
-      const auto query_start = Clock::now();
-      const std::optional<schemadb::StoredSchema> stored = database_->find(key.lookup);
-      // a stored turn-over learned holding the object the other way up is no motion for this
-      // grasp: the learner asks for one (and keeps it in its place); without a teacher, what is
-      // stored is all there is, and is played
-      std::optional<schema::Schema> bound;
-      if (stored && stored->schema.is_grounded()) {
-        bound = schema::bind_target(stored->schema, target);
-        if (teacher_ && !player.suitsPresentGrasp(world, robot, *bound)) bound.reset();
-        // a motion that failed here once, physically, is asked for again rather than trusted:
-        // the next demonstration of this context replaces it if it succeeds
-        if (teacher_ && config_.redemonstrate_failed != 0.0 && stored->failed_replays > 0) bound.reset();
-      }
-      const double query_ms = std::chrono::duration<double, std::milli>(Clock::now() - query_start).count();
-      std::optional<demonstration::DemonstrationRecord> record;
-      try {
-        // A stored motion and the teacher alike begin from an arm on its usual shoulder branch:
-        // bent back, the arm reaches the same poses, but its straight-line motions run A1 into
-        // its limit (pouring, two of the six sequences traced: 8 of the 34 actions begun so
-        // failed, 21 of 696 others; the forearm struck the bottle it was to pick). And from the
-        // same joints: the arm's redundancy (the elbow, the wrist's two branches) follows the
-        // path it came by, so a stored motion begun from where earlier replays left the arm took
-        // another branch than its demonstration (the wrist flipped, A2 run into its limit before
-        // the fingers reached the cup). Done before the teacher's recording begins, so no
-        // demonstration holds it. Its steps belong to the action they prepare: a trace labels
-        // them taught or stored as that action is.
-        moment.demonstrated = !bound;
-        robot.returnToRestPosture(world, static_cast<Robot::RestReturn>(std::clamp(static_cast<int>(config_.return_to_rest), 0, 3)));
-        if (bound) {
-          // a stored motion the arm cannot follow from here, as its rehearsal shows before
-          // anything moves, is asked for rather than played into its limits
-          const PlayOutcome played =
-              player.play(world, robot, *bound, teacher_ != nullptr && config_.ask_when_unreachable != 0.0,
-                          teacher_ != nullptr && config_.ask_when_struck != 0.0);
-          rec.timings = played.timings;
-          if (played.declined) bound.reset();
-          else if (!played.completed) failure = played.failure;
-        }
-        if (!bound) {
-          if (!teacher_)
-            throw MissingDemonstration(rec.key, rec.step, report.actions.empty() || report.actions.back().ok
-                                                              ? std::string()
-                                                              : report.actions.back().action + ": " + report.actions.back().cause);
-          rec.demonstrated = true;
-          moment.demonstrated = true;
-          ++report.demonstrations;
-          recorder = std::make_unique<DemonstrationRecorder>(*scene_, robot, target, "oracle");
-          const TeacherOutcome taught = teacher_->demonstrate(world, robot, {key.observed.pre, key.observed.now, key.observed.post});
-          record = recorder->finish();
-          recorder.reset();
-          if (!taught.completed) failure = "teacher: " + taught.failure;
-        }
-        rec.timings.query_ms = query_ms;
-        robot.wait(world, config_.settle_time);
-      } catch (const DivergenceError& e) {
-        recorder.reset();
-        failure = std::string("the simulation diverged: ") + e.what();
-        diverged = true;
-      }
-
-      std::vector<std::string> observed;
-      bool readable = !diverged;
-      if (readable) {
-        try {
-          observed = scene_->readFacts(world);
-        } catch (const predicates::PredicateError& e) {
-          readable = false;
-          if (failure.empty()) failure = std::string("the scene is no state of the domain: ") + e.what();
-        }
-      }
-      if (readable) {
-        const std::vector<std::string> expected = execution::TaskPlanner::predict(pr.task, pr.plan[t], atoms);
-        if (failure.empty() && observed != expected) failure = factDifference(expected, observed);
-      }
-      if (failure.empty() && record) {
-        // only a demonstration whose effects were observed is learned
-        const schema::Schema abstract = [&] {
-          std::vector<schema::Condition> post;
-          for (const auto& a : execution::TaskPlanner::adds(pr.task, pr.plan[t], atoms)) post.push_back(conditionOf(a));
-          return schema::make_abstract_schema(schema::schema_label(key.lookup), target, post);
-        }();
-        const schema::Schema learned = schema::learn_from_demonstration(abstract, *record, segmenter_, config_.grounding);
-        if (stored) database_->replace(key.lookup, learned, schemadb::provenance_of(*record));
-        else database_->insert(key.lookup, key.observed, learned, schemadb::provenance_of(*record));
-      }
-      rec.ok = failure.empty();
-      if (!rec.ok) {
-        const std::string physical = diverged ? "" : monitor.explain(world);
-        rec.cause = physical.empty() ? failure : physical + " (" + failure + ")";
-        ++report.failures;
-        // The teacher sees the scene and still could not do it: evidence that the action is
-        // out of this cell's reach from here, which no symbol says. A stored motion that fails
-        // is not: another demonstration may do better, and that is what AC and SA are compared on.
-        if (rec.demonstrated && !diverged && config_.avoid_refused != 0.0 &&
-            database_->refuse({atoms, pr.plan[t], rec.cause, {}}))
-          ++report.refusals;
-        if (bound && !diverged) (void)database_->count_failed_replay(key.lookup);
-      }
-      rec.sim_seconds = world.time() - action_sim;
-      rec.wall_seconds = secondsSince(action_wall);
-      report.actions.push_back(rec);
-      if (observer && !diverged) observer(world, rec);
-
-      if (rec.ok) {
-        atoms = std::move(observed);
-        continue;
-      }
-      failed = true;
-      if (!readable) {
-        report.end = diverged ? "simulation diverged" : "failed: the observed scene is no state of the domain";
-        finished = true;
-      } else if (report.replans >= config_.max_replans) {
-        report.end = "failed: " + std::to_string(report.replans) + " replans used";
-        finished = true;
-      } else {
-        ++report.replans;
-        atoms = std::move(observed);
-      }
-    }
-    if (!failed && !finished) {
-      report.solved = execution::TaskPlanner::goal_holds(pr.task, atoms);
-      report.end = report.solved ? "goal reached" : "plan executed, goal not observed";
-      finished = true;
-    }
-  }
-  robot.wait(world, 0.6);  // a push late in the last action gets its displacement measured
-  report.events = schedule.fired();
-  robot.setObserver({});
-  report.acs_total = database_->size();
-  report.new_acs = report.acs_total - acs_before;
-  report.sim_seconds = world.time() - sim_start;
-  report.wall_seconds = secondsSince(wall_start);
-  return report;
+  const Parts parts{*scene_, *database_, teacher_, config_, keyer_, planner_, segmenter_};
+  return Episode(parts, pushes, observer, physics_observer).run(seed, states_);
 }
 
 }  // namespace octamp::sim
+
+

@@ -45,42 +45,24 @@ struct LoopConfig {
   schema::KeyKind mode = schema::KeyKind::Context;
   int max_replans = 3;
   double settle_time = 0.4;  ///< s the scene rests after an action before its predicates are read
-  /// When an empty-handed arm first returns to its rest posture in joint space before an action
-  /// (when that path is free), as a Robot::RestReturn: 0 never (it starts as it is), 1 with its
-  /// shoulder bent back, 2 also with its wrist flipped, 3 whenever it is off the rest posture.
-  /// At 3 every empty-handed demonstration and every replay of it begin from the same joints, so
-  /// the redundant arm takes the same branch in both. Measured over the six pouring sequences
-  /// (docs/execution.md, sessions 14 and 16).
-  double return_to_rest = 3.0;
-  /// Non-zero: an action the teacher was asked for and could not perform is stored as refused
-  /// with the state it was asked in (SchemaDatabase::refuse), and every plan, in this problem and
-  /// later ones, avoids it wherever the table is laid out so (execution::refusal_layout);
-  /// 0: refusals are neither stored nor used (the paper's loop).
-  double avoid_refused = 1.0;
-  /// Non-zero: a stored schema whose replay failed is not replayed again while a teacher is
-  /// there; the next time its context comes, the teacher is asked, and a demonstration that
-  /// succeeds replaces it. 0: a stored schema is replayed however it fared (the paper's loop).
-  double redemonstrate_failed = 1.0;
-  /// Non-zero: while a teacher is there, a stored motion whose kinematic rehearsal reaches in no
-  /// way (SchemaPlayer::play, decline_unreachable) is not played; the teacher is asked, and a
-  /// demonstration that succeeds replaces it. 0 (the default): it is played, and the physics says
-  /// how far it gets. Measured on the six pouring sequences with refusals and re-demonstration
-  /// on: 147/180 plans without failure against 151, 48 failures against 53, 163 solved against
-  /// 160; of about 25 motions declined, the teacher failed 7 (docs/execution.md, session 15).
-  double ask_when_unreachable = 0.0;
-  /// Non-zero (the default): while a teacher is there, a stored empty-handed motion (a pick) is
-  /// first rehearsed in the scene as it stands, and when that presses the hand or the arm into
-  /// something on its way to the grasp, or the arm's links into something as it lifts (more
-  /// than PlayerConfig::decline_struck_clearance of overlap), it is not played; the teacher is
-  /// asked, and a demonstration that succeeds replaces it. The context does not say where the
-  /// other objects stand: a side pick learned with its corridor free was replayed with the other
-  /// cup where the wrist goes as the hand closes and rises (2 first failures of six 30-problem
-  /// pouring sequences, 96-174 N). Measured on those sequences: AC 172/180 plans without
-  /// failure against 170, 14 failures against 15; the stacking batch unchanged (533
-  /// demonstrations; the lifted box's own brushes are not counted). 0: the stored motion is
-  /// played, and the physics says what happens. Without a teacher it is played either way, and
-  /// not rehearsed so. docs/execution.md, session 19.
-  double ask_when_struck = 1.0;
+  /// When an empty-handed arm returns to its rest posture in joint space before an action (when
+  /// that path is free). Always: every empty-handed demonstration and every replay of it begin
+  /// from the same joints, so the redundant arm takes the same branch in both.
+  Robot::RestReturn return_to_rest = Robot::RestReturn::Always;
+  /// An action the teacher was asked for and could not perform is stored as refused with the
+  /// state it was asked in (SchemaDatabase::refuse), and plans avoid it wherever the table is
+  /// laid out so (execution::refusal_layout). false: the paper's loop.
+  bool avoid_refused = true;
+  /// A stored schema whose replay failed is not replayed again while a teacher is there: the
+  /// next time its context comes, the teacher is asked, and a demonstration that succeeds
+  /// replaces it. false: a stored schema is replayed however it fared (the paper's loop).
+  bool redemonstrate_failed = true;
+  /// While a teacher is there, a stored empty-handed motion (a pick) is first rehearsed in the
+  /// scene as it stands; when that presses the hand or the arm into something on its way to the
+  /// grasp, or the arm's links into something as it lifts (more than
+  /// PlayerConfig::decline_struck_clearance), the teacher is asked instead: the context does not
+  /// say where the other objects stand. Without a teacher the stored motion is played as it is.
+  bool ask_when_struck = true;
   demonstration::SegmenterConfig segmenter;
   schema::GroundingOptions grounding;
   PlayerConfig player;
@@ -113,6 +95,17 @@ class ExecutionLoop {
   /// a push, DivergenceError when the physics diverges, SchemaDatabaseError on storage faults.
   execution::ProblemReport solve(std::uint64_t seed, const std::vector<Perturbation>& pushes = {},
                                  const StepObserver& observer = {}, const PhysicsObserver& physics_observer = {});
+
+  /// What one problem's execution uses of the loop (solve() hands it to the problem's run).
+  struct Parts {
+    const TaskScene& scene;
+    schemadb::SchemaDatabase& database;
+    TeachingOracle* teacher;
+    const LoopConfig& config;
+    const execution::ContextKeyer& keyer;
+    const execution::TaskPlanner& planner;
+    const demonstration::Segmenter& segmenter;
+  };
 
  private:
   const TaskScene* scene_;

@@ -11,7 +11,7 @@
 
 #include "core/motion/roll_reversal.hpp"
 #include "core/schema/schema_traversal.hpp"
-#include "sim/execution/held_object.hpp"
+#include "sim/grasp/held_object.hpp"
 #include "sim/scenario/target_frame.hpp"
 
 namespace octamp::sim {
@@ -74,7 +74,7 @@ Pose poseAt(const motion::Trajectory& path, double at) {
 // round. Whether the stored motion turns the object over is read from the demonstration itself:
 // its primitives run from the hand where the demonstration's stood, in the target's frame now.
 std::optional<double> SchemaPlayer::frameReference(const World& world, const schema::Schema& schema) const {
-  return config_.demonstration_frame != 0.0 ? worldYaw(world, schema.frame_yaw) : std::nullopt;
+  return config_.demonstration_frame ? worldYaw(world, schema.frame_yaw) : std::nullopt;
 }
 
 bool SchemaPlayer::heldTheOtherWayUp(const schema::HeldGrasp& demonstrated, const Pose& hand_T_object_now) const {
@@ -87,10 +87,10 @@ bool SchemaPlayer::heldTheOtherWayUp(const schema::HeldGrasp& demonstrated, cons
 bool SchemaPlayer::suitsPresentGrasp(const World& world, const Robot& robot, const schema::Schema& schema) const {
   if (!schema.held || config_.turn_grasp_angle >= std::numbers::pi) return true;
   const std::string& target = schema.root.object;
-  const std::optional<PresentGrasp> now = presentGrasp(*scene_, robot, world, target, frameReference(world, schema), roundVessels());
+  const std::optional<PresentGrasp> now = presentGrasp(*scene_, robot, world, target, frameReference(world, schema));
   if (!now) return true;
   if (!heldTheOtherWayUp(*schema.held, now->hand_T_object)) return true;
-  const Pose frame = robotBase(world).inverse() * targetFrame(*scene_, world, target, frameReference(world, schema), roundVessels());
+  const Pose frame = robotBase(world).inverse() * targetFrame(*scene_, world, target, frameReference(world, schema));
   const Pose hand_then = frame * schema.held->target_T_object * schema.held->hand_T_object.inverse();
   for (const SegmentPath& s : segmentPaths(schema, hand_then, frame, world.model().timestep()))
     if (std::abs(motion::total_roll(s.path)) >= kHalfTurnRoll) return false;
@@ -104,7 +104,7 @@ bool SchemaPlayer::suitsPresentGrasp(const World& world, const Robot& robot, con
 // only) and plays the first that reaches every segment's end, the stored way round first.
 SchemaPlayer::ReplayWay SchemaPlayer::chooseWay(World& world, Robot& robot, const schema::Schema& schema) const {
   const std::string& target = schema.root.object;
-  const std::optional<PresentGrasp> now = schema.held ? presentGrasp(*scene_, robot, world, target, frameReference(world, schema), roundVessels()) : std::nullopt;
+  const std::optional<PresentGrasp> now = schema.held ? presentGrasp(*scene_, robot, world, target, frameReference(world, schema)) : std::nullopt;
   // empty-handed, or nothing in the hand to map through: the motion as stored, in the target's
   // symmetric frame that leaves its way clear (or with the fingers the other way up, below)
   if (!now) {
@@ -141,7 +141,7 @@ SchemaPlayer::ReplayWay SchemaPlayer::chooseWay(World& world, Robot& robot, cons
   const auto paths = [&](const schema::GraspCorrection& c) {
     std::vector<motion::Trajectory> out;
     for (SegmentPath& s : segmentPaths(schema, base_inv * robot.arm().tcpPose(world) * c.grasp.inverse(),
-                                       base_inv * targetFrame(*scene_, world, target, frameReference(world, schema), roundVessels()) * c.turn, dt))
+                                       base_inv * targetFrame(*scene_, world, target, frameReference(world, schema)) * c.turn, dt))
       out.push_back(std::move(s.path));
     return out;
   };
@@ -209,7 +209,6 @@ SchemaPlayer::ReplayWay SchemaPlayer::chooseWay(World& world, Robot& robot, cons
   for (const auto& [c, segments] : half_turning)
     if (weigh(rehearse(segments, c, true), {c, true})) return {c, true};
   if (first_reached) return *first_reached;
-  best.unreachable = true;
   return best;
 }
 
@@ -226,7 +225,7 @@ SchemaPlayer::ReplayWay SchemaPlayer::chooseFingerRoll(World& world, Robot& robo
   const Pose base_inv = base.inverse();
   const auto paths = [&](const schema::GraspCorrection& c) {
     return segmentPaths(schema, base_inv * robot.arm().tcpPose(world) * c.grasp.inverse(),
-                        base_inv * targetFrame(*scene_, world, schema.root.object, frameReference(world, schema), roundVessels()) * c.turn, dt);
+                        base_inv * targetFrame(*scene_, world, schema.root.object, frameReference(world, schema)) * c.turn, dt);
   };
   const auto reaches = [&](const std::vector<SegmentPath>& segments, const schema::GraspCorrection& c) {
     std::vector<Pose> targets;
@@ -286,7 +285,7 @@ RehearsalResult SchemaPlayer::rehearseInScene(World& world, Robot& robot, const 
   const Pose base_inv = base.inverse();
   const Pose hand_now = base_inv * robot.arm().tcpPose(world) * way.grasp.inverse();
   const Pose frame_now =
-      base_inv * targetFrame(*scene_, world, schema.root.object, frameReference(world, schema), roundVessels()) * way.turn;
+      base_inv * targetFrame(*scene_, world, schema.root.object, frameReference(world, schema)) * way.turn;
   std::vector<Pose> targets;
   std::vector<bool> stops;
   check.grasped_at = std::numeric_limits<std::size_t>::max();
@@ -354,8 +353,145 @@ std::optional<RehearsalStrike> SchemaPlayer::strikeOnTheStoredWay(World& world, 
   return rehearseInScene(world, robot, schema, way, check, std::numeric_limits<double>::infinity()).strike;
 }
 
-PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema& schema, bool decline_unreachable,
-                               bool decline_struck) const {
+namespace {
+
+// One leaf of a stored schema played on the robot: its trajectory followed from the hand with
+// the target's frame now, then the hand brought to where the leaf ends (at rest where the
+// gripper acts, near enough where the hand passed through a boundary), and the gripper command.
+class LeafReplay {
+ public:
+  LeafReplay(World& world, Robot& robot, const PlayerConfig& config, const Pose& base, const Pose& grasp,
+             const std::function<schema::ExecutionStatus()>& tick, const std::function<const char*()>& cause)
+      : world_(world), robot_(robot), config_(config), base_(base), grasp_(grasp), tick_(tick), cause_(cause) {}
+
+  // Plays `trajectory` (schema frame, hand as the schema sees it) ending in `command`; the
+  // failure, "" when the leaf went through.
+  std::string play(const motion::Trajectory& trajectory, const std::string& label, motion::GripperCommand command,
+                   const std::function<Pose()>& schema_hand) {
+    end_ = base_ * trajectory.back().pose * grasp_;
+    letting_go_ = command == motion::GripperCommand::Open && config_.let_go_on_contact && robot_.gripper().graspedBody(world_) >= 0;
+    if (std::string failure = followPath(trajectory, label, schema_hand); !failure.empty()) return failure;
+    if (letting_go_ && !set_down_early_) lowerTheRest();
+    std::string failure;
+    if (set_down_early_) {
+      // the object stands; the fingers open below
+    } else if (command != motion::GripperCommand::None) {
+      failure = comeToRest(label, command);
+    } else {
+      failure = passThrough(label);
+    }
+    if (!failure.empty()) return failure;
+    if (command == motion::GripperCommand::Close) (void)robot_.grasp(world_);
+    if (command == motion::GripperCommand::Open) robot_.release(world_);
+    return "";
+  }
+
+ private:
+  // Over the last centimetres of a set-down the hand goes slowly enough to feel the support.
+  void slowDown() {
+    if (!careful_ && config_.set_down_speed > 0.0)
+      careful_.emplace(robot_.arm(), config_.set_down_speed, robot_.arm().config().max_angular_speed);
+  }
+  void slowNearEnd() {
+    if (!careful_ && (robot_.arm().tcpPose(world_).position - end_.position).norm() < config_.set_down_distance) slowDown();
+  }
+  // Felt set down: the hand stays where it is and opens.
+  bool setDownHere() {
+    if (!feltSetDown(robot_, world_, end_.position, config_.set_down_distance)) return false;
+    robot_.arm().setTarget(robot_.arm().tcpPose(world_));
+    return set_down_early_ = true;
+  }
+
+  // The path's clock in samples runs one sample per control step, unless the hand lags (phase
+  // stopping: the lag in units of its thresholds; beyond 1 the clock runs at 1 / lag).
+  double clockRate(const Pose& hand, const Pose& on_path) const {
+    double lag = 0.0;
+    if (config_.lag_distance > 0.0) lag = (hand.position - on_path.position).norm() / config_.lag_distance;
+    if (config_.lag_angle > 0.0) lag = std::max(lag, hand.orientation.angularDistance(on_path.orientation) / config_.lag_angle);
+    return lag <= 1.0 ? 1.0 : 1.0 / lag;
+  }
+
+  std::string followPath(const motion::Trajectory& trajectory, const std::string& label, const std::function<Pose()>& schema_hand) {
+    const bool phase_stopping = config_.lag_distance > 0.0 || config_.lag_angle > 0.0;
+    const double start = world_.time();
+    const double last = static_cast<double>(trajectory.size() - 1);
+    for (double at = 0.0;;) {
+      const Pose point = poseAt(trajectory, at);
+      robot_.arm().setTarget(base_ * point * grasp_);
+      robot_.step(world_);
+      const MotionStatus s = robot_.arm().status();
+      if (s == MotionStatus::Blocked || s == MotionStatus::NotReachable)
+        return "segment " + label + ": the arm is " + explainStatus(robot_.arm(), s);
+      if (letting_go_) {
+        slowNearEnd();
+        if (setDownHere()) return "";
+      }
+      if (tick_() == schema::ExecutionStatus::Preempted) return std::string("schema preempted during ") + label + ": " + cause_();
+      if (world_.time() - start > config_.leaf_timeout) return "segment " + label + ": timed out";
+      if (at >= last) return "";
+      at = std::min(last, at + (phase_stopping ? clockRate(schema_hand(), point) : 1.0));
+    }
+  }
+
+  // The path's clock ran out with the hand still on its way down (it lags the path): the rest
+  // of the way is as careful, and stops as soon, as on the path.
+  void lowerTheRest() {
+    slowDown();
+    robot_.arm().setTarget(end_);
+    for (const double since = world_.time(); world_.time() - since < config_.settle_timeout;) {
+      robot_.step(world_);
+      if (setDownHere() || robot_.arm().status() != MotionStatus::Moving) break;
+    }
+  }
+
+  // The fingers open or close here: the hand must be at rest where the teacher's was. A
+  // set-down held back a few millimetres short because the object already stands on its
+  // support is done (the stored end is the demonstrating hand's, 2 mm over contact): the hand
+  // lets go there, as the teacher's would; whether it stands where the plan wants is for the
+  // predicates.
+  std::string comeToRest(const std::string& label, motion::GripperCommand command) {
+    const MotionResult settled = robot_.moveTo(world_, end_, config_.settle_timeout);
+    const bool set_down = command == motion::GripperCommand::Open && settled.status == MotionStatus::Blocked &&
+                          feltSetDown(robot_, world_, end_.position, config_.set_down_distance);
+    if (settled.status == MotionStatus::Reached || set_down) return "";
+    return "segment " + label + ": end pose " +
+           (settled.status == MotionStatus::Moving ? std::string("not reached in time") : explainStatus(robot_.arm(), settled.status));
+  }
+
+  // A boundary the hand crosses without stopping (entering or leaving the surveillance sphere):
+  // the next segment takes over once the hand is near it, as the teacher's did.
+  std::string passThrough(const std::string& label) {
+    robot_.arm().setTarget(end_);
+    const double since = world_.time();
+    while (true) {
+      const Pose now = robot_.arm().tcpPose(world_);
+      if ((now.position - end_.position).norm() < config_.pass_distance &&
+          now.orientation.angularDistance(end_.orientation) < config_.pass_angle)
+        return "";
+      const MotionStatus s = robot_.arm().status();
+      if (s == MotionStatus::Blocked || s == MotionStatus::NotReachable || world_.time() - since > config_.settle_timeout)
+        return "segment " + label + ": end pose " +
+               (s == MotionStatus::Moving || s == MotionStatus::Reached ? std::string("not reached in time") : explainStatus(robot_.arm(), s));
+      robot_.step(world_);
+    }
+  }
+
+  World& world_;
+  Robot& robot_;
+  const PlayerConfig& config_;
+  const Pose& base_;
+  const Pose& grasp_;
+  const std::function<schema::ExecutionStatus()>& tick_;
+  const std::function<const char*()>& cause_;
+  Pose end_;
+  bool letting_go_ = false;
+  bool set_down_early_ = false;
+  std::optional<ScopedSpeedLimits> careful_;
+};
+
+}  // namespace
+
+PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema& schema, bool decline_struck) const {
   PlayOutcome out;
   schema::SchemaExecution run(schema);
   const double dt = world.model().timestep();
@@ -366,10 +502,6 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
   // the base is a fixed body: its frame is read once, not every control step
   const Pose base = robotBase(world);
   const Pose base_inv = base.inverse();
-  // A schema learned with an object in the hand moves that object: its stored TCP path is
-  // mapped through the grasp the hand has now (trajectory * D), so the object retraces the
-  // demonstrated object path whichever side or height it is held by. The schema itself (its
-  // releasers, its segments' starts) sees the hand as the demonstration's would be, hand * D^-1.
   // set before the way is chosen: the rehearsal predicts the controller as it will run
   const ControllerConfig& arm = robot.arm().config();
   const ScopedSpeedLimits limits(robot.arm(), arm.max_linear_speed * config_.speed_headroom,
@@ -379,11 +511,6 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
   const std::optional<RehearsalStrike> strike =
       decline_struck && way.empty_handed ? strikeOnTheStoredWay(world, robot, schema, way.correction) : std::nullopt;
   out.timings.trajectory_ms += msSince(t_choice);
-  if (decline_unreachable && way.unreachable) {
-    out.declined = true;
-    out.failure = "declined: no way of the stored motion reaches in rehearsal";
-    return out;
-  }
   if (strike) {
     out.declined = true;
     out.failure = "declined: the stored motion's rehearsal presses " + world.model().bodyName(strike->by) + " into " +
@@ -394,29 +521,25 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
   out.other_way_round = way.other_way_round;
   out.fingers_rolled = way.fingers_rolled;
   out.frame_turn = schema.held ? 0.0 : 2.0 * std::atan2(correction.turn.orientation.z(), correction.turn.orientation.w());
+  // A schema learned with an object in the hand moves that object: its stored TCP path is
+  // mapped through the grasp the hand has now (trajectory * D), so the object retraces the
+  // demonstrated object path whichever side or height it is held by. The schema itself (its
+  // releasers, its segments' starts) sees the hand as the demonstration's would be, hand * D^-1.
   const Pose& d = correction.grasp;
+  const Pose d_inv = d.inverse();
   // the target's frame as the motion is replayed in it (turned with the side approach); the yaw
   // it is taken near is the demonstration's, fixed over the play
   const std::optional<double> reference = frameReference(world, schema);
-  const auto frameNow = [&]() { return base_inv * targetFrame(*scene_, world, target, reference, roundVessels()) * correction.turn; };
-  const Pose d_inv = d.inverse();
-  const auto schemaHand = [&]() { return base_inv * robot.arm().tcpPose(world) * d_inv; };
-  // phase stopping: the lag in units of its thresholds; beyond 1 the clock runs at 1 / lag
-  const bool phase_stopping = config_.lag_distance > 0.0 || config_.lag_angle > 0.0;
-  const auto clockRate = [&](const Pose& hand, const Pose& on_path) {
-    double lag = 0.0;
-    if (config_.lag_distance > 0.0) lag = (hand.position - on_path.position).norm() / config_.lag_distance;
-    if (config_.lag_angle > 0.0) lag = std::max(lag, hand.orientation.angularDistance(on_path.orientation) / config_.lag_angle);
-    return lag <= 1.0 ? 1.0 : 1.0 / lag;
-  };
-
-  auto tick = [&]() {
+  const auto frameNow = [&]() { return base_inv * targetFrame(*scene_, world, target, reference) * correction.turn; };
+  const std::function<Pose()> schemaHand = [&]() { return base_inv * robot.arm().tcpPose(world) * d_inv; };
+  const std::function<schema::ExecutionStatus()> tick = [&]() {
     const auto t0 = Clock::now();
     seen[0] = {target, frameNow()};
     const auto status = run.tick(schemaHand(), seen);
     out.timings.traversal_ms += msSince(t0);
     return status;
   };
+  const std::function<const char*()> cause = [&]() { return schema::to_string(run.cause()); };
 
   while (true) {
     const auto status = tick();
@@ -441,101 +564,8 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
     motion::Trajectory trajectory = leaf->primitive->generate_in_world(schemaHand(), frameNow(), dt);
     if (way.other_way_round) trajectory = motion::roll_the_other_way(trajectory, kHalfTurnRoll);
     out.timings.trajectory_ms += msSince(t0);
-
-    const double start = world.time();
-    // the path's clock in samples; it runs one sample per control step unless the hand lags
-    const double last = static_cast<double>(trajectory.size() - 1);
-    const Pose end = base * trajectory.back().pose * d;
-    const bool letting_go = command == motion::GripperCommand::Open && config_.let_go_on_contact != 0.0 &&
-                            robot.gripper().graspedBody(world) >= 0;
-    bool set_down_early = false;
-    std::optional<ScopedSpeedLimits> careful;  // over the last centimetres of a set-down
-    const auto slowDown = [&] {
-      if (!careful && config_.set_down_speed > 0.0)
-        careful.emplace(robot.arm(), config_.set_down_speed, robot.arm().config().max_angular_speed);
-    };
-    const auto slowNearEnd = [&] {
-      if (!careful && (robot.arm().tcpPose(world).position - end.position).norm() < config_.set_down_distance) slowDown();
-    };
-    // felt set down: the hand stays where it is and opens
-    const auto setDownHere = [&] {
-      if (!feltSetDown(robot, world, end.position, config_.set_down_distance)) return false;
-      robot.arm().setTarget(robot.arm().tcpPose(world));
-      return set_down_early = true;
-    };
-    for (double at = 0.0;;) {
-      const Pose point = poseAt(trajectory, at);
-      robot.arm().setTarget(base * point * d);
-      robot.step(world);
-      const MotionStatus s = robot.arm().status();
-      if (s == MotionStatus::Blocked || s == MotionStatus::NotReachable) {
-        out.failure = "segment " + leaf_label + ": the arm is " + explainStatus(robot.arm(), s);
-        return out;
-      }
-      if (letting_go) {
-        slowNearEnd();
-        if (setDownHere()) break;
-      }
-      if (tick() == schema::ExecutionStatus::Preempted) {
-        out.failure = std::string("schema preempted during ") + leaf_label + ": " + schema::to_string(run.cause());
-        return out;
-      }
-      if (world.time() - start > config_.leaf_timeout) {
-        out.failure = "segment " + leaf_label + ": timed out";
-        return out;
-      }
-      if (at >= last) break;
-      at = std::min(last, at + (phase_stopping ? clockRate(schemaHand(), point) : 1.0));
-    }
-    if (letting_go && !set_down_early) {
-      // the path's clock ran out with the hand still on its way (it lags the path): the rest of
-      // the way down is as careful, and stops as soon, as on the path
-      slowDown();
-      robot.arm().setTarget(end);
-      for (const double since = world.time(); world.time() - since < config_.settle_timeout;) {
-        robot.step(world);
-        if (setDownHere() || robot.arm().status() != MotionStatus::Moving) break;
-      }
-    }
-    if (set_down_early) {
-      // the object stands; the fingers open below
-    } else if (command != motion::GripperCommand::None) {
-      // the fingers open or close here: the hand must be at rest where the teacher's was
-      const MotionResult settled = robot.moveTo(world, end, config_.settle_timeout);
-      // A set-down stopped a few millimetres short because the object already stands on its
-      // support is done: the hand lets go there, as the teacher's would. The stored end pose
-      // is the demonstrating hand's, 2 mm over contact; a bottle that hangs 2 mm lower in the
-      // grasp (the replayed pick held it so) comes to rest on the part first, and the arm,
-      // held back, was judged blocked (pouring: `place-top bottle tabler`, the first failure
-      // of 8 of 90 AC problems). Whether it stands where the plan wants is for the predicates.
-      const bool set_down = command == motion::GripperCommand::Open && settled.status == MotionStatus::Blocked &&
-                            feltSetDown(robot, world, end.position, config_.set_down_distance);
-      if (settled.status != MotionStatus::Reached && !set_down) {
-        out.failure = "segment " + leaf_label + ": end pose " +
-                      (settled.status == MotionStatus::Moving ? std::string("not reached in time") : explainStatus(robot.arm(), settled.status));
-        return out;
-      }
-    } else {
-      // a boundary the hand crossed without stopping (entering or leaving the surveillance
-      // sphere): the next segment takes over once the hand is near it, as the teacher's did
-      robot.arm().setTarget(end);
-      const double since = world.time();
-      while (true) {
-        const Pose now = robot.arm().tcpPose(world);
-        if ((now.position - end.position).norm() < config_.pass_distance &&
-            now.orientation.angularDistance(end.orientation) < config_.pass_angle)
-          break;
-        const MotionStatus s = robot.arm().status();
-        if (s == MotionStatus::Blocked || s == MotionStatus::NotReachable || world.time() - since > config_.settle_timeout) {
-          out.failure = "segment " + leaf_label + ": end pose " +
-                        (s == MotionStatus::Moving || s == MotionStatus::Reached ? std::string("not reached in time") : explainStatus(robot.arm(), s));
-          return out;
-        }
-        robot.step(world);
-      }
-    }
-    if (command == motion::GripperCommand::Close) (void)robot.grasp(world);
-    if (command == motion::GripperCommand::Open) robot.release(world);
+    out.failure = LeafReplay(world, robot, config_, base, d, tick, cause).play(trajectory, leaf_label, command, schemaHand);
+    if (!out.failure.empty()) return out;
     if (tick() != schema::ExecutionStatus::Running) continue;  // the loop's tick reports it
     run.complete_active_leaf();
   }

@@ -25,7 +25,7 @@ struct PlayOutcome {
   double frame_turn = 0.0;       ///< rad the target's frame was turned by (max_frame_turn)
   bool other_way_round = false;  ///< a half turn of the wrist was played the other way round
   bool fingers_rolled = false;   ///< an empty-handed motion was played with the fingers the other way up
-  /// not played at all: asked to decline a motion no way of which reaches in rehearsal, and none did
+  /// not played at all: its rehearsal in the scene struck something (play's decline_struck)
   bool declined = false;
 };
 
@@ -74,14 +74,12 @@ struct PlayerConfig {
   /// m: a segment that ends in letting go, held back from its end pose by less than this
   /// while the held object rests on something, has set the object down (the hand opens there).
   double set_down_distance = 0.02;
-  /// Non-zero: such a segment stops where the held object comes to rest on something, within
+  /// Such a segment stops where the held object comes to rest on something, within
   /// set_down_distance of its end, and the hand opens there, as a person lets go when they feel
-  /// the object set down. The stored end is the demonstrating hand's, 2 mm over contact; a cup
-  /// held 2 mm lower by the replayed pick was pressed onto the bottle's mouth by the arm's
-  /// full stiffness until it was judged blocked, and the press drove a pad through the cup's
-  /// wall (a stored cover, 317 N at finger_r, the hand kept the cup on opening). 0: the
-  /// segment is played to its end pose as before session 17.
-  double let_go_on_contact = 1.0;
+  /// the object set down: the stored end is the demonstrating hand's, 2 mm over contact, and an
+  /// object held a little lower would otherwise be pressed into its support by the arm's full
+  /// stiffness. false: the segment is played to its end pose.
+  bool let_go_on_contact = true;
   /// m/s: with let_go_on_contact, the hand's speed limit over the last set_down_distance of a
   /// set-down, so that it meets the support gently enough to feel it: at the controller's
   /// speed (0.13 m/s at 2 mm from the end pose) a cup met the bottle's mouth within one 5 ms
@@ -123,14 +121,11 @@ struct PlayerConfig {
   /// into its limit where the teacher would have taken the fingers the other way up. Picks
   /// from above barely turn the hand and are not rehearsed. pi or more: never.
   double finger_roll_turn = 1.5707963267948966;
-  /// Non-zero: a schema that stores its demonstration's frame yaw (schema::Schema::frame_yaw) is
-  /// replayed in the target's symmetric frame nearest it; 0: in the one nearest the table's x
-  /// axis, as before session 16 (and as schemata without one always are); 2: as 1, but a
-  /// 12-sided container's frame keeps the demonstration's yaw itself (targetFrame's
-  /// round_vessels), so the motion replays turned by nothing, only moved. Measured worse and
-  /// kept off (session 17: 105 against 109 of the first 120 pouring problems without failure,
-  /// 24 against 17 failures); why was not traced.
-  double demonstration_frame = 1.0;
+  /// A schema that stores its demonstration's frame yaw (schema::Schema::frame_yaw) is replayed
+  /// in the target's symmetric frame nearest it, so a motion taught from one side of a box or
+  /// cup replays from that side; false: in the one nearest the table's x axis (as schemata
+  /// without a stored yaw always are).
+  bool demonstration_frame = true;
   /// m of overlap that counts as a strike when an empty-handed stored motion (a pick) is
   /// rehearsed in the scene as it stands before it is played (0: not rehearsed so): on the way
   /// to the grasp whatever the hand or the arm presses into, from the grasp on what the arm's
@@ -151,13 +146,10 @@ class SchemaPlayer {
   SchemaPlayer(const TaskScene& scene, PlayerConfig config = {}) : scene_(&scene), config_(config) {}
 
   /// Executes `schema`, whose target is `schema.root.object`, to its end or its first failure.
-  /// With `decline_unreachable`, a motion that was rehearsed (a held motion with ways to choose
-  /// from, an empty-handed one that turns the hand) and reached in no way is not played: the
-  /// outcome is `declined`, and nothing has moved. With `decline_struck` (and
-  /// PlayerConfig::decline_struck_clearance), neither is an empty-handed motion whose rehearsal
-  /// in the scene as it stands presses the arm into something (see decline_struck_clearance).
-  PlayOutcome play(World& world, Robot& robot, const schema::Schema& schema, bool decline_unreachable = false,
-                   bool decline_struck = false) const;
+  /// With `decline_struck` (and PlayerConfig::decline_struck_clearance), an empty-handed motion
+  /// whose rehearsal in the scene as it stands presses the arm into something is not played: the
+  /// outcome is `declined`, and nothing has moved.
+  PlayOutcome play(World& world, Robot& robot, const schema::Schema& schema, bool decline_struck = false) const;
 
   /// Whether what `schema` stores can say how to move what the hand holds now (see
   /// PlayerConfig::turn_grasp_angle); true for a schema learned empty-handed and for a hand
@@ -171,14 +163,11 @@ class SchemaPlayer {
     schema::GraspCorrection correction;
     bool other_way_round = false;
     bool fingers_rolled = false;
-    bool unreachable = false;  // rehearsed, and no way reached every segment's end
     bool empty_handed = false;  // nothing in the hand to map through: the motion as stored (turned, rolled)
   };
   ReplayWay chooseWay(World& world, Robot& robot, const schema::Schema& schema) const;
   // the yaw (world) the target's frame is taken nearest to (see demonstration_frame)
   [[nodiscard]] std::optional<double> frameReference(const World& world, const schema::Schema& schema) const;
-  // containers replayed in their demonstration's own yaw (demonstration_frame 2)
-  [[nodiscard]] bool roundVessels() const { return config_.demonstration_frame >= 2.0; }
   // the held object's axis in the hand now more than turn_grasp_angle off the demonstration's
   bool heldTheOtherWayUp(const schema::HeldGrasp& demonstrated, const Pose& hand_T_object_now) const;
   // an empty-handed motion as stored or with the fingers the other way up (see finger_roll_turn)

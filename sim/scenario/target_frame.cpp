@@ -7,8 +7,7 @@ namespace octamp::sim {
 
 double yawSymmetry(const std::string& type) { return type == "box" ? std::numbers::pi / 2.0 : std::numbers::pi / 6.0; }
 
-Pose targetFrame(const TaskScene& scene, const World& world, const std::string& name, std::optional<double> near_yaw,
-                 bool round_vessels) {
+Pose targetFrame(const TaskScene& scene, const World& world, const std::string& name, std::optional<double> near_yaw) {
   for (const auto& p : scene.spec().table_parts) {
     if (p != name) continue;
     const auto& region = scene.partRegion(p);
@@ -24,8 +23,7 @@ Pose targetFrame(const TaskScene& scene, const World& world, const std::string& 
   const double yaw = std::atan2(axis.y(), axis.x());
   const double symmetry = yawSymmetry(object.type);
   const double reference = near_yaw.value_or(0.0);
-  const bool round = round_vessels && near_yaw && object.type != "box";
-  const double nearest = round ? reference : yaw - symmetry * std::round((yaw - reference) / symmetry);
+  const double nearest = yaw - symmetry * std::round((yaw - reference) / symmetry);
   // the origin is the object's centre, not its body origin (a container's is the middle of its
   // bottom): the surveillance sphere then surrounds the whole object, so a hand coming in over a
   // 20 cm bottle's top enters the sphere before it turns down beside the bottle

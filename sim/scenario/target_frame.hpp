@@ -26,14 +26,9 @@ namespace octamp::sim {
 /// two frames differ by at most half a symmetry step rather than a whole one: both taken nearest
 /// the table's x, a cup jittered by +14 degrees in one scene and -14 in the other gets frames
 /// 28 degrees apart, and the learned approach comes back turned by about that much.
-/// `round_vessels` (with `near_yaw`): a 12-sided container takes `near_yaw` itself, as if it
-/// were round. Its 30-degree faces matter little to a hand (the pads close on a flat or on a
-/// corner, 2.6 mm wider), while the nearest symmetric frame still leaves a replay up to 15
-/// degrees round from its demonstration, and the held motion after a side pick, replayed
-/// over a fixed table part, then starts from a wrist turned by that much.
 /// @throws scenario::ScenarioError when the name is neither.
 [[nodiscard]] Pose targetFrame(const TaskScene& scene, const World& world, const std::string& name,
-                               std::optional<double> near_yaw = std::nullopt, bool round_vessels = false);
+                               std::optional<double> near_yaw = std::nullopt);
 
 /// The world yaw of a frame yaw given in the robot base frame (as schema::Schema::frame_yaw is).
 [[nodiscard]] std::optional<double> worldYaw(const World& world, std::optional<double> base_yaw);

@@ -10,7 +10,7 @@
 
 #include "core/statespace/seed_mixing.hpp"
 #include "sim/control/scripted.hpp"
-#include "sim/execution/held_object.hpp"
+#include "sim/grasp/held_object.hpp"
 
 namespace octamp::sim {
 

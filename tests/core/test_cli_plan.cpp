@@ -39,8 +39,8 @@ TEST(CliPlan, WritesPlanFileThatValidates) {
 TEST(CliPlan, JsonHasPlanLengthExpansionsAndPhaseTimes) {
   const ProcessResult r = run("plan --json " + kStacking);
   EXPECT_EQ(r.code, 0) << r.out;
-  for (const char* key : {"\"status\": \"solved\"", "\"length\": 12", "\"expanded\": ", "\"parse\": ", "\"ground\": ",
-                          "\"search\": "})
+  for (const char* key : {"\"status\":\"solved\"", "\"length\":12", "\"expanded\":", "\"parse\":", "\"ground\":",
+                          "\"search\":"})
     EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
 }
 
@@ -103,7 +103,7 @@ TEST(CliPlan, ActionCostsArePrintedAsGeneralCostAndValidated) {
   EXPECT_EQ(v.code, 0) << v.out;
   EXPECT_NE(v.out.find("valid: plan valid, cost 10"), std::string::npos) << v.out;
   const ProcessResult j = run("plan --json " + task);
-  EXPECT_NE(j.out.find("\"cost\": 10, \"unit_cost\": false"), std::string::npos) << j.out;
+  EXPECT_NE(j.out.find("\"cost\":10,\"unit_cost\":false"), std::string::npos) << j.out;
 }
 
 TEST(CliPlan, MemoryLimitEndsTheSearchWithTheLimitExitCode) {
@@ -141,10 +141,10 @@ TEST(CliPlan, LmCutChargesConditionalEffectsTheWayItIsTold) {
            {"", 4}, {"per-action", 4}, {"context-splitting", 6}, {"best-of-both", 6}}) {
     const ProcessResult r = run("plan" + (way.empty() ? std::string() : " --lmcut-effects " + way) + files);
     ASSERT_EQ(r.code, 0) << way << ": " << r.out;
-    EXPECT_NE(r.out.find("\"initial_h\": " + std::to_string(h) + ","), std::string::npos) << way << ": " << r.out;
-    EXPECT_NE(r.out.find("\"cost\": 6,"), std::string::npos) << way << ": " << r.out;
+    EXPECT_NE(r.out.find("\"initial_h\":" + std::to_string(h) + ","), std::string::npos) << way << ": " << r.out;
+    EXPECT_NE(r.out.find("\"cost\":6,"), std::string::npos) << way << ": " << r.out;
     if (!way.empty()) {
-      EXPECT_NE(r.out.find("\"lmcut_effects\": \"" + way + "\""), std::string::npos) << r.out;
+      EXPECT_NE(r.out.find("\"lmcut_effects\":\"" + way + "\""), std::string::npos) << r.out;
     }
   }
   const ProcessResult bad = run("plan --lmcut-effects cheapest" + files);

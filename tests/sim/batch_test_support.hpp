@@ -14,7 +14,7 @@
 #include <set>
 #include <string>
 
-#include "core/experiments/csv_table.hpp"
+#include "experiments/batch/csv_table.hpp"
 #include "tests/process_runner.hpp"
 #include "tests/scratch_path.hpp"
 

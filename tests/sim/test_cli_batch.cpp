@@ -14,7 +14,7 @@
 #include <set>
 #include <thread>
 
-#include "core/experiments/csv_table.hpp"
+#include "experiments/batch/csv_table.hpp"
 #include "core/schemadb/schema_database.hpp"
 #include "tests/sim/batch_test_support.hpp"
 

@@ -28,7 +28,7 @@ TEST(CliScene, PrintsTheSettledStateAsAProblemThePlannerSolves) {
     EXPECT_NE(p.out.find("; cost = "), std::string::npos);
   }
   const ProcessResult j = run("scene --task stacking --seed 7 --json");
-  EXPECT_NE(j.out.find("\"matches\": true"), std::string::npos) << j.out;
+  EXPECT_NE(j.out.find("\"matches\":true"), std::string::npos) << j.out;
 }
 
 TEST(CliScene, BadScenarioFilesAreBadInput) {

@@ -39,9 +39,9 @@ TEST(CliSolve, LearnsIntoAFileAndReplaysInAFreshProcessWithTheTeacherOff) {
   std::filesystem::remove(db);
   const ProcessResult learn = run("solve --task stacking --seed 1 --db " + db + " --json");
   ASSERT_EQ(learn.code, 0) << learn.out;
-  for (const char* field : {"\"solved\": true", "\"plan_length\": ", "\"demonstrations\": 8", "\"failures\": 0",
-                            "\"replans\": 0", "\"acs_total\": 8", "\"sim_seconds\": ", "\"wall_seconds\": ",
-                            "\"timings_ms\": {\"query\": ", "\"outcome\": \"ok\"", "\"cause\": null"})
+  for (const char* field : {"\"solved\":true", "\"plan_length\":", "\"demonstrations\":8", "\"failures\":0",
+                            "\"replans\":0", "\"acs_total\":8", "\"sim_seconds\":", "\"wall_seconds\":",
+                            "\"timings_ms\":{\"query\":", "\"outcome\":\"ok\"", "\"cause\":null"})
     EXPECT_NE(learn.out.find(field), std::string::npos) << field << " in " << learn.out;
   const ProcessResult replay = run("solve --task stacking --seed 1 --db " + db + " --teacher off");
   ASSERT_EQ(replay.code, 0) << replay.out;

@@ -6,7 +6,7 @@
 #include <regex>
 
 #include "core/execution/execution_report.hpp"
-#include "core/experiments/batch_config.hpp"
+#include "experiments/batch/batch_config.hpp"
 #include "core/statespace/initial_states.hpp"
 #include "sim/execution/execution_loop.hpp"
 #include "tests/scratch_path.hpp"
@@ -177,7 +177,7 @@ TEST(ExecutionLoop, AStoredMotionThatFailedIsDemonstratedAgainTheNextTimeItsCont
   EXPECT_TRUE(alone.solved) << execution::to_json(alone);
   // the paper's loop replays it however it fared
   sim::LoopConfig paper;
-  paper.redemonstrate_failed = 0.0;
+  paper.redemonstrate_failed = false;
   EXPECT_EQ(sim::ExecutionLoop(stacking(), db, &teacher, paper).solve(1).demonstrations, 0);
 }
 
@@ -397,7 +397,7 @@ TEST(ExecutionLoop, AStoredTurnOverLearnedHoldingTheCupTheOtherWayUpIsDemonstrat
   // whenever off rest (the default), this problem's replays go another way, the turn-over finds
   // the cup held as the rolled record below says and is played, and nothing tests the check
   sim::LoopConfig shoulder_only;
-  shoulder_only.return_to_rest = 1.0;
+  shoulder_only.return_to_rest = sim::Robot::RestReturn::ShoulderBentBack;
   const auto first = [&] {
     sim::TeachingOracle teacher(pouringScene(), 2);
     return sim::ExecutionLoop(pouringScene(), db, &teacher, shoulder_only).solve(2);

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "sim/control/scripted.hpp"
-#include "sim/execution/held_object.hpp"
+#include "sim/grasp/held_object.hpp"
 #include "sim/execution/physical_monitor.hpp"
 
 namespace {

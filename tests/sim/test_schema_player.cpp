@@ -105,7 +105,7 @@ TEST(SchemaPlayer, ASidePickWhoseCorridorIsTakenComesInThroughAnotherSymmetricFr
     sim::Robot robot(pouring().model());
     robot.wait(world, 0.5);  // the moved cup settles on the part
     const Eigen::Vector3d before = world.bodyPose(body).position;
-    const sim::PlayOutcome played = sim::SchemaPlayer(pouring(), config).play(world, robot, schema, false, decline_struck);
+    const sim::PlayOutcome played = sim::SchemaPlayer(pouring(), config).play(world, robot, schema, decline_struck);
     robot.wait(world, 0.5);
     const double moved = (world.bodyPose(body).position - before).norm();
     const bool holds = robot.gripper().graspedBody(world) == pouring().objectBody(cup);
@@ -285,10 +285,9 @@ TEST(SchemaPlayer, ASidePickThatWouldRunTheWristIntoItsLimitIsPlayedWithTheFinge
   EXPECT_FALSE(home_play.fingers_rolled) << "from where it was taught the stored way reaches";
 
   // the bottle 0.35 m further from the robot than it stands (beyond the arm, within the
-  // schema's reach radius, so not preempted): no way of the pick reaches in
-  // rehearsal. Asked to decline such a motion, the player leaves everything as it is; else it
-  // plays it, and the arm stops short of it. A motion that reaches is played either way.
-  const auto out_of_reach = [&](bool decline) {
+  // schema's reach radius, so not preempted): no way of the pick reaches in rehearsal; the
+  // player plays it, and the arm stops short of it. From a reachable start it goes through.
+  const auto out_of_reach = [&] {
     sim::World world(pouring().model());
     (void)scene_of(world);
     sim::Robot robot(pouring().model());
@@ -301,16 +300,11 @@ TEST(SchemaPlayer, ASidePickThatWouldRunTheWristIntoItsLimitIsPlayedWithTheFinge
     world.forward();
     const double t0 = world.time();
     const Eigen::Vector3d hand = robot.arm().tcpPose(world).position;
-    const sim::PlayOutcome played = sim::SchemaPlayer(pouring(), sim::PlayerConfig{}).play(world, robot, schema, decline);
+    const sim::PlayOutcome played = sim::SchemaPlayer(pouring(), sim::PlayerConfig{}).play(world, robot, schema);
     const double moved = (robot.arm().tcpPose(world).position - hand).norm();
     return std::make_tuple(played, world.time() - t0, moved);
   };
-  const auto [declined, declined_dt, declined_moved] = out_of_reach(true);
-  EXPECT_TRUE(declined.declined);
-  EXPECT_FALSE(declined.completed);
-  EXPECT_EQ(declined_dt, 0.0);
-  EXPECT_EQ(declined_moved, 0.0);
-  const auto [played_far, played_dt, played_moved] = out_of_reach(false);
+  const auto [played_far, played_dt, played_moved] = out_of_reach();
   EXPECT_FALSE(played_far.declined);
   EXPECT_FALSE(played_far.completed);
   EXPECT_NE(played_far.failure.find("end pose"), std::string::npos) << played_far.failure;
@@ -320,7 +314,7 @@ TEST(SchemaPlayer, ASidePickThatWouldRunTheWristIntoItsLimitIsPlayedWithTheFinge
     (void)scene_of(world);
     sim::Robot robot(pouring().model());
     wound(world, robot, 2.5);
-    const sim::PlayOutcome reached = sim::SchemaPlayer(pouring(), sim::PlayerConfig{}).play(world, robot, schema, true);
+    const sim::PlayOutcome reached = sim::SchemaPlayer(pouring(), sim::PlayerConfig{}).play(world, robot, schema);
     EXPECT_TRUE(reached.completed && !reached.declined) << reached.failure;
   }
 

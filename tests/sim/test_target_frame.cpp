@@ -85,26 +85,6 @@ TEST_P(TargetFrame, NearestTheDemonstrationsFrameItLiesWithinHalfASymmetryStepOf
   EXPECT_NEAR(apart(*sim::worldYaw(world, 0.3), yawOf(sim::robotBase(world)) + 0.3), 0.0, 1e-9);
 }
 
-// round_vessels (player.demonstration_frame=2): a 12-sided container takes the demonstration's
-// yaw itself, whatever its own turn; a box keeps to its own frames
-TEST_P(TargetFrame, RoundVesselsKeepTheDemonstrationsYawAndBoxesTheirOwnFrames) {
-  const auto& [task, object, symmetry] = GetParam();
-  const sim::TaskScene& s = s_;
-  sim::World& world = world_;
-  const double demonstrated = 11.0 * std::numbers::pi / 180.0;
-  for (const double now : {-14.0, -3.0, 9.0}) {
-    turnBy(now);
-    const double round = yawOf(sim::targetFrame(s, world, object, demonstrated, true));
-    if (s.spec().object(object).type == "box") {
-      EXPECT_NEAR(std::remainder(degrees(round) - now, symmetry), 0.0, 1e-6) << now;
-    } else {
-      EXPECT_NEAR(apart(round, demonstrated), 0.0, 1e-9) << now;
-    }
-    // without a demonstration's yaw there is nothing to keep: the frame nearest the table's x
-    EXPECT_NEAR(apart(yawOf(sim::targetFrame(s, world, object, std::nullopt, true)), now * std::numbers::pi / 180.0), 0.0, 1e-6);
-  }
-}
-
 INSTANTIATE_TEST_SUITE_P(SymmetricObjects, TargetFrame,
                          ::testing::Values(Jittered{"pouring", "whitec", 30.0}, Jittered{"stacking", "whiteb", 90.0}),
                          [](const ::testing::TestParamInfo<Jittered>& p) { return p.param.object; });

@@ -1,0 +1,1 @@
+target_sources(octamp_sim PRIVATE held_object.cpp)
