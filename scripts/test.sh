@@ -21,6 +21,16 @@ if grep -rnE '#include[[:space:]]*[<"](mujoco/|GL/|osmesa)' "$root/core"; then
   exit 1
 fi
 
+stage "includes point one way (app -> experiments -> sim -> core; the teacher never includes the player's loop)"
+layering_broken=no
+for rule in "core:sim/|experiments/|app/" "sim:experiments/|app/" "experiments:app/" "sim/teaching:sim/execution/"; do
+  if grep -rnE "#include[[:space:]]*\"(${rule#*:})" "$root/${rule%%:*}"; then layering_broken=yes; fi
+done
+if [ "$layering_broken" = yes ]; then
+  echo "test: FAILED: an include runs back up between folders (above)" >&2
+  exit 1
+fi
+
 # One core-only build serves three checks: core builds and tests without MuJoCo, every core test
 # runs under AddressSanitizer + UBSan (clang-14: a report, a leak or UB fails the test), and the
 # readers' fuzz targets are built there (coverage-instrumented) and fuzzed briefly.

@@ -234,8 +234,8 @@ TEST(CliBatch, SweepSettingsAreCheckedAndRecorded) {
   ASSERT_EQ(run("run --task stacking --runs 1 --problems 1 --seed 4 --set teacher.position_noise=0 --set "
                 "teacher.speed_noise=0 --out " + quiet.string()).code, 0);
   const std::string summary = bytes(quiet / "summary.json");
-  EXPECT_NE(summary.find("\"set teacher.position_noise\": 0,"), std::string::npos) << summary;
-  EXPECT_NE(summary.find("\"set teacher.speed_noise\": 0,"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"set teacher.position_noise\": 0.0,"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"set teacher.speed_noise\": 0.0,"), std::string::npos) << summary;
   const auto sim_s = [](const fs::path& dir) {
     const auto t = octamp::experiments::read_csv((dir / "problems.csv").string());
     return t.rows.at(0).at(t.column("sim_s"));

@@ -23,7 +23,7 @@ ProcessResult run(const std::string& args) { return octamp::test::run_octamp(arg
 /// A JSON report without its wall-clock figures, which differ between any two runs; everything
 /// else must not.
 std::string without_clocks(const std::string& report) {
-  static const std::regex clock(R"re(, "(wall_seconds|plan_ms)": [^,}]*|, "timings_ms": \{[^}]*\})re");
+  static const std::regex clock(R"re(,"(wall_seconds|plan_ms)":[^,}]*|,"timings_ms":\{[^}]*\})re");
   return std::regex_replace(report, clock, "");
 }
 
@@ -232,4 +232,22 @@ TEST(CliSolve, AScenarioWhoseDomainLacksADeclarationIsSolvedWithTheWarningOnStde
   EXPECT_EQ(said.rfind(own_domain + ":", 0), 0U) << said;
   EXPECT_NE(said.find("without declaring :equality"), std::string::npos) << said;
   EXPECT_EQ(said.find("warning", said.find("warning") + 1), std::string::npos) << "said more than once:\n" << said;
+}
+
+// `solve --set` builds the loop a batch builds: the settings a batch problem ran with rebuild it
+// alone, and a wrong value is a usage error naming the key
+TEST(CliSolve, SettingsAreTheBatchsAndAreChecked) {
+  const ProcessResult bad = run("solve --task stacking --seed 4 --set loop.return_to_rest=sometimes");
+  EXPECT_EQ(bad.code, 2) << bad.out;
+  EXPECT_NE(bad.out.find("loop.return_to_rest=sometimes: takes one of never, shoulder_bent_back"), std::string::npos) << bad.out;
+  EXPECT_EQ(run("solve --task stacking --seed 4 --set colour=red").code, 2);
+  const ProcessResult plain = run("solve --task stacking --seed 4 --json");
+  const ProcessResult quiet = run("solve --task stacking --seed 4 --json --set teacher.position_noise=0 --set teacher.speed_noise=0");
+  ASSERT_EQ(plain.code, 0) << plain.out;
+  ASSERT_EQ(quiet.code, 0) << quiet.out;
+  // the teacher without its variation demonstrates other motions
+  EXPECT_NE(without_clocks(plain.out), without_clocks(quiet.out));
+  const ProcessResult defaults = run("solve --task stacking --seed 4 --json --set loop.avoid_refused=true --set loop.return_to_rest=always");
+  ASSERT_EQ(defaults.code, 0) << defaults.out;
+  EXPECT_EQ(without_clocks(plain.out), without_clocks(defaults.out)) << "the defaults set explicitly change nothing";
 }

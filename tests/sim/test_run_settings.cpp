@@ -2,6 +2,7 @@
 // gives the parser, the checks, --help and what batch.json records.
 #include <gtest/gtest.h>
 
+#include <map>
 #include <stdexcept>
 #include <string>
 
@@ -67,6 +68,43 @@ TEST(RunSettings, HelpListsEverySettingWithItsDefault) {
   EXPECT_NE(help.find("  loop.ask_when_struck = true (true|false): "), std::string::npos) << help;
   EXPECT_NE(help.find("  loop.return_to_rest = always (never|shoulder_bent_back|off_rest_branch|always): "), std::string::npos)
       << help;
+}
+
+// Reads every setting's value, by key, as text.
+class Reader final : public experiments::SettingVisitor {
+ public:
+  std::map<std::string, std::string> values;
+  std::map<std::string, std::string> other;  // a value of each setting that is not its default
+  void number(const experiments::SettingInfo& info, double& v) override {
+    values[info.key] = std::to_string(v);
+    other[info.key] = experiments::to_string(experiments::SettingValue(v == info.max ? info.min : info.max));
+  }
+  void flag(const experiments::SettingInfo& info, bool& v) override {
+    values[info.key] = v ? "true" : "false";
+    other[info.key] = v ? "false" : "true";
+  }
+  void choice(const experiments::SettingInfo& info, const std::vector<std::string>& names, int& v) override {
+    values[info.key] = names[static_cast<std::size_t>(v)];
+    other[info.key] = names[static_cast<std::size_t>(v) == 0 ? 1 : 0];
+  }
+};
+
+// every described setting reaches a field of its own: set to another value, that one field
+// changes and no other
+TEST(RunSettings, EverySettingReachesItsOwnField) {
+  experiments::RunSettings defaults;
+  Reader base;
+  experiments::visit_settings(defaults, base);
+  ASSERT_GE(base.values.size(), 25u);
+  for (const auto& [key, value] : base.other) {
+    experiments::RunSettings changed = experiments::run_settings(experiments::parse_settings({key + "=" + value}));
+    Reader after;
+    experiments::visit_settings(changed, after);
+    for (const auto& [k, v] : after.values) {
+      if (k == key) EXPECT_NE(v, base.values[k]) << key << "=" << value << " left its field as it was";
+      else EXPECT_EQ(v, base.values[k]) << key << "=" << value << " changed " << k;
+    }
+  }
 }
 
 }  // namespace
