@@ -65,13 +65,6 @@ struct FigureOptions {
   std::string out;
 };
 
-std::uint64_t seed_of(const std::string& text, const char* command) {
-  const auto seed = parse_seed(text);
-  if (!seed)
-    throw UsageError(std::string("octamp ") + command + ": --seed takes a non-negative integer below 2^64, got '" + text + "'");
-  return *seed;
-}
-
 std::vector<Setting> settings_of(const std::vector<std::string>& texts, const char* command) {
   try {
     return parse_settings(texts);
@@ -97,7 +90,7 @@ void print_tables(const fs::path& dir) {
 
 // What `octamp run` configures: the batch, its folder, its shard.
 BatchFolder run_batch_folder(RunOptions& o) {
-  const std::uint64_t seed = seed_of(o.seed, "run");
+  const std::uint64_t seed = seed_option(o.seed, "run");
   if (!o.scenario.empty()) o.task = task_of_scenario(o.scenario, o.task);  // ScenarioError: bad input
   if (o.task.empty()) throw UsageError("octamp run: --task or --scenario is required");
   BatchFolder b;
@@ -172,7 +165,7 @@ void write_comparison(const CompareOptions& o, std::uint64_t seed, const std::ve
 }
 
 int compare_modes(const CompareOptions& o) {
-  const std::uint64_t seed = seed_of(o.seed, "compare");
+  const std::uint64_t seed = seed_option(o.seed, "compare");
   const std::vector<Setting> settings = settings_of(o.sets, "compare");
   const fs::path out = o.out.empty() ? fs::path("results") / ("compare-" + o.task) : fs::path(o.out);
   if (fs::exists(out) && !fs::is_directory(out)) throw UsageError("octamp compare: " + out.string() + " is a file, not a folder");

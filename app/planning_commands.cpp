@@ -66,11 +66,6 @@ std::string outcome_json(const planning::PlanningOutcome& o, const planning::Sea
   return j.dump() + "\n";
 }
 
-/// A search option's value is out of its range: a usage error, not bad input.
-class OptionError : public std::invalid_argument {
- public:
-  using std::invalid_argument::invalid_argument;
-};
 
 /// Options shared by plan and examples.
 struct SearchOptions {
@@ -106,15 +101,15 @@ struct SearchOptions {
                                     : planning::heuristic_from_string(heuristic);
     // NaN, infinities and negative numbers would otherwise mean "no limit" (or, cast to an
     // integer, undefined behaviour) without a word
-    if (max_expansions < 0) throw OptionError("--max-expansions takes a non-negative whole number");
+    if (max_expansions < 0) throw UsageError("octamp: --max-expansions takes a non-negative whole number");
     if (lmcut_effects.empty() || lmcut_effects == "per-action") c.lmcut = planning::LmCutConditionalEffects::PerAction;
     else if (lmcut_effects == "context-splitting") c.lmcut = planning::LmCutConditionalEffects::ContextSplitting;
     else if (lmcut_effects == "best-of-both") c.lmcut = planning::LmCutConditionalEffects::BestOfBoth;
-    else throw OptionError("--lmcut-effects takes per-action, context-splitting or best-of-both, got '" + lmcut_effects + "'");
+    else throw UsageError("octamp: --lmcut-effects takes per-action, context-splitting or best-of-both, got '" + lmcut_effects + "'");
     if (!(std::isfinite(time_limit) && time_limit >= 0 && time_limit <= 1e7))
-      throw OptionError("--time-limit takes a number of seconds in [0, 1e7]");
+      throw UsageError("octamp: --time-limit takes a number of seconds in [0, 1e7]");
     if (!(std::isfinite(max_memory_mb) && max_memory_mb >= 0 && max_memory_mb <= 1e9))
-      throw OptionError("--max-memory takes a non-negative number of MiB (at most 1e9)");
+      throw UsageError("octamp: --max-memory takes a non-negative number of MiB (at most 1e9)");
     if (max_expansions > 0) c.limits.max_expansions = static_cast<std::uint64_t>(max_expansions);
     if (time_limit > 0) c.limits.max_seconds = time_limit;
     if (max_memory_mb > 0) c.limits.max_memory_bytes = static_cast<std::uint64_t>(max_memory_mb * 1024.0 * 1024.0);
@@ -203,9 +198,6 @@ void add_planning_commands(CLI::App& app, int& exit_code) {
       } catch (const pddl::PddlError& e) {
         print_error(e);
         exit_code = kBadInput;
-      } catch (const OptionError& e) {
-        std::cerr << "octamp: " << e.what() << "\n";
-        exit_code = kUsageError;
       } catch (const std::invalid_argument& e) {
         std::cerr << "octamp: " << e.what() << "\n";
         exit_code = kBadInput;
@@ -252,13 +244,7 @@ void add_planning_commands(CLI::App& app, int& exit_code) {
     cmd->add_flag("--all", *all, "print every valid initial state, separated by blank lines");
     cmd->add_flag("--count", *count, "print only the number of valid initial states");
     cmd->callback([=, &exit_code] {
-      if (const auto parsed = parse_seed(*seed_text)) {
-        *seed = *parsed;
-      } else {
-        std::cerr << "octamp states: --seed takes a non-negative integer below 2^64, got '" << *seed_text << "'\n";
-        exit_code = kUsageError;
-        return;
-      }
+      *seed = seed_option(*seed_text, "states");
       try {
         const auto states = statespace::enumerate_states(*task);
         const auto& objects = statespace::task_objects(*task);
@@ -305,10 +291,6 @@ void add_planning_commands(CLI::App& app, int& exit_code) {
         } catch (const pddl::PddlError& e) {
           print_error(e);
           exit_code = kBadInput;
-        } catch (const OptionError& e) {
-          std::cerr << "octamp: " << e.what() << "\n";
-          exit_code = kUsageError;
-          return;
         } catch (const std::invalid_argument& e) {
           std::cerr << "octamp: " << e.what() << "\n";
           exit_code = kBadInput;

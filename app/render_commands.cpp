@@ -50,12 +50,7 @@ void add_render_commands(CLI::App& app, int& exit_code) {
       ->check(finite_range(-90.0, 90.0));
   cmd->add_option("-o,--output", o->output, "PNG file to write")->required();
   cmd->callback([o, lookat, &exit_code] {
-    const auto seed = parse_seed(o->seed);
-    if (!seed) {
-      std::cerr << "octamp render: --seed takes a non-negative integer below 2^64, got '" << o->seed << "'\n";
-      exit_code = kUsageError;
-      return;
-    }
+    const std::optional<std::uint64_t> seed = seed_option(o->seed, "render");
     try {
       const sim::TaskScene scene(scenario::load_task_scenario(o->task, installation::data_dir()));
       sim::World world(scene.model());

@@ -33,20 +33,10 @@ void add_scene_commands(CLI::App& app, int& exit_code) {
   cmd->add_option("--seed", *seed_text, "seed of the random initial state (default 0)");
   cmd->add_flag("--json", *json, "print JSON: intended and observed facts, whether they match, timings");
   cmd->callback([=, &exit_code] {
-      if (const auto parsed = parse_seed(*seed_text)) {
-        *seed = *parsed;
-      } else {
-        std::cerr << "octamp scene: --seed takes a non-negative integer below 2^64, got '" << *seed_text << "'\n";
-        exit_code = kUsageError;
-        return;
-      }
+      *seed = seed_option(*seed_text, "scene");
     using Clock = std::chrono::steady_clock;
     try {
-      if (task->empty() == scenario_file->empty()) {
-        std::cerr << "octamp scene: give exactly one of --task or --scenario\n";
-        exit_code = kUsageError;
-        return;
-      }
+      if (task->empty() == scenario_file->empty()) throw UsageError("octamp scene: give exactly one of --task or --scenario");
       const auto t0 = Clock::now();
       auto spec = scenario_file->empty() ? scenario::load_task_scenario(*task, installation::data_dir())
                                          : scenario::load_scenario(*scenario_file, installation::data_dir());

@@ -7,6 +7,8 @@
 #include <optional>
 #include <string>
 
+#include "core/installation/exit_code.hpp"
+
 namespace octamp::app {
 
 /// The seed in `text`, or nullopt when it is not a plain decimal in [0, 2^64).
@@ -16,6 +18,15 @@ namespace octamp::app {
   const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
   if (r.ec != std::errc() || r.ptr != text.data() + text.size()) return std::nullopt;
   return v;
+}
+
+/// The seed in `text`. @throws UsageError naming `command` and `option` when it is none.
+[[nodiscard]] inline std::uint64_t seed_option(const std::string& text, const std::string& command,
+                                               const std::string& option = "--seed") {
+  const auto seed = parse_seed(text);
+  if (!seed)
+    throw UsageError("octamp " + command + ": " + option + " takes a non-negative integer below 2^64, got '" + text + "'");
+  return *seed;
 }
 
 }  // namespace octamp::app

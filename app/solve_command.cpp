@@ -152,12 +152,8 @@ struct CheckedSolve {
 };
 
 CheckedSolve check(const SolveOptions& o) {
-  const auto seed = parse_seed(o.seed);
-  const auto teacher_seed = o.teacher_seed.empty() ? seed : parse_seed(o.teacher_seed);
-  if (!seed || !teacher_seed)
-    throw UsageError("octamp solve: --seed and --teacher-seed take a non-negative integer below 2^64, got '" +
-                     (!seed ? o.seed : o.teacher_seed) + "'");
-  CheckedSolve c{*seed, *teacher_seed, {}, {}};
+  const std::uint64_t seed = seed_option(o.seed, "solve");
+  CheckedSolve c{seed, o.teacher_seed.empty() ? seed : seed_option(o.teacher_seed, "solve", "--teacher-seed"), {}, {}};
   try {
     for (const auto& p : o.perturb) c.pushes.push_back(sim::parse_perturbation(p));
   } catch (const std::invalid_argument& e) {

@@ -25,9 +25,9 @@ enum ExitCode : int {
 
 /// A usage error (a bad option value, a folder that cannot take the batch), thrown where it is
 /// found; the command line prints the message and exits with kUsageError.
-class UsageError : public std::invalid_argument {
+class UsageError : public std::runtime_error {
  public:
-  using std::invalid_argument::invalid_argument;
+  using std::runtime_error::runtime_error;
 };
 
 }  // namespace octamp

@@ -127,8 +127,7 @@ SchemaPlayer::ReplayWay SchemaPlayer::chooseWay(World& world, Robot& robot, cons
     for (const schema::GraspMapping mapping : config_.grasp_mappings) {
       // held the other way up (the fingers rolled half a turn against the demonstration's), the
       // demonstrated hand path carries the object the other way up too: a bottle set down that
-      // way lands on its mouth (pouring, run 5 of the six sequences, once the pick before it
-      // could be played with the fingers the other way up)
+      // way lands on its mouth
       if (mapping == schema::GraspMapping::Hand && heldTheOtherWayUp(*schema.held, now->hand_T_object)) continue;
       candidates.push_back(correction(mapping));
     }
@@ -145,9 +144,8 @@ SchemaPlayer::ReplayWay SchemaPlayer::chooseWay(World& world, Robot& robot, cons
       out.push_back(std::move(s.path));
     return out;
   };
-  // at the control step: rehearsed at every 4th step with 4 times the step, the reference's
-  // larger IK steps got through turns the controller then did not, and the comparison's AC
-  // plans without failure fell from 53 % to 37 % (the cup swung into the bottle)
+  // at the control step: a coarser reference's larger IK steps get through turns the
+  // controller then does not (a turned cup swings into the bottle)
   // a candidate is dropped at the first stop where it is already no better than the best so
   // far: the choice is the one the whole rehearsals give, found in fewer IK steps
   // With the scene check (PlayerConfig::scene_check_clearance) the ways are also checked against
@@ -246,12 +244,10 @@ SchemaPlayer::ReplayWay SchemaPlayer::chooseFingerRoll(World& world, Robot& robo
   const schema::GraspCorrection rolled{.turn = frame_turn, .grasp = turnAboutZ(std::numbers::pi)};
   // A hand that ends pointing down closes on the object along its axis, so with the fingers the
   // other way up it holds the object as stored, turned about its own axis: the way that turns
-  // the wrist less is taken, as the teacher takes the facing that leaves A7 the most travel.
-  // Replayed as stored, a pick from above that turned the wrist by 2.7 rad left A7 at -2.84,
-  // and the placement after it ran A7 into its limit ("not reachable", pouring, 5 of the 31
-  // first failures of the six sequences after session 14's posture return). A side grasp held
-  // the other way up carries the object upside down in the hand, so there the stored way stays
-  // first.
+  // the wrist less is taken, as the teacher takes the facing that leaves A7 the most travel
+  // (a pick that winds A7 near its limit leaves too little for the placement after it). A side
+  // grasp held the other way up carries the object upside down in the hand, so there the stored
+  // way stays first.
   const std::vector<SegmentPath> turned = paths(rolled);
   // each way rehearsed at most once
   std::optional<bool> rolled_reaches;
@@ -299,16 +295,16 @@ RehearsalResult SchemaPlayer::rehearseInScene(World& world, Robot& robot, const 
 }
 
 // A stored empty-handed motion is expressed in the target's frame, and for a target that looks
-// the same turned by its symmetry that frame is a choice (target_frame.hpp takes the turn nearest
-// the table's x axis). What the teacher meant by its approach is a corridor free of neighbours
-// and a posture the arm can reach; the stored frame keeps both only where the neighbours stand
-// as they did. So the robot (with the scene check and PlayerConfig::max_frame_turn, both off by
-// default) rehearses the motion in the stored frame and, when that presses the arm into
-// something, in the nearest turned frames, and plays the first that is clear and reaches: a
-// side pick learned from the left where a cup now stands comes in from where none does. A
-// frame turn is no rotation of the target's shape, so the pick still closes on the same
-// object; but the grasp is turned with it, and the held motion that follows, mapped through
-// it, was what failed when this was measured (AC 64 -> 54 %, docs/execution.md).
+// the same turned by its symmetry that frame is a choice (target_frame.hpp takes the turn
+// nearest the demonstration's yaw, or the table's x axis). What the teacher meant by its
+// approach is a corridor free of neighbours and a posture the arm can reach; the stored frame
+// keeps both only where the neighbours stand as they did. So the robot (with the scene check and
+// PlayerConfig::max_frame_turn, both off by default) rehearses the motion in the stored frame
+// and, when that presses the arm into something, in the nearest turned frames, and plays the
+// first that is clear and reaches: a side pick learned from the left where a cup now stands
+// comes in from where none does. A frame turn is no rotation of the target's shape, so the pick
+// still closes on the same object; but the grasp is turned with it, and the held motion that
+// follows, mapped through it, may then strike or not reach.
 Pose SchemaPlayer::chooseFrameTurn(World& world, Robot& robot, const schema::Schema& schema) const {
   const std::string& target = schema.root.object;
   // a table part has no symmetric frames
@@ -318,8 +314,7 @@ Pose SchemaPlayer::chooseFrameTurn(World& world, Robot& robot, const schema::Sch
   const RehearsalScene check = emptyHandedScene(world, target, config_.scene_check_clearance);
   // The stored frame unless its way strikes something: the grasp a motion ends in was chosen by
   // the teacher for what follows (a bottle held facing the cup it pours into), and a turned
-  // grasp that merely reaches a little better left the next, held motion out of reach
-  // (measured: pours and place-tops "not reachable" for the teacher too).
+  // grasp that merely reaches a little better leaves the next, held motion out of reach.
   const RehearsalResult stored = rehearseInScene(world, robot, schema, {}, check, std::numeric_limits<double>::infinity());
   if (!stored.strike) return {};
   // a turned frame must reach as the controller counts a pose reached (its residual in the
@@ -338,11 +333,8 @@ Pose SchemaPlayer::chooseFrameTurn(World& world, Robot& robot, const schema::Sch
 // What counts: on the way to the grasp, whatever the hand or the arm presses into (the target
 // included: the fingers may touch it, not push it); from the grasp on, only what the arm's
 // links press into. The rehearsal carries the lifted object rigidly from where it rests, not as
-// the fingers will hold it, and so counted, 62 of the picks of two 50-problem stacking runs
-// brushed the box below, a neighbour or a table part by 3-11 mm as they lifted (none of which
-// failed when played); a wrist swung into the cup beside the target as the hand settles onto
-// its grasp is the side pick learned with that place free (pouring, run 5 problem 13: lwr_link6
-// 4 mm into the red cup, 96-98 N when played).
+// the fingers will hold it, so its brushes as it lifts are no evidence; a wrist swung into a
+// neighbour as the hand settles onto its grasp is a side pick learned with that place free.
 std::optional<RehearsalStrike> SchemaPlayer::strikeOnTheStoredWay(World& world, Robot& robot, const schema::Schema& schema,
                                                                   const schema::GraspCorrection& way) const {
   const std::string& target = schema.root.object;

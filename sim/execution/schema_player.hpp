@@ -32,9 +32,8 @@ struct PlayOutcome {
 /// Limits of schema execution.
 struct PlayerConfig {
   /// s to come to rest at a leaf's final pose: the 20 s the teacher gives a hand whose turn
-  /// takes the controller's joint-space detour (8 s, the teacher's usual limit, cut a stored
-  /// transit over the two-cup stack that was still on its way: pouring seed 3 problem 12,
-  /// reached after 18 s with 20 s allowed)
+  /// takes the controller's joint-space detour (the teacher's usual 8 s cut short a stored
+  /// transit over the two-cup stack that was still on its way)
   double settle_timeout = 20.0;
   double leaf_timeout = 30.0;   ///< s for one leaf, trajectory included
   double pass_distance = 0.02;  ///< m from a pass-through boundary at which the next segment starts
@@ -42,11 +41,8 @@ struct PlayerConfig {
   /// Phase stopping (after Ijspeert et al., 2013): while the hand lags the stored path by more
   /// than this (m), the path's clock runs at threshold / lag, so the hand retraces the
   /// demonstrated shape instead of cutting across to where the clock has run on. 0 (the
-  /// default): the clock never waits. Measured with 0.03 m and 0.15 rad over the six pouring
-  /// comparison sequences: AC plans without failure 46 ± 5 % against 49 ± 11 % without, 161
-  /// against 163 failures. The traced replay of a failing side pick (docs/execution.md, session 11)
-  /// fails with it too: there the arm leaves the path as its base joint swings round, it does
-  /// not merely lag.
+  /// default): the clock never waits; where a replay fails, the arm leaves the path as its
+  /// base joint swings round, it does not merely lag.
   double lag_distance = 0.0;
   double lag_angle = 0.0;  ///< rad, the same for the orientation (0: orientation lag ignored)
   /// Factor on the controller's Cartesian speed limits while a stored motion plays. The stored
@@ -55,9 +51,7 @@ struct PlayerConfig {
   /// demonstrated peak speed. At the same limits a hand that fell behind never comes back,
   /// because each control step restarts the command from the reference; the hand then cuts
   /// across to a path that has run on. Above 1 the reference may go faster than the path to
-  /// catch up; the joint speed limits stay. 1 is the arm's own limits. Measured over the six
-  /// pouring sequences (AC plans without failure): 1: 89/180, 1.5: 102, 2: 108, 3: 107 with
-  /// more failures (142 against 124).
+  /// catch up; the joint speed limits stay. 1 is the arm's own limits; 2 replays best.
   double speed_headroom = 2.0;
   /// How a schema learned with an object in the hand may be mapped through the present grasp,
   /// in order of preference: the first whose kinematic rehearsal reaches every segment's end is
@@ -90,28 +84,25 @@ struct PlayerConfig {
   /// kinematic rehearsals also run MuJoCo's collision detection with the arm at the rehearsed
   /// reference (the objects where they stand, the held object carried) and, among the ways
   /// that reach, the first that presses the arm or the held object into nothing is played.
-  /// Measured at 3 mm on the three 30-problem pouring sequences: the same outcome for every
-  /// action (the check changed the way round in about 7 replays per sequence, none of which
-  /// had failed) at 6 times the trajectory time per replay (4.3 -> 26 ms), so it is off.
+  /// Off by default: it costs several times a replay's rehearsal time for next to no change in
+  /// outcome.
   double scene_check_clearance = 0.0;
   /// With the scene check on: an empty-handed motion to a target whose shape repeats under a
   /// turn about its vertical (boxes every 90 degrees, the containers every 30) whose rehearsal
   /// in the stored frame strikes is replayed in the nearest of the target's symmetric frames,
   /// up to this turn (rad), whose rehearsal is clear and reaches as well. 0 (the default): the
-  /// stored frame always. Measured with 1.6: AC plans without failure fell from 64 % to 54 %
-  /// (the turned pick goes through, and the held motion after it, mapped through a grasp
-  /// turned by 30-90 degrees, strikes or does not reach; docs/execution.md).
+  /// stored frame always, since the turned pick goes through but the held motion after it,
+  /// mapped through a grasp turned by 30-90 degrees, strikes or does not reach.
   double max_frame_turn = 0.0;
   /// Largest angle (rad) between the held object's axis in the hand now and in the
   /// demonstration at which a stored motion that turns the held object over (a segment rolling
   /// the hand by kHalfTurnRoll or more, as demonstrated) is still taken to apply. Beyond it the
   /// object is held the other way up: every way of mapping the stored turn through that grasp
   /// either ends with the object as it was (the hand path: its goal is where the hand already
-  /// is) or winds the wrist past its limits (the object path), measured over the pouring
-  /// sequences (docs/execution.md, session 13), so the learner asks for a demonstration instead
-  /// and keeps that one. Held so, no stored motion is replayed along the demonstrated hand path
-  /// (GraspMapping::Hand), which would carry the object the other way up as well. pi or more:
-  /// every stored motion applies, whatever the grasp, in every mapping.
+  /// is) or winds the wrist past its limits (the object path), so the learner asks for a
+  /// demonstration instead and keeps that one. Held so, no stored motion is replayed along the
+  /// demonstrated hand path (GraspMapping::Hand), which would carry the object the other way up
+  /// as well. pi or more: every stored motion applies, whatever the grasp, in every mapping.
   double turn_grasp_angle = 1.5707963267948966;
   /// An empty-handed motion with a segment that turns the hand by more than this (rad) is
   /// rehearsed, and when it does not reach as stored but does with the fingers the other way up
