@@ -3,13 +3,12 @@
 // box colours finds it and executes it around an object that has moved.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <filesystem>
 
 #include "core/schema/schema_builder.hpp"
 #include "core/schema/schema_traversal.hpp"
 #include "core/schemadb/schema_database.hpp"
+#include "tests/scratch_path.hpp"
 
 namespace octamp {
 namespace {
@@ -40,8 +39,7 @@ demonstration::DemonstrationRecord demonstrate_pick(const Pose& box) {
 }
 
 TEST(LearningPipeline, LearnStoreRetrieveAndExecuteAroundAMovedObject) {
-  const auto db_path = std::filesystem::temp_directory_path() / ("octamp_pipeline_" + std::to_string(::getpid()) + ".sqlite");
-  std::filesystem::remove(db_path);
+  const auto db_path = octamp::test::scratch_path("pipeline.sqlite");
   const auto colours = schema::abstraction_from_map({{"whiteb", "box"}, {"blueb", "box"}, {"greenb", "box"}});
   schemadb::SchemaDatabase db(db_path.string());
 
@@ -84,7 +82,6 @@ TEST(LearningPipeline, LearnStoreRetrieveAndExecuteAroundAMovedObject) {
   EXPECT_TRUE(run.conditions().contains("holding(hand, whiteb)"));
   ASSERT_EQ(commands.size(), 4u);
   EXPECT_EQ(commands[1], motion::GripperCommand::Close);
-  std::filesystem::remove(db_path);
 }
 
 }  // namespace

@@ -107,14 +107,9 @@ Kind open_error(const fs::path& p, OpenOptions options = {}) {
 class SchemaDatabaseTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir = fs::temp_directory_path() /
-          ("octamp_schemadb_" + std::to_string(::getpid()) + "_" +
-           ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    dir = octamp::test::test_folder();
     path = dir / "schemata.sqlite";
   }
-  void TearDown() override { fs::remove_all(dir); }
 
   fs::path dir;
   fs::path path;

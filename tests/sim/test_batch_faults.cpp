@@ -169,7 +169,6 @@ TEST(BatchFaults, ASolveOnTheDatabaseOfARunningBatchIsRefusedAndTheBatchGoesOn) 
   // once the run is done its database is anyone's: the solve now replays stored schemata
   const ProcessResult after = run("solve --task stacking --seed 3 --db " + db.string());
   EXPECT_NE(after.code, 8) << after.out;
-  if (!HasFailure()) fs::remove_all(dir);
 }
 
 // chattr +i makes a folder unwritable even for root (permission bits do not stop root); it
@@ -232,7 +231,6 @@ TEST(BatchFaults, AnUnwritableRunFolderStopsTheBatchWithAClearErrorAndLosesNoRow
   EXPECT_EQ(rows_in(dir / "problems.csv"), 4);
   EXPECT_EQ(bytes(run_dir / "problems.csv").substr(0, before.size()), before);
   EXPECT_EQ(integrity(run_dir / "schemata.sqlite"), "ok");
-  if (!HasFailure()) fs::remove_all(dir);
 }
 
 // A scene of one's own in which MuJoCo cannot keep up: the stacking scene plus a hinge with a
@@ -293,9 +291,4 @@ TEST(BatchFaults, ADivergingSceneIsRecordedWithMuJoCosWarningAndTheBatchGoesOn) 
   const ProcessResult mismatch = run("run --task pouring --scenario " + scenario.string() + " --out " + untouched.string());
   EXPECT_EQ(mismatch.code, 2) << mismatch.out;
   EXPECT_FALSE(fs::exists(untouched));
-  if (!HasFailure()) {
-    fs::remove_all(dir);
-    fs::remove_all(scenario.parent_path());
-    fs::remove_all(cwd);
-  }
 }

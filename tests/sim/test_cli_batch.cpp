@@ -264,5 +264,4 @@ TEST(CliBatch, AStoredSetDownThatComesToRestOnThePartLetsGoThere) {
     EXPECT_EQ(row[t.column("outcome")], "ok") << row[t.column("cause")];
   }
   EXPECT_TRUE(found) << bytes(dir / "actions.csv");
-  if (!HasFailure()) fs::remove_all(dir);
 }

@@ -140,7 +140,6 @@ TEST(SchemaPlayer, ASidePickWhoseCorridorIsTakenComesInThroughAnotherSymmetricFr
   EXPECT_FALSE(unasked_play.declined);
   EXPECT_EQ(unasked_play.completed, stored_play.completed);
   EXPECT_NEAR(unasked_moved, stored_moved, 1e-9);
-  if (!HasFailure()) std::filesystem::remove(path);
 }
 
 namespace {

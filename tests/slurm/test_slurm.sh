@@ -16,9 +16,10 @@ need=()
 for exe in munged slurmctld slurmd sbatch; do command -v "$exe" > /dev/null || need+=("$exe"); done
 if [ ${#need[@]} -gt 0 ]; then
   echo "test_slurm: installing $(grep -v '^#' "$source/scripts/slurm/debian-packages.txt" | xargs) (missing: ${need[*]})"
-  DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
-    $(grep -v '^#' "$source/scripts/slurm/debian-packages.txt") > /tmp/octamp-slurm-apt.log 2>&1 ||
-    skip "the Slurm packages could not be installed (apt-get: see /tmp/octamp-slurm-apt.log)"
+  # apt-get's words go into the message, not into a log left in /tmp
+  apt_out="$(DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
+    $(grep -v '^#' "$source/scripts/slurm/debian-packages.txt") 2>&1)" ||
+    skip "the Slurm packages could not be installed (apt-get: $(tail -3 <<< "$apt_out" | tr '\n' ' '))"
 fi
 
 work="$(mktemp -d /tmp/octamp-slurm.XXXXXX)"
