@@ -3,7 +3,8 @@
 
   plot_figures.py curves OUTDIR LABEL=per_problem.csv [LABEL=per_problem.csv ...]
       fig3_acs.png (accumulated action contexts per problem, mean ± std over runs, paper Fig. 3)
-      fig4_demo_ratio.png (share of actions that asked for a demonstration, paper Fig. 4)
+      fig4_demo_ratio.png (share of actions that asked for a demonstration, paper Fig. 4; a
+      problem index where no run executed an action has no ratio and is left out of the curve)
   plot_figures.py planning OUT.png fig7_plans.csv
       planning time against plan length for every plan (paper Fig. 7)
 
@@ -37,7 +38,7 @@ def curves(outdir, series):
     for name, (mean_key, std_key, ylabel) in figs.items():
         fig, ax = plt.subplots(figsize=(6.4, 4.0), dpi=120)
         for label, path in series:
-            rows = read(path)
+            rows = [r for r in read(path) if r[mean_key] != ""]  # an empty field: no value there
             x = [int(r["problem"]) for r in rows]
             m = [float(r[mean_key]) for r in rows]
             s = [float(r[std_key]) for r in rows]

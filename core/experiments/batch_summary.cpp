@@ -1,5 +1,6 @@
 #include "core/experiments/batch_summary.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -42,7 +43,10 @@ BatchSummary summarise(const std::vector<ProblemRow>& rows, int problems) {
     s.sim_seconds += r.sim_s;
     s.wall_seconds += r.wall_s;
     acs[r.problem].push_back(static_cast<double>(r.acs_total));
-    ratio[r.problem].push_back(r.actions > 0 ? static_cast<double>(r.demonstrations) / r.actions : 0.0);
+    // a problem that executed no action (diverged, no plan, goal already held) asked for no
+    // demonstration in no action: that is no ratio, not a ratio of 0
+    if (r.actions > 0) ratio[r.problem].push_back(static_cast<double>(r.demonstrations) / r.actions);
+    else ++s.without_actions;
   }
   for (const auto& [p, values] : acs) {
     IndexStats st;
@@ -51,12 +55,14 @@ BatchSummary summarise(const std::vector<ProblemRow>& rows, int problems) {
     const MeanStd acs_stats = mean_std(values), ratio_stats = mean_std(ratio[p]);
     st.acs_mean = acs_stats.mean;
     st.acs_std = acs_stats.sd;
+    st.ratio_runs = static_cast<int>(ratio[p].size());
     st.demo_ratio_mean = ratio_stats.mean;
     st.demo_ratio_std = ratio_stats.sd;
     s.per_problem.push_back(st);
   }
   for (const auto& [index, run] : runs) s.per_run.push_back(run);
   for (std::size_t i = s.per_problem.size(); i-- > 0;) {
+    if (s.per_problem[i].ratio_runs == 0) continue;
     if (s.per_problem[i].demo_ratio_mean >= 0.10) break;
     s.ratio_below_10_from = s.per_problem[i].problem + 1;
   }
@@ -67,7 +73,8 @@ std::string per_problem_csv(const BatchSummary& s) {
   std::string out = "problem,runs,acs_mean,acs_std,demo_ratio_mean,demo_ratio_std\n";
   for (const auto& p : s.per_problem)
     out += std::to_string(p.problem + 1) + "," + std::to_string(p.runs) + "," + fixed(p.acs_mean, 4) + "," +
-           fixed(p.acs_std, 4) + "," + fixed(p.demo_ratio_mean, 5) + "," + fixed(p.demo_ratio_std, 5) + "\n";
+           fixed(p.acs_std, 4) + "," + (p.ratio_runs > 0 ? fixed(p.demo_ratio_mean, 5) : "") + "," +
+           (p.ratio_runs > 0 ? fixed(p.demo_ratio_std, 5) : "") + "\n";
   return out;
 }
 
@@ -94,8 +101,9 @@ std::string summary_json(const BatchConfig& c, const BatchSummary& s, double ela
     const auto& p = s.per_problem[i];
     o += std::string(i ? "," : "") + "\n    {\"problem\": " + std::to_string(p.problem + 1) +
          ", \"runs\": " + std::to_string(p.runs) + ", \"acs_mean\": " + fixed(p.acs_mean, 4) +
-         ", \"acs_std\": " + fixed(p.acs_std, 4) + ", \"demo_ratio_mean\": " + fixed(p.demo_ratio_mean, 5) +
-         ", \"demo_ratio_std\": " + fixed(p.demo_ratio_std, 5) + "}";
+         ", \"acs_std\": " + fixed(p.acs_std, 4) +
+         ", \"demo_ratio_mean\": " + (p.ratio_runs > 0 ? fixed(p.demo_ratio_mean, 5) : "null") +
+         ", \"demo_ratio_std\": " + (p.ratio_runs > 0 ? fixed(p.demo_ratio_std, 5) : "null") + "}";
   }
   return o + "\n  ]\n}\n";
 }
@@ -121,9 +129,16 @@ std::string summary_text(const BatchConfig& c, const BatchSummary& s, double ela
     t += ", ACs after " + std::to_string(last.problem + 1) + " problems " + fixed(last.acs_mean, 1) + " ± " +
          fixed(last.acs_std, 1);
     if (paper.acs_after_50 > 0) t += " (paper ≈ " + fixed(paper.acs_after_50, 0) + " after 50)";
-    t += s.ratio_below_10_from > 0 ? ", demo ratio < 10 % from problem " + std::to_string(s.ratio_below_10_from)
-                                   : ", demo ratio never stays below 10 %";
-    if (paper.ratio_below_10_after > 0) t += " (paper: after " + std::to_string(paper.ratio_below_10_after) + ")";
+    const bool any_ratio = std::any_of(s.per_problem.begin(), s.per_problem.end(),
+                                       [](const IndexStats& p) { return p.ratio_runs > 0; });
+    if (any_ratio) {
+      t += s.ratio_below_10_from > 0 ? ", demo ratio < 10 % from problem " + std::to_string(s.ratio_below_10_from)
+                                     : ", demo ratio never stays below 10 %";
+      if (paper.ratio_below_10_after > 0) t += " (paper: after " + std::to_string(paper.ratio_below_10_after) + ")";
+    }
+    if (s.without_actions > 0)
+      t += ", " + std::to_string(s.without_actions) + (s.without_actions == 1 ? " problem" : " problems") +
+           " with no action left out of the demo ratio";
   }
   t += ", " + duration_text(elapsed) + " on " + std::to_string(jobs) + (jobs == 1 ? " core" : " cores");
   return t;

@@ -17,7 +17,8 @@ struct IndexStats {
   int runs = 0;           ///< runs that reached this index
   double acs_mean = 0.0;  ///< action contexts stored after the problem
   double acs_std = 0.0;   ///< sample standard deviation (0 with one run)
-  double demo_ratio_mean = 0.0;  ///< demonstrations / executed actions of the problem
+  int ratio_runs = 0;     ///< runs whose problem here executed an action: the ratio's sample
+  double demo_ratio_mean = 0.0;  ///< demonstrations / executed actions of the problem (0 without ratio_runs)
   double demo_ratio_std = 0.0;
 };
 
@@ -40,11 +41,12 @@ struct BatchSummary {
   int diverged = 0;        ///< problems whose simulation diverged (end "diverged: …")
   int demonstrations = 0;
   int actions = 0;
+  int without_actions = 0;  ///< problems that executed no action: left out of the demonstration ratio
   int replans = 0;
   double sim_seconds = 0.0;
   double wall_seconds = 0.0;  ///< summed over problems (CPU-bound, one core each)
   /// First problem index (1-based, as in the paper's figures) from which the mean demonstration
-  /// ratio stays below 10 %; 0 when it never does.
+  /// ratio stays below 10 % (indices without a ratio neither break nor start that); 0 when it never does.
   int ratio_below_10_from = 0;
   std::vector<IndexStats> per_problem;
   std::vector<RunTotals> per_run;  ///< in run order
@@ -60,7 +62,8 @@ struct PaperValues {
 /// @param problems the batch's problems per run; rows beyond it are ignored.
 [[nodiscard]] BatchSummary summarise(const std::vector<ProblemRow>& rows, int problems);
 
-/// per_problem.csv: problem (1-based), runs, acs_mean, acs_std, demo_ratio_mean, demo_ratio_std.
+/// per_problem.csv: problem (1-based), runs, acs_mean, acs_std, demo_ratio_mean, demo_ratio_std;
+/// the ratio's two fields are empty at an index where no run executed an action.
 [[nodiscard]] std::string per_problem_csv(const BatchSummary& summary);
 
 /// summary.json: the configuration, the totals, per problem index the means and deviations.

@@ -170,6 +170,28 @@ TEST(BatchSummary, MeansAndDeviationsPerProblemIndex) {
   EXPECT_NE(per_problem_csv(s).find("1,2,11.0000,1.4142,1.00000,0.00000"), std::string::npos) << per_problem_csv(s);
 }
 
+TEST(BatchSummary, AProblemWithNoActionIsLeftOutOfTheDemonstrationRatio) {
+  // index 0: one run asked for 1 demonstration in 2 actions, the other executed none (diverged
+  // before its first action); index 1: neither executed an action
+  const std::vector<ProblemRow> rows{row(0, 0, 5, 1, 2), row(1, 0, 5, 0, 0), row(0, 1, 6, 0, 0), row(1, 1, 6, 0, 0)};
+  const BatchSummary s = summarise(rows, 2);
+  ASSERT_EQ(s.per_problem.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.per_problem[0].demo_ratio_mean, 0.5) << "the run without an action is not a ratio of 0";
+  EXPECT_DOUBLE_EQ(s.per_problem[0].demo_ratio_std, 0.0);
+  EXPECT_EQ(s.per_problem[0].runs, 2) << "the action contexts still count both runs";
+  EXPECT_EQ(s.per_problem[1].ratio_runs, 0);
+  EXPECT_EQ(s.without_actions, 3);
+  EXPECT_EQ(s.ratio_below_10_from, 0) << "an index without a ratio is not one below 10 %";
+  const std::string csv = per_problem_csv(s);
+  EXPECT_NE(csv.find("\n1,2,5.0000,0.0000,0.50000,0.00000\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n2,2,6.0000,0.0000,,\n"), std::string::npos) << "no ratio: empty fields: " << csv;
+  const std::string text = summary_text({"stacking", 2, 2, 1, "ac", 3, "v", {}, 0, 1}, s, 10.0, 1);
+  EXPECT_NE(text.find("demo ratio never stays below 10 %"), std::string::npos) << text;
+  EXPECT_NE(text.find(", 3 problems with no action left out of the demo ratio"), std::string::npos) << text;
+  const std::string json = summary_json({"stacking", 2, 2, 1, "ac", 3, "v", {}, 0, 1}, s, 10.0, 1);
+  EXPECT_NE(json.find("\"demo_ratio_mean\": null"), std::string::npos) << json;
+}
+
 TEST(BatchTables, ProblemRowsRoundTripThroughTheCsv) {
   execution::ProblemReport r;
   r.seed = 123456789;
