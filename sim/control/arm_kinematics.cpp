@@ -6,6 +6,7 @@
 
 #include "core/installation/data_location.hpp"
 #include "sim/world/error.hpp"
+#include "sim/world/mujoco_errors.hpp"
 
 namespace octamp::sim {
 
@@ -106,11 +107,16 @@ void ArmKinematics::takeOtherJoints(const mjData* d) {
 Pose armForwardKinematics(const mjModel* m, mjData* d, const ArmLayout& layout, const JointVector& q,
                           Eigen::Matrix<double, 6, kArmJoints>* jacobian, JacobianRows& jacp, JacobianRows& jacr) {
   for (int i = 0; i < kArmJoints; ++i) d->qpos[layout.qpos[i]] = q[i];
-  mj_kinematics(m, d);
+  callMuJoCo("the arm's kinematics scratch data", "mj_kinematics", d, [m, d] { mj_kinematics(m, d); });
   const Pose pose = tcpFromSite(d, layout.tcp_site);
   if (jacobian != nullptr) {
-    mj_comPos(m, d);
-    mj_jacSite(m, d, jacp.data(), jacr.data(), layout.tcp_site);
+    double* const p = jacp.data();
+    double* const r = jacr.data();
+    const int site = layout.tcp_site;
+    callMuJoCo("the arm's kinematics scratch data", "mj_jacSite", d, [m, d, p, r, site] {
+      mj_comPos(m, d);
+      mj_jacSite(m, d, p, r, site);
+    });
     for (int i = 0; i < kArmJoints; ++i) {
       jacobian->block<3, 1>(0, i) = jacp.col(layout.dof[i]);
       jacobian->block<3, 1>(3, i) = jacr.col(layout.dof[i]);

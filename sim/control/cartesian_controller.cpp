@@ -9,6 +9,7 @@
 #include <Eigen/Cholesky>
 
 #include "sim/world/error.hpp"
+#include "sim/world/mujoco_errors.hpp"
 
 namespace octamp::sim {
 
@@ -367,8 +368,10 @@ bool CartesianController::pathIsFree(const World& world, const JointVector& from
   for (int k = 1; k <= samples; ++k) {
     const double s = static_cast<double>(k) / samples;
     for (int i = 0; i < kArmJoints; ++i) d->qpos[layout_.qpos[i]] = from[i] + s * (to[i] - from[i]);
-    mj_kinematics(m, d);
-    mj_collision(m, d);
+    callMuJoCo(model_->source(), "mj_collision", d, [m, d] {
+      mj_kinematics(m, d);
+      mj_collision(m, d);
+    });
     for (int c = 0; c < d->ncon; ++c) {
       const mjContact& contact = d->contact[c];
       const bool robot = on_robot_[static_cast<std::size_t>(m->geom_bodyid[contact.geom1])] ||
@@ -463,8 +466,10 @@ double CartesianController::rehearseImpl(const std::vector<Pose>& world_targets,
       q[0] = p.position.x(), q[1] = p.position.y(), q[2] = p.position.z();
       q[3] = p.orientation.w(), q[4] = p.orientation.x(), q[5] = p.orientation.y(), q[6] = p.orientation.z();
     }
-    mj_kinematics(m, d);
-    mj_collision(m, d);
+    callMuJoCo(model_->source(), "mj_collision", d, [m, d] {
+      mj_kinematics(m, d);
+      mj_collision(m, d);
+    });
     for (int c = 0; c < d->ncon; ++c) {
       const mjContact& contact = d->contact[c];
       if (contact.dist >= -scene->clearance) continue;

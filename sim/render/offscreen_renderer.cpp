@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "sim/render/osmesa_loader.hpp"
+#include "sim/world/mujoco_errors.hpp"
 
 namespace octamp::sim {
 namespace {
@@ -188,8 +189,16 @@ struct OffscreenRenderer::Impl {
   // mutable mjData because it borrows its stack, so it gets the scratch copy.
   void update_scene(const mjData& data, const CameraChoice& choice, const mjvOption& vopt) {
     mjvCamera camera = camera_for(choice);
-    mj_copyData(scratch.get(), model, &data);
-    mjv_updateScene(model, scratch.get(), &vopt, nullptr, &camera, mjCAT_ALL, &scene);
+    mjData* d = scratch.get();
+    const mjModel* m = model;
+    mjvScene* s = &scene;
+    const mjvOption* o = &vopt;
+    mjvCamera* c = &camera;
+    if (const auto error = catchMuJoCoError(d, [m, d, &data, o, c, s] {
+          mj_copyData(d, m, &data);
+          mjv_updateScene(m, d, o, nullptr, c, mjCAT_ALL, s);
+        }))
+      throw RenderError("MuJoCo error in mjv_updateScene: " + *error);
   }
 
   // GL rows run bottom-up; images run top-down.

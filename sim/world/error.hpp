@@ -30,4 +30,11 @@ class DivergenceError : public SimError {
   explicit DivergenceError(const std::string& message) : SimError(message) {}
 };
 
+/// MuJoCo stopped a computation with an error (mju_error: its stack overflowed, memory ran out);
+/// the state is invalid as after a divergence, so whoever handles one handles this.
+class MuJoCoError : public DivergenceError {
+ public:
+  explicit MuJoCoError(const std::string& message) : DivergenceError(message) {}
+};
+
 }  // namespace octamp::sim

@@ -3,12 +3,10 @@
 #include "core/installation/data_location.hpp"
 
 #include <array>
-#include <cstdio>
-#include <cstdlib>
 #include <cstring>
-#include <mutex>
 
 #include "sim/world/error.hpp"
+#include "sim/world/mujoco_errors.hpp"
 
 namespace octamp::sim {
 
@@ -25,21 +23,10 @@ struct VirtualFileSystem {
   ~VirtualFileSystem() { mj_deleteVFS(vfs.get()); }
 };
 
-// MuJoCo's own warning handler appends every warning to MUJOCO_LOG.TXT in the working directory
-// and prints it to stdout, where it would land in a user's checkout and in the middle of a
-// batch's progress or a JSON report. octamp reads the warnings from mjData (World turns a
-// divergence into a DivergenceError), so the text only needs to reach stderr.
-void warning_to_stderr(const char* message) { std::fprintf(stderr, "MuJoCo warning: %s\n", message); }
-
-void install_message_handlers() {
-  static std::once_flag once;
-  std::call_once(once, [] { mju_user_warning = &warning_to_stderr; });
-}
-
 }  // namespace
 
 Model Model::fromFile(const std::filesystem::path& path) {
-  install_message_handlers();
+  installMuJoCoHandlers();
   if (!std::filesystem::exists(path)) {
     throw ModelLoadError(path.string() + ": no such model file");
   }
@@ -57,7 +44,7 @@ Model Model::fromFile(const std::filesystem::path& path) {
 }
 
 Model Model::fromXmlString(std::string_view xml, const std::string& name) {
-  install_message_handlers();
+  installMuJoCoHandlers();
   VirtualFileSystem files;
   mjVFS* vfs = files.vfs.get();
   if (mj_makeEmptyFileVFS(vfs, name.c_str(), static_cast<int>(xml.size())) != 0) {

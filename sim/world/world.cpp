@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "sim/world/error.hpp"
+#include "sim/world/mujoco_errors.hpp"
 
 namespace octamp::sim {
 
@@ -55,19 +56,32 @@ Eigen::Quaterniond toQuat(const mjtNum* q) { return {q[0], q[1], q[2], q[3]}; }
 
 }  // namespace
 
-World::World(const Model& model) : model_(&model), data_(mj_makeData(model.raw())) {
+World::World(const Model& model) : model_(&model) {
+  installMuJoCoHandlers();
+  mjData* made = nullptr;
+  callMuJoCo(model.source(), "mj_makeData", nullptr, [&] { made = mj_makeData(model.raw()); });
+  data_.reset(made);
   if (!data_) {
     throw SimError(model.source() + ": mj_makeData failed (out of memory?)");
   }
-  mj_forward(rawModel(), data_.get());
+  forward();
 }
 
 World World::clone() const {
-  MjDataPtr copy(mj_copyData(nullptr, rawModel(), data_.get()));
+  mjData* made = nullptr;
+  callMuJoCo(model_->source(), "mj_copyData", nullptr, [&] { made = mj_copyData(nullptr, rawModel(), data_.get()); });
+  MjDataPtr copy(made);
   if (!copy) {
     throw SimError(model_->source() + ": mj_copyData failed");
   }
-  return World(*model_, std::move(copy));
+  World out(*model_, std::move(copy));
+  out.warnings_ = warnings_;
+  return out;
+}
+
+template <typename Call>
+void World::engine(const char* operation, Call&& call) {
+  callMuJoCo(model_->source(), operation, data_.get(), std::forward<Call>(call), &warnings_);
 }
 
 void World::checkHealth() const {
@@ -91,16 +105,24 @@ void World::checkHealth() const {
 }
 
 void World::step(int n) {
+  const mjModel* m = rawModel();
+  mjData* d = data_.get();
   for (int i = 0; i < n; ++i) {
-    mj_step(rawModel(), data_.get());
+    engine("mj_step", [m, d] { mj_step(m, d); });
     checkHealth();
   }
 }
 
-void World::stepBegin() { mj_step1(rawModel(), data_.get()); }
+void World::stepBegin() {
+  const mjModel* m = rawModel();
+  mjData* d = data_.get();
+  engine("mj_step1", [m, d] { mj_step1(m, d); });
+}
 
 void World::stepEnd() {
-  mj_step2(rawModel(), data_.get());
+  const mjModel* m = rawModel();
+  mjData* d = data_.get();
+  engine("mj_step2", [m, d] { mj_step2(m, d); });
   checkHealth();
 }
 
@@ -113,10 +135,15 @@ void World::reset(int key) {
   } else {
     mj_resetData(rawModel(), data_.get());
   }
-  mj_forward(rawModel(), data_.get());
+  warnings_.clear();
+  forward();
 }
 
-void World::forward() { mj_forward(rawModel(), data_.get()); }
+void World::forward() {
+  const mjModel* m = rawModel();
+  mjData* d = data_.get();
+  engine("mj_forward", [m, d] { mj_forward(m, d); });
+}
 
 WorldState World::saveState() const {
   const mjModel* m = rawModel();
@@ -140,6 +167,7 @@ void World::restoreState(const WorldState& s) {
   for (mjWarningStat& w : d->warning) {
     w = mjWarningStat{};
   }
+  warnings_.clear();
   d->time = s.time;
   copyInto(s.qpos, d->qpos, m->nq, "qpos");
   copyInto(s.qvel, d->qvel, m->nv, "qvel");
@@ -148,7 +176,7 @@ void World::restoreState(const WorldState& s) {
   copyInto(s.qacc_warmstart, d->qacc_warmstart, m->nv, "qacc_warmstart");
   copyInto(s.mocap_pos, d->mocap_pos, 3 * m->nmocap, "mocap_pos");
   copyInto(s.mocap_quat, d->mocap_quat, 4 * m->nmocap, "mocap_quat");
-  mj_forward(m, d);
+  forward();
   // mj_forward renormalises free-joint quaternions in qpos and leaves its own solve as the warm
   // start; renormalising is not idempotent in the last bit, so both go back to the saved values
   // and the restored run continues bit for bit
@@ -199,7 +227,7 @@ void World::setBodyPose(std::string_view body, const Pose& pose) {
   q[5] = o.y();
   q[6] = o.z();
   std::fill_n(data_->qvel + m->jnt_dofadr[j], 6, 0.0);
-  mj_forward(m, data_.get());
+  forward();
 }
 
 AlignedBox World::localBoundingBox(int body) const {

@@ -35,7 +35,8 @@ struct Contact {
 };
 
 /// A simulation run: mjData over a Model the caller keeps alive. Move-only; clone() copies.
-/// Every step checks for divergence and throws DivergenceError instead of going on silently.
+/// Every step checks for divergence and throws DivergenceError instead of going on silently;
+/// an error MuJoCo raises inside a call throws MuJoCoError (a DivergenceError) naming its message.
 class World {
  public:
   explicit World(const Model& model);
@@ -55,6 +56,8 @@ class World {
   [[nodiscard]] mjData* rawMutable() noexcept { return data_.get(); }
 
   [[nodiscard]] double time() const noexcept { return data_->time; }
+  /// MuJoCo's warnings raised by this run's calls since it was made, reset or restored, in order.
+  [[nodiscard]] const std::vector<std::string>& warnings() const noexcept { return warnings_; }
 
   /// Advances n steps with the current controls. @throws DivergenceError.
   void step(int n = 1);
@@ -110,9 +113,13 @@ class World {
  private:
   World(const Model& model, MjDataPtr data) : model_(&model), data_(std::move(data)) {}
   void checkHealth() const;
+  /// Runs a MuJoCo call on this run's data: its error becomes MuJoCoError, its warnings warnings_.
+  template <typename Call>
+  void engine(const char* operation, Call&& call);
 
   const Model* model_;
   MjDataPtr data_;
+  std::vector<std::string> warnings_;
 };
 
 }  // namespace octamp::sim

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <string>
 #include <thread>
@@ -233,26 +234,33 @@ TEST(BatchFaults, AnUnwritableRunFolderStopsTheBatchWithAClearErrorAndLosesNoRow
   EXPECT_EQ(integrity(run_dir / "schemata.sqlite"), "ok");
 }
 
-// A scene of one's own in which MuJoCo cannot keep up: the stacking scene plus a hinge with a
-// spring of 1e9 N·m/rad, released 0.5 rad from its rest angle (explicit integration at 5 ms is
-// stable only far below that stiffness). Written from the task's own scene, in a folder of its
-// own beside links to the model parts it includes (MuJoCo 2.2 reads every include relative to
-// the main file's folder), so everything else is as in the paper's task.
-fs::path write_diverging_scenario(const fs::path& dir) {
+// A scenario of the stacking task on a scene of one's own: the task's scene as `edit` changes it,
+// written in a folder of its own beside links to the model parts it includes (MuJoCo 2.2 reads
+// every include relative to the main file's folder), so everything else is as in the paper's task.
+fs::path write_own_scene_scenario(const fs::path& dir, const std::function<void(std::string&)>& edit) {
   const fs::path data = fs::path(OCTAMP_SOURCE_DIR);
   std::string scene = bytes(data / "models/scenes/stacking.xml");
   fs::create_directories(dir / "scenes");
   for (const char* part : {"common", "robot", "meshes", "objects"})
     fs::create_directory_symlink(data / "models" / part, dir / part);
-  const std::string lamp =
-      "    <body name=\"lamp\" pos=\"1.2 1.2 0.3\"><joint name=\"lamp\" type=\"hinge\" axis=\"0 0 1\" limited=\"false\" stiffness=\"1e9\" "
-      "springref=\"0.5\"/><geom type=\"box\" size=\"0.02 0.02 0.02\" mass=\"0.01\"/></body>\n  </worldbody>";
-  scene.replace(scene.find("  </worldbody>"), 14, lamp);
+  edit(scene);
   std::ofstream(dir / "scenes/scene.xml") << scene;
   std::string spec = bytes(data / "scenarios/stacking/scenario.yaml");
   spec.replace(spec.find("scene: models/scenes/stacking.xml"), 33, "scene: " + (dir / "scenes/scene.xml").string());
   std::ofstream(dir / "scenario.yaml") << spec;
   return dir / "scenario.yaml";
+}
+
+// A scene in which MuJoCo cannot keep up: the stacking scene plus a hinge with a spring of
+// 1e9 N·m/rad, released 0.5 rad from its rest angle (explicit integration at 5 ms is stable only
+// far below that stiffness).
+fs::path write_diverging_scenario(const fs::path& dir) {
+  return write_own_scene_scenario(dir, [](std::string& scene) {
+    const std::string lamp =
+        "    <body name=\"lamp\" pos=\"1.2 1.2 0.3\"><joint name=\"lamp\" type=\"hinge\" axis=\"0 0 1\" limited=\"false\" stiffness=\"1e9\" "
+        "springref=\"0.5\"/><geom type=\"box\" size=\"0.02 0.02 0.02\" mass=\"0.01\"/></body>\n  </worldbody>";
+    scene.replace(scene.find("  </worldbody>"), 14, lamp);
+  });
 }
 
 TEST(BatchFaults, ADivergingSceneIsRecordedWithMuJoCosWarningAndTheBatchGoesOn) {
@@ -291,4 +299,30 @@ TEST(BatchFaults, ADivergingSceneIsRecordedWithMuJoCosWarningAndTheBatchGoesOn) 
   const ProcessResult mismatch = run("run --task pouring --scenario " + scenario.string() + " --out " + untouched.string());
   EXPECT_EQ(mismatch.code, 2) << mismatch.out;
   EXPECT_FALSE(fs::exists(untouched));
+}
+
+// MuJoCo's stack cut to 1000 numbers: enough for the scene's first computation (nothing touches
+// at the model's own pose), too small once the realised objects stand on the table, so MuJoCo
+// raises its error ("Stack overflow") in every problem; its default handler would end the batch.
+TEST(BatchFaults, AProblemInWhichMuJoCoRaisesAnErrorIsRecordedAndTheBatchGoesOn) {
+  const fs::path scenario = write_own_scene_scenario(fresh("small-stack-scenario"), [](std::string& scene) {
+    const std::string size = "<size nconmax=\"200\" njmax=\"800\"/>";
+    scene.replace(scene.find(size), size.size(), "<size nconmax=\"200\" njmax=\"800\" nstack=\"1000\"/>");
+  });
+  const fs::path dir = fresh("small-stack");
+  const ProcessResult r =
+      run("run --scenario " + scenario.string() + " --runs 2 --problems 2 --seed 16 --jobs 2 --out " + dir.string());
+  ASSERT_EQ(r.code, 0) << "a problem MuJoCo stopped must not stop the batch: " << r.out;
+  EXPECT_NE(r.out.find("4 problems diverged"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("4 problems with no action left out of the demo ratio"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(dir / "fig4_demo_ratio.png")) << "a curve without a ratio is drawn too: " << r.out;
+  const auto t = octamp::experiments::read_csv((dir / "problems.csv").string());
+  ASSERT_EQ(t.rows.size(), 4u);
+  const std::size_t end = t.column("end");
+  for (const auto& row : t.rows) {
+    EXPECT_EQ(row[end].rfind("diverged: ", 0), 0u) << row[end];
+    EXPECT_NE(row[end].find("scene.xml: MuJoCo error in "), std::string::npos) << row[end];
+    EXPECT_NE(row[end].find("Stack overflow (the model's <size nstack> gives 1000 numbers)"), std::string::npos)
+        << row[end];
+  }
 }
