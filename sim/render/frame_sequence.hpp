@@ -1,6 +1,6 @@
 #pragma once
 // Frame sequences of a simulated run: numbered PNGs at a fixed rate of simulated time, and an
-// mp4 made from them by ffmpeg when ffmpeg is installed (an optional tool, never required).
+// mp4 made from them by ffmpeg (scripts/setup.sh installs it; without it the PNGs stay).
 
 #include <optional>
 #include <string>
@@ -56,7 +56,7 @@ struct VideoResult {
 
 /// Encodes numbered PNGs (`frame_pattern` as from FrameSequenceRecorder) into an H.264 mp4 at
 /// `frames_per_second`. `ffmpeg` is a name searched on PATH or a path. Never throws for a missing
-/// or failing ffmpeg: that is a status, since video is optional and the PNGs stay either way.
+/// or failing ffmpeg: that is a status, since the PNGs stay either way.
 [[nodiscard]] VideoResult encode_mp4(const std::string& frame_pattern, double frames_per_second,
                                      const std::string& output, const std::string& ffmpeg = "ffmpeg");
 

@@ -107,6 +107,8 @@ TEST(CliSolve, SnapshotsMakeAContactSheetWithoutChangingTheRun) {
   EXPECT_NEAR(pngs, 2.0 * sim_seconds, 2.0) << sim_seconds << " s simulated";
   EXPECT_GT(std::filesystem::file_size(frames + "/frame_000000.png"), 10000u);
   EXPECT_NE(seq.out.find(std::to_string(pngs) + " frames in " + frames), std::string::npos) << seq.out;
+  // ffmpeg is one of the packages scripts/setup.sh installs, so the frames always become a video
+  EXPECT_GT(std::filesystem::file_size(frames + "/execution.mp4"), 1000u) << seq.out;
   // a folder holding frames already is refused (its frames would run on in the video), and
   // --fps means nothing without --frames
   const ProcessResult again = run("solve --task stacking --seed 4 --frames " + frames);

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <string>
 
 #include "render_test_util.hpp"
 #include "sim/render/frame_sequence.hpp"
@@ -99,6 +100,16 @@ TEST_F(RenderSequenceTest, Mp4WithoutFfmpegSaysSoAndKeepsTheFrames) {
   EXPECT_NE(result.message.find("frames"), std::string::npos) << result.message;
   EXPECT_EQ(find_executable("ffmpeg-not-installed-here"), std::nullopt);
   EXPECT_EQ(find_executable("sh").value_or("").ends_with("/sh"), true);
+}
+
+// scripts/setup.sh installs every package the list names: ffmpeg among them, so `--frames` writes
+// its mp4 on every machine set up that way
+TEST(FfmpegSetUp, TheSetUpInstallsFfmpeg) {
+  std::ifstream list(std::string(OCTAMP_SOURCE_DIR) + "/scripts/debian-packages.txt");
+  ASSERT_TRUE(list.good());
+  bool listed = false;
+  for (std::string line; std::getline(list, line);) listed = listed || line == "ffmpeg";
+  EXPECT_TRUE(listed) << "scripts/debian-packages.txt has no line 'ffmpeg'";
 }
 
 TEST_F(RenderSequenceTest, Mp4CallsFfmpegWithRatePatternAndH264) {
