@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-project(octamp VERSION 0.1.0 LANGUAGES CXX)
+project(octamp VERSION 0.7.0 LANGUAGES CXX)
 
 # octamp: object-centered task and motion planning testbed (see docs/ and ../shared/DESIGN.md).
 # Dependencies point one way: app -> experiments -> sim -> core. core builds without MuJoCo.
