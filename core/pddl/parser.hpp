@@ -4,6 +4,9 @@
 // unsupported requirements throw PddlError naming file, line and column. A supported construct
 // used without declaring its requirement is read, as Fast Downward reads it, and leaves a
 // PddlWarning in the result's `warnings` for the caller to show.
+// domain_reader.cpp and problem_reader.cpp read the two kinds of file; formula_reader.hpp
+// the conditions and effects both hold; reader.hpp and requirements.hpp the tokens, common
+// forms and requirements they share.
 
 #include <string>
 #include <string_view>
