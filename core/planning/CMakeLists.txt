@@ -1,2 +1,2 @@
-target_sources(octamp_planning PRIVATE ground_task.cpp axiom_evaluator.cpp normalizer.cpp grounder.cpp successor_generator.cpp heuristics.cpp
-               search.cpp plan_validator.cpp planner.cpp)
+target_sources(octamp_planning PRIVATE ground_task.cpp axiom_evaluator.cpp normalizer.cpp grounder.cpp successor_generator.cpp
+               relaxation.cpp heuristics.cpp lmcut.cpp search.cpp plan_validator.cpp planner.cpp)
