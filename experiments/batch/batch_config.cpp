@@ -83,7 +83,10 @@ BatchConfig read_batch_json(const std::string& text, const std::string& file) {
   if (!j.is_object()) throw bad(1, "not a JSON object");
   BatchConfig c;
   c.task.clear();
-  for (const auto& [key, value] : j.items()) {
+  for (const auto& item : j.items()) {
+    // named, not structured bindings: the lambdas below capture them
+    const std::string key = item.key();
+    const nlohmann::ordered_json& value = item.value();
     const long line = key_line(key);
     const auto whole = [&](auto& out) {
       if (!value.is_number_integer()) throw bad(line, "'" + value.dump() + "' is not a whole number for " + key);
