@@ -1,7 +1,7 @@
 # A project of a researcher's own that builds on an installed octamp.
 cmake_minimum_required(VERSION 3.22)
 project(octamp_consumer LANGUAGES CXX)
-find_package(octamp 0.1 REQUIRED)
+find_package(octamp 0.7 REQUIRED)
 add_executable(plan_stacking plan_stacking.cpp)
 target_link_libraries(plan_stacking PRIVATE octamp::core)
 add_executable(load_scene load_scene.cpp)
