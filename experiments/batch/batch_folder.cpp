@@ -41,9 +41,10 @@ std::string folder_refusal(const BatchFolder& folder, bool resume) {
     if (!diff.empty()) return folder.dir.string() + " holds a different batch; --resume continues only the same one:\n" + diff;
     return "";
   }
-  // a batch killed before it wrote batch.json leaves its lock file alone: that folder is empty
+  // a batch killed before its batch.json landed leaves its lock file, and perhaps the half-written
+  // batch.json.tmp (written again from the start): that folder counts as empty
   for (const auto& e : fs::directory_iterator(folder.dir))
-    if (e.path().filename() != ".octamp-lock")
+    if (e.path().filename() != ".octamp-lock" && e.path().filename() != "batch.json.tmp")
       return folder.dir.string() + " holds files that are not an octamp batch (no batch.json); choose an empty or new folder";
   return "";
 }
