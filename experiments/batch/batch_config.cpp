@@ -11,6 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "experiments/batch/batch_config_json.hpp"
+
 #include "core/statespace/seed_mixing.hpp"
 
 namespace octamp::experiments {
@@ -139,7 +141,7 @@ std::uint64_t problem_seed(std::uint64_t batch_seed, int run, int problem) {
   return splitmix64(splitmix64(splitmix64(batch_seed) ^ static_cast<std::uint64_t>(run)) ^ static_cast<std::uint64_t>(problem)) >> 11;
 }
 
-std::string to_json(const BatchConfig& c) {
+nlohmann::ordered_json config_object(const BatchConfig& c) {
   nlohmann::ordered_json j;
   j["task"] = c.task;
   j["runs"] = c.runs;
@@ -152,8 +154,10 @@ std::string to_json(const BatchConfig& c) {
     std::visit([&](const auto& v) { j["set " + set.key] = v; }, set.value);
   if (c.shards > 1) j["shard"] = std::to_string(c.shard) + "/" + std::to_string(c.shards);
   j["octamp"] = c.version;
-  return j.dump(2) + "\n";
+  return j;
 }
+
+std::string to_json(const BatchConfig& c) { return config_object(c).dump(2) + "\n"; }
 
 std::string config_difference(const std::string& stored, const std::string& requested) {
   const auto a = lines_of(stored);

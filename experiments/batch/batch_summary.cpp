@@ -5,6 +5,8 @@
 #include <map>
 
 #include <nlohmann/json.hpp>
+
+#include "experiments/batch/batch_config_json.hpp"
 #include "experiments/batch/sample_statistics.hpp"
 
 namespace octamp::experiments {
@@ -82,7 +84,7 @@ std::string summary_json(const BatchConfig& c, const BatchSummary& s, double ela
   // rounded as the tables are: the summary of the same batch is the same text
   const auto rounded = [](double v, int places) { return std::stod(fixed(v, places)); };
   nlohmann::ordered_json o;
-  o["config"] = nlohmann::ordered_json::parse(to_json(c));
+  o["config"] = config_object(c);
   o["totals"] = {{"problems", s.problems},
                  {"solved", s.solved},
                  {"without_failure", s.clean},
