@@ -93,7 +93,7 @@ std::optional<ArmKinematics> ArmKinematics::matching(const Model& scene, const A
 ArmKinematics::ArmKinematics(std::shared_ptr<const Model> model, std::vector<std::pair<int, int>> other_qpos)
     : model_(std::move(model)),
       layout_(ArmLayout::find(*model_)),
-      scratch_(model_->raw()),
+      scratch_(*model_),
       other_qpos_(std::move(other_qpos)),
       jacp_(3, model_->raw()->nv),
       jacr_(3, model_->raw()->nv) {

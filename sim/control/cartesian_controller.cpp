@@ -41,7 +41,7 @@ CartesianController::CartesianController(const Model& model, ControllerConfig co
     : model_(&model),
       config_(config),
       layout_(ArmLayout::find(model)),
-      scratch_(model.raw()),
+      scratch_(model),
       arm_kinematics_(ArmKinematics::matching(model, layout_)),
       jacp_(3, model.raw()->nv),
       jacr_(3, model.raw()->nv) {

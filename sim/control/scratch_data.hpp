@@ -7,15 +7,14 @@
 
 namespace octamp::sim {
 
-/// A scratch mjData (the controller's IK, its detour checks). Copyable (mj_copyData), so that a
-/// copy of a controller — the teacher trying a motion on a copy of the scene — behaves bit for
-/// bit like the original.
+/// A scratch mjData (the controller's IK, its detour checks), from the model's DataPool.
+/// Copyable (mj_copyData), so that a copy of a controller — the teacher trying a motion on a
+/// copy of the scene — behaves bit for bit like the original.
 class ScratchData {
  public:
-  explicit ScratchData(const mjModel* model) : model_(model), data_(mj_makeData(model)) {}
-  ScratchData(const ScratchData& other) : model_(other.model_), data_(mj_makeData(other.model_)) {
-    if (data_) mj_copyData(data_.get(), model_, other.data_.get());
-  }
+  explicit ScratchData(const Model& model) : data_(model.dataPool().make()) {}
+  // the pool the data came from is its deleter's
+  ScratchData(const ScratchData& other) : data_(other.data_.get_deleter().pool->copy(other.data_.get())) {}
   ScratchData& operator=(const ScratchData& other) {
     if (this != &other) *this = ScratchData(other);
     return *this;
@@ -27,7 +26,6 @@ class ScratchData {
   explicit operator bool() const noexcept { return static_cast<bool>(data_); }
 
  private:
-  const mjModel* model_;
   MjDataPtr data_;
 };
 

@@ -1,1 +1,1 @@
-target_sources(octamp_sim PRIVATE model.cpp mujoco_errors.cpp world.cpp water.cpp)
+target_sources(octamp_sim PRIVATE data_pool.cpp model.cpp mujoco_errors.cpp world.cpp water.cpp)

@@ -8,17 +8,15 @@
 
 #include <mujoco/mujoco.h>
 
+#include "sim/world/data_pool.hpp"
+
 namespace octamp::sim {
 
-/// Deleters so MuJoCo's C objects live in unique_ptr.
+/// Deleter so MuJoCo's compiled model lives in a unique_ptr.
 struct MjModelDeleter {
   void operator()(mjModel* m) const noexcept { mj_deleteModel(m); }
 };
-struct MjDataDeleter {
-  void operator()(mjData* d) const noexcept { mj_deleteData(d); }
-};
 using MjModelPtr = std::unique_ptr<mjModel, MjModelDeleter>;
-using MjDataPtr = std::unique_ptr<mjData, MjDataDeleter>;
 
 /// A compiled MJCF model. Move-only; const after loading, so one Model serves many Worlds.
 class Model {
@@ -40,6 +38,8 @@ class Model {
   /// Where the model came from, for messages.
   [[nodiscard]] const std::string& source() const noexcept { return source_; }
   [[nodiscard]] double timestep() const noexcept { return model_->opt.timestep; }
+  /// Where this model's Worlds and scratch datas are made and given back to.
+  [[nodiscard]] DataPool& dataPool() const noexcept { return *pool_; }
 
   /// Id of a named element. @throws NameError naming the element and the model.
   [[nodiscard]] int bodyId(std::string_view name) const;
@@ -54,11 +54,13 @@ class Model {
   [[nodiscard]] std::string bodyName(int id) const { return name(mjOBJ_BODY, id); }
 
  private:
-  Model(MjModelPtr model, std::string source) : model_(std::move(model)), source_(std::move(source)) {}
+  Model(MjModelPtr model, std::string source)
+      : model_(std::move(model)), source_(std::move(source)), pool_(std::make_shared<DataPool>(model_.get())) {}
   [[nodiscard]] int requireId(mjtObj type, std::string_view name, const char* kind) const;
 
   MjModelPtr model_;
   std::string source_;
+  std::shared_ptr<DataPool> pool_;
 };
 
 }  // namespace octamp::sim

@@ -58,9 +58,7 @@ Eigen::Quaterniond toQuat(const mjtNum* q) { return {q[0], q[1], q[2], q[3]}; }
 
 World::World(const Model& model) : model_(&model) {
   installMuJoCoHandlers();
-  mjData* made = nullptr;
-  callMuJoCo(model.source(), "mj_makeData", nullptr, [&] { made = mj_makeData(model.raw()); });
-  data_.reset(made);
+  callMuJoCo(model.source(), "mj_makeData", nullptr, [&] { data_ = model.dataPool().make(); });
   if (!data_) {
     throw SimError(model.source() + ": mj_makeData failed (out of memory?)");
   }
@@ -68,9 +66,8 @@ World::World(const Model& model) : model_(&model) {
 }
 
 World World::clone() const {
-  mjData* made = nullptr;
-  callMuJoCo(model_->source(), "mj_copyData", nullptr, [&] { made = mj_copyData(nullptr, rawModel(), data_.get()); });
-  MjDataPtr copy(made);
+  MjDataPtr copy;
+  callMuJoCo(model_->source(), "mj_copyData", nullptr, [&] { copy = model_->dataPool().copy(data_.get()); });
   if (!copy) {
     throw SimError(model_->source() + ": mj_copyData failed");
   }

@@ -73,6 +73,36 @@ TEST_F(Determinism, RestoredStateReplaysBitIdentically) {
   }
 }
 
+TEST_F(Determinism, AWorldMadeOfARecycledDataRunsAsANewOne) {
+  const Model model = Model::scene("stacking");
+  const auto fresh = pickAndPlace(model);
+  // a data given back dirty (a run's whole state, contacts, warm start) and handed out again
+  // by World and by clone must behave as mj_makeData's and mj_copyData's
+  {
+    World used(model);
+    Robot robot(model);
+    robot.arm().setTarget({Eigen::Vector3d(0.5, -0.1, 0.95), robot.arm().tcpPose(used).orientation});
+    robot.wait(used, 0.3);
+    World copy = used.clone();
+  }
+  EXPECT_GE(model.dataPool().idle(), 2U);
+  EXPECT_EQ(pickAndPlace(model), fresh);
+
+  World world(model);
+  Robot robot(model);
+  robot.arm().setTarget({Eigen::Vector3d(0.5, 0.1, 0.9), robot.arm().tcpPose(world).orientation});
+  robot.wait(world, 0.3);
+  std::vector<double> via_pool, via_mujoco;
+  {
+    World copy = world.clone();
+    Robot twin = robot;
+    twin.wait(copy, 0.3);
+    via_pool = qpos(copy);
+  }
+  robot.wait(world, 0.3);
+  EXPECT_EQ(qpos(world), via_pool) << "a clone from the pool continues as the original";
+}
+
 TEST_F(Determinism, RestoreRejectsAStateOfAnotherModel) {
   const Model stacking = Model::scene("stacking");
   const Model pouring = Model::scene("pouring");
