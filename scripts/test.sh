@@ -31,18 +31,21 @@ if [ "$layering_broken" = yes ]; then
   exit 1
 fi
 
-# One core-only build serves three checks: core builds and tests without MuJoCo, every core test
-# runs under AddressSanitizer + UBSan (clang-14: a report, a leak or UB fails the test), and the
-# readers' fuzz targets are built there (coverage-instrumented) and fuzzed briefly.
+# One clang tree (-O1 as AddressSanitizer recommends, ASan + UBSan, libFuzzer's coverage
+# instrumentation) serves four checks: core builds and tests without MuJoCo, every core test
+# runs under the sanitizers (a report, a leak or UB fails the test), the readers' fuzz targets
+# are built and fuzzed briefly, and later, with the sim side added to the same tree (core's
+# objects are reused: the flags are the same), the quick sim tests run under the sanitizers.
+clang_dir="$build_dir-clang"
 stage "core builds and tests alone (OCTAMP_BUILD_SIM=OFF), under ASan + UBSan"
-cmake -S "$root" -B "$build_dir-core" -G Ninja "${sanitizer_flags[@]}" \
+cmake -S "$root" -B "$clang_dir" -G Ninja "${sanitizer_flags[@]}" \
   -DOCTAMP_BUILD_SIM=OFF -DOCTAMP_BUILD_BENCHMARKS=OFF -DOCTAMP_FUZZ=ON >/dev/null
-cmake --build "$build_dir-core" -j "$jobs"
+cmake --build "$clang_dir" -j "$jobs"
 ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
-  ctest --test-dir "$build_dir-core" -j "$jobs" --output-on-failure --timeout 600
+  ctest --test-dir "$clang_dir" -j "$jobs" --output-on-failure --timeout 600
 
 stage "fuzzing each reader for ${OCTAMP_FUZZ_SECONDS:-10} s (scripts/fuzz.sh 3600 for an hour)"
-OCTAMP_FUZZ_DIR="$build_dir-core" "$root/scripts/fuzz.sh" "${OCTAMP_FUZZ_SECONDS:-10}"
+OCTAMP_FUZZ_DIR="$clang_dir" "$root/scripts/fuzz.sh" "${OCTAMP_FUZZ_SECONDS:-10}"
 
 stage "full suite"
 ctest --test-dir "$build_dir" -j "$jobs" --output-on-failure --timeout 900
@@ -57,11 +60,11 @@ ctest --test-dir "$build_dir" -j "$jobs" --output-on-failure --timeout 900
 # they run is that of its shorter tests; scripts/sanitize.sh runs the whole suite under the
 # sanitizers).
 stage "quick sim tests under ASan + UBSan"
-cmake -S "$root" -B "$build_dir-sanitize-quick" -G Ninja "${sanitizer_flags[@]}" \
-  -DOCTAMP_SANITIZE=ON -DOCTAMP_BUILD_BENCHMARKS=OFF >/dev/null
-cmake --build "$build_dir-sanitize-quick" -j "$jobs" --target octamp_quick_sim_tests
+cmake -S "$root" -B "$clang_dir" -G Ninja "${sanitizer_flags[@]}" \
+  -DOCTAMP_BUILD_SIM=ON -DOCTAMP_BUILD_BENCHMARKS=OFF -DOCTAMP_FUZZ=ON >/dev/null
+cmake --build "$clang_dir" -j "$jobs" --target octamp_quick_sim_tests
 ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
   LSAN_OPTIONS="suppressions=$root/tests/sanitizer/lsan.supp:print_suppressions=0" \
-  ctest --test-dir "$build_dir-sanitize-quick" -L quick-sim -E 'TwoHundredSeeds|ThirtyStackingProblems|FigureEightPair|PourAcrossTheMiddlePart|BroughtBackFromAPour' \
+  ctest --test-dir "$clang_dir" -L quick-sim -E 'TwoHundredSeeds|ThirtyStackingProblems|FigureEightPair|PourAcrossTheMiddlePart|BroughtBackFromAPour' \
   -j "$jobs" --output-on-failure --timeout 900
 stage "passed"

@@ -59,6 +59,14 @@ CartesianController::CartesianController(const Model& model, ControllerConfig co
       if (a == layout_.base_body) on_robot_[static_cast<std::size_t>(b)] = true;
     }
   }
+  std::vector<bool> checked(static_cast<std::size_t>(m->ngeom), false);
+  for (int g = 0; g < m->ngeom; ++g) {
+    const int b = m->geom_bodyid[g];
+    const int weld = m->body_weldid[b];
+    const bool free_body = m->body_jntnum[weld] == 1 && m->jnt_type[m->body_jntadr[weld]] == mjJNT_FREE;
+    checked[static_cast<std::size_t>(g)] = weld == 0 || free_body || on_robot_[static_cast<std::size_t>(b)];
+  }
+  check_model_ = model.collidingOnly(checked);
 }
 
 Pose CartesianController::kinematics(const JointVector& q,
@@ -368,9 +376,9 @@ bool CartesianController::pathIsFree(const World& world, const JointVector& from
   for (int k = 1; k <= samples; ++k) {
     const double s = static_cast<double>(k) / samples;
     for (int i = 0; i < kArmJoints; ++i) d->qpos[layout_.qpos[i]] = from[i] + s * (to[i] - from[i]);
-    callMuJoCo(model_->source(), "mj_collision", d, [m, d] {
-      mj_kinematics(m, d);
-      mj_collision(m, d);
+    callMuJoCo(model_->source(), "mj_collision", d, [c = check_model_.get(), d] {
+      mj_kinematics(c, d);
+      mj_collision(c, d);
     });
     for (int c = 0; c < d->ncon; ++c) {
       const mjContact& contact = d->contact[c];
@@ -466,9 +474,9 @@ double CartesianController::rehearseImpl(const std::vector<Pose>& world_targets,
       q[0] = p.position.x(), q[1] = p.position.y(), q[2] = p.position.z();
       q[3] = p.orientation.w(), q[4] = p.orientation.x(), q[5] = p.orientation.y(), q[6] = p.orientation.z();
     }
-    callMuJoCo(model_->source(), "mj_collision", d, [m, d] {
-      mj_kinematics(m, d);
-      mj_collision(m, d);
+    callMuJoCo(model_->source(), "mj_collision", d, [c = check_model_.get(), d] {
+      mj_kinematics(c, d);
+      mj_collision(c, d);
     });
     for (int c = 0; c < d->ncon; ++c) {
       const mjContact& contact = d->contact[c];

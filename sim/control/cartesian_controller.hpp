@@ -4,6 +4,7 @@
 // compensation that writes the arm's torque actuators.
 
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -194,6 +195,10 @@ class CartesianController {
   ControllerConfig config_;
   ArmLayout layout_;
   std::vector<bool> on_robot_;  // per body: part of the arm or gripper
+  // the scene model as the contact checks need it: the geoms of bodies that can be neither
+  // the robot, nor an object it presses or carries, nor a fixed part (the water beads: they
+  // never meet the robot) left out of collision detection, most of a pouring scene's pairs
+  std::shared_ptr<const mjModel> check_model_;
   JointVector lower_{};  // working range: mechanical limits narrowed by self_contact_range
   JointVector upper_{};
   ScratchData scratch_;

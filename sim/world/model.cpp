@@ -67,6 +67,27 @@ Model Model::scene(const std::string& name) {
   return fromFile(installation::data_dir() / "models" / "scenes" / (name + ".xml"));
 }
 
+std::shared_ptr<const mjModel> Model::collidingOnly(const std::vector<bool>& keep) const {
+  const mjModel* m = model_.get();
+  if (keep.size() != static_cast<std::size_t>(m->ngeom))
+    throw SimError(source_ + ": collidingOnly needs one entry per geom (" + std::to_string(m->ngeom) + "), got " +
+                   std::to_string(keep.size()));
+  const std::lock_guard lock(filtered_->mutex);
+  for (const auto& [kept, made] : filtered_->made)
+    if (kept == keep) return made;
+  mjModel* copy = nullptr;
+  callMuJoCo(source_, "mj_copyModel", nullptr, [&] { copy = mj_copyModel(nullptr, m); });
+  if (copy == nullptr) throw SimError(source_ + ": mj_copyModel failed (out of memory?)");
+  std::shared_ptr<const mjModel> made(copy, MjModelDeleter{});
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (keep[static_cast<std::size_t>(g)]) continue;
+    copy->geom_contype[g] = 0;
+    copy->geom_conaffinity[g] = 0;
+  }
+  filtered_->made.emplace_back(keep, made);
+  return made;
+}
+
 int Model::findId(mjtObj type, std::string_view name) const noexcept {
   const std::string n(name);
   return mj_name2id(model_.get(), type, n.c_str());

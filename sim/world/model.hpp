@@ -2,7 +2,10 @@
 // The immutable half of a simulation: a compiled MuJoCo model, shared read-only by every World.
 
 #include <memory>
+#include <mutex>
 #include <string>
+#include <utility>
+#include <vector>
 #include <string_view>
 #include <filesystem>
 
@@ -40,6 +43,12 @@ class Model {
   [[nodiscard]] double timestep() const noexcept { return model_->opt.timestep; }
   /// Where this model's Worlds and scratch datas are made and given back to.
   [[nodiscard]] DataPool& dataPool() const noexcept { return *pool_; }
+  /// A copy of this model in which only the geoms `keep` marks take part in collision detection
+  /// (the others' contype and conaffinity are 0), for checks on a scratch data that look at
+  /// some pairs only: the pairs of kept geoms give the same contacts, in the same order (MuJoCo
+  /// sorts its pairs by body), as here. Same sizes, so this model's datas serve it. Made once
+  /// per `keep` and shared. @throws SimError when `keep` does not have one entry per geom.
+  [[nodiscard]] std::shared_ptr<const mjModel> collidingOnly(const std::vector<bool>& keep) const;
 
   /// Id of a named element. @throws NameError naming the element and the model.
   [[nodiscard]] int bodyId(std::string_view name) const;
@@ -55,12 +64,20 @@ class Model {
 
  private:
   Model(MjModelPtr model, std::string source)
-      : model_(std::move(model)), source_(std::move(source)), pool_(std::make_shared<DataPool>(model_.get())) {}
+      : model_(std::move(model)),
+        source_(std::move(source)),
+        pool_(std::make_shared<DataPool>(model_.get())),
+        filtered_(std::make_shared<FilteredModels>()) {}
   [[nodiscard]] int requireId(mjtObj type, std::string_view name, const char* kind) const;
 
   MjModelPtr model_;
   std::string source_;
   std::shared_ptr<DataPool> pool_;
+  struct FilteredModels {
+    std::mutex mutex;
+    std::vector<std::pair<std::vector<bool>, std::shared_ptr<const mjModel>>> made;
+  };
+  std::shared_ptr<FilteredModels> filtered_;
 };
 
 }  // namespace octamp::sim

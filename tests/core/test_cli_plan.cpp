@@ -124,7 +124,7 @@ TEST(CliPlan, MemoryLimitEndsTheSearchWithTheLimitExitCode) {
   const ProcessResult negative = run("plan --max-memory -1 --domain " + bw + " --problem " + prob);
   EXPECT_EQ(negative.code, 2) << "a bad option value is a usage error";
   EXPECT_NE(negative.out.find("--max-memory takes a non-negative number of MiB"), std::string::npos) << negative.out;
-  // NaN, infinity and negative numbers are refused, not read as "no limit" (issue 11)
+  // NaN, infinity and negative numbers are refused, not read as "no limit"
   for (const std::string bad : {"--max-memory nan", "--max-memory inf", "--time-limit nan", "--time-limit -1",
                                 "--time-limit inf", "--max-expansions -5", "--max-expansions 1.5"}) {
     const ProcessResult refused = run("plan " + bad + " --domain " + bw + " --problem " + prob);
@@ -133,7 +133,7 @@ TEST(CliPlan, MemoryLimitEndsTheSearchWithTheLimitExitCode) {
 }
 
 TEST(CliPlan, LmCutChargesConditionalEffectsTheWayItIsTold) {
-  // issue 13: the two-gadget task of Heuristics.ContextSplittingChargesAnActionOnlyWhereItsCutEffectFires,
+  // the two-gadget task of Heuristics.ContextSplittingChargesAnActionOnlyWhereItsCutEffectFires,
   // where LM-cut at the initial state is 4 charged per action and 6 (= h*) with context splitting
   const std::string dir = kSrc + "/tests/core/data/lmcut-gadgets/";
   const std::string files = " --json --heuristic lmcut --domain " + dir + "domain.pddl --problem " + dir + "problem.pddl";
@@ -160,7 +160,7 @@ TEST(CliPlan, LmCutChargesConditionalEffectsTheWayItIsTold) {
 }
 
 TEST(CliPlan, AnUndeclaredRequirementIsAWarningOnStderrThatLeavesThePlanAndExitCodeAlone) {
-  // issue 13: Fast Downward reads such files, so octamp does; what to declare goes to stderr,
+  // Fast Downward reads such files, so octamp does; what to declare goes to stderr,
   // and stdout (the plan validators read) is the one the declaring domain gives
   const std::string declared = octamp::test::scratch_path("req-declared.pddl").string();
   const std::string undeclared = octamp::test::scratch_path("req-undeclared.pddl").string();

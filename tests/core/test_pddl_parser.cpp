@@ -60,7 +60,7 @@ void bad_problem(const std::string& text, const std::string& cause, int line = 0
 }
 
 /// Expects `warnings` to be exactly one, in `file` at `line`, naming `requirement`, with `cause`
-/// in its text (issue 13: read what Fast Downward reads, say what to declare).
+/// in its text (read what Fast Downward reads, say what to declare).
 void expect_one_warning(const std::vector<octamp::pddl::PddlWarning>& warnings, const std::string& file,
                         const std::string& requirement, const std::string& cause, int line) {
   std::string all;
@@ -159,7 +159,7 @@ TEST(PddlParser, RejectsSemanticErrors) {
   bad_domain("(define (domain x) (:requirements :typing) (:types a - b b - a))", "derives from itself");
   bad_domain("(define (domain x) (:requirements :strips :fluents))", "unsupported requirement ':fluents'");
   bad_domain("(define (domain x) (:requirements :strips :fluents))", "numeric fluents other than action costs are not supported");
-  // undeclared but supported requirements are read, with a warning (issue 13)
+  // undeclared but supported requirements are read, with a warning
   (void)accepted_domain("(define (domain x) (:requirements :strips)\n (:types t))", ":typing", "(:types ...) used", 2);
   (void)accepted_domain("(define (domain x) (:requirements :strips) (:predicates (p ?a))\n (:action a :parameters (?x) :precondition (not (p ?x)) :effect (p ?x)))",
                         ":negative-preconditions", "a negative condition used in the precondition of 'a'", 2);
@@ -385,7 +385,7 @@ TEST(PddlParser, ReadsDerivedPredicatesAndRefusesMisuse) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Undeclared requirements (issue 13): a supported construct used without its requirement is
+// Undeclared requirements: a supported construct used without its requirement is
 // read as if declared, as Fast Downward reads it, with one warning naming file, line and the
 // requirement to declare.
 

@@ -147,7 +147,9 @@ TEST(Search, AForbiddenTransitionIsNeverTakenAndLeavesTheOptimumAmongTheRest) {
     const auto around = planning::search(task, c, forbidden);
     ASSERT_EQ(around.status, SearchStatus::Solved) << to_string(alg);
     EXPECT_NE(around.plan.front(), free.plan.front()) << to_string(alg);
-    if (alg != SearchAlgorithm::Gbfs) EXPECT_GE(around.plan.size(), free.plan.size()) << to_string(alg);
+    if (alg != SearchAlgorithm::Gbfs) {
+      EXPECT_GE(around.plan.size(), free.plan.size()) << to_string(alg);
+    }
     // the same action elsewhere stays allowed: forbidden only where one more fact holds than at
     // the start, it is not forbidden at the start
     std::vector<std::uint64_t> elsewhere = init;
@@ -563,7 +565,7 @@ TEST(SearchProperties, RandomTasksWithCostsAndConditionalEffectsAreSolvedCostOpt
 }
 
 // ---------------------------------------------------------------------------------------------
-// LM-cut with conditional effects (issue 13). On every reachable state of small tasks with
+// LM-cut with conditional effects. On every reachable state of small tasks with
 // conditional effects, context splitting alone stays at or below the optimal cost to go,
 // which a backward Dijkstra over the explicit state graph gives (with the reference successor
 // function above), and at or above h^max without taking a max; BestOfBoth, the larger of

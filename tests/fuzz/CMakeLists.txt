@@ -1,4 +1,4 @@
-# libFuzzer targets, one per reader of hand-written or foreign files (issue 11). Built only with
+# libFuzzer targets, one per reader of hand-written or foreign files. Built only with
 # -DOCTAMP_FUZZ=ON and clang, in a build of its own (scripts/fuzz.sh): every target of that
 # build carries coverage instrumentation, AddressSanitizer and UBSan.
 foreach(_reader pddl plan knowledge_base primitive_text scenario schema_database)

@@ -1,4 +1,4 @@
-// Faults in long work (issue 11): a batch killed with SIGKILL at 20 random moments always
+// Faults in long work: a batch killed with SIGKILL at 20 random moments always
 // resumes to the tables of an uninterrupted batch with every database intact and no finished
 // problem redone; a full disk stops it with a clear error and no half-written file; a second
 // octamp on a folder being written is refused.

@@ -247,9 +247,9 @@ TEST(CliBatch, AStoredSetDownThatComesToRestOnThePartLetsGoThere) {
   // pouring batch seed 3, problem 4: the stored `place-top bottle tabler` replays the teacher's
   // set-down, whose end pose is 2 mm over contact; the replayed pick holds the bottle 2 mm
   // lower, so it stands on the part before the hand is there and the arm is held back. That
-  // was "end pose blocked" and a replan; the hand now lets go once the bottle rests on the part.
-  // Run with the settings of the time: from the rest posture before every action and in the
-  // frame nearest the demonstration's (session 16), problem 4 takes another plan
+  // would be "end pose blocked" and a replan; the hand lets go once the bottle rests on the part.
+  // Run with the rest posture taken only with the shoulder bent back and the frame nearest the
+  // table's x axis: with the defaults problem 4 takes another plan
   const fs::path dir = fresh("set-down");
   const ProcessResult r = run("run --task pouring --runs 1 --problems 5 --seed 3 --mode ac --jobs 1 --set loop.return_to_rest=1 "
                               "--set player.demonstration_frame=0 --out " + dir.string());

@@ -305,9 +305,8 @@ TEST(ExecutionLoop, AnActionTheTeacherCouldNotPerformIsRefusedAndPlannedAroundLa
   // pouring seed 6474469273826351 (run 2, problem 26 of the six sequences; every action before
   // it is taught on any database): the teacher sets the white cup upside down on the red one on
   // the left part, and it comes to rest on it touching the red cup's wall as well, read as
-  // (side whitec redc) besides the stack: a state no operator makes, from which no plan leads on. (Until session 20 this
-  // test was the pour across the red cup of seed 3077141286834115, which the teacher now
-  // performs.) The teacher saw the scene and could not do it: the next time the problem comes
+  // (side whitec redc) besides the stack: a state no operator makes, from which no plan leads on.
+  // The teacher saw the scene and could not do it: the next time the problem comes
   // the plan goes around that action from the start
   const std::uint64_t seed = 6474469273826351;
   auto db = scratchDb(test::scratch_path("refused.sqlite").string());
@@ -340,13 +339,11 @@ TEST(ExecutionLoop, FigureEightPairSingleActionReusesABottleMotionContextsDoNot)
   // The first five problems of run 0 of the six pouring sequences on one database. Problem 0
   // teaches SA `place-side bottle tabler` after a pour into the white cup on the middle part,
   // and problems 1 and 2 reuse it. Problem 3 pours across the red cup on the middle part into the white
-  // cup on the left, the hand turned towards the cup on the way (session 20), and then puts the
+  // cup on the left, the hand turned towards the cup on the way, and then puts the
   // bottle back on the right part: SA keys motions by the action alone and replays the stored
   // put-back from there, the bottle swings into the red cup and knocks it over (the log names
   // the strike and the cup). AC keys it by its neighbours in the plan (after this pour) and
-  // demonstrates anew (paper Fig. 8). (Until session 19 the pair was a cup's set-down, problem
-  // 4's `place-bottom whitec tablem`; with the teacher's pour across the table problem 3 comes
-  // first.) Problem 4 also replays a stored cover (AC): its set-down ends 2 mm under where the
+  // demonstrates anew (paper Fig. 8). Problem 4 also replays a stored cover (AC): its set-down ends 2 mm under where the
   // cup meets the mouth, and at the controller's pace the press drove finger_r's pad through
   // the cup's wall (317 N); slowed and let go on contact it holds
   const auto sa = runZeroUpTo(3, schema::KeyKind::SingleAction, "fig8-sa.sqlite");

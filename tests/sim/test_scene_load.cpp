@@ -3,7 +3,10 @@
 #include <algorithm>
 
 #include <filesystem>
+#include <memory>
 #include <string>
+#include <tuple>
+#include <vector>
 
 #include "sim/world/error.hpp"
 #include "sim/world/world.hpp"
@@ -102,6 +105,40 @@ TEST_F(SceneLoad, RedCupStandsUpsideDownOnTheBottleCoveringItsMouth) {
   EXPECT_LT((cup.orientation * Eigen::Vector3d::UnitZ()).z(), -0.999);
   EXPECT_NEAR(cup.position.head<2>().norm(), bottle.position.head<2>().norm(), 1e-3);
   EXPECT_TRUE(world.inContact(model.bodyId("redC"), model.bodyId("bottle")));
+}
+
+TEST_F(SceneLoad, AModelCollidingOnlySomeGeomsFindsTheirContactsAsTheWholeModelDoes) {
+  // the pouring scene at rest: the water beads touch one another, the bottle's walls and
+  // floor; the bottle and the cups stand on the table
+  const Model model = Model::scene("pouring");
+  World world(model);
+  world.step(50);
+  const mjModel* m = model.raw();
+  std::vector<bool> keep(static_cast<std::size_t>(m->ngeom), true);
+  int dropped = 0;
+  for (int g = 0; g < m->ngeom; ++g)
+    if (model.bodyName(m->geom_bodyid[g]).rfind("water", 0) == 0) keep[static_cast<std::size_t>(g)] = false, ++dropped;
+  ASSERT_EQ(dropped, 30);
+  const std::shared_ptr<const mjModel> checked = model.collidingOnly(keep);
+  EXPECT_EQ(model.collidingOnly(keep), checked) << "made once per selection";
+
+  MjDataPtr whole(mj_copyData(nullptr, m, world.raw())), some(mj_copyData(nullptr, m, world.raw()));
+  mj_kinematics(m, whole.get());
+  mj_collision(m, whole.get());
+  mj_kinematics(checked.get(), some.get());
+  mj_collision(checked.get(), some.get());
+  std::vector<std::tuple<int, int, double>> expected, found;
+  int with_water = 0;
+  for (int c = 0; c < whole->ncon; ++c) {
+    const mjContact& k = whole->contact[c];
+    if (keep[static_cast<std::size_t>(k.geom1)] && keep[static_cast<std::size_t>(k.geom2)]) expected.emplace_back(k.geom1, k.geom2, k.dist);
+    else ++with_water;
+  }
+  for (int c = 0; c < some->ncon; ++c) found.emplace_back(some->contact[c].geom1, some->contact[c].geom2, some->contact[c].dist);
+  EXPECT_GT(with_water, 50) << "the beads are most of the scene's contacts";
+  EXPECT_GE(expected.size(), 4U) << "the containers stand on the table";
+  EXPECT_EQ(found, expected) << "the same contacts, to the bit, in the same order";
+  EXPECT_THROW((void)model.collidingOnly(std::vector<bool>(3, true)), SimError);
 }
 
 TEST_F(SceneLoad, MissingFileErrorNamesThePath) {
