@@ -1,10 +1,12 @@
 #include "experiments/batch/batch_run.hpp"
 
 #include <cstdio>
+#include <optional>
 
 #include "experiments/batch/batch_tables.hpp"
 #include "experiments/batch/csv_table.hpp"
 #include "experiments/batch/durable_file.hpp"
+#include "core/profiling/time_ledger.hpp"
 #include "core/schemadb/schema_database.hpp"
 #include "sim/execution/execution_loop.hpp"
 #include "experiments/batch/run_settings.hpp"
@@ -131,6 +133,7 @@ void BatchRun::finish(const ProblemObserver& observer, const StepObserverFor& st
       report.acs_total = db.size();
       report.end = std::string("diverged: ") + e.what();
     }
+    std::optional<profiling::Scope> store_scope(std::in_place, "checkpoint and tables");
     const fs::path tmp = folder_.checkpoint(p).string() + ".tmp";
     fs::remove(tmp);
     try {
@@ -155,6 +158,7 @@ void BatchRun::finish(const ProblemObserver& observer, const StepObserverFor& st
     append_durably(folder_.plans().string(), plan_rows(run_, p, report));
     append_durably(folder_.problems().string(), to_csv(problem_row(run_, p, report)));
     if (p >= 2) fs::remove(folder_.checkpoint(p - 2));
+    store_scope.reset();
     done_ = p + 1;
     if (observer) observer(p, report);
   }

@@ -32,6 +32,7 @@
 #include <mujoco/mujoco.h>
 
 #include "core/installation/data_location.hpp"
+#include "core/profiling/time_ledger.hpp"
 #include "experiments/batch/batch_run.hpp"
 #include "sim/world/world.hpp"
 
@@ -103,6 +104,7 @@ int main(int argc, char** argv) {
   std::filesystem::create_directories(dir);
 
   mjcb_time = microseconds;  // MuJoCo's timers measure its step functions in every data
+  profiling::TimeLedger::enable(true);
   double physics = 0.0, simulated = 0.0, last_problem_physics = 0.0;
   std::vector<double> grounding, query, traversal, trajectory;
   int actions = 0, demonstrations = 0;
@@ -129,6 +131,8 @@ int main(int argc, char** argv) {
       });
   const double wall = wallNow() - w0, cpu = cpuNow() - c0;
   mjcb_time = nullptr;
+  profiling::TimeLedger::enable(false);
+  const std::vector<profiling::LedgerEntry> ledger = profiling::TimeLedger::entries();
   std::filesystem::remove_all(dir);
 
   const double dt = scene.model().timestep();
@@ -155,6 +159,14 @@ int main(int argc, char** argv) {
               wall / (steps * bare), wall / physics);
   std::printf("  grounding one AC, mean of %zu: query %.3f + traversal %.3f + trajectory %.3f = %.3f ms (target <= 2 ms)\n",
               grounding.size(), mean(query), mean(traversal), mean(trajectory), mean(grounding));
+  std::printf("  where the wall time goes (octamp's scopes; each line its own time, nested ones apart):\n");
+  double scoped = 0.0;
+  for (const auto& e : ledger) {
+    if (e.path.find('/') == std::string::npos) scoped += e.inclusive_seconds;
+    std::printf("    %6.1f s %5.1f %%  %s (%ld)\n", e.exclusive_seconds, 100.0 * e.exclusive_seconds / wall, e.path.c_str(), e.count);
+  }
+  std::printf("    %6.1f s %5.1f %%  outside every scope (the batch's bookkeeping, the scene model's load)\n", wall - scoped,
+              100.0 * (wall - scoped) / wall);
   std::printf("  at this rate a 10 x 50 batch on 2 processes: %.1f min (an estimate from the first %d problems)\n",
               wall / config.problems * 250.0 / 60.0, config.problems);
   return 0;

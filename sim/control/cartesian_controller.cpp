@@ -8,6 +8,7 @@
 
 #include <Eigen/Cholesky>
 
+#include "core/profiling/time_ledger.hpp"
 #include "sim/world/error.hpp"
 #include "sim/world/mujoco_errors.hpp"
 
@@ -556,6 +557,7 @@ double CartesianController::rehearseImpl(const std::vector<Pose>& world_targets,
 }
 
 void CartesianController::update(World& world) {
+  const profiling::Scope scope("controller");
   if (!initialised_) {
     // a target given before the first step survives: only the reference starts at the arm
     const bool has_target = status_ == MotionStatus::Moving;

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <memory>
+#include <optional>
 
+#include "core/profiling/time_ledger.hpp"
 #include "core/predicates/predicate_reader.hpp"
 #include "core/schema/knowledge_base.hpp"
 #include "core/schema/schema_builder.hpp"
@@ -59,7 +61,10 @@ class Episode {
     report_.mode = execution::to_string(p_.config.mode);
     std::vector<int> push_bodies;
     for (const auto& push : pushes_) push_bodies.push_back(p_.scene.objectBody(push.object));  // unknown object: throws
-    const RealisedState realised = ScenarioRealiser(p_.scene).realise(world_, statespace::draw_state(states, seed), seed);
+    const RealisedState realised = [&] {
+      const profiling::Scope scope("realise scene");
+      return ScenarioRealiser(p_.scene).realise(world_, statespace::draw_state(states, seed), seed);
+    }();
     report_.initial_state = realised.observed;
     atoms_ = realised.observed;
     PerturbationSchedule schedule(pushes_, push_bodies, world_.time());
@@ -86,8 +91,10 @@ class Episode {
  private:
   // Plans from the facts believed and executes the plan; whether to plan again.
   bool runPlan(int plan_index) {
-    const execution::PlanResult pr =
-        p_.config.avoid_refused ? p_.planner.plan(atoms_, p_.database.refusals()) : p_.planner.plan(atoms_);
+    const execution::PlanResult pr = [&] {
+      const profiling::Scope scope("plan");
+      return p_.config.avoid_refused ? p_.planner.plan(atoms_, p_.database.refusals()) : p_.planner.plan(atoms_);
+    }();
     report_.plan_ms += pr.milliseconds;
     report_.plans.push_back({static_cast<int>(pr.plan.size()), pr.milliseconds, pr.status == planning::SearchStatus::Solved,
                              pr.avoided, pr.refusals_ignored});
@@ -152,15 +159,23 @@ class Episode {
     // demonstration. Done before the teacher's recording begins, so no demonstration holds it;
     // its steps belong to the action they prepare.
     moment_.demonstrated = !bound;
-    robot_.returnToRestPosture(world_, p_.config.return_to_rest);
+    {
+      const profiling::Scope scope("return to rest");
+      robot_.returnToRestPosture(world_, p_.config.return_to_rest);
+    }
     if (bound) {
+      const profiling::Scope scope("play");
       const PlayOutcome played = player_.play(world_, robot_, *bound, p_.teacher != nullptr && p_.config.ask_when_struck);
       rec.timings = played.timings;
       if (played.declined) bound.reset();
       else if (!played.completed) failure = played.failure;
     }
-    if (!bound) failure = demonstrate(key, target, rec, record);
+    if (!bound) {
+      const profiling::Scope scope("demonstrate");
+      failure = demonstrate(key, target, rec, record);
+    }
     rec.timings.query_ms = query_ms;
+    const profiling::Scope scope("settle");
     robot_.wait(world_, p_.config.settle_time);
     return failure;
   }
@@ -208,8 +223,10 @@ class Episode {
     moment_.demonstrated = false;
 
     const auto query_start = Clock::now();
+    std::optional<profiling::Scope> query_scope(std::in_place, "query");
     const std::optional<schemadb::StoredSchema> stored = p_.database.find(key.lookup);
     std::optional<schema::Schema> bound = motionToPlay(stored, target);
+    query_scope.reset();
     const double query_ms = std::chrono::duration<double, std::milli>(Clock::now() - query_start).count();
 
     std::string failure;
@@ -226,6 +243,7 @@ class Episode {
     // the effects read off the settled scene against the operator's
     std::vector<std::string> observed;
     bool readable = !diverged;
+    std::optional<profiling::Scope> read_scope(std::in_place, "read facts");
     if (readable) {
       try {
         observed = p_.scene.readFacts(world_);
@@ -238,8 +256,12 @@ class Episode {
       const std::vector<std::string> expected = execution::TaskPlanner::predict(pr.task, pr.plan[t], atoms_);
       if (failure.empty() && observed != expected) failure = factDifference(expected, observed);
     }
+    read_scope.reset();
     // only a demonstration whose effects were observed is learned
-    if (failure.empty() && record) learn(pr, t, key, target, stored.has_value(), *record);
+    if (failure.empty() && record) {
+      const profiling::Scope scope("learn");
+      learn(pr, t, key, target, stored.has_value(), *record);
+    }
     rec.ok = failure.empty();
     if (!rec.ok) recordFailure(pr, t, key, failure, diverged, bound.has_value(), rec);
     rec.sim_seconds = world_.time() - action_sim;

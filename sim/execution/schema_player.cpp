@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/profiling/time_ledger.hpp"
 #include "core/motion/roll_reversal.hpp"
 #include "core/schema/schema_traversal.hpp"
 #include "sim/grasp/held_object.hpp"
@@ -499,9 +500,11 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
   const ScopedSpeedLimits limits(robot.arm(), arm.max_linear_speed * config_.speed_headroom,
                                  arm.max_angular_speed * config_.speed_headroom);
   const auto t_choice = Clock::now();
+  std::optional<profiling::Scope> choice_scope(std::in_place, "choose way");
   const ReplayWay way = chooseWay(world, robot, schema);
   const std::optional<RehearsalStrike> strike =
       decline_struck && way.empty_handed ? strikeOnTheStoredWay(world, robot, schema, way.correction) : std::nullopt;
+  choice_scope.reset();
   out.timings.trajectory_ms += msSince(t_choice);
   if (strike) {
     out.declined = true;

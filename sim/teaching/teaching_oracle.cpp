@@ -8,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "core/profiling/time_ledger.hpp"
 #include "core/statespace/seed_mixing.hpp"
 #include "sim/control/scripted.hpp"
 #include "sim/grasp/held_object.hpp"
@@ -338,6 +339,7 @@ class Lesson {
   template <typename Act>
   bool rehearse(Act&& act) {
     if (imagining_) return true;
+    const profiling::Scope scope("rehearsal");
     World imagined = world_.clone();
     Robot hand = robot_;
     hand.setObserver({});

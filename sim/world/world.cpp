@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/profiling/time_ledger.hpp"
 #include "sim/world/error.hpp"
 #include "sim/world/mujoco_errors.hpp"
 
@@ -66,6 +67,7 @@ World::World(const Model& model) : model_(&model) {
 }
 
 World World::clone() const {
+  const profiling::Scope scope("copy world");
   MjDataPtr copy;
   callMuJoCo(model_->source(), "mj_copyData", nullptr, [&] { copy = model_->dataPool().copy(data_.get()); });
   if (!copy) {
@@ -104,6 +106,7 @@ void World::checkHealth() const {
 void World::step(int n) {
   const mjModel* m = rawModel();
   mjData* d = data_.get();
+  const profiling::Scope scope("mujoco step");
   for (int i = 0; i < n; ++i) {
     engine("mj_step", [m, d] { mj_step(m, d); });
     checkHealth();
@@ -113,12 +116,14 @@ void World::step(int n) {
 void World::stepBegin() {
   const mjModel* m = rawModel();
   mjData* d = data_.get();
+  const profiling::Scope scope("mujoco step");
   engine("mj_step1", [m, d] { mj_step1(m, d); });
 }
 
 void World::stepEnd() {
   const mjModel* m = rawModel();
   mjData* d = data_.get();
+  const profiling::Scope scope("mujoco step");
   engine("mj_step2", [m, d] { mj_step2(m, d); });
   checkHealth();
 }
