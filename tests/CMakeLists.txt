@@ -25,15 +25,9 @@ if(OCTAMP_TEST_PCH AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   endif()
 endif()
 
-# octamp_add_test(NAME source.cpp LIBS ... [QUICK_SIM] [COST SECONDS]) — one CMake line per
-# test file. COST: about how long one of its tests takes; ctest starts the costly ones first
-# when it has no timings of its own yet (a fresh build folder, as in CI), so that two cores do
-# not end with one long test running alone.
+# octamp_add_test(NAME source.cpp LIBS ... [QUICK_SIM]) — one CMake line per test file.
 function(octamp_add_test name source)
-  cmake_parse_arguments(ARG "QUICK_SIM" "COST" "LIBS" ${ARGN})
-  if(NOT ARG_COST)
-    set(ARG_COST 0)
-  endif()
+  cmake_parse_arguments(ARG "QUICK_SIM" "" "LIBS" ${ARGN})
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main octamp_warnings)
   target_compile_definitions(${name} PRIVATE OCTAMP_SOURCE_DIR="${OCTAMP_SOURCE_ROOT}")
@@ -43,10 +37,10 @@ function(octamp_add_test name source)
     target_precompile_headers(${name} REUSE_FROM octamp_test_pch_core)
   endif()
   if(ARG_QUICK_SIM)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS quick-sim COST ${ARG_COST})
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS quick-sim)
     add_dependencies(octamp_quick_sim_tests ${name})
   else()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES COST ${ARG_COST})
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
   endif()
 endfunction()
 

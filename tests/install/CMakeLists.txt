@@ -4,4 +4,4 @@
 add_test(NAME Install.MovedPrefixConsumerProjectAndDebianPackage
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh ${CMAKE_BINARY_DIR} ${OCTAMP_SOURCE_ROOT}
                  ${CMAKE_COMMAND} ${CMAKE_CPACK_COMMAND} ${CMAKE_GENERATOR})
-set_tests_properties(Install.MovedPrefixConsumerProjectAndDebianPackage PROPERTIES LABELS install TIMEOUT 600 COST 30)
+set_tests_properties(Install.MovedPrefixConsumerProjectAndDebianPackage PROPERTIES LABELS install TIMEOUT 600)
