@@ -1,4 +1,5 @@
 octamp_add_test(test_pddl_parser test_pddl_parser.cpp LIBS octamp::core)
+octamp_add_test(test_time_ledger test_time_ledger.cpp LIBS octamp::core)
 octamp_add_test(test_grounder test_grounder.cpp LIBS octamp::core)
 octamp_add_test(test_search test_search.cpp LIBS octamp::core)
 octamp_add_test(test_plan_validator test_plan_validator.cpp LIBS octamp::core)
