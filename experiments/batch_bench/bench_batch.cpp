@@ -17,7 +17,6 @@
 
 #include <sys/utsname.h>
 #include <unistd.h>
-#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -32,6 +31,7 @@
 #include <mujoco/mujoco.h>
 
 #include "core/installation/data_location.hpp"
+#include "experiments/execution_bench/bench_clocks.hpp"
 #include "core/profiling/time_ledger.hpp"
 #include "experiments/batch/batch_run.hpp"
 #include "sim/world/world.hpp"
@@ -39,23 +39,9 @@
 namespace {
 
 using namespace octamp;
-
-double cpuNow() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
-double wallNow() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-
-mjtNum microseconds() { return static_cast<mjtNum>(1e6 * wallNow()); }
-
-double mujocoSeconds(const mjData* d) {
-  double us = 0.0;
-  for (int t : {mjTIMER_POSITION, mjTIMER_VELOCITY, mjTIMER_ACTUATION, mjTIMER_ACCELERATION, mjTIMER_CONSTRAINT})
-    us += d->timer[t].duration;
-  return 1e-6 * us;
-}
+using bench::cpuNow;
+using bench::mujocoSeconds;
+using bench::wallNow;
 
 std::string machine() {
   std::ifstream cpuinfo("/proc/cpuinfo");
@@ -103,7 +89,7 @@ int main(int argc, char** argv) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
 
-  mjcb_time = microseconds;  // MuJoCo's timers measure its step functions in every data
+  mjcb_time = bench::microseconds;  // MuJoCo's timers measure its step functions in every data
   profiling::TimeLedger::enable(true);
   double physics = 0.0, simulated = 0.0, last_problem_physics = 0.0;
   std::vector<double> grounding, query, traversal, trajectory;

@@ -9,7 +9,6 @@
 // Targets: <= 1.5 s all known, <= 3 s all demonstrated, loop <= 10 % of mj_step,
 // query + traversal + trajectory <= 2 ms per action context.
 
-#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -20,22 +19,13 @@
 #include <mujoco/mujoco.h>
 
 #include "core/statespace/initial_states.hpp"
+#include "experiments/execution_bench/bench_clocks.hpp"
 #include "sim/execution/execution_loop.hpp"
 
 namespace {
 
 using namespace octamp;
-
-double cpuNow() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
-mjtNum microseconds() {
-  return static_cast<mjtNum>(
-      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now().time_since_epoch()).count());
-}
+using bench::cpuNow;
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -73,18 +63,14 @@ int main(int argc, char** argv) {
     if (!report.solved) std::fprintf(stderr, "warning: the demonstrated run did not solve the problem\n");
   }
 
-  mjcb_time = microseconds;  // MuJoCo's own timers measure its step functions from here on
+  mjcb_time = bench::microseconds;  // MuJoCo's own timers measure its step functions from here on
   std::vector<double> known_wall, known_cpu, physics_s, steps_n, query, traversal, trajectory, grounding;
   for (int r = 0; r < repeats; ++r) {
     sim::ExecutionLoop loop(scene, learned, nullptr);
     double physics = 0.0;
     const double c0 = cpuNow();
     const auto report = loop.solve(seed, {}, [&](const sim::World& w, const execution::ActionRecord&) {
-      const mjData* d = w.raw();
-      double us = 0.0;
-      for (int t : {mjTIMER_POSITION, mjTIMER_VELOCITY, mjTIMER_ACTUATION, mjTIMER_ACCELERATION, mjTIMER_CONSTRAINT})
-        us += d->timer[t].duration;
-      physics = 1e-6 * us;  // the timers accumulate over the run: the last action has the total
+      physics = bench::mujocoSeconds(w.raw());  // the timers accumulate over the run: the last action has the total
     });
     known_cpu.push_back(cpuNow() - c0);
     known_wall.push_back(report.wall_seconds);
