@@ -21,6 +21,7 @@
 #include "experiments/batch/durable_file.hpp"
 #include "experiments/batch/figure_plotter.hpp"
 #include "experiments/batch/run_settings.hpp"
+#include "experiments/batch/sequence_sets.hpp"
 #include "experiments/batch/shard_merge.hpp"
 #include "experiments/batch/timing_tables.hpp"
 
@@ -131,7 +132,7 @@ int run_batch(RunOptions& o) {
     }
     const BatchSummary s = summarise_folder(b);
     write_atomically((b.dir / "summary.json").string(), summary_json(b.config, s, elapsed, jobs));
-    std::cout << summary_text(b.config, s, elapsed, jobs) << "\n";
+    std::cout << summary_text(b.config, s, elapsed, jobs) << "\n" << sequence_set_text(b.config.seed, b.config.runs) << "\n";
     print_tables(b.dir);
     draw_batch_figures({b}, b.dir);
     return kSuccess;
@@ -157,7 +158,7 @@ void write_comparison(const CompareOptions& o, std::uint64_t seed, const std::ve
   write_atomically((out / "causes.csv").string(), causes_csv(c));
   std::cout << o.task << ", SA vs AC on the same " << (o.runs > 1 ? std::to_string(o.runs) + " sequences × " : std::string())
             << o.problems << " problems (seed " << seed << "), " << duration_text(elapsed) << " on " << jobs
-            << (jobs == 1 ? " core" : " cores") << "\n\n"
+            << (jobs == 1 ? " core" : " cores") << "\n" << sequence_set_text(seed, o.runs) << "\n\n"
             << table3_markdown(c) << "\nfailure causes:\n\n" << causes_markdown(c) << "\n";
   std::cout << "tables: " << (out / "table3.md").string() << ", " << (out / "table3.csv").string() << ", "
             << (out / "causes.md").string() << ", " << (out / "causes.csv").string() << "\n";

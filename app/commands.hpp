@@ -9,11 +9,11 @@
 
 namespace octamp::app {
 
-/// Adds plan, validate, states and examples. `exit_code` receives the command's result.
+/// Adds plan, validate and examples. `exit_code` receives the command's result.
 void add_planning_commands(CLI::App& app, int& exit_code);
 
 #ifdef OCTAMP_WITH_SIM
-/// Adds scene (the MuJoCo side).
+/// Adds scene (the MuJoCo side) and states (a scenario's initial states).
 void add_scene_commands(CLI::App& app, int& exit_code);
 /// Adds render (headless snapshots; libOSMesa is loaded only when it runs).
 void add_render_commands(CLI::App& app, int& exit_code);

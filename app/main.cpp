@@ -50,7 +50,7 @@ std::string version_text() {
 }
 
 #if defined(OCTAMP_SIM_SIBLING)
-constexpr std::array<std::string_view, 8> kSimCommands = {"scene", "render", "solve", "run", "compare", "merge", "timing", "plot"};
+constexpr std::array<std::string_view, 9> kSimCommands = {"scene", "states", "render", "solve", "run", "compare", "merge", "timing", "plot"};
 
 /// Runs the MuJoCo subcommand in octamp-sim, the sibling executable, in this process's place.
 [[noreturn]] void exec_sim(char** argv, std::string_view command) {
@@ -101,6 +101,7 @@ int main(int argc, char** argv) {
   // listed for --help; the arguments never reach here (exec_sim above)
   app.add_subcommand("scene", "Realise a seeded random initial state in MuJoCo and print the state read back (octamp scene --help)")
       ->allow_extras();
+  app.add_subcommand("states", "Write a task's symbolic initial states as PDDL problems (octamp states --help)")->allow_extras();
   app.add_subcommand("render", "Render a task's settled random scenario to a PNG, headless (octamp render --help)")
       ->allow_extras();
   app.add_subcommand("solve", "Realise, plan and execute a seeded problem through action contexts (octamp solve --help)")

@@ -231,41 +231,6 @@ void add_planning_commands(CLI::App& app, int& exit_code) {
       }
     });
   }
-  // states
-  {
-    auto* cmd = app.add_subcommand("states", "Write symbolic initial states of a task as PDDL problems (all, or one drawn from a seed)");
-    auto task = std::make_shared<std::string>();
-    auto seed_text = std::make_shared<std::string>("0");
-    auto seed = std::make_shared<std::uint64_t>(0);
-    auto all = std::make_shared<bool>(false);
-    auto count = std::make_shared<bool>(false);
-    cmd->add_option("--task", *task, "stacking or pouring")->required()->check(CLI::IsMember({"stacking", "pouring"}));
-    cmd->add_option("--seed", *seed_text, "draw the state for this seed (default 0)");
-    cmd->add_flag("--all", *all, "print every valid initial state, separated by blank lines");
-    cmd->add_flag("--count", *count, "print only the number of valid initial states");
-    cmd->callback([=, &exit_code] {
-      *seed = seed_option(*seed_text, "states");
-      try {
-        const auto states = statespace::enumerate_states(*task);
-        const auto& objects = statespace::task_objects(*task);
-        const std::string goal_file = installation::data_dir().string() + "/scenarios/" + *task + "/goal.pddl";
-        const std::string goal = pddl::read_text_file(goal_file);
-        if (*count) {
-          std::cout << states.size() << "\n";
-        } else if (*all) {
-          for (std::size_t i = 0; i < states.size(); ++i)
-            std::cout << statespace::problem_text(objects, states[i], goal, *task + "-" + std::to_string(i)) << "\n";
-        } else {
-          std::cout << statespace::problem_text(objects, statespace::draw_state(states, *seed), goal,
-                                                *task + "-seed" + std::to_string(*seed));
-        }
-        exit_code = kSuccess;
-      } catch (const pddl::PddlError& e) {
-        print_error(e);
-        exit_code = kBadInput;
-      }
-    });
-  }
   // examples: the current main job
   {
     auto* cmd = app.add_subcommand("examples", "Plan the paper's Table II stacking and pouring problems and print the plans");

@@ -54,8 +54,7 @@ void add_render_commands(CLI::App& app, int& exit_code) {
     try {
       const sim::TaskScene scene(scenario::load_task_scenario(o->task, installation::data_dir()));
       sim::World world(scene.model());
-      const auto states = statespace::enumerate_states(o->task);
-      const auto r = sim::ScenarioRealiser(scene).realise(world, statespace::draw_state(states, *seed), *seed);
+      const auto r = sim::ScenarioRealiser(scene).realise(world, statespace::draw_state(scene.spec().initial_states, *seed), *seed);
       sim::CameraChoice camera = sim::NamedCamera{o->camera};
       if (lookat->count() > 0) {
         sim::FreeCamera free;

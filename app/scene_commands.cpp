@@ -1,4 +1,5 @@
-// scene: realise a seeded random initial state in MuJoCo and print the state read back.
+// scene: realise a seeded random initial state in MuJoCo and print the state read back;
+// states: the scenario's symbolic initial states as PDDL problems.
 #include <chrono>
 #include <iomanip>
 #include <iostream>
@@ -44,8 +45,7 @@ void add_scene_commands(CLI::App& app, int& exit_code) {
       const sim::TaskScene scene(std::move(spec));
       sim::World world(scene.model());
       const auto t1 = Clock::now();
-      const auto states = statespace::enumerate_states(name);
-      const auto& drawn = statespace::draw_state(states, *seed);
+      const auto& drawn = statespace::draw_state(scene.spec().initial_states, *seed);
       const auto r = sim::ScenarioRealiser(scene).realise(world, drawn, *seed);
       const auto t2 = Clock::now();
       const std::string problem = scenario::problem_text(scene.spec(), r.observed, name + "-seed" + std::to_string(*seed));
@@ -83,6 +83,42 @@ void add_scene_commands(CLI::App& app, int& exit_code) {
       exit_code = experiments::report_sim_command_error("scene", std::current_exception());
     }
   });
+  // states: needs the scenario file (yaml), not the physics
+  {
+    auto* st = app.add_subcommand("states", "Write the symbolic initial states of a task as PDDL problems (all, or the one a seed "
+                                            "draws): every state its scenario's initial_states section names");
+    auto st_task = std::make_shared<std::string>();
+    auto st_file = std::make_shared<std::string>();
+    auto st_seed = std::make_shared<std::string>("0");
+    auto all = std::make_shared<bool>(false);
+    auto count = std::make_shared<bool>(false);
+    st->add_option("--task", *st_task, "stacking or pouring (reads scenarios/<task>/scenario.yaml)");
+    st->add_option("--scenario", *st_file, "a scenario file instead of the task's own");
+    st->add_option("--seed", *st_seed, "draw the state for this seed (default 0)");
+    st->add_flag("--all", *all, "print every valid initial state, separated by blank lines");
+    st->add_flag("--count", *count, "print only the number of valid initial states");
+    st->callback([=, &exit_code] {
+      const std::uint64_t drawn = seed_option(*st_seed, "states");
+      try {
+        if (st_task->empty() == st_file->empty()) throw UsageError("octamp states: give exactly one of --task or --scenario");
+        const auto spec = st_file->empty() ? scenario::load_task_scenario(*st_task, installation::data_dir())
+                                           : scenario::load_scenario(*st_file, installation::data_dir());
+        const auto& states = spec.initial_states;
+        if (*count) {
+          std::cout << states.size() << "\n";
+        } else if (*all) {
+          for (std::size_t i = 0; i < states.size(); ++i)
+            std::cout << scenario::problem_text(spec, states[i].atoms, spec.task + "-" + std::to_string(i)) << "\n";
+        } else {
+          std::cout << scenario::problem_text(spec, statespace::draw_state(states, drawn).atoms,
+                                              spec.task + "-seed" + std::to_string(drawn));
+        }
+        exit_code = kSuccess;
+      } catch (...) {
+        exit_code = experiments::report_sim_command_error("states", std::current_exception());
+      }
+    });
+  }
 }
 
 }  // namespace octamp::app

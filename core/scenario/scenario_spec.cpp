@@ -3,13 +3,16 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 #include <system_error>
 
 #include "core/pddl/parser.hpp"
 #include "core/pddl/pddl_error.hpp"
 #include "core/statespace/initial_states.hpp"
+#include "core/statespace/reachable_states.hpp"
 
 namespace octamp::scenario {
 
@@ -92,6 +95,161 @@ std::vector<pddl::PddlWarning> check_goal(const ScenarioSpec& spec, const pddl::
   }
 }
 
+
+/// One literal of 'keep': "(pred arg ...)" or "(not (pred arg ...))", checked against the
+/// domain's predicates and the scenario's objects. @returns (atom text, negated).
+std::pair<std::string, bool> keep_literal(const ScenarioSpec& spec, const pddl::Domain& d, const std::string& text,
+                                          int line) {
+  const std::string at = spec.file + ":" + std::to_string(line) + ": error: ";
+  std::string t = text;
+  bool negated = false;
+  const auto words_of = [](const std::string& inner) {
+    std::vector<std::string> w;
+    std::string cur;
+    for (char c : inner) {
+      if (c == ' ' || c == '\t') {
+        if (!cur.empty()) w.push_back(cur);
+        cur.clear();
+      } else {
+        cur += c;
+      }
+    }
+    if (!cur.empty()) w.push_back(cur);
+    return w;
+  };
+  const auto unwrap = [](const std::string& s) -> std::optional<std::string> {
+    const auto b = s.find_first_not_of(" \t"), e = s.find_last_not_of(" \t");
+    if (b == std::string::npos || s[b] != '(' || s[e] != ')') return std::nullopt;
+    return s.substr(b + 1, e - b - 1);
+  };
+  auto inner = unwrap(t);
+  if (inner && inner->rfind("not", 0) == 0 && inner->size() > 3 && (*inner)[3] != '-' && (*inner)[3] != '_') {
+    negated = true;
+    inner = unwrap(inner->substr(3));
+  }
+  if (!inner) throw ScenarioError(at + "'keep' atom '" + text + "' is not of the form (predicate arg ...) or (not (...))");
+  const auto w = words_of(*inner);
+  if (w.empty()) throw ScenarioError(at + "'keep' atom '" + text + "' names no predicate");
+  const pddl::PredicateDecl* pred = nullptr;
+  for (const auto& p : d.predicates)
+    if (p.name == w[0]) pred = &p;
+  if (!pred) throw ScenarioError(at + "'keep' names the predicate '" + w[0] + "', which the domain does not declare");
+  if (pred->params.size() + 1 != w.size())
+    throw ScenarioError(at + "'keep' atom '" + text + "': '" + w[0] + "' takes " + std::to_string(pred->params.size()) +
+                        " arguments");
+  std::string atom = "(" + w[0];
+  for (std::size_t i = 1; i < w.size(); ++i) {
+    bool known = spec.find_object(w[i]) != nullptr ||
+                 std::find(spec.table_parts.begin(), spec.table_parts.end(), w[i]) != spec.table_parts.end();
+    for (const auto& c : d.constants) known = known || c.name == w[i];
+    if (!known) throw ScenarioError(at + "'keep' names the object '" + w[i] + "', which is neither the scenario's nor a constant of the domain");
+    atom += " " + w[i];
+  }
+  return {atom + ")", negated};
+}
+
+/// The atoms of one line of an order file: "(a b c) (d e)" -> sorted {"(a b c)", "(d e)"}, each
+/// with single spaces. @returns nullopt for a line that is not a list of atoms.
+std::optional<std::vector<std::string>> atoms_of_line(const std::string& line) {
+  std::vector<std::string> atoms;
+  std::size_t i = 0;
+  while (true) {
+    i = line.find_first_not_of(" \t\r", i);
+    if (i == std::string::npos) break;
+    if (line[i] != '(') return std::nullopt;
+    const std::size_t close = line.find(')', i);
+    if (close == std::string::npos || line.find('(', i + 1) < close) return std::nullopt;
+    std::string atom = "(";
+    std::string word;
+    for (std::size_t k = i + 1; k <= close; ++k) {
+      const char c = line[k];
+      if (c == ' ' || c == '\t' || c == ')') {
+        if (!word.empty()) atom += (atom.size() > 1 ? " " : "") + lower(word);
+        word.clear();
+      } else {
+        word += c;
+      }
+    }
+    atoms.push_back(atom + ")");
+    i = close + 1;
+  }
+  std::sort(atoms.begin(), atoms.end());
+  return atoms;
+}
+
+/// `states` in the order the file `order` lists them; every line must be one of them, each once.
+std::vector<statespace::SymbolicState> in_listed_order(const std::string& order,
+                                                       const std::vector<statespace::SymbolicState>& states) {
+  std::ifstream in(order);
+  if (!in) throw ScenarioError(order + ": error: cannot open file");
+  std::map<std::vector<std::string>, int> listed;  // state -> line
+  std::vector<statespace::SymbolicState> out;
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    const auto atoms = atoms_of_line(line);
+    const std::string at = order + ":" + std::to_string(n) + ": error: ";
+    if (!atoms || atoms->empty()) throw ScenarioError(at + "not a list of atoms such as (in hand air) (on tablel air)");
+    if (!std::binary_search(states.begin(), states.end(), statespace::SymbolicState{*atoms},
+                            [](const statespace::SymbolicState& a, const statespace::SymbolicState& b) { return a.atoms < b.atoms; }))
+      throw ScenarioError(at + "this is not one of the " + std::to_string(states.size()) + " initial states 'initial_states' reaches");
+    if (const auto [it, fresh] = listed.emplace(*atoms, n); !fresh)
+      throw ScenarioError(at + "the same state as line " + std::to_string(it->second));
+    out.push_back({*atoms});
+  }
+  if (out.size() != states.size()) {
+    std::string missing;
+    for (const auto& s : states)
+      if (!listed.count(s.atoms)) {
+        for (const auto& a : s.atoms) missing += (missing.empty() ? "" : " ") + a;
+        break;
+      }
+    throw ScenarioError(order + ": error: lists " + std::to_string(out.size()) + " of the " + std::to_string(states.size()) +
+                        " initial states; the first missing: " + missing);
+  }
+  return out;
+}
+
+/// The states of `spec.state_space`. The reference problem's :init is read with the scenario's
+/// own objects, so it may not name others.
+std::vector<statespace::SymbolicState> enumerate_initial_states(const ScenarioSpec& spec, const pddl::Domain& d,
+                                                                const std::vector<int>& keep_lines) {
+  const std::string from = spec.state_space.reachable_from.string();
+  pddl::Problem reference;
+  try {
+    reference = pddl::load_problem(from, d);
+  } catch (const pddl::PddlError& e) {
+    throw ScenarioError(spec.file + ": error: 'reachable_from' names a problem that does not read: " + e.what());
+  }
+  std::vector<std::string> init;
+  for (const auto& a : reference.init) {
+    std::string s = "(" + a.predicate;
+    for (const auto& x : a.args) s += " " + x;
+    init.push_back(s + ")");
+  }
+  pddl::Problem own;
+  try {
+    own = pddl::parse_problem(problem_text(spec, init, "initial-states"), from, d);
+  } catch (const pddl::PddlError& e) {
+    throw ScenarioError(spec.file + ": error: the init of '" + from + "' does not fit the scenario's objects: " + e.cause());
+  }
+  statespace::StateFilter filter;
+  for (std::size_t i = 0; i < spec.state_space.keep.size(); ++i) {
+    const auto [atom, negated] = keep_literal(spec, d, spec.state_space.keep[i], keep_lines[i]);
+    (negated ? filter.hold_not : filter.hold).push_back(atom);
+  }
+  std::vector<statespace::SymbolicState> states;
+  try {
+    states = statespace::reachable_states(d, own, filter);
+  } catch (const std::length_error& e) {
+    throw ScenarioError(spec.file + ": error: 'initial_states': " + e.what());
+  }
+  if (states.empty())
+    throw ScenarioError(spec.file + ": error: no state reachable from the init of '" + from + "' satisfies 'keep'");
+  if (spec.state_space.order.empty()) return states;
+  return in_listed_order(spec.state_space.order.string(), states);
+}
 }  // namespace
 
 const ScenarioObject* ScenarioSpec::find_object(const std::string& name) const {
@@ -103,6 +261,12 @@ const ScenarioObject* ScenarioSpec::find_object(const std::string& name) const {
 const ScenarioObject& ScenarioSpec::object(const std::string& name) const {
   if (const ScenarioObject* o = find_object(name)) return *o;
   throw ScenarioError(file + ": error: unknown object '" + name + "'");
+}
+
+const SkillUse* ScenarioSpec::skill_for(const std::string& op) const {
+  for (const auto& u : teacher_skills)
+    if (u.op == op) return &u;
+  return nullptr;
 }
 
 std::string ScenarioSpec::goal_text() const { return pddl::read_text_file(goal.string()); }
@@ -132,7 +296,7 @@ ScenarioSpec load_scenario(const std::filesystem::path& path, const std::filesys
   try {
     check_keys(f, root,
                {"task", "scene", "domain", "goal", "table_parts", "objects", "water", "relations", "randomisation",
-                "tolerances", "context"},
+                "tolerances", "context", "initial_states", "teacher"},
                "the scenario");
     auto resolve = [&](const YAML::Node& n, const std::string& what) {
       std::filesystem::path p = scalar<std::string>(f, n, what);
@@ -217,6 +381,41 @@ ScenarioSpec load_scenario(const std::filesystem::path& path, const std::filesys
       }
     }
 
+    const YAML::Node states = required(f, root, "initial_states", "the scenario");
+    check_keys(f, states, {"reachable_from", "keep", "order"}, "'initial_states'");
+    spec.state_space.reachable_from = resolve(required(f, states, "reachable_from", "'initial_states'"), "'reachable_from'");
+    if (const YAML::Node o = states["order"]) spec.state_space.order = resolve(o, "'order'");
+    std::vector<int> keep_lines;
+    if (const YAML::Node k = states["keep"]) {
+      if (!k.IsSequence()) fail(f, k, "'keep' must be a list of atoms such as \"(in hand air)\" or \"(not (in hand air))\"");
+      for (const auto& a : k) {
+        spec.state_space.keep.push_back(lower(scalar<std::string>(f, a, "an atom of 'keep'")));
+        keep_lines.push_back(a.Mark().line + 1);
+      }
+    }
+
+    if (const YAML::Node t = root["teacher"]) {
+      if (!t.IsMap()) fail(f, t, "'teacher' must map operator names to {skill: NAME, ...}");
+      for (const auto& kv : t) {
+        SkillUse use;
+        use.op = lower(scalar<std::string>(f, kv.first, "an operator name"));
+        use.line = kv.first.Mark().line + 1;
+        const YAML::Node d = kv.second;
+        check_keys(f, d, {"skill", "object", "target", "grip", "rest", "upright", "lift_clear"}, "the skill of '" + use.op + "'");
+        use.skill = lower(scalar<std::string>(f, required(f, d, "skill", "the skill of '" + use.op + "'"), "'skill'"));
+        optional(f, d, "object", use.object);
+        optional(f, d, "target", use.target);
+        optional(f, d, "grip", use.grip);
+        optional(f, d, "rest", use.rest);
+        optional(f, d, "upright", use.upright);
+        optional(f, d, "lift_clear", use.lift_clear);
+        if (use.object < 1 || use.target < 0) fail(f, d, "'object' must be >= 1 and 'target' >= 0 (1-based arguments)");
+        for (const auto& u : spec.teacher_skills)
+          if (u.op == use.op) fail(f, kv.first, "the skill of '" + use.op + "' is declared twice");
+        spec.teacher_skills.push_back(std::move(use));
+      }
+    }
+
     // The goal must parse against the domain with exactly these objects.
     try {
       const auto d = pddl::load_domain(spec.domain.string());
@@ -231,6 +430,17 @@ ScenarioSpec load_scenario(const std::filesystem::path& path, const std::filesys
           throw ScenarioError(at + "'" + op + "' has " + std::to_string(found->params.size()) +
                               " parameters, so argument " + std::to_string(arg) + " cannot be its target");
       }
+      for (const auto& use : spec.teacher_skills) {
+        const pddl::ActionSchema* found = nullptr;
+        for (const auto& a : d.actions)
+          if (a.name == use.op) found = &a;
+        const std::string at = f + ":" + std::to_string(use.line) + ": error: ";
+        if (!found) throw ScenarioError(at + "'teacher' names '" + use.op + "', which the domain '" + spec.domain.string() +
+                                        "' does not define");
+        const int n = static_cast<int>(found->params.size());
+        if (use.object > n || use.target > n)
+          throw ScenarioError(at + "'" + use.op + "' has " + std::to_string(n) + " parameters, fewer than its skill's 'object' or 'target' argument");
+      }
       for (const auto& t : spec.keying.abstract_types) {
         bool declared = false;
         for (const auto& o : spec.objects) declared = declared || o.type == t;
@@ -241,6 +451,7 @@ ScenarioSpec load_scenario(const std::filesystem::path& path, const std::filesys
                             "' is '" + d.name + "'");
       for (const auto& w : d.warnings) spec.pddl_warnings.push_back(w.str());
       for (const auto& w : check_goal(spec, d)) spec.pddl_warnings.push_back(w.str());
+      spec.initial_states = enumerate_initial_states(spec, d, keep_lines);
     } catch (const pddl::PddlError& e) {
       throw ScenarioError(f + ": error: the goal or objects do not fit the domain: " + e.what());
     }

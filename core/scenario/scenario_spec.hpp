@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/predicates/predicate_reader.hpp"
+#include "core/statespace/initial_states.hpp"
 
 namespace octamp::scenario {
 
@@ -49,6 +50,30 @@ struct ContextKeying {
   [[nodiscard]] int target_argument(const std::string& action) const;
 };
 
+/// Where a task's random initial states come from: every state the domain reaches from the
+/// :init of `reachable_from` in which each `keep` literal holds (paths absolute). They are
+/// sorted by their atoms, or listed in the order of the file `order` (a state per line), which
+/// must hold exactly those states.
+struct InitialStateSpace {
+  std::filesystem::path reachable_from;
+  std::vector<std::string> keep;  ///< "(in hand air)" or "(not (in hand air))"
+  std::filesystem::path order;    ///< empty: sorted
+};
+
+/// Which of the teacher's skills performs an operator, and with which of its arguments
+/// (scenario file `teacher`; the skills are sim/teaching's, docs/teacher.md lists them).
+struct SkillUse {
+  std::string op;     ///< the domain's operator
+  std::string skill;  ///< e.g. "grasp-from-above"
+  int object = 1;     ///< 1-based argument the hand takes, sets down or pours from
+  int target = 0;     ///< 1-based argument it goes onto (set-downs) or into (pour); 0: none
+  std::string grip;   ///< grasp-from-above: where the pads close ("rim", "bottom", "over-neck")
+  std::string rest;   ///< set-down-from-above: how it comes to rest ("on-rim", "over-neck")
+  bool upright = true;       ///< set-down-by-side: the vessel ends upright (false: upside down)
+  bool lift_clear = false;   ///< grasp-from-above: lifted slowly off what it rests on first
+  int line = 0;              ///< of the scenario file, for messages
+};
+
 /// A whole scenario, paths resolved to absolute ones.
 struct ScenarioSpec {
   std::string file;  ///< the scenario file itself, for messages
@@ -63,6 +88,12 @@ struct ScenarioSpec {
   predicates::Tolerances tolerances;
   Randomisation randomisation;
   ContextKeying keying;
+  InitialStateSpace state_space;
+  /// The teacher's skill per operator (empty: the scenario has no teacher; demonstrations
+  /// then cannot be asked for).
+  std::vector<SkillUse> teacher_skills;
+  /// The task's initial states, enumerated from `state_space` when the file is loaded.
+  std::vector<statespace::SymbolicState> initial_states;
   /// What the domain and the goal's problem text were read with but should declare
   /// ("file:line:col: warning: ..."), for the commands to show once.
   std::vector<std::string> pddl_warnings;
@@ -71,6 +102,8 @@ struct ScenarioSpec {
   [[nodiscard]] const ScenarioObject& object(const std::string& name) const;
   /// The object of a PDDL name, or nullptr (a table part, the hand, air).
   [[nodiscard]] const ScenarioObject* find_object(const std::string& name) const;
+  /// The skill declared for `op`, or nullptr.
+  [[nodiscard]] const SkillUse* skill_for(const std::string& op) const;
   /// The goal section text, "(:goal ...)".
   [[nodiscard]] std::string goal_text() const;
 };

@@ -18,6 +18,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include "core/scenario/scenario_spec.hpp"
 #include "core/statespace/initial_states.hpp"
 #include "experiments/execution_bench/bench_clocks.hpp"
 #include "sim/execution/execution_loop.hpp"
@@ -33,7 +34,7 @@ double median(std::vector<double> v) {
 }
 
 std::uint64_t table2Seed() {
-  const auto states = statespace::enumerate_states("stacking");
+  const auto states = scenario::load_task_scenario("stacking", OCTAMP_SOURCE_DIR).initial_states;
   for (std::uint64_t s = 0;; ++s) {
     const auto& st = statespace::draw_state(states, s);
     if (st.contains("(under greenb tablem)") && st.contains("(under blueb greenb)") && st.contains("(under whiteb blueb)"))

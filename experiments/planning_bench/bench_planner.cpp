@@ -11,6 +11,7 @@
 #include "core/planning/grounder.hpp"
 #include "core/planning/planner.hpp"
 #include "core/statespace/blocks_world.hpp"
+#include "core/scenario/scenario_spec.hpp"
 #include "core/statespace/initial_states.hpp"
 
 using namespace octamp;
@@ -29,10 +30,10 @@ struct Problem {
 Problem hardest(const std::string& task) {
   Problem best;
   best.domain_text = pddl::read_text_file(kData + "/scenarios/" + task + "/domain.pddl");
-  const std::string goal = pddl::read_text_file(kData + "/scenarios/" + task + "/goal.pddl");
+  const auto spec = scenario::load_task_scenario(task, kData);
   const auto d = pddl::parse_domain(best.domain_text, task);
-  for (const auto& s : statespace::enumerate_states(task)) {
-    const std::string text = statespace::problem_text(statespace::task_objects(task), s, goal, task);
+  for (const auto& s : spec.initial_states) {
+    const std::string text = scenario::problem_text(spec, s.atoms, task);
     const auto o = planning::plan_problem(d, pddl::parse_problem(text, task, d), {});
     if (o.plan.size() > best.optimal_length) {
       best.optimal_length = o.plan.size();

@@ -24,7 +24,7 @@ const sim::TaskScene& scene(const std::string& task) {
 void BM_ReadFacts(benchmark::State& state, const std::string& task) {
   const auto& sc = scene(task);
   sim::World world(sc.model());
-  const auto states = statespace::enumerate_states(task);
+  const auto& states = sc.spec().initial_states;
   (void)sim::ScenarioRealiser(sc).realise(world, statespace::draw_state(states, 5), 5);
   std::size_t n = 0;
   for (auto _ : state) {
@@ -40,7 +40,7 @@ void BM_PredicatesOnly(benchmark::State& state, const std::string& task) {
   // the pure core part: the observation is already gathered
   const auto& sc = scene(task);
   sim::World world(sc.model());
-  const auto states = statespace::enumerate_states(task);
+  const auto& states = sc.spec().initial_states;
   (void)sim::ScenarioRealiser(sc).realise(world, statespace::draw_state(states, 5), 5);
   const auto obs = sc.observe(world);
   for (auto _ : state) {
@@ -53,7 +53,7 @@ void BM_Realise(benchmark::State& state, const std::string& task) {
   const auto& sc = scene(task);
   sim::World world(sc.model());
   const sim::ScenarioRealiser realiser(sc);
-  const auto states = statespace::enumerate_states(task);
+  const auto& states = sc.spec().initial_states;
   std::uint64_t seed = 0;
   int matched = 0, total = 0;
   for (auto _ : state) {

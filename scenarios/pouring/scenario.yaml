@@ -37,3 +37,21 @@ context:
     uncover: 1            # the cup lifted off the bottle
     cover: 2              # the bottle it goes over
     pour: 1               # the cup poured into
+initial_states:           # every state the domain reaches from this problem's init where `keep` holds
+  reachable_from: scenarios/pouring/problems/table2.pddl
+  order: scenarios/pouring/state_order.txt   # the order seeds draw them in
+  keep: ["(in hand air)", "(in bottle water)"]   # hand empty, nothing poured yet: 60 states
+teacher:                  # the skill a person uses for each operator (docs/teacher.md)
+  pick-top:            {skill: grasp-from-above, object: 1, grip: rim}
+  place-top:           {skill: set-down-from-above, object: 1, target: 2}
+  pick-bottom:         {skill: grasp-from-above, object: 1, grip: bottom}
+  unstack-cup:         {skill: grasp-from-above, object: 1, grip: bottom, lift_clear: true}
+  uncover:             {skill: grasp-from-above, object: 1, grip: over-neck, lift_clear: true}
+  place-bottom:        {skill: set-down-from-above, object: 1, target: 2}
+  stack-cup:           {skill: set-down-from-above, object: 1, target: 2}
+  cover:               {skill: set-down-from-above, object: 1, target: 2, rest: over-neck}
+  pick-side:           {skill: grasp-by-side, object: 1}
+  pick-side-inverted:  {skill: grasp-by-side, object: 1}
+  place-side:          {skill: set-down-by-side, object: 1, target: 2, upright: true}
+  place-side-inverted: {skill: set-down-by-side, object: 1, target: 2, upright: false}
+  pour:                {skill: pour, object: 2, target: 1}

@@ -22,3 +22,10 @@ context:
   schema_targets:         # 1-based argument whose frame a motion is learned in
     pick-top: 1           # the box picked
     place-top: 2          # the support it goes onto
+initial_states:           # every state the domain reaches from this problem's init where `keep` holds
+  reachable_from: scenarios/stacking/problems/table2.pddl
+  order: scenarios/stacking/state_order.txt   # the order seeds draw them in
+  keep: ["(in hand air)"] # hand empty: 60 states
+teacher:                  # the skill a person uses for each operator (docs/teacher.md)
+  pick-top:  {skill: grasp-from-above, object: 1}
+  place-top: {skill: set-down-from-above, object: 1, target: 2}

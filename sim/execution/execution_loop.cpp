@@ -307,7 +307,7 @@ ExecutionLoop::ExecutionLoop(const TaskScene& scene, schemadb::SchemaDatabase& d
                              LoopConfig config)
     : scene_(&scene), database_(&database), teacher_(teacher), config_(std::move(config)),
       keyer_(scene.spec(), config_.mode), planner_(scene.spec()), segmenter_(config_.segmenter),
-      states_(statespace::enumerate_states(scene.spec().task)) {}
+      states_(scene.spec().initial_states) {}
 
 execution::ProblemReport ExecutionLoop::solve(std::uint64_t seed, const std::vector<Perturbation>& pushes,
                                               const StepObserver& observer, const PhysicsObserver& physics_observer) {

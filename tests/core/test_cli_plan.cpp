@@ -68,17 +68,6 @@ TEST(CliPlan, HelpDescribesOptions) {
     EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
 }
 
-TEST(CliStates, EmitsProblemsThePlannerSolves) {
-  const ProcessResult count = run("states --task pouring --count");
-  EXPECT_EQ(count.out, "60\n");
-  const std::string prob = octamp::test::scratch_path("pouring-seed3.pddl").string();
-  const ProcessResult s = run("states --task pouring --seed 3");
-  ASSERT_EQ(s.code, 0);
-  std::ofstream(prob) << s.out;
-  const ProcessResult r = run("plan --domain " + kSrc + "/scenarios/pouring/domain.pddl --problem " + prob);
-  EXPECT_EQ(r.code, 0) << r.out;
-}
-
 TEST(CliPlan, WarnsThatAStarWithFFIsNotOptimalAndThatBfsIgnoresHeuristics) {
   const ProcessResult a = run("plan --search astar --heuristic ff " + kStacking);
   EXPECT_EQ(a.code, 0) << a.out;

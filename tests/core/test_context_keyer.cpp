@@ -70,7 +70,8 @@ TEST(ContextKeyer, ABadContextSectionNamesTheFileAndLine) {
                            "goal: scenarios/stacking/goal.pddl\ntable_parts: [tablel, tablem, tabler]\nobjects:\n"
                            "  - {name: whiteb, type: box, body: whiteB}\n  - {name: blueb, type: box, body: blueB}\n"
                            "  - {name: greenb, type: box, body: greenB}\n"
-                        << context;
+                        << context
+                        << "initial_states: {reachable_from: scenarios/stacking/problems/table2.pddl, keep: [\"(in hand air)\"]}\n";
   };
   write("context:\n  schema_targets:\n    pick-up: 1\n");
   try {

@@ -20,13 +20,11 @@ class EveryInitialState : public ::testing::TestWithParam<std::string> {};
 TEST_P(EveryInitialState, AStarIsOptimalAndGbfsValid) {
   const std::string task = GetParam();
   const auto d = test::domain_file("scenarios/" + task + "/domain.pddl");
-  const std::string goal = pddl::read_text_file(test::source_path("scenarios/" + task + "/goal.pddl"));
-  const auto states = statespace::enumerate_states(task);
+  const auto problems = test::task_state_problems(task, task);
   std::size_t longest = 0;
-  for (std::size_t i = 0; i < states.size(); ++i) {
+  for (std::size_t i = 0; i < problems.size(); ++i) {
     const std::string name = task + "-" + std::to_string(i);
-    const auto p = pddl::parse_problem(statespace::problem_text(statespace::task_objects(task), states[i], goal, name),
-                                       name, d);
+    const auto p = pddl::parse_problem(problems[i], name, d);
     const auto bfs = planning::plan_problem(d, p, {SearchAlgorithm::BreadthFirst, HeuristicKind::Blind, {}});
     const auto astar = planning::plan_problem(d, p, {SearchAlgorithm::AStar, HeuristicKind::LmCut, {}});
     const auto gbfs = planning::plan_problem(d, p, {SearchAlgorithm::Gbfs, HeuristicKind::FF, {}});

@@ -351,10 +351,9 @@ TEST(Grounder, SemiNaiveFixpointGivesTheNaiveTaskOnTheTestAndScenarioDomains) {
   for (const char* name : {"stacking", "pouring"}) {  // every initial state of the paper's domains
     const std::string task = name;
     const auto d = test::domain_file("scenarios/" + task + "/domain.pddl");
-    const std::string goal = pddl::read_text_file(test::source_path("scenarios/" + task + "/goal.pddl"));
-    const auto states = statespace::enumerate_states(task);
-    for (std::size_t i = 0; i < states.size(); ++i) {
-      const auto text = statespace::problem_text(statespace::task_objects(task), states[i], goal, task);
+    const auto problems = test::task_state_problems(task, task, false);
+    for (std::size_t i = 0; i < problems.size(); ++i) {
+      const auto& text = problems[i];
       (void)expect_semi_naive_is_naive(d, pddl::parse_problem(text, task, d), task + " state " + std::to_string(i));
     }
   }
@@ -513,9 +512,7 @@ TEST(Grounder, AutoFixpointSwitchesOnlyWhereTheContinuationCostsLessThanARound) 
   for (const char* name : {"stacking", "pouring"}) {  // cheap rounds: the paper's domains stay naive
     const std::string task = name;
     const auto d = test::domain_file("scenarios/" + task + "/domain.pddl");
-    const std::string goal = pddl::read_text_file(test::source_path("scenarios/" + task + "/goal.pddl"));
-    for (const auto& state : statespace::enumerate_states(task)) {
-      const auto text = statespace::problem_text(statespace::task_objects(task), state, goal, task);
+    for (const auto& text : test::task_state_problems(task, task, false)) {
       (void)planning::detail::ground(d, pddl::parse_problem(text, task, d), Fixpoint::automatic(), &trace);
       EXPECT_FALSE(trace.semi_naive) << task;
     }

@@ -6,6 +6,7 @@
 
 #include "core/pddl/parser.hpp"
 #include "core/planning/search.hpp"
+#include "core/scenario/scenario_spec.hpp"
 
 namespace octamp::test {
 
@@ -15,6 +16,16 @@ inline pddl::Domain domain_file(const std::string& rel) { return pddl::load_doma
 
 inline pddl::Problem problem_file(const std::string& rel, const pddl::Domain& d) {
   return pddl::load_problem(source_path(rel), d);
+}
+
+/// Every initial state of a task's scenario as a problem text, named `tag`-i (or `tag` alone
+/// when `numbered` is false), in the scenario's order.
+inline std::vector<std::string> task_state_problems(const std::string& task, const std::string& tag, bool numbered = true) {
+  const auto spec = scenario::load_task_scenario(task, OCTAMP_SOURCE_DIR);
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < spec.initial_states.size(); ++i)
+    out.push_back(scenario::problem_text(spec, spec.initial_states[i].atoms, numbered ? tag + "-" + std::to_string(i) : tag));
+  return out;
 }
 
 /// The optimal searches whose costs the tests compare with a reference: A* with h^max, LM-cut in

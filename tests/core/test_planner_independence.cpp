@@ -228,14 +228,11 @@ const Domains& domains() {
 
 /// Every enumerated initial state of `task`, as a problem over `domain`.
 std::vector<Case> task_cases(const std::string& task, const pddl::Domain& domain, const std::string& tag) {
-  const std::string goal = pddl::read_text_file(test::source_path("scenarios/" + task + "/goal.pddl"));
-  const auto states = statespace::enumerate_states(task);
+  const auto problems = test::task_state_problems(task, tag);
   std::vector<Case> cases;
-  for (std::size_t i = 0; i < states.size(); ++i) {
+  for (std::size_t i = 0; i < problems.size(); ++i) {
     const std::string name = tag + "-" + std::to_string(i);
-    cases.push_back({name, &domain,
-                     pddl::parse_problem(statespace::problem_text(statespace::task_objects(task), states[i], goal, name),
-                                         name, domain)});
+    cases.push_back({name, &domain, pddl::parse_problem(problems[i], name, domain)});
   }
   return cases;
 }

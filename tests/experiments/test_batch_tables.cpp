@@ -12,6 +12,7 @@
 
 #include "experiments/batch/batch_summary.hpp"
 #include "experiments/batch/batch_tables.hpp"
+#include "experiments/batch/sequence_sets.hpp"
 #include "experiments/batch/comparison.hpp"
 #include "experiments/batch/csv_table.hpp"
 #include "experiments/batch/durable_file.hpp"
@@ -302,4 +303,16 @@ TEST(Comparison, CausesAreCountedByWhatHappenedPhysically) {
   EXPECT_EQ(causes.find("| place-side, stored motion: the robot struck redc; redc was knocked over | 2 | 0 |"),
             causes.find("|---|---|---|\n") + 14)
       << "the most frequent cause comes first:\n" << causes;
+}
+
+TEST(SequenceSets, TheDevelopmentAndHeldOutSeedsAreNamedAndEveryOtherSeedIsNeither) {
+  using octamp::experiments::sequence_set_text;
+  EXPECT_EQ(octamp::experiments::sequence_set(1), octamp::experiments::SequenceSet::Development);
+  EXPECT_EQ(octamp::experiments::sequence_set(2027), octamp::experiments::SequenceSet::HeldOut);
+  EXPECT_EQ(octamp::experiments::sequence_set(2), octamp::experiments::SequenceSet::Neither);
+  EXPECT_EQ(sequence_set_text(1, 6).rfind("sequences: development (seed 1, runs 0-5)", 0), 0U) << sequence_set_text(1, 6);
+  EXPECT_EQ(sequence_set_text(2027, 6).rfind("sequences: held-out (seed 2027, runs 0-5)", 0), 0U);
+  EXPECT_EQ(sequence_set_text(2027, 6).find("neither"), std::string::npos);
+  EXPECT_NE(sequence_set_text(2027, 10).find("runs 6-9 are in neither named set"), std::string::npos);
+  EXPECT_NE(sequence_set_text(5, 3).find("seed 5 is neither"), std::string::npos);
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "tests/process_runner.hpp"
@@ -41,6 +42,34 @@ TEST(CliScene, BadScenarioFilesAreBadInput) {
   EXPECT_NE(r.out.find(bad + ":7:"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("unknown key 'colour'"), std::string::npos) << r.out;
   EXPECT_EQ(run("scene --task juggling").code, 31);
+}
+
+TEST(CliStates, CountsAndDrawsTheScenariosStates) {
+  const ProcessResult n = run("states --task pouring --count");
+  EXPECT_EQ(n.code, 0) << n.out;
+  EXPECT_EQ(n.out, "60\n");
+  const ProcessResult a = run("states --task stacking --seed 4");
+  const ProcessResult b = run("states --scenario " + kSrc + "/scenarios/stacking/scenario.yaml --seed 4");
+  EXPECT_EQ(a.code, 0) << a.out;
+  EXPECT_EQ(a.out, b.out);
+  EXPECT_NE(a.out.find("(:init"), std::string::npos) << a.out;
+  const std::string bad = octamp::test::scratch_path("bad-states.yaml").string();
+  std::ifstream in(std::string(OCTAMP_SOURCE_DIR) + "/scenarios/stacking/scenario.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string keep = "keep: [\"(in hand air)\"]";
+  text.replace(text.find(keep), keep.size(), "keep: [\"(in hand nothing)\"]");
+  std::ofstream(bad) << text;
+  const ProcessResult r = run("states --scenario " + bad);
+  EXPECT_EQ(r.code, 31) << r.out;
+  EXPECT_NE(r.out.find("'keep' names the object 'nothing'"), std::string::npos) << r.out;
+  EXPECT_EQ(run("states --task stacking --scenario " + bad).code, 2);
+  // a drawn state is a problem the planner solves
+  const std::string prob = octamp::test::scratch_path("pouring-seed3.pddl").string();
+  const ProcessResult s = run("states --task pouring --seed 3");
+  ASSERT_EQ(s.code, 0);
+  std::ofstream(prob) << s.out;
+  const ProcessResult p = run("plan --domain " + kSrc + "/scenarios/pouring/domain.pddl --problem " + prob);
+  EXPECT_EQ(p.code, 0) << p.out;
 }
 
 TEST(CliRender, WritesAPngOfTheRequestedSize) {

@@ -27,7 +27,7 @@ const sim::TaskScene& pouringScene() {
 
 // the seed whose drawn state is the paper's Table II stacking state (tablem-greenB-blueB-whiteB)
 std::uint64_t table2Seed() {
-  const auto states = statespace::enumerate_states("stacking");
+  const auto states = scenario::load_task_scenario("stacking", OCTAMP_SOURCE_DIR).initial_states;
   for (std::uint64_t s = 0; s < 100000; ++s) {
     const auto& st = statespace::draw_state(states, s);
     if (st.contains("(under greenb tablem)") && st.contains("(under blueb greenb)") && st.contains("(under whiteb blueb)"))

@@ -36,7 +36,7 @@ std::string diff(const sim::RealisedState& r) {
 
 /// An enumerated initial state of `task` that holds all `atoms` (empty when none does).
 statespace::SymbolicState state_with(const std::string& task, std::initializer_list<const char*> atoms) {
-  for (const auto& s : statespace::enumerate_states(task))
+  for (const auto& s : scenario::load_task_scenario(task, OCTAMP_SOURCE_DIR).initial_states)
     if (std::all_of(atoms.begin(), atoms.end(), [&](const char* a) { return s.contains(a); })) return s;
   return {};
 }
@@ -50,7 +50,7 @@ TEST_P(RandomScenarios, TwoHundredSeedsSettleIntoTheIntendedStateAndArePlannable
   const sim::TaskScene scene(scenario::load_task_scenario(task, kData));
   sim::World world(scene.model());
   const sim::ScenarioRealiser realiser(scene);
-  const auto states = statespace::enumerate_states(task);
+  const auto states = scenario::load_task_scenario(task, OCTAMP_SOURCE_DIR).initial_states;
   const auto domain = pddl::load_domain(scene.spec().domain.string());
   int matched = 0;
   for (std::uint64_t seed = 0; seed < 200; ++seed) {
@@ -71,7 +71,7 @@ TEST(ScenarioRealiser, IsDeterministicAndJitterDoesNotChangeTheFacts) {
   const sim::TaskScene scene(scenario::load_task_scenario("stacking", kData));
   sim::World a(scene.model()), b(scene.model());
   const sim::ScenarioRealiser realiser(scene);
-  const auto state = statespace::enumerate_stacking_states().front();
+  const auto state = scenario::load_task_scenario("stacking", OCTAMP_SOURCE_DIR).initial_states.front();
   const auto ra = realiser.realise(a, state, 11);
   const auto rb = realiser.realise(b, state, 11);
   ASSERT_EQ(a.rawModel()->nq, b.rawModel()->nq);
@@ -106,7 +106,7 @@ TEST(ScenarioRealiser, JitterAtTheCornersOfItsRangeDoesNotChangeTheFacts) {
     sim::World world(scene.model());
     const sim::ScenarioRealiser realiser(scene);
     statespace::SymbolicState state;
-    for (const auto& s : statespace::enumerate_states(c.task))
+    for (const auto& s : scenario::load_task_scenario(c.task, OCTAMP_SOURCE_DIR).initial_states)
       if (std::all_of(c.atoms.begin(), c.atoms.end(), [&](const std::string& a) { return s.contains(a); })) state = s;
     ASSERT_FALSE(state.atoms.empty()) << c.task << ": no enumerated state has the atoms";
     for (const double x : {-1.0, 1.0}) {
@@ -123,7 +123,7 @@ TEST(ScenarioRealiser, JitterAtTheCornersOfItsRangeDoesNotChangeTheFacts) {
   }
   const sim::TaskScene scene(scenario::load_task_scenario("stacking", kData));
   sim::World world(scene.model());
-  EXPECT_THROW((void)sim::ScenarioRealiser(scene).realise(world, statespace::enumerate_stacking_states().front(),
+  EXPECT_THROW((void)sim::ScenarioRealiser(scene).realise(world, scenario::load_task_scenario("stacking", OCTAMP_SOURCE_DIR).initial_states.front(),
                                                           sim::FixedJitter{1.5, 0.0, 0.0}),
                scenario::ScenarioError);
 }

@@ -42,7 +42,7 @@ std::uint64_t sidePickSeed(const std::vector<statespace::SymbolicState>& states)
 }  // namespace
 
 TEST(SchemaPlayer, ASidePickWhoseCorridorIsTakenComesInThroughAnotherSymmetricFrameWhenTheSceneIsChecked) {
-  const auto states = statespace::enumerate_states("pouring");
+  const auto states = scenario::load_task_scenario("pouring", OCTAMP_SOURCE_DIR).initial_states;
   const std::uint64_t seed = sidePickSeed(states);
   // learned by the action alone, so the pick is found by its action
   const std::string path = test::scratch_path("player-corridor.sqlite").string();
@@ -149,7 +149,7 @@ namespace {
 // (a teacher that was faster than the replaying arm); the limits must be the arm's again after.
 double largestLagOfAReplay(double arm_speed, const sim::PlayerConfig& config) {
   static const sim::TaskScene stacking(scenario::load_task_scenario("stacking", OCTAMP_SOURCE_DIR));
-  static const auto states = statespace::enumerate_states("stacking");
+  static const auto states = scenario::load_task_scenario("stacking", OCTAMP_SOURCE_DIR).initial_states;
   const std::uint64_t seed = 1;
   schemadb::OpenOptions open;
   open.sync_to_disk = false;
@@ -219,7 +219,7 @@ TEST(SchemaPlayer, SpeedHeadroomLetsAHandKeepUpWithAPathTaughtFaster) {
 // half a turn about the tool axis, the same grasp closes on the bottle, the fingers swapped.
 // Replayed from where it was taught, the stored way reaches and is played.
 TEST(SchemaPlayer, ASidePickThatWouldRunTheWristIntoItsLimitIsPlayedWithTheFingersTheOtherWayUp) {
-  const auto states = statespace::enumerate_states("pouring");
+  const auto states = scenario::load_task_scenario("pouring", OCTAMP_SOURCE_DIR).initial_states;
   const std::uint64_t seed = 15;
   const auto scene_of = [&](sim::World& world) {
     return sim::ScenarioRealiser(pouring()).realise(world, statespace::draw_state(states, seed), seed);
@@ -354,7 +354,7 @@ TEST(SchemaPlayer, ASidePickThatWouldRunTheWristIntoItsLimitIsPlayedWithTheFinge
 // pick, taught from the rest posture, replayed from a wrist wound 2 rad past where it ended.
 TEST(SchemaPlayer, APickFromAboveIsPlayedWithTheFingersTheWayThatTurnsTheWristLess) {
   static const sim::TaskScene stacking(scenario::load_task_scenario("stacking", OCTAMP_SOURCE_DIR));
-  const auto states = statespace::enumerate_states("stacking");
+  const auto states = scenario::load_task_scenario("stacking", OCTAMP_SOURCE_DIR).initial_states;
   const std::uint64_t seed = 1;
   const auto scene_of = [&](sim::World& world) {
     return sim::ScenarioRealiser(stacking).realise(world, statespace::draw_state(states, seed), seed);

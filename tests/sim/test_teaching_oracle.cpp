@@ -2,11 +2,17 @@
 // asked for more demonstrations before (SA vs AC) must not make the teacher move differently.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <utility>
+
 #include "core/execution/task_planner.hpp"
 #include "core/statespace/initial_states.hpp"
 #include "sim/scenario/scenario_realiser.hpp"
 #include "sim/teaching/teaching_oracle.hpp"
 #include "sim/world/world.hpp"
+#include "tests/scratch_path.hpp"
 
 namespace {
 
@@ -24,7 +30,7 @@ struct Taught {
 
 // Realises seed `problem` in a fresh world and has `teacher` perform the plan's first action.
 Taught demonstrateFirstAction(sim::TeachingOracle& teacher, std::uint64_t problem) {
-  const auto states = statespace::enumerate_states("stacking");
+  const auto states = scenario::load_task_scenario("stacking", OCTAMP_SOURCE_DIR).initial_states;
   sim::World world(stacking().model());
   const auto realised = sim::ScenarioRealiser(stacking()).realise(world, statespace::draw_state(states, problem), problem);
   const auto plan = execution::TaskPlanner(stacking().spec()).plan(realised.observed);
@@ -83,7 +89,7 @@ struct TaughtPouring {
 };
 
 void teachFirstSteps(TaughtPouring& run, std::uint64_t problem, std::size_t steps) {
-  const auto states = statespace::enumerate_states("pouring");
+  const auto states = scenario::load_task_scenario("pouring", OCTAMP_SOURCE_DIR).initial_states;
   const auto realised = sim::ScenarioRealiser(pouring()).realise(run.world, statespace::draw_state(states, problem), problem);
   run.plan = execution::TaskPlanner(pouring().spec()).plan(realised.observed).plan;
   ASSERT_GT(run.plan.size(), steps);
@@ -218,4 +224,67 @@ TEST(TeachingOracle, ABottleBroughtBackFromAPourAcrossTheTableIsTurnedWhereItsHe
   const auto facts = pouring().readFacts(run.world);
   EXPECT_TRUE(holds(facts, "(under bottle tabler)") && holds(facts, "(side bottle air)"))
       << "the bottle is not standing on the right part";
+}
+
+// Which skill serves which operator is the scenario's declaration: the stacking domain with its
+// operators renamed is taught by declaring the renamed operators' skills, with no code.
+TEST(TeachingOracle, AnOperatorOfAUsersDomainIsTaughtThroughItsDeclaredSkill) {
+  const std::string src = OCTAMP_SOURCE_DIR;
+  std::ifstream in(src + "/scenarios/stacking/domain.pddl");
+  std::string domain((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"pick-top", "grab"}, {"place-top", "put-on"}})
+    for (auto at = domain.find(from); at != std::string::npos; at = domain.find(from)) domain.replace(at, from.size(), to);
+  const std::string dir = test::scratch_path("renamed").string();
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/domain.pddl") << domain;
+  std::ifstream scenario_in(src + "/scenarios/stacking/scenario.yaml");
+  std::string scenario((std::istreambuf_iterator<char>(scenario_in)), std::istreambuf_iterator<char>());
+  scenario.replace(scenario.find("domain: scenarios/stacking/domain.pddl"), 38, "domain: " + dir + "/domain.pddl");
+  const auto cut = scenario.find("teacher:");
+  const std::string head = scenario.substr(0, cut);
+  const auto write = [&](const std::string& teacher) {
+    std::string text = head + teacher;
+    // the keying names operators too
+    for (const auto& [from, to] : {std::pair<std::string, std::string>{"pick-top:", "grab:"}, {"place-top:", "put-on:"}})
+      if (const auto at = text.find(from); at != std::string::npos) text.replace(at, from.size(), to);
+    std::ofstream(dir + "/scenario.yaml") << text;
+    return scenario::load_scenario(dir + "/scenario.yaml", src);
+  };
+  const sim::TaskScene scene(write("teacher:\n  grab: {skill: grasp-from-above, object: 1}\n"
+                                   "  put-on: {skill: set-down-from-above, object: 1, target: 2}\n"));
+  sim::TeachingOracle teacher(scene, 5);
+  std::uint64_t seed = 0;
+  sim::World world(scene.model());
+  auto realised = sim::ScenarioRealiser(scene).realise(world, statespace::draw_state(scene.spec().initial_states, seed), seed);
+  auto plan = execution::TaskPlanner(scene.spec()).plan(realised.observed).plan;
+  for (seed = 1; plan.empty(); ++seed) {  // a seed whose scene is not already the goal
+    realised = sim::ScenarioRealiser(scene).realise(world, statespace::draw_state(scene.spec().initial_states, seed), seed);
+    plan = execution::TaskPlanner(scene.spec()).plan(realised.observed).plan;
+  }
+  ASSERT_EQ(plan.front().name, "grab");
+  sim::Robot robot(scene.model());
+  const auto taught = teacher.demonstrate(world, robot, {{}, plan.at(0), plan.size() > 1 ? plan[1] : schema::SymbolicAction{}});
+  EXPECT_TRUE(taught.completed) << taught.failure;
+  EXPECT_NE(robot.gripper().graspedBody(world), -1) << "the grab leaves the box in the hand";
+
+  // a skill the teacher does not have, or a declaration it cannot perform, is the file's error
+  const auto rejected = [&](const std::string& teacher_section, const std::string& cause) {
+    const sim::TaskScene bad(write(teacher_section));
+    try {
+      sim::TeachingOracle t(bad, 5);
+      ADD_FAILURE() << "expected '" << cause << "'";
+    } catch (const scenario::ScenarioError& e) {
+      EXPECT_NE(std::string(e.what()).find(cause), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(dir + "/scenario.yaml:"), std::string::npos) << e.what();
+    }
+  };
+  rejected("teacher:\n  grab: {skill: juggle}\n", "no skill is called 'juggle'");
+  rejected("teacher:\n  grab: {skill: grasp-from-above, grip: handle}\n", "grip 'handle' is none of rim, bottom, over-neck");
+  rejected("teacher:\n  put-on: {skill: set-down-from-above, object: 1}\n", "needs the 'target' argument");
+  // an operator without a declared skill is asked for in vain
+  const sim::TaskScene partial(write("teacher:\n  put-on: {skill: set-down-from-above, object: 1, target: 2}\n"));
+  sim::TeachingOracle unsure(partial, 5);
+  sim::World w2(partial.model());
+  sim::Robot r2(partial.model());
+  EXPECT_THROW((void)unsure.demonstrate(w2, r2, {{}, plan.at(0), {}}), std::invalid_argument);
 }
