@@ -61,7 +61,7 @@ struct InitialStateSpace {
 };
 
 /// Which of the teacher's skills performs an operator, and with which of its arguments
-/// (scenario file `teacher`; the skills are sim/teaching's, docs/teacher.md lists them).
+/// (scenario file `teacher`; the skills are sim/teaching's, scenarios/README.md lists them).
 struct SkillUse {
   std::string op;     ///< the domain's operator
   std::string skill;  ///< e.g. "grasp-from-above"

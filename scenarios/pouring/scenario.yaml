@@ -41,7 +41,7 @@ initial_states:           # every state the domain reaches from this problem's i
   reachable_from: scenarios/pouring/problems/table2.pddl
   order: scenarios/pouring/state_order.txt   # the order seeds draw them in
   keep: ["(in hand air)", "(in bottle water)"]   # hand empty, nothing poured yet: 60 states
-teacher:                  # the skill a person uses for each operator (docs/teacher.md)
+teacher:                  # the skill a person uses for each operator (scenarios/README.md)
   pick-top:            {skill: grasp-from-above, object: 1, grip: rim}
   place-top:           {skill: set-down-from-above, object: 1, target: 2}
   pick-bottom:         {skill: grasp-from-above, object: 1, grip: bottom}

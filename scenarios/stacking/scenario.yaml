@@ -26,6 +26,6 @@ initial_states:           # every state the domain reaches from this problem's i
   reachable_from: scenarios/stacking/problems/table2.pddl
   order: scenarios/stacking/state_order.txt   # the order seeds draw them in
   keep: ["(in hand air)"] # hand empty: 60 states
-teacher:                  # the skill a person uses for each operator (docs/teacher.md)
+teacher:                  # the skill a person uses for each operator (scenarios/README.md)
   pick-top:  {skill: grasp-from-above, object: 1}
   place-top: {skill: set-down-from-above, object: 1, target: 2}

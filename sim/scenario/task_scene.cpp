@@ -32,6 +32,13 @@ TaskScene::TaskScene(scenario::ScenarioSpec spec)
     body_name_[static_cast<std::size_t>(id)] = o.name;
   }
   World probe(model_);  // the parts are static: read their extent once from the model's pose
+  for (const int id : object_body_) {
+    try {
+      object_geometry_.push_back(objectGeometry(probe, id));
+    } catch (const SimError& e) {
+      throw scenario::ScenarioError(spec_.file + ": error: object body '" + model_.name(mjOBJ_BODY, id) + "': " + e.what());
+    }
+  }
   for (const auto& p : spec_.table_parts) {
     const int id = body(p, "table part");
     part_body_.push_back(id);
@@ -48,6 +55,12 @@ TaskScene::TaskScene(scenario::ScenarioSpec spec)
 int TaskScene::objectBody(const std::string& name) const {
   for (std::size_t i = 0; i < spec_.objects.size(); ++i)
     if (spec_.objects[i].name == name) return object_body_[i];
+  throw scenario::ScenarioError(spec_.file + ": error: unknown object '" + name + "'");
+}
+
+const ObjectGeometry& TaskScene::geometry(const std::string& name) const {
+  for (std::size_t i = 0; i < spec_.objects.size(); ++i)
+    if (spec_.objects[i].name == name) return object_geometry_[i];
   throw scenario::ScenarioError(spec_.file + ": error: unknown object '" + name + "'");
 }
 

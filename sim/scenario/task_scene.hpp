@@ -9,6 +9,7 @@
 #include "core/predicates/predicate_reader.hpp"
 #include "core/scenario/scenario_spec.hpp"
 #include "sim/control/gripper.hpp"
+#include "sim/scenario/object_geometry.hpp"
 #include "sim/world/model.hpp"
 #include "sim/world/water.hpp"
 #include "sim/world/world.hpp"
@@ -32,6 +33,8 @@ class TaskScene {
   [[nodiscard]] const Water& water() const noexcept { return water_; }
   /// Body id of a scenario object (by PDDL name).
   [[nodiscard]] int objectBody(const std::string& name) const;
+  /// An object's size from the model (by PDDL name).
+  [[nodiscard]] const ObjectGeometry& geometry(const std::string& name) const;
   /// Body id of a table part (by name).
   [[nodiscard]] int partBody(const std::string& name) const;
   /// World height of a part's top surface and its x-y region.
@@ -51,6 +54,7 @@ class TaskScene {
   Water water_;
   std::vector<std::string> body_name_;  // per body: object / part name, "hand", or "" (ignored)
   std::vector<int> object_body_;        // in spec order
+  std::vector<ObjectGeometry> object_geometry_;  // in spec order
   std::vector<int> part_body_;          // in spec order
   std::vector<predicates::TablePartRegion> part_region_;
   std::vector<double> part_top_;

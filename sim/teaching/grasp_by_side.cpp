@@ -11,6 +11,9 @@ namespace octamp::sim {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+// m from a cup's rim down to the pads' centres in a side grasp high on its wall: half a pad
+// (0.0225 m) less half a millimetre
+constexpr double kPadsUnderTheRim = 0.022;
 
 }  // namespace
 
@@ -100,11 +103,13 @@ std::optional<std::string> performGraspBySide(Lesson& h, const SkillStep& step) 
   const std::string& type = h.scene().spec().object(object).type;
   const int b = h.body(object);
   // the wrist (a 5.5 cm sphere 18 cm behind the pads) must clear the table, so a cup is
-  // held high on its wall, the bottle at its middle (least torque, the water sloshes least)
-  double height = type == "cup" ? 0.068 : 0.10;
+  // held high on its wall (the pads' upper edges half a millimetre under its rim), the bottle
+  // at its middle (least torque, the water sloshes least)
+  const ObjectGeometry& size = h.scene().geometry(object);
+  double height = type == "cup" ? size.height - kPadsUnderTheRim : size.height / 2.0;
   // pick2turn: a cup about to be turned over is held as low as the wrist allows, so that
   // after the half turn the pads sit as high above its rim as possible and it drops the least
-  // (a cup is 9 cm tall: held at h it ends 9 - h above what was its bottom)
+  // (held at h above its bottom it ends its height less h above what was its bottom)
   const bool upright_now = (h.world().bodyPose(b).orientation * Eigen::Vector3d::UnitZ()).z() > 0.0;
   const bool turn_next = step.nextIs("set-down-by-side") && step.next_use->upright != upright_now;
   if (type == "cup" && turn_next) height = kMinPadHeight;

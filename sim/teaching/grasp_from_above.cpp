@@ -13,16 +13,18 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 // half the height of a finger pad: a top grasp reaches this far below the tool centre point
 constexpr double kPadHalfHeight = 0.0225;
-// a covering cup's floor plate (6 mm) rests on the bottle's mouth and its wall reaches down over
-// the neck, which widens from 0.025 m at the mouth to the bottle's 0.040 m 5 cm lower: the cup's
+// a covering cup's floor plate rests on the bottle's mouth and its wall reaches down over the
+// neck, which widens from 0.025 m at the mouth to the bottle's 0.040 m 5 cm lower: the cup's
 // wall (0.037 m) is the outermost thing for the top 3.5 cm of the neck. Fingers closing on the
 // cup lower down would stop on the bottle, so a covering cup is held with the pads' lower edges
-// at most this far below its top. Not the whole 3.5 cm: the neck's twelve plates reach
-// 0.0252 + 0.3 d m out at d below the mouth, 3.5 % more at their corners, and a cup lands up
-// to 3 mm off the bottle's axis. 1.9 cm below the mouth leaves the pads 5 mm outside the
+// at most its floor plus this far below its top. Not the whole 3.5 cm: the neck's twelve plates
+// reach 0.0252 + 0.3 d m out at d below the mouth, 3.5 % more at their corners, and a cup lands
+// up to 3 mm off the bottle's axis. 1.9 cm below the mouth leaves the pads 5 mm outside the
 // neck's corners there and 2.2 cm of wall between them; lower, the neck presses a pad through
 // the cup's wall as the cup lands, and opening the hand drags the cup off the mouth
-constexpr double kCoverBand = 0.006 + 0.019;
+constexpr double kBelowTheMouth = 0.019;
+// m a cup lifted off the bottle or another cup is carried with its rim above what it was over
+constexpr double kClearOfWhatItWasOver = 0.002;
 
 }  // namespace
 
@@ -59,11 +61,16 @@ std::optional<std::string> pickFromAbove(Lesson& h, const std::string& object, d
   if (auto e = h.closeOn(object)) return e;
   // lifting a cup off what it sits on: straight up, slowly, until its rim is clear, so friction
   // at the rim does not drag or tip what is underneath
+  double rim_clear = 0.0;  // hand height at which the lifted object's lowest point clears what it was over
   if (lift_speed > 0.0) {
+    rim_clear = grasp.z() + kClearOfWhatItWasOver + h.topBeneath(b) - h.world().worldBoundingBox(b).min().z();
     const ScopedSpeedLimits slow(h.robot().arm(), lift_speed, h.robot().arm().config().max_angular_speed);
     if (auto e = h.go({grasp + Eigen::Vector3d(0, 0, 0.06), down}, "lift clear")) return e;
   }
-  const Eigen::Vector3d lifted(grasp.x(), grasp.y(), h.config().carry_height + h.jitter(h.config().height_noise));
+  // up to carry height, and never back down over what it came off: a taller bottle or a deeper
+  // cup puts the rim of a cup lifted off the bottle still round the neck at the usual height
+  const double carry = h.config().carry_height + h.jitter(h.config().height_noise);
+  const Eigen::Vector3d lifted(grasp.x(), grasp.y(), std::max(carry, rim_clear));
   if (auto e = h.go({lifted, down}, "lift")) return e;
   return h.checkHeld(object, "lift");
 }
@@ -74,7 +81,10 @@ std::optional<std::string> performGraspFromAbove(Lesson& h, const SkillStep& ste
   // neck: both are held by that top band alone, the pads' lower edges clear of the mouth
   double below_top = step.use.grip == "bottom" ? 0.025 : 0.02;
   const bool covers_next = step.nextIs("set-down-from-above") && step.next_use->rest == "over-neck";
-  if (step.use.grip == "over-neck" || (step.use.grip == "bottom" && covers_next)) below_top = -(kPadHalfHeight - kCoverBand);
+  if (step.use.grip == "over-neck" || (step.use.grip == "bottom" && covers_next)) {
+    const double cover_band = h.scene().geometry(step.object()).floor + kBelowTheMouth;
+    below_top = -(kPadHalfHeight - cover_band);
+  }
   // off another cup or the bottle an upside-down cup is first lifted straight up and slowly:
   // its rim rests on what is below
   return pickFromAbove(h, step.object(), below_top, step.use.lift_clear ? 0.05 : 0.0);

@@ -57,6 +57,23 @@ double Lesson::safeHeight(int held, double hand_above_bottom, double clearance) 
   return top + clearance + hand_above_bottom;
 }
 
+double Lesson::topBeneath(int held) const {
+  const AlignedBox held_box = world_.worldBoundingBox(held);
+  const double held_radius = 0.5 * std::max(held_box.sizes().x(), held_box.sizes().y());
+  const Eigen::Vector2d axis = world_.bodyPose(held).position.head<2>();
+  double top = 0.0;
+  for (const auto& p : scene_.spec().table_parts) top = std::max(top, scene_.partTop(p));
+  for (const auto& o : scene_.spec().objects) {
+    const int ob = scene_.objectBody(o.name);
+    if (ob == held) continue;
+    const AlignedBox box = world_.worldBoundingBox(ob);
+    const double radius = 0.5 * std::max(box.sizes().x(), box.sizes().y());
+    if (box.max().z() < held_box.max().z() && (world_.bodyPose(ob).position.head<2>() - axis).norm() < held_radius + radius)
+      top = std::max(top, box.max().z());
+  }
+  return top;
+}
+
 bool Lesson::standsInTheWay(int held, const Eigen::Vector3d& from, const Eigen::Vector3d& to, double bottom_z) const {
   const AlignedBox held_box = world_.localBoundingBox(held);
   const double held_radius = 0.5 * std::max(held_box.sizes().x(), held_box.sizes().y());

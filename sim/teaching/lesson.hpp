@@ -65,6 +65,9 @@ class Lesson {
   /// `bottom_z`, would meet it on the straight horizontal way from `from` to `to` (the held
   /// object's axis; only x and y are read): within both radii and 2 cm of that line, its top
   /// above the held object's lowest point.
+  /// The highest top of the other objects beneath `held`'s top within both their radii of its
+  /// axis (what a cup lifted off the bottle or another cup was over); the table when none.
+  double topBeneath(int held) const;
   bool standsInTheWay(int held, const Eigen::Vector3d& from, const Eigen::Vector3d& to, double bottom_z) const;
 
   /// Carries the held object to `above` (then the caller lowers it): straight when that line

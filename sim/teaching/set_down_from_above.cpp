@@ -57,8 +57,9 @@ std::optional<std::string> placeOnto(Lesson& h, const std::string& object, const
 
 std::optional<std::string> performSetDownFromAbove(Lesson& h, const SkillStep& step) {
   // covering: the cup goes down over the neck until its floor rests on the mouth, so its
-  // origin (the outside of its floor) ends a floor's thickness above the mouth
-  const auto origin_above_top = step.use.rest == "over-neck" ? std::optional<double>(0.006) : std::nullopt;
+  // origin (the outside of its floor) ends its floor's thickness above the mouth
+  const auto origin_above_top =
+      step.use.rest == "over-neck" ? std::optional<double>(h.scene().geometry(step.object()).floor) : std::nullopt;
   return placeOnto(h, step.object(), step.target(), origin_above_top);
 }
 

@@ -55,6 +55,24 @@ Eigen::Vector3d geomHalfExtents(const mjModel* m, int g) {
 
 Eigen::Quaterniond toQuat(const mjtNum* q) { return {q[0], q[1], q[2], q[3]}; }
 
+// visual-only geoms do not take part in the physics the predicates read
+bool isCollisionGeom(const mjModel* m, int g) {
+  return !(m->geom_contype[g] == 0 && m->geom_conaffinity[g] == 0) && m->geom_type[g] != mjGEOM_PLANE;
+}
+
+/// A geom's bounding box in its body's frame.
+AlignedBox geomLocalBox(const mjModel* m, int g) {
+  const Eigen::Vector3d half = geomHalfExtents(m, g);
+  const Eigen::Vector3d centre(m->geom_pos[3 * g], m->geom_pos[3 * g + 1], m->geom_pos[3 * g + 2]);
+  const Eigen::Matrix3d r = toQuat(m->geom_quat + 4 * g).normalized().toRotationMatrix();
+  AlignedBox box;  // starts empty
+  for (int corner = 0; corner < 8; ++corner) {
+    const Eigen::Vector3d sign((corner & 1) ? 1.0 : -1.0, (corner & 2) ? 1.0 : -1.0, (corner & 4) ? 1.0 : -1.0);
+    box.extend(centre + r * half.cwiseProduct(sign));
+  }
+  return box;
+}
+
 }  // namespace
 
 World::World(const Model& model) : model_(&model) {
@@ -232,23 +250,21 @@ void World::setBodyPose(std::string_view body, const Pose& pose) {
   forward();
 }
 
+std::vector<AlignedBox> World::localGeomBoxes(int body) const {
+  const mjModel* m = rawModel();
+  std::vector<AlignedBox> boxes;
+  const int first = m->body_geomadr[body];
+  for (int g = first; first >= 0 && g < first + m->body_geomnum[body]; ++g)
+    if (isCollisionGeom(m, g)) boxes.push_back(geomLocalBox(m, g));
+  return boxes;
+}
+
 AlignedBox World::localBoundingBox(int body) const {
   const mjModel* m = rawModel();
   AlignedBox box;  // starts empty
   const int first = m->body_geomadr[body];
-  for (int g = first; first >= 0 && g < first + m->body_geomnum[body]; ++g) {
-    if ((m->geom_contype[g] == 0 && m->geom_conaffinity[g] == 0) || m->geom_type[g] == mjGEOM_PLANE) {
-      continue;  // visual-only geoms do not take part in the physics the predicates read
-    }
-    const Eigen::Vector3d half = geomHalfExtents(m, g);
-    const Eigen::Vector3d centre(m->geom_pos[3 * g], m->geom_pos[3 * g + 1], m->geom_pos[3 * g + 2]);
-    const Eigen::Matrix3d r = toQuat(m->geom_quat + 4 * g).normalized().toRotationMatrix();
-    for (int corner = 0; corner < 8; ++corner) {
-      const Eigen::Vector3d sign((corner & 1) ? 1.0 : -1.0, (corner & 2) ? 1.0 : -1.0,
-                                 (corner & 4) ? 1.0 : -1.0);
-      box.extend(centre + r * half.cwiseProduct(sign));
-    }
-  }
+  for (int g = first; first >= 0 && g < first + m->body_geomnum[body]; ++g)
+    if (isCollisionGeom(m, g)) box.extend(geomLocalBox(m, g));
   return box;
 }
 

@@ -91,6 +91,9 @@ class World {
 
   /// Bounding box of a body's collision geoms in the body's own frame.
   [[nodiscard]] AlignedBox localBoundingBox(int body) const;
+  /// The bounding box of each of a body's collision geoms in the body's own frame, in the
+  /// model's order (a vessel's floor plate, rim and wall plates).
+  [[nodiscard]] std::vector<AlignedBox> localGeomBoxes(int body) const;
   [[nodiscard]] AlignedBox localBoundingBox(std::string_view body) const {
     return localBoundingBox(model_->bodyId(body));
   }

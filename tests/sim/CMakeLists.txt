@@ -26,6 +26,7 @@ octamp_add_test(test_arm_kinematics test_arm_kinematics.cpp LIBS octamp::sim QUI
 octamp_add_test(test_assets test_assets.cpp LIBS octamp::sim QUICK_SIM)
 octamp_add_test(test_teaching_oracle test_teaching_oracle.cpp LIBS octamp::sim QUICK_SIM)
 octamp_add_test(test_execution_loop test_execution_loop.cpp LIBS octamp::sim octamp::batch QUICK_SIM)
+octamp_add_test(test_variants test_variants.cpp LIBS octamp::sim)
 octamp_add_test(test_physical_monitor test_physical_monitor.cpp LIBS octamp::sim QUICK_SIM)
 octamp_add_test(test_schema_player test_schema_player.cpp LIBS octamp::sim)
 octamp_add_test(test_target_frame test_target_frame.cpp LIBS octamp::sim QUICK_SIM)

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 #include <numbers>
 
@@ -14,6 +15,7 @@
 #include "sim/control/scripted.hpp"
 #include "sim/scenario/scenario_realiser.hpp"
 #include "sim/scenario/task_scene.hpp"
+#include "tests/scenario_files.hpp"
 
 using namespace octamp;
 
@@ -45,27 +47,45 @@ class RandomScenarios : public ::testing::TestWithParam<std::string> {};
 
 }  // namespace
 
-TEST_P(RandomScenarios, TwoHundredSeedsSettleIntoTheIntendedStateAndArePlannable) {
+// The two tasks on 200 seeds; each variant on 25 in CI and on 200 with OCTAMP_SCENE_SEEDS=200
+// (scripts/variant_table.sh runs that).
+int seedsFor(const std::string& scenario_file) {
+  if (scenario_file.find("scenarios/variants/") == std::string::npos) return 200;
+  const char* env = std::getenv("OCTAMP_SCENE_SEEDS");
+  return env != nullptr ? std::max(1, std::atoi(env)) : 25;
+}
+
+TEST_P(RandomScenarios, SeededScenesSettleIntoTheIntendedStateAndArePlannable) {
   const std::string task = GetParam();
-  const sim::TaskScene scene(scenario::load_task_scenario(task, kData));
+  const sim::TaskScene scene(scenario::load_scenario(kData / task, kData));
   sim::World world(scene.model());
   const sim::ScenarioRealiser realiser(scene);
-  const auto states = scenario::load_task_scenario(task, OCTAMP_SOURCE_DIR).initial_states;
+  const auto& states = scene.spec().initial_states;
   const auto domain = pddl::load_domain(scene.spec().domain.string());
   int matched = 0;
-  for (std::uint64_t seed = 0; seed < 200; ++seed) {
+  const int seeds = seedsFor(task);
+  for (std::uint64_t seed = 0; seed < static_cast<std::uint64_t>(seeds); ++seed) {
     const auto r = realiser.realise(world, statespace::draw_state(states, seed), seed);
     EXPECT_TRUE(r.matches()) << task << " seed " << seed << ":" << diff(r);
     matched += r.matches();
-    const std::string name = task + "-" + std::to_string(seed);
+    const std::string name = scene.spec().task + "-" + std::to_string(seed);
     const auto problem = pddl::parse_problem(scenario::problem_text(scene.spec(), r.observed, name), name, domain);
     const auto o = planning::plan_problem(domain, problem, {});
     EXPECT_EQ(o.status, planning::SearchStatus::Solved) << name;
   }
   RecordProperty("matched", matched);
+  RecordProperty("seeds", seeds);
 }
 
-INSTANTIATE_TEST_SUITE_P(Tasks, RandomScenarios, ::testing::Values("stacking", "pouring"));
+// the two tasks and every variant
+std::vector<std::string> everyScenario() {
+  std::vector<std::string> files = {"scenarios/stacking/scenario.yaml", "scenarios/pouring/scenario.yaml"};
+  const auto variants = test::variant_scenarios();
+  files.insert(files.end(), variants.begin(), variants.end());
+  return files;
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, RandomScenarios, ::testing::ValuesIn(everyScenario()), test::scenario_test_name);
 
 TEST(ScenarioRealiser, IsDeterministicAndJitterDoesNotChangeTheFacts) {
   const sim::TaskScene scene(scenario::load_task_scenario("stacking", kData));

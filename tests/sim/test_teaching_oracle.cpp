@@ -288,3 +288,21 @@ TEST(TeachingOracle, AnOperatorOfAUsersDomainIsTaughtThroughItsDeclaredSkill) {
   sim::Robot r2(partial.model());
   EXPECT_THROW((void)unsure.demonstrate(w2, r2, {{}, plan.at(0), {}}), std::invalid_argument);
 }
+
+// The teacher reads an object's size from the model; for the paper's cups and bottle those are
+// exactly the dimensions scripts/gen_containers.py writes (height 0.09 m and 0.20 m, 3 mm
+// half-thick floor plates).
+TEST(TeachingOracle, TheObjectsSizesAreTheModelsOwn) {
+  const auto& cup = pouring().geometry("whitec");
+  EXPECT_EQ(cup.height, 0.09);
+  EXPECT_EQ(cup.floor, 0.006);
+  EXPECT_NEAR(cup.radius, 0.037, 0.001);
+  const auto& bottle = pouring().geometry("bottle");
+  EXPECT_EQ(bottle.height, 0.2);
+  EXPECT_EQ(bottle.floor, 0.006);
+  EXPECT_NEAR(bottle.radius, 0.040, 0.001);
+  const auto& box = stacking().geometry("whiteb");
+  EXPECT_GT(box.height, 0.0);
+  EXPECT_EQ(box.floor, box.height);  // one geom
+  EXPECT_THROW((void)pouring().geometry("teapot"), scenario::ScenarioError);
+}

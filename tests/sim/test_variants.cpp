@@ -1,0 +1,48 @@
+// Changed scenes run with no code of their own: the first problems of every variant under
+// scenarios/variants/, taught from an empty database (AC) and then replayed with the teacher off.
+// This is CI's slice of the variant suite (not in the sanitized quick set: a pouring problem
+// takes ten seconds); scripts/variant_table.sh gives the 30-problem table.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "core/execution/execution_report.hpp"
+#include "sim/execution/execution_loop.hpp"
+#include "tests/scenario_files.hpp"
+#include "tests/scratch_path.hpp"
+
+namespace {
+
+using namespace octamp;
+
+schemadb::SchemaDatabase scratchDb(const std::string& path) {
+  std::filesystem::remove(path);
+  schemadb::OpenOptions o;
+  o.sync_to_disk = false;
+  return schemadb::SchemaDatabase(path, o);
+}
+
+}  // namespace
+
+class Variant : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Variant, ItsFirstProblemsAreTaughtAndSolvedWithoutAFailure) {
+  const sim::TaskScene scene(scenario::load_scenario(std::filesystem::path(OCTAMP_SOURCE_DIR) / GetParam(), OCTAMP_SOURCE_DIR));
+  auto db = scratchDb(test::scratch_path("variant.sqlite").string());
+  sim::TeachingOracle teacher(scene, 7);
+  sim::ExecutionLoop taught(scene, db, &teacher);
+  // a pouring problem costs ten times a stacking one: two of those, four of these
+  const std::uint64_t problems = scene.spec().task == "pouring" ? 2 : 4;
+  for (std::uint64_t s = 1; s <= problems; ++s) {
+    const auto r = taught.solve(s);
+    EXPECT_TRUE(r.solved) << GetParam() << " seed " << s << ": " << execution::to_json(r, execution::JsonTimings::Omit);
+    EXPECT_EQ(r.failures, 0) << GetParam() << " seed " << s << ": " << execution::to_json(r, execution::JsonTimings::Omit);
+  }
+  // what the teacher taught plays back on its own
+  sim::ExecutionLoop alone(scene, db, nullptr);
+  const auto again = alone.solve(1);
+  EXPECT_TRUE(again.solved) << execution::to_json(again, execution::JsonTimings::Omit);
+  EXPECT_EQ(again.demonstrations, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, Variant, ::testing::ValuesIn(test::variant_scenarios()), test::scenario_test_name);
