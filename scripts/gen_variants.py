@@ -103,6 +103,40 @@ POURING = {
 }
 
 
+# pouring scenes with the paper's objects in a changed world: name -> (friction factor, m
+# each table part is narrower)
+POURING_WORLDS = {
+    "pouring-friction-x0.7": (0.7, 0.0),
+    "pouring-parts-4cm-narrower": (1.0, 0.04),
+}
+
+
+def scaled_friction(k):
+    """defaults.xml with every sliding friction coefficient (objects, table, pads) times k."""
+    import re
+    text = open(os.path.join(ROOT, "models/common/defaults.xml")).read()
+    def scale(m):
+        first, rest = m.group(1), m.group(2)
+        return f'friction="{float(first) * k:.3g}{rest}"'
+    text = re.sub(r'friction="([0-9.]+)( [^"]*)"', scale, text)
+    return text.replace("<!-- Shared physics defaults of every octamp scene.",
+                        f"<!-- Written by scripts/gen_variants.py: defaults.xml with every sliding friction x{k}.\n"
+                        "     Shared physics defaults of every octamp scene.", 1)
+
+
+def narrower_table(by):
+    """table.xml with each part `by` m narrower (y), the parts still side by side on the frame."""
+    import re
+    text = open(os.path.join(ROOT, "models/common/table.xml")).read()
+    half = 0.09 - by / 2.0
+    text = text.replace('size="0.15 0.09 0.02"', f'size="0.15 {half:.3f} 0.02"')
+    text = text.replace('<body name="tablel" pos="0.55 0.18 0.68">', f'<body name="tablel" pos="0.55 {2 * half:.3f} 0.68">')
+    text = text.replace('<body name="tabler" pos="0.55 -0.18 0.68">', f'<body name="tabler" pos="0.55 {-2 * half:.3f} 0.68">')
+    text = re.sub(r'pos="0.55 0.09 0.7003"', f'pos="0.55 {half:.3f} 0.7003"', text)
+    text = re.sub(r'pos="0.55 -0.09 0.7003"', f'pos="0.55 {-half:.3f} 0.7003"', text)
+    return text.replace("<!-- The work table,", f"<!-- Written by scripts/gen_variants.py: table.xml with each part {by * 100:.0f} cm narrower.\n     The work table,", 1)
+
+
 def containers():
     spec = importlib.util.spec_from_file_location("gen_containers", os.path.join(ROOT, "scripts/gen_containers.py"))
     mod = importlib.util.module_from_spec(spec)
@@ -146,29 +180,93 @@ def pouring_scenario(name):
     return head + body
 
 
+def pouring_world_scene(name, friction, narrower):
+    defaults = "defaults.xml" if friction == 1.0 else f"defaults-friction-x{friction}.xml"
+    table = "table.xml" if narrower == 0.0 else f"table-parts-{narrower * 100:.0f}cm-narrower.xml"
+    base = open(os.path.join(ROOT, "models/scenes/pouring.xml")).read()
+    head = (f"<!-- octamp variant {name}, written by scripts/gen_variants.py (edit the script, not this\n"
+            f"     file): the pouring scene with {defaults} and {table} from models/common/. -->\n")
+    text = head + base[base.index("<mujoco"):]
+    text = text.replace('<mujoco model="octamp_pouring">', f'<mujoco model="octamp_{name.replace("-", "_").replace(".", "_")}">')
+    text = text.replace('<include file="../common/defaults.xml"/>', f'<include file="../common/{defaults}"/>')
+    text = text.replace('<include file="../common/table.xml"/>', f'<include file="../common/{table}"/>')
+    if narrower > 0.0:  # the default poses on the outer parts move with them
+        y = 0.18 - narrower
+        text = text.replace("0.55 0.18 ", f"0.55 {y:.3f} ").replace("0.55 -0.18 ", f"0.55 {-y:.3f} ")
+    return text
+
+
+def third_cup_scene(name):
+    gc = containers()
+    base = open(os.path.join(ROOT, "models/scenes/pouring.xml")).read()
+    head = (f"<!-- octamp variant {name}, written by scripts/gen_variants.py (edit the script, not this\n"
+            f"     file): the pouring scene with a third cup, blueC, the size of the other two, on tablem. -->\n")
+    text = head + base[base.index("<mujoco"):]
+    text = text.replace('<mujoco model="octamp_pouring">', f'<mujoco model="octamp_{name.replace("-", "_")}">')
+    _, r, w, h, mouth, dens, _ = {o[0]: o for o in gc.OBJECTS}["whiteC"]
+    geoms = gc.geoms("blueC", r, w, h, mouth, dens, "0.2 0.35 0.85 1")
+    body = ('    <body name="blueC" pos="0.55 0 0.7001">\n      <freejoint name="blueC"/>\n'
+            + "".join("      " + g + "\n" for g in geoms) + "    </body>\n")
+    return text.replace('    <include file="../objects/water.xml"/>\n', body + '    <include file="../objects/water.xml"/>\n')
+
+
+def third_cup_scenario(name):
+    text = pouring_scenario(name)
+    text = text.replace("  - {name: redc,   type: cup, body: redC,   holds_objects: true}\n",
+                        "  - {name: redc,   type: cup, body: redC,   holds_objects: true}\n"
+                        "  - {name: bluec,  type: cup, body: blueC,  holds_objects: true}\n")
+    text = "\n".join(l for l in text.split("\n") if not l.strip().startswith("order:"))
+    text = text.replace("reachable_from: scenarios/pouring/problems/table2.pddl",
+                        f"reachable_from: scenarios/variants/{name}/reference.pddl")
+    return text.replace("nothing poured yet: 60 states", "nothing poured yet")
+
+
+THIRD_CUP_REFERENCE = """; The reference state of the third-cup variant: the paper's Table II pouring state with the
+; third cup upright on tablel. Written by scripts/gen_variants.py.
+(define (problem pouring-third-cup-reference)
+  (:domain pouring)
+  (:objects bottle - bottle
+            whitec redc bluec - cup
+            tablel tablem tabler - tablepart)
+  (:init (in hand air)
+         (on tablel bluec) (under bluec tablel) (on bluec air) (side bluec air)
+         (on tabler bottle) (under bottle tabler) (side bottle air) (in bottle water)
+         (on bottle redc) (on redc bottle) (in redc bottle) (under redc air) (side redc air)
+         (on tablem whitec) (on whitec tablem) (under whitec air) (side whitec air))
+  (:goal (in hand air)))
+"""
+
+
+def write(rel, text):
+    path = os.path.join(ROOT, rel)
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "w") as f:
+        f.write(text)
+
+
+def write_variant(name, scene, scenario, reference=None):
+    """The variant's scene, its scenario and, when its objects differ, its reference problem."""
+    write(f"models/scenes/{name}.xml", scene)
+    write(f"scenarios/variants/{name}/scenario.yaml", scenario)
+    if reference is not None:
+        write(f"scenarios/variants/{name}/reference.pddl", reference)
+
+
 def main():
     for name, boxes in STACKING.items():
-        with open(os.path.join(ROOT, "models/scenes", name + ".xml"), "w") as f:
-            f.write(stacking_scene(name, boxes))
-        d = os.path.join(ROOT, "scenarios/variants", name)
-        os.makedirs(d, exist_ok=True)
-        with open(os.path.join(d, "scenario.yaml"), "w") as f:
-            f.write(stacking_scenario(name, boxes))
-        if len(boxes) == 4:
-            with open(os.path.join(d, "reference.pddl"), "w") as f:
-                f.write(four_box_reference())
-
-
-def main_pouring():
+        write_variant(name, stacking_scene(name, boxes), stacking_scenario(name, boxes),
+                      four_box_reference() if len(boxes) == 4 else None)
     for name, (cup_k, bottle_k) in POURING.items():
-        with open(os.path.join(ROOT, "models/scenes", name + ".xml"), "w") as f:
-            f.write(pouring_scene(name, cup_k, bottle_k))
-        d = os.path.join(ROOT, "scenarios/variants", name)
-        os.makedirs(d, exist_ok=True)
-        with open(os.path.join(d, "scenario.yaml"), "w") as f:
-            f.write(pouring_scenario(name))
+        write_variant(name, pouring_scene(name, cup_k, bottle_k), pouring_scenario(name))
+    for name, (friction, narrower) in POURING_WORLDS.items():
+        if friction != 1.0:
+            write(f"models/common/defaults-friction-x{friction}.xml", scaled_friction(friction))
+        if narrower > 0.0:
+            write(f"models/common/table-parts-{narrower * 100:.0f}cm-narrower.xml", narrower_table(narrower))
+        write_variant(name, pouring_world_scene(name, friction, narrower), pouring_scenario(name))
+    name = "pouring-third-cup"
+    write_variant(name, third_cup_scene(name), third_cup_scenario(name), THIRD_CUP_REFERENCE)
 
 
 if __name__ == "__main__":
     main()
-    main_pouring()
