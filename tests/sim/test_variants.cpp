@@ -49,7 +49,9 @@ TEST_P(Variant, ItsFirstProblemsAreTaughtAndSolvedWithoutAFailure) {
     if (known_gap) {
       EXPECT_FALSE(r.end.empty()) << report;
       for (const auto& a : r.actions) {
-        if (!a.ok) EXPECT_FALSE(a.cause.empty()) << report;
+        if (!a.ok) {
+          EXPECT_FALSE(a.cause.empty()) << report;
+        }
       }
       continue;
     }
