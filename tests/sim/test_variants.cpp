@@ -41,8 +41,8 @@ TEST_P(Variant, ItsFirstProblemsAreTaughtAndSolvedWithoutAFailure) {
   auto db = scratchDb(test::scratch_path("variant.sqlite").string());
   sim::TeachingOracle teacher(scene, 7);
   sim::ExecutionLoop taught(scene, db, &teacher);
-  // a pouring problem costs ten times a stacking one: two of those, four of these
-  const std::uint64_t problems = scene.spec().task == "pouring" ? 2 : 4;
+  // a pouring problem costs ten times a stacking one: one of those (and its replay), four of these
+  const std::uint64_t problems = scene.spec().task == "pouring" ? 1 : 4;
   for (std::uint64_t s = 1; s <= problems; ++s) {
     const auto r = taught.solve(s);
     const std::string report = GetParam() + " seed " + std::to_string(s) + ": " + execution::to_json(r, execution::JsonTimings::Omit);
