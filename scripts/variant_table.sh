@@ -11,12 +11,15 @@ build="${OCTAMP_BUILD_DIR:-$root/build}"
 out="${1:-$root/results/variants}"
 cd "$root"
 mkdir -p "$out"
-OCTAMP_SCENE_SEEDS=200 "$build/tests/sim/test_scenario_realiser" --gtest_filter='*RandomScenarios*' \
-  > "$out/scene_check.txt" 2>&1 || { tail -20 "$out/scene_check.txt"; echo "scene check failed" >&2; exit 1; }
+if ! grep -q "PASSED" "$out/scene_check.txt" 2>/dev/null; then
+  OCTAMP_SCENE_SEEDS=200 "$build/tests/sim/test_scenario_realiser" --gtest_filter='*RandomScenarios*' \
+    > "$out/scene_check.txt" 2>&1 || { tail -20 "$out/scene_check.txt"; echo "scene check failed" >&2; exit 1; }
+fi
 jobs=()
-for v in scenarios/variants/*/scenario.yaml; do
-  name="$(basename "$(dirname "$v")")"
-  for mode in ac sa; do
+# every variant's AC sequence first, then the SA ones
+for mode in ac sa; do
+  for v in scenarios/variants/*/scenario.yaml; do
+    name="$(basename "$(dirname "$v")")"
     [ -f "$out/$name-$mode/summary.json" ] && continue
     rm -rf "${out:?}/$name-$mode"
     "$build/app/octamp" run --scenario "$v" --runs 1 --problems 30 --mode "$mode" --seed 2027 --jobs 1 \
@@ -37,6 +40,10 @@ for d in sorted(glob.glob(os.path.join(out, "*-ac"))):
     causes = []
     for mode in ("ac", "sa"):
         f = os.path.join(out, f"{name}-{mode}")
+        if not os.path.exists(os.path.join(f, "summary.json")):
+            row += ["–"] * (4 if mode == "ac" else 3)
+            causes.append("not run")
+            continue
         problems = list(csv.DictReader(open(os.path.join(f, "problems.csv"))))
         actions = list(csv.DictReader(open(os.path.join(f, "actions.csv"))))
         clean = sum(1 for p in problems if p["failures"] == "0" and p["solved"] == "1")
