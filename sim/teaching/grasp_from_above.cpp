@@ -28,7 +28,6 @@ constexpr double kClearOfWhatItWasOver = 0.002;
 
 }  // namespace
 
-// ---- grasps from above (boxes; vessels by the rim; upside-down cups by their bottom) ----
 /// Top pick: over the object, straight down, close, lift to carry height. A vessel is taken
 /// `grasp_below_top` under its top; `lift_speed` > 0 lifts it clear of its support slowly first.
 std::optional<std::string> pickFromAbove(Lesson& h, const std::string& object, double grasp_below_top, double lift_speed) {
