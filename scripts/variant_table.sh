@@ -3,8 +3,9 @@
 # scenarios/variants/, the 200-seed scene check and a 30-problem sequence from an empty
 # database with AC and with SA (held-out batch seed 2027, run 0), then one markdown row per
 # variant (scripts/variant_table.py): plans without failure, failures, demonstrations, the
-# teacher's own success and the most frequent failures. Usage: scripts/variant_table.sh [OUT] (default results/variants); a build
-# in build/ (or $OCTAMP_BUILD_DIR). Variants run two at a time.
+# teacher's own success and the most frequent failures.
+# Usage: scripts/variant_table.sh [OUT] (default results/variants), with a build in build/ (or
+# $OCTAMP_BUILD_DIR). Variants run two at a time; a rerun continues where one stopped.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${OCTAMP_BUILD_DIR:-$root/build}"
