@@ -28,9 +28,13 @@ cp -r "$root"/tests/fuzz/seeds/* "$seeds/"
 n=0
 pair() { { cat "$1"; printf '\0'; cat "$2"; } > "$seeds/pddl/pair_$((n++)).pddl"; }
 for task in "$root"/scenarios/*/; do
+  [ -f "$task/domain.pddl" ] || continue  # scenarios/variants/ holds scenario files only
   cp "$task/domain.pddl" "$seeds/pddl/domain_$((n++)).pddl"
   for prob in "$task"/problems/*.pddl; do pair "$task/domain.pddl" "$prob"; done
   cp "$task/scenario.yaml" "$seeds/scenario/$(basename "$task").yaml"
+done
+for variant in "$root"/scenarios/variants/*/scenario.yaml; do
+  cp "$variant" "$seeds/scenario/$(basename "$(dirname "$variant")").yaml"
 done
 data="$root/tests/core/data"
 for prob in "$data"/blocksworld-[0-9]*.pddl "$data"/blocksworld-unsolvable.pddl; do pair "$data/blocksworld-domain.pddl" "$prob"; done
