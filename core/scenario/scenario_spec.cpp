@@ -223,11 +223,7 @@ std::vector<statespace::SymbolicState> enumerate_initial_states(const ScenarioSp
     throw ScenarioError(spec.file + ": error: 'reachable_from' names a problem that does not read: " + e.what());
   }
   std::vector<std::string> init;
-  for (const auto& a : reference.init) {
-    std::string s = "(" + a.predicate;
-    for (const auto& x : a.args) s += " " + x;
-    init.push_back(s + ")");
-  }
+  for (const auto& a : reference.init) init.push_back(a.str());
   pddl::Problem own;
   try {
     own = pddl::parse_problem(problem_text(spec, init, "initial-states"), from, d);

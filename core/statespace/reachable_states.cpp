@@ -12,16 +12,6 @@
 
 namespace octamp::statespace {
 
-namespace {
-
-std::string atom_text(const pddl::Atom& a) {
-  std::string s = "(" + a.predicate;
-  for (const auto& x : a.args) s += " " + x;
-  return s + ")";
-}
-
-}  // namespace
-
 std::vector<SymbolicState> reachable_states(const pddl::Domain& domain, const pddl::Problem& from,
                                             const StateFilter& filter, std::size_t max_reachable) {
   const planning::GroundTask task = planning::ground(domain, from);
@@ -31,7 +21,7 @@ std::vector<SymbolicState> reachable_states(const pddl::Domain& domain, const pd
   // atoms of the init the grounder kept no fact for never change: every state has them
   std::vector<std::string> constant;
   for (const auto& a : from.init) {
-    const std::string s = atom_text(a);
+    const std::string s = a.str();
     if (task.find_fact(s) < 0) constant.push_back(s);
   }
   std::vector<bool> derived(static_cast<std::size_t>(task.num_facts()), false);

@@ -306,13 +306,12 @@ class Episode {
 ExecutionLoop::ExecutionLoop(const TaskScene& scene, schemadb::SchemaDatabase& database, TeachingOracle* teacher,
                              LoopConfig config)
     : scene_(&scene), database_(&database), teacher_(teacher), config_(std::move(config)),
-      keyer_(scene.spec(), config_.mode), planner_(scene.spec()), segmenter_(config_.segmenter),
-      states_(scene.spec().initial_states) {}
+      keyer_(scene.spec(), config_.mode), planner_(scene.spec()), segmenter_(config_.segmenter) {}
 
 execution::ProblemReport ExecutionLoop::solve(std::uint64_t seed, const std::vector<Perturbation>& pushes,
                                               const StepObserver& observer, const PhysicsObserver& physics_observer) {
   const Parts parts{*scene_, *database_, teacher_, config_, keyer_, planner_, segmenter_};
-  return Episode(parts, pushes, observer, physics_observer).run(seed, states_);
+  return Episode(parts, pushes, observer, physics_observer).run(seed, scene_->spec().initial_states);
 }
 
 }  // namespace octamp::sim

@@ -115,7 +115,6 @@ class ExecutionLoop {
   execution::ContextKeyer keyer_;
   execution::TaskPlanner planner_;
   demonstration::Segmenter segmenter_;
-  std::vector<statespace::SymbolicState> states_;  ///< the task's initial states, drawn from by seed
 };
 
 }  // namespace octamp::sim
