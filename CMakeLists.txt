@@ -11,6 +11,14 @@ option(OCTAMP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${PROJECT_I
 option(OCTAMP_WERROR "Treat warnings as errors" OFF)
 option(OCTAMP_SANITIZE "Build everything with AddressSanitizer and UBSan (scripts/sanitize.sh)" OFF)
 option(OCTAMP_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; implies OCTAMP_SANITIZE)" OFF)
+# Unity builds: every eight sources of a target compile as one, so Eigen, MuJoCo and the standard
+# library are parsed once per eight files, not per file (a clean Release build 350 s -> 253 s on
+# 2 cores). Off for an edit-compile loop, where one changed file then recompiles alone.
+option(OCTAMP_UNITY_BUILD "Compile each target's sources eight to a translation unit" ON)
+if(OCTAMP_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <random>
 #include <set>
 
@@ -12,8 +13,6 @@
 namespace octamp::sim {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 /// Uniform in [-a, a] from a 64-bit engine, the same on every platform.
 double symmetric(std::mt19937_64& rng, double a) {
@@ -145,7 +144,7 @@ RealisedState ScenarioRealiser::realise(World& world, const statespace::Symbolic
       }
       support_top = top_of.at(pl.support);
     }
-    double yaw = perturb(object, 2, rnd.yaw_jitter_deg * kPi / 180.0);
+    double yaw = perturb(object, 2, rnd.yaw_jitter_deg * std::numbers::pi / 180.0);
     if (!parts.count(pl.support) && !pl.covering && spec.object(name).holds_objects) {
       // a nested cup takes the yaw of the cup below: the square plates that stand in for the
       // round bottom and rim only meet flat when aligned (a corner reaches past the other cup's
@@ -159,7 +158,7 @@ RealisedState ScenarioRealiser::realise(World& world, const statespace::Symbolic
       z = support_top - local.min().z() + rnd.drop_height;
       top_of[name] = z + local.max().z();
     } else {
-      q = q * Eigen::Quaterniond(Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitX()));
+      q = q * Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX()));
       if (pl.covering) {
         // the cup's inner floor rests on the support's top: it sits `floor` above the cup's origin
         const Cavity cav = containerCavity(scene.model(), spec.object(name).body);

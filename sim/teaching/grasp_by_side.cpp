@@ -10,7 +10,6 @@ namespace octamp::sim {
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 // m from a cup's rim down to the pads' centres in a side grasp high on its wall: half a pad
 // (0.0225 m) less half a millimetre
 constexpr double kPadsUnderTheRim = 0.022;

@@ -10,7 +10,6 @@ namespace octamp::sim {
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 // half the height of a finger pad: a top grasp reaches this far below the tool centre point
 constexpr double kPadHalfHeight = 0.0225;
 // a covering cup's floor plate rests on the bottle's mouth and its wall reaches down over the

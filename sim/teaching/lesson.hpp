@@ -5,6 +5,7 @@
 // rehearsal mechanism all skills share: trying a way on a copy of the scene before going it.
 
 #include <functional>
+#include <numbers>
 #include <optional>
 #include <random>
 #include <string>
@@ -17,6 +18,8 @@
 #include "sim/teaching/teaching_oracle.hpp"
 
 namespace octamp::sim {
+
+inline constexpr double kPi = std::numbers::pi;
 
 // lowest the pads of a level hand may come to a surface: the wrist sphere (radius 0.055 m, on
 // the tool axis 0.178 m behind the pads) would touch it below this

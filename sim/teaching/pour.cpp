@@ -8,12 +8,6 @@
 
 namespace octamp::sim {
 
-namespace {
-
-constexpr double kPi = std::numbers::pi;
-
-}  // namespace
-
 /// Pours the held bottle into the cup: the first way that, in rehearsal, gets the water into
 /// the cup (a person sees where the stream goes and corrects the next try), the usual one
 /// when none does.

@@ -8,12 +8,6 @@
 
 namespace octamp::sim {
 
-namespace {
-
-constexpr double kPi = std::numbers::pi;
-
-}  // namespace
-
 /// Sets a side-held vessel down on the part, upright or upside down, then backs off along
 /// the approach and rises. A vessel held the other way up (or left on its side) is first
 /// turned about the (horizontal) approach. The hand goes no lower than kMinPadHeight above

@@ -6,12 +6,6 @@
 
 namespace octamp::sim {
 
-namespace {
-
-constexpr double kPi = std::numbers::pi;
-
-}  // namespace
-
 /// Sets the held object's lowest point down on `support`'s top, centred on it, from above.
 /// `origin_above_top`, when given, is where the held object's origin comes to rest above the
 /// support's top instead of its lowest point touching it (a cup covering the bottle).

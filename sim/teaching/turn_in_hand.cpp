@@ -6,10 +6,6 @@
 
 namespace octamp::sim {
 
-namespace {
-constexpr double kPi = std::numbers::pi;
-}  // namespace
-
 std::optional<std::string> turnInHand(Lesson& h, const std::string& object, const std::string& part, const Turn& turn) {
   if (turn.angle == 0.0) return std::nullopt;
   const Pose hand = h.tcp();

@@ -8,12 +8,6 @@
 
 namespace octamp::sim {
 
-namespace {
-
-constexpr double kPi = std::numbers::pi;
-
-}  // namespace
-
 /// Leaves a vessel just let go of: the open fingers (11 cm apart round a 7.4 cm cup) rise
 /// straight off it, and the hand turns down again over the part.
 std::optional<std::string> riseOff(Lesson& h, const Eigen::Vector3d& dir) {
