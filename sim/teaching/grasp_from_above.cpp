@@ -22,8 +22,10 @@ constexpr double kPadHalfHeight = 0.0225;
 // neck's corners there and 2.2 cm of wall between them; lower, the neck presses a pad through
 // the cup's wall as the cup lands, and opening the hand drags the cup off the mouth
 constexpr double kBelowTheMouth = 0.019;
-// m a cup lifted off the bottle or another cup is carried with its rim above what it was over
-constexpr double kClearOfWhatItWasOver = 0.002;
+// m a cup lifted off the bottle or another cup is carried with its rim above what it was over:
+// a clear centimetre, as a person lifts it. Replays of lifts taught 2 mm clear ended 4 mm or
+// more lower, the neck still in the cup (with the deeper cups, where no carry height hides it).
+constexpr double kClearOfWhatItWasOver = 0.01;
 
 }  // namespace
 
