@@ -67,11 +67,11 @@ class Episode {
     }();
     report_.initial_state = realised.observed;
     atoms_ = realised.observed;
-    PerturbationSchedule schedule(pushes_, push_bodies, world_.time());
+    schedule_ = PerturbationSchedule(pushes_, push_bodies, world_.time());
     robot_.setObserver([&](const World&) {
       monitor_.sample(world_);
       if (recorder_) recorder_->sample(world_);
-      if (!pushes_.empty()) schedule.update(world_, robot_.arm().tcpPose(world_).position);
+      if (!pushes_.empty()) schedule_.update(world_, robot_.arm().tcpPose(world_).position);
       if (physics_observer_) physics_observer_(moment_);
     });
     const std::int64_t acs_before = p_.database.size();
@@ -79,7 +79,7 @@ class Episode {
     for (int plan_index = 0; runPlan(plan_index); ++plan_index) {
     }
     robot_.wait(world_, 0.6);  // a push late in the last action gets its displacement measured
-    report_.events = schedule.fired();
+    report_.events = schedule_.fired();
     robot_.setObserver({});
     report_.acs_total = p_.database.size();
     report_.new_acs = report_.acs_total - acs_before;
@@ -216,6 +216,7 @@ class Episode {
     rec.action = pr.plan[t].str();
     rec.key = key.lookup.str();
     monitor_.begin(world_, target, pr.plan[t].args);
+    schedule_.actionStarted();
     moment_action_ = rec.action;
     moment_.plan = plan_index;
     moment_.step = rec.step;
@@ -295,6 +296,7 @@ class Episode {
   PhysicalMonitor monitor_;
   const SchemaPlayer player_;
   std::unique_ptr<DemonstrationRecorder> recorder_;
+  PerturbationSchedule schedule_;
   std::string moment_action_;  // owned here; the moment views it
   PhysicsMoment moment_{.world = world_, .robot = robot_, .plan = 0, .step = -1, .action = {}, .demonstrated = false};
   std::vector<std::string> atoms_;  // the facts believed: the last ones observed

@@ -1,13 +1,39 @@
 #include "sim/execution/perturbation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 
 namespace octamp::sim {
 
 namespace {
+
+// A displacement's force: a stiff, critically damped spring to the path (50 rad/s, so the
+// friction of a cup or a bottle leaves the object a few millimetres behind), held for a moment
+// at the end so the object stops there, never more than a firm hand's push.
+constexpr double kTrackStiffness = 2500.0;  // 1/s^2, times the mass
+constexpr double kTrackDamping = 100.0;     // 1/s, times the mass
+constexpr double kHoldAtTheEnd = 0.15;      // s
+constexpr double kMaxTrackForce = 20.0;     // N
+constexpr double kMaxTrackTorque = 1.0;     // N m
+// how far above the object's lowest point the force acts: at the table, friction's moment
+// about the centre of mass would tip a slender object pushed at its centre
+constexpr double kPushAboveTheBottom = 0.01;
+
+double yawOf(const Pose& pose) {
+  const Eigen::Vector3d x = pose.orientation * Eigen::Vector3d::UnitX();
+  return std::atan2(x.y(), x.x());
+}
+
+// minimum-jerk progress along [0, 1] and its rate, at s = elapsed / duration
+std::pair<double, double> minimumJerk(double s) {
+  s = std::clamp(s, 0.0, 1.0);
+  const double s2 = s * s;
+  return {s2 * s * (10.0 - 15.0 * s + 6.0 * s2), 30.0 * s2 * (1.0 - 2.0 * s + s2)};
+}
 
 double number(const std::string& s, const std::string& what, const std::string& text) {
   std::size_t used = 0;
@@ -22,25 +48,44 @@ double number(const std::string& s, const std::string& what, const std::string& 
   return v;
 }
 
+std::vector<std::string> split(const std::string& s, char by) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  for (std::string part; std::getline(ss, part, by);) out.push_back(part);
+  return out;
+}
+
 }  // namespace
 
 Perturbation parse_perturbation(const std::string& text) {
   Perturbation p;
   const auto at = text.find('@');
-  if (at == std::string::npos) throw std::invalid_argument("perturbation '" + text + "': missing '@TRIGGER' (t=S or near=D)");
+  if (at == std::string::npos)
+    throw std::invalid_argument("perturbation '" + text + "': missing '@TRIGGER' (t=S, near=D or action=N)");
   const std::string head = text.substr(0, at);
   const std::string trigger = text.substr(at + 1);
-  std::vector<std::string> parts;
-  std::stringstream ss(head);
-  for (std::string s; std::getline(ss, s, ':');) parts.push_back(s);
+  const std::vector<std::string> parts = split(head, ':');
   if (parts.size() < 2 || parts.size() > 3 || parts[0].empty())
-    throw std::invalid_argument("perturbation '" + text + "': expected OBJECT:FX,FY,FZ[:DURATION]@TRIGGER");
+    throw std::invalid_argument("perturbation '" + text +
+                                "': expected OBJECT:FX,FY,FZ[:DURATION]@TRIGGER or OBJECT:move=DX,DY[,DYAW][:DURATION]@TRIGGER");
   p.object = parts[0];
-  std::vector<std::string> f;
-  std::stringstream fs(parts[1]);
-  for (std::string s; std::getline(fs, s, ',');) f.push_back(s);
-  if (f.size() != 3) throw std::invalid_argument("perturbation '" + text + "': the force needs three components FX,FY,FZ");
-  for (int i = 0; i < 3; ++i) p.force[i] = number(f[static_cast<std::size_t>(i)], "force component", text);
+  if (parts[1].rfind("move=", 0) == 0) {
+    const std::vector<std::string> m = split(parts[1].substr(5), ',');
+    if (m.size() != 2 && m.size() != 3)
+      throw std::invalid_argument("perturbation '" + text + "': a displacement is move=DX,DY or move=DX,DY,DYAW");
+    Displacement d;
+    d.shift = {number(m[0], "displacement", text), number(m[1], "displacement", text)};
+    if (m.size() == 3) d.yaw = number(m[2], "turn (degrees)", text) * std::numbers::pi / 180.0;
+    // a hand slides an object across a table part, not across the room
+    if (d.shift.norm() > 0.5 || std::abs(d.yaw) > std::numbers::pi)
+      throw std::invalid_argument("perturbation '" + text + "': a displacement is at most 0.5 m and 180 degrees");
+    p.move = d;
+    p.duration = 0.5;
+  } else {
+    const std::vector<std::string> f = split(parts[1], ',');
+    if (f.size() != 3) throw std::invalid_argument("perturbation '" + text + "': the force needs three components FX,FY,FZ");
+    for (int i = 0; i < 3; ++i) p.force[i] = number(f[static_cast<std::size_t>(i)], "force component", text);
+  }
   if (parts.size() == 3) p.duration = number(parts[2], "duration", text);
   if (!(p.duration > 0.0) || p.duration > 5.0)
     throw std::invalid_argument("perturbation '" + text + "': the duration must be in (0, 5] s");
@@ -50,45 +95,98 @@ Perturbation parse_perturbation(const std::string& text) {
   } else if (trigger.rfind("near=", 0) == 0) {
     p.near = number(trigger.substr(5), "distance", text);
     if (!(*p.near > 0.0)) throw std::invalid_argument("perturbation '" + text + "': the distance must be > 0");
+  } else if (trigger.rfind("action=", 0) == 0) {
+    const double n = number(trigger.substr(7), "action number", text);
+    if (n < 1.0 || n != std::floor(n) || n > 1000.0)
+      throw std::invalid_argument("perturbation '" + text + "': the action number must be a whole number from 1");
+    p.at_action = static_cast<int>(n);
   } else {
-    throw std::invalid_argument("perturbation '" + text + "': unknown trigger '" + trigger + "' (t=S or near=D)");
+    throw std::invalid_argument("perturbation '" + text + "': unknown trigger '" + trigger + "' (t=S, near=D or action=N)");
   }
   return p;
 }
 
 PerturbationSchedule::PerturbationSchedule(std::vector<Perturbation> pushes, std::vector<int> bodies, double start_time)
     : pushes_(std::move(pushes)), bodies_(std::move(bodies)), started_(pushes_.size(), -1.0),
-      done_(pushes_.size(), false), start_position_(pushes_.size()), moved_(pushes_.size(), -1.0),
-      start_time_(start_time) {}
+      done_(pushes_.size(), false), start_position_(pushes_.size()), start_yaw_(pushes_.size(), 0.0),
+      push_height_(pushes_.size(), 0.0), moved_(pushes_.size(), -1.0), start_time_(start_time) {}
 
 void PerturbationSchedule::update(World& world, const Eigen::Vector3d& tcp) {
   mjData* d = world.rawMutable();
+  const mjModel* m = world.rawModel();
   for (std::size_t i = 0; i < pushes_.size(); ++i) {
+    const Perturbation& p = pushes_[i];
+    const int b = bodies_[i];
     if (done_[i]) {
-      if (moved_[i] < 0.0 && world.time() - started_[i] >= pushes_[i].duration + 0.5) {
-        moved_[i] = (world.bodyPose(bodies_[i]).position - start_position_[i]).head<2>().norm();
-        char b[120];
-        std::snprintf(b, sizeof b, "t=%.3f s: %s moved %.1f mm", world.time(), pushes_[i].object.c_str(), moved_[i] * 1000.0);
-        fired_.emplace_back(b);
+      if (moved_[i] < 0.0 && world.time() - started_[i] >= p.duration + (p.move ? kHoldAtTheEnd : 0.0) + 0.5) {
+        const Pose now = world.bodyPose(b);
+        moved_[i] = (now.position - start_position_[i]).head<2>().norm();
+        char text[200];
+        if (p.move) {
+          std::snprintf(text, sizeof text, "t=%.3f s: %s moved %.1f mm (asked %.1f mm), turned %.1f deg (asked %.1f deg)",
+                        world.time(), p.object.c_str(), moved_[i] * 1000.0, p.move->shift.norm() * 1000.0,
+                        std::remainder(yawOf(now) - start_yaw_[i], 2.0 * std::numbers::pi) * 180.0 / std::numbers::pi,
+                        p.move->yaw * 180.0 / std::numbers::pi);
+        } else {
+          std::snprintf(text, sizeof text, "t=%.3f s: %s moved %.1f mm", world.time(), p.object.c_str(), moved_[i] * 1000.0);
+        }
+        fired_.emplace_back(text);
       }
       continue;
     }
-    const Perturbation& p = pushes_[i];
-    double* xfrc = d->xfrc_applied + 6 * bodies_[i];
+    double* xfrc = d->xfrc_applied + 6 * b;
     if (started_[i] < 0.0) {
-      const Eigen::Vector3d at = world.bodyPose(bodies_[i]).position;
-      const bool fire = (p.at_time && world.time() - start_time_ >= *p.at_time) || (p.near && (tcp - at).norm() <= *p.near);
+      const Eigen::Vector3d at = world.bodyPose(b).position;
+      const bool fire = (p.at_time && world.time() - start_time_ >= *p.at_time) ||
+                        (p.near && (tcp - at).norm() <= *p.near) || (p.at_action && actions_started_ >= *p.at_action);
       if (!fire) continue;
       started_[i] = world.time();
       start_position_[i] = at;
-      for (int k = 0; k < 3; ++k) xfrc[k] = p.force[k];
-      char b[160];
-      std::snprintf(b, sizeof b, "t=%.3f s: pushed %s by (%g, %g, %g) N for %g s", world.time(), p.object.c_str(),
-                    p.force.x(), p.force.y(), p.force.z(), p.duration);
-      fired_.emplace_back(b);
-    } else if (world.time() - started_[i] >= p.duration) {
+      start_yaw_[i] = yawOf(world.bodyPose(b));
+      push_height_[i] = world.worldBoundingBox(b).min().z() + kPushAboveTheBottom;
+      char text[200];
+      if (p.move) {
+        std::snprintf(text, sizeof text, "t=%.3f s: sliding %s by (%g, %g) m, %g deg over %g s", world.time(),
+                      p.object.c_str(), p.move->shift.x(), p.move->shift.y(), p.move->yaw * 180.0 / std::numbers::pi,
+                      p.duration);
+      } else {
+        for (int k = 0; k < 3; ++k) xfrc[k] = p.force[k];
+        std::snprintf(text, sizeof text, "t=%.3f s: pushed %s by (%g, %g, %g) N for %g s", world.time(), p.object.c_str(),
+                      p.force.x(), p.force.y(), p.force.z(), p.duration);
+      }
+      fired_.emplace_back(text);
+    }
+    const double elapsed = world.time() - started_[i];
+    if (elapsed >= p.duration + (p.move ? kHoldAtTheEnd : 0.0)) {
       for (int k = 0; k < 6; ++k) xfrc[k] = 0.0;
       done_[i] = true;
+      continue;
+    }
+    if (!p.move) continue;
+    // where the path has the object now, and how fast it moves along it
+    const auto [progress, rate] = minimumJerk(elapsed / p.duration);
+    const Eigen::Vector2d goal = start_position_[i].head<2>() + progress * p.move->shift;
+    const Eigen::Vector2d goal_velocity = (rate / p.duration) * p.move->shift;
+    const double goal_yaw = start_yaw_[i] + progress * p.move->yaw;
+    const double goal_spin = (rate / p.duration) * p.move->yaw;
+    const Pose pose = world.bodyPose(b);
+    const Twist twist = world.bodyVelocity(b);
+    const double mass = m->body_mass[b];
+    Eigen::Vector3d force = Eigen::Vector3d::Zero();
+    force.head<2>() = mass * (kTrackStiffness * (goal - pose.position.head<2>()) + kTrackDamping * (goal_velocity - twist.linear.head<2>()));
+    if (force.norm() > kMaxTrackForce) force *= kMaxTrackForce / force.norm();
+    // the principal moment about the body's own z axis: the objects stand on or hang from it
+    const double spin_inertia = m->body_inertia[3 * b + 2];
+    double spin_torque = spin_inertia * (kTrackStiffness * std::remainder(goal_yaw - yawOf(pose), 2.0 * std::numbers::pi) +
+                                         kTrackDamping * (goal_spin - twist.angular.z()));
+    spin_torque = std::clamp(spin_torque, -kMaxTrackTorque, kMaxTrackTorque);
+    // xfrc_applied acts at the centre of mass: the force applied low down is that force plus its moment
+    const Eigen::Vector3d com(d->xipos[3 * b], d->xipos[3 * b + 1], d->xipos[3 * b + 2]);
+    const Eigen::Vector3d lever = Eigen::Vector3d(com.x(), com.y(), push_height_[i]) - com;
+    const Eigen::Vector3d torque = lever.cross(force) + Eigen::Vector3d(0, 0, spin_torque);
+    for (int k = 0; k < 3; ++k) {
+      xfrc[k] = force[k];
+      xfrc[3 + k] = torque[k];
     }
   }
 }

@@ -1,6 +1,8 @@
 #pragma once
-// Scenario events that push an object with a physical force (MuJoCo's applied body force for
-// a short time, never a teleport), at a simulated time or when the hand comes near the object.
+// Scenario events that disturb an object with a physical force (MuJoCo's applied body force
+// for a short time, never a teleport): a push of a given force, or a displacement along the
+// table that the force tracks, at a simulated time, when the hand comes near the object or
+// when an action of the plan starts.
 
 #include <optional>
 #include <string>
@@ -12,15 +14,28 @@
 
 namespace octamp::sim {
 
-/// One push. Text form (for --perturb): OBJECT:FX,FY,FZ[:DURATION]@TRIGGER with TRIGGER
-/// "t=S" (S s of simulated time after execution starts) or "near=D" (the hand's TCP within
-/// D m of the object), e.g. "whiteb:0,6,0:0.1@near=0.12". Forces in newtons, world frame.
+/// An object slid along the table, as a hand slides it: its origin is led by (dx, dy) m and
+/// turned by `yaw` rad about the vertical over the perturbation's duration (minimum-jerk), by a
+/// force that tracks that path low on the object, so friction does not tip it.
+struct Displacement {
+  Eigen::Vector2d shift = Eigen::Vector2d::Zero();  ///< m, world frame
+  double yaw = 0.0;                                 ///< rad
+};
+
+/// One disturbance. Text form (for --perturb):
+///   OBJECT:FX,FY,FZ[:DURATION]@TRIGGER        a push, newtons, world frame (0.1 s by default)
+///   OBJECT:move=DX,DY[,DYAW][:DURATION]@TRIGGER  a displacement, m and degrees (0.5 s)
+/// with TRIGGER "t=S" (S s of simulated time after execution starts), "near=D" (the hand's TCP
+/// within D m of the object) or "action=N" (when the N-th action executed starts, from 1),
+/// e.g. "whiteb:0,6,0:0.1@near=0.12", "redc:move=0.05,0@near=0.2".
 struct Perturbation {
   std::string object;                       ///< scenario object name
   Eigen::Vector3d force = Eigen::Vector3d::Zero();
+  std::optional<Displacement> move;         ///< set: a displacement, `force` unused
   double duration = 0.1;                    ///< s the force acts
   std::optional<double> at_time;            ///< trigger: simulated time from the start
   std::optional<double> near;               ///< trigger: hand distance, m
+  std::optional<int> at_action;             ///< trigger: the N-th action executed starts
 };
 
 /// Parses the text form. @throws std::invalid_argument naming what is wrong.
@@ -35,11 +50,13 @@ class PerturbationSchedule {
 
   /// Call after every step with the TCP position: starts, continues or ends pushes.
   void update(World& world, const Eigen::Vector3d& tcp);
+  /// Call as each action of a plan starts: "action=N" triggers count these.
+  void actionStarted() noexcept { ++actions_started_; }
   /// Human-readable log of the pushes that fired ("t=3.215 s: pushed whiteb by (0, 6, 0) N ...")
   /// and, half a second after each push ended, how far it moved the object.
   [[nodiscard]] const std::vector<std::string>& fired() const noexcept { return fired_; }
   /// Horizontal displacement of each push's object, start to half a second after the push
-  /// (negative while unknown), metres.
+  /// (negative while unknown), metres: for a displacement, what the physics made of it.
   [[nodiscard]] const std::vector<double>& displacements() const noexcept { return moved_; }
 
  private:
@@ -48,7 +65,10 @@ class PerturbationSchedule {
   std::vector<double> started_;  // sim time a push started, or -1
   std::vector<bool> done_;
   std::vector<Eigen::Vector3d> start_position_;
+  std::vector<double> start_yaw_;
+  std::vector<double> push_height_;  // world z at which a displacement's force acts
   std::vector<double> moved_;
+  int actions_started_ = 0;
   double start_time_ = 0.0;
   std::vector<std::string> fired_;
 };

@@ -67,6 +67,10 @@ TEST(CliSolve, BadInputIsRefusedAndLeavesTheDatabaseAlone) {
   EXPECT_EQ(run("solve --task juggling --seed 1 --db " + db).code, 2);
   EXPECT_EQ(run("solve --task stacking --seed 1 --mode xy --db " + db).code, 2);
   EXPECT_EQ(run("solve --task stacking --seed 1 --perturb nothing@t=1 --db " + db).code, 2);
+  const ProcessResult far = run("solve --task stacking --seed 1 --perturb greenb:move=0.7,0@t=1 --db " + db);
+  EXPECT_EQ(far.code, 2) << far.out;
+  EXPECT_NE(far.out.find("at most 0.5 m"), std::string::npos) << far.out;
+  EXPECT_EQ(run("solve --task stacking --seed 1 --perturb greenb:move=0.05,0@action=0 --db " + db).code, 2);
   const ProcessResult unknown = run("solve --task stacking --seed 1 --perturb redb:0,1,0@t=1 --db " + db);
   EXPECT_EQ(unknown.code, 31) << unknown.out;
   EXPECT_NE(unknown.out.find("unknown object 'redb'"), std::string::npos) << unknown.out;
