@@ -78,7 +78,8 @@ class Episode {
     const double sim_start = world_.time();
     for (int plan_index = 0; runPlan(plan_index); ++plan_index) {
     }
-    robot_.wait(world_, 0.6);  // a push late in the last action gets its displacement measured
+    // a disturbance late in the last action gets its displacement measured
+    robot_.wait(world_, std::max(0.6, schedule_.secondsToMeasure(world_.time()) + 0.01));
     report_.events = schedule_.fired();
     robot_.setObserver({});
     report_.acs_total = p_.database.size();

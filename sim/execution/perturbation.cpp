@@ -111,6 +111,16 @@ PerturbationSchedule::PerturbationSchedule(std::vector<Perturbation> pushes, std
       done_(pushes_.size(), false), start_position_(pushes_.size()), start_yaw_(pushes_.size(), 0.0),
       push_height_(pushes_.size(), 0.0), moved_(pushes_.size(), -1.0), start_time_(start_time) {}
 
+double PerturbationSchedule::secondsToMeasure(double now) const noexcept {
+  double wait = 0.0;
+  for (std::size_t i = 0; i < pushes_.size(); ++i) {
+    if (started_[i] < 0.0 || moved_[i] >= 0.0) continue;
+    const double measured_at = started_[i] + pushes_[i].duration + (pushes_[i].move ? kHoldAtTheEnd : 0.0) + 0.5;
+    wait = std::max(wait, measured_at - now);
+  }
+  return wait;
+}
+
 void PerturbationSchedule::update(World& world, const Eigen::Vector3d& tcp) {
   mjData* d = world.rawMutable();
   const mjModel* m = world.rawModel();

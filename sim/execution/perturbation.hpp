@@ -52,6 +52,9 @@ class PerturbationSchedule {
   void update(World& world, const Eigen::Vector3d& tcp);
   /// Call as each action of a plan starts: "action=N" triggers count these.
   void actionStarted() noexcept { ++actions_started_; }
+  /// Simulated seconds from `now` until every disturbance that fired has its displacement
+  /// measured (0 when none is pending).
+  [[nodiscard]] double secondsToMeasure(double now) const noexcept;
   /// Human-readable log of the pushes that fired ("t=3.215 s: pushed whiteb by (0, 6, 0) N ...")
   /// and, half a second after each push ended, how far it moved the object.
   [[nodiscard]] const std::vector<std::string>& fired() const noexcept { return fired_; }

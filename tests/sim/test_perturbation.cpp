@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <numbers>
 #include <stdexcept>
@@ -178,12 +179,13 @@ struct SlidDuringTheApproach {
     sim::ExecutionLoop loop(stacking(), db, &teacher);
     EXPECT_TRUE(loop.solve(1).solved);
   }
-  execution::ProblemReport replay(const std::string& move) const {
+  execution::ProblemReport replay(const std::string& move) const { return disturbed("greenb:move=" + move + "@near=0.19"); }
+  execution::ProblemReport disturbed(const std::string& spec) const {
     schemadb::OpenOptions o;
     o.sync_to_disk = false;
     schemadb::SchemaDatabase db(path, o);
     sim::ExecutionLoop loop(stacking(), db, nullptr);
-    return loop.solve(1, {sim::parse_perturbation("greenb:move=" + move + "@near=0.19")});
+    return loop.solve(1, {sim::parse_perturbation(spec)});
   }
   static const sim::TaskScene& stacking() {
     static const sim::TaskScene scene(scenario::load_task_scenario("stacking", OCTAMP_SOURCE_DIR));
@@ -218,6 +220,19 @@ TEST(Perturbation, ABoxSlidEightCentimetresFailsThePickOnItsFingersAndIsReplanne
   ASSERT_EQ(r.events.size(), 2u) << execution::to_json(r);
   const double mm = std::stod(r.events[1].substr(r.events[1].find("moved") + 6));
   EXPECT_NEAR(mm, 80.0, 8.0) << r.events[1];
+}
+
+TEST(Perturbation, ADisplacementStillUnderWayWhenTheProblemEndsIsMeasured) {
+  const SlidDuringTheApproach cell;
+  const double end = cell.disturbed("whiteb:0,0,0@t=1000").sim_seconds;  // fires never: the undisturbed replay
+  // a slow slide of the tower's bottom box that starts 1 s before the problem ends (0.4 s
+  // before its last action does) and lasts 2 s: the problem waits for it to be measured
+  char spec[80];
+  std::snprintf(spec, sizeof spec, "whiteb:move=0.005,0:2@t=%.3f", end - 1.0);
+  const execution::ProblemReport r = cell.disturbed(spec);
+  ASSERT_EQ(r.events.size(), 2u) << execution::to_json(r);
+  EXPECT_NE(r.events[0].find("sliding whiteb"), std::string::npos) << r.events[0];
+  EXPECT_NE(r.events[1].find("whiteb moved"), std::string::npos) << r.events[1];
 }
 
 TEST(Perturbation, TheSameDisturbedProblemGivesTheSameReport) {
