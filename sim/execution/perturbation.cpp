@@ -22,6 +22,11 @@ constexpr double kMaxTrackTorque = 1.0;     // N m
 // how far above the object's lowest point the force acts: at the table, friction's moment
 // about the centre of mass would tip a slender object pushed at its centre
 constexpr double kPushAboveTheBottom = 0.01;
+// s after a disturbance's force ends at which how far it moved the object is measured
+constexpr double kMeasureAfter = 0.5;
+
+// s the force of a disturbance acts: a displacement holds the object at its end a moment
+double forceSeconds(const Perturbation& p) { return p.duration + (p.move ? kHoldAtTheEnd : 0.0); }
 
 double yawOf(const Pose& pose) {
   const Eigen::Vector3d x = pose.orientation * Eigen::Vector3d::UnitX();
@@ -115,7 +120,7 @@ double PerturbationSchedule::secondsToMeasure(double now) const noexcept {
   double wait = 0.0;
   for (std::size_t i = 0; i < pushes_.size(); ++i) {
     if (started_[i] < 0.0 || moved_[i] >= 0.0) continue;
-    const double measured_at = started_[i] + pushes_[i].duration + (pushes_[i].move ? kHoldAtTheEnd : 0.0) + 0.5;
+    const double measured_at = started_[i] + forceSeconds(pushes_[i]) + kMeasureAfter;
     wait = std::max(wait, measured_at - now);
   }
   return wait;
@@ -128,7 +133,7 @@ void PerturbationSchedule::update(World& world, const Eigen::Vector3d& tcp) {
     const Perturbation& p = pushes_[i];
     const int b = bodies_[i];
     if (done_[i]) {
-      if (moved_[i] < 0.0 && world.time() - started_[i] >= p.duration + (p.move ? kHoldAtTheEnd : 0.0) + 0.5) {
+      if (moved_[i] < 0.0 && world.time() - started_[i] >= forceSeconds(p) + kMeasureAfter) {
         const Pose now = world.bodyPose(b);
         moved_[i] = (now.position - start_position_[i]).head<2>().norm();
         char text[200];
@@ -167,7 +172,7 @@ void PerturbationSchedule::update(World& world, const Eigen::Vector3d& tcp) {
       fired_.emplace_back(text);
     }
     const double elapsed = world.time() - started_[i];
-    if (elapsed >= p.duration + (p.move ? kHoldAtTheEnd : 0.0)) {
+    if (elapsed >= forceSeconds(p)) {
       for (int k = 0; k < 6; ++k) xfrc[k] = 0.0;
       done_[i] = true;
       continue;
