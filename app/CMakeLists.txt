@@ -18,7 +18,7 @@ endif()
 
 if(TARGET octamp_sim)
   add_executable(octamp-sim main.cpp planning_commands.cpp scene_commands.cpp render_commands.cpp solve_command.cpp
-                           batch_commands.cpp)
+                           batch_commands.cpp disturb_command.cpp)
   target_link_libraries(octamp-sim PRIVATE octamp::batch octamp::sim CLI11::CLI11 nlohmann_json::nlohmann_json octamp_warnings)
   target_include_directories(octamp-sim PRIVATE ${OCTAMP_SOURCE_ROOT})
   target_compile_definitions(octamp-sim PRIVATE OCTAMP_WITH_SIM=1)

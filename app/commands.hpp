@@ -21,6 +21,8 @@ void add_render_commands(CLI::App& app, int& exit_code);
 void add_solve_command(CLI::App& app, int& exit_code);
 /// Adds run, compare, timing and plot (the experiment batches and their figures).
 void add_batch_commands(CLI::App& app, int& exit_code);
+/// Adds disturb (the disturbance experiment).
+void add_disturb_command(CLI::App& app, int& exit_code);
 #endif
 
 }  // namespace octamp::app

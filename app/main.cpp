@@ -50,7 +50,8 @@ std::string version_text() {
 }
 
 #if defined(OCTAMP_SIM_SIBLING)
-constexpr std::array<std::string_view, 9> kSimCommands = {"scene", "states", "render", "solve", "run", "compare", "merge", "timing", "plot"};
+constexpr std::array<std::string_view, 10> kSimCommands = {"scene", "states", "render", "solve",  "run",
+                                                            "compare", "disturb", "merge", "timing", "plot"};
 
 /// Runs the MuJoCo subcommand in octamp-sim, the sibling executable, in this process's place.
 [[noreturn]] void exec_sim(char** argv, std::string_view command) {
@@ -97,6 +98,7 @@ int main(int argc, char** argv) {
   add_render_commands(app, exit_code);
   add_solve_command(app, exit_code);
   add_batch_commands(app, exit_code);
+  add_disturb_command(app, exit_code);
 #elif defined(OCTAMP_SIM_SIBLING)
   // listed for --help; the arguments never reach here (exec_sim above)
   app.add_subcommand("scene", "Realise a seeded random initial state in MuJoCo and print the state read back (octamp scene --help)")
@@ -108,6 +110,8 @@ int main(int argc, char** argv) {
       ->allow_extras();
   app.add_subcommand("run", "Run an experiment batch: runs × problems from empty databases (octamp run --help)")->allow_extras();
   app.add_subcommand("compare", "SA vs AC on the same problems, paper Table III (octamp compare --help)")->allow_extras();
+  app.add_subcommand("disturb", "Objects slid as the hand comes: success against the size of the slide (octamp disturb --help)")
+      ->allow_extras();
   app.add_subcommand("merge", "Join the shard folders of a batch run with --shard I/N (octamp merge --help)")->allow_extras();
   app.add_subcommand("timing", "Fig. 7 and grounding timings from batch folders (octamp timing --help)")->allow_extras();
   app.add_subcommand("plot", "Redraw a batch folder's figures (octamp plot --help)")->allow_extras();

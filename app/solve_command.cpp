@@ -191,6 +191,9 @@ int solve_problem(const SolveOptions& o) {
     // on stderr, as `octamp plan` shows them: a user's own scenario learns what to declare
     for (const auto& w : scene.spec().pddl_warnings) std::cerr << w << "\n";
     for (const auto& p : c.pushes) (void)scene.spec().object(p.object);  // unknown object: bad input
+    // a batch problem's drawn disturbance (--set disturbance.*), after those given by hand
+    std::vector<sim::Perturbation> pushes = c.pushes;
+    if (auto d = sim::draw_disturbance(scene.spec(), c.settings.disturbance, c.seed)) pushes.push_back(std::move(*d));
     schemadb::SchemaDatabase db = open_database(o.db);
     std::optional<sim::TeachingOracle> teacher;
     if (o.teacher == "on") teacher.emplace(scene, c.teacher_seed, c.settings.teacher);
@@ -204,7 +207,7 @@ int solve_problem(const SolveOptions& o) {
     }
     std::optional<execution::ProblemReport> solved;
     try {
-      solved = loop.solve(c.seed, c.pushes, recorders->stepObserver(), recorders->physicsObserver());
+      solved = loop.solve(c.seed, pushes, recorders->stepObserver(), recorders->physicsObserver());
     } catch (...) {
       recorders->finishFrames();
       throw;

@@ -7,6 +7,9 @@
       problem index where no run executed an action has no ratio and is left out of the curve)
   plot_figures.py planning OUT.png fig7_plans.csv
       planning time against plan length for every plan (paper Fig. 7)
+  plot_figures.py disturbances OUT.png disturbances.csv
+      plans without failure and problems solved against the size of the slide, one curve per
+      key mode and handling (octamp disturb)
 
 The numbers come from octamp (per_problem.csv holds the means and deviations); this script
 only draws them. Exit code 3 when matplotlib is missing, so octamp can say so clearly.
@@ -75,11 +78,37 @@ def planning(out, path):
     plt.close(fig)
 
 
+def disturbances(out, path):
+    rows = read(path)
+    fig, axes = plt.subplots(1, 2, figsize=(10.0, 4.0), dpi=120, sharey=True)
+    panels = [("without_failure", "plans without failure (%)"), ("solved", "problems solved (%)")]
+    keys = []
+    for r in rows:
+        if (r["mode"], r["handling"]) not in keys:
+            keys.append((r["mode"], r["handling"]))
+    for ax, (column, ylabel) in zip(axes, panels):
+        for mode, handling in keys:
+            pts = sorted((float(r["size_m"]) * 100.0, 100.0 * int(r[column]) / int(r["problems"]))
+                         for r in rows if r["mode"] == mode and r["handling"] == handling and int(r["problems"]) > 0)
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], marker="o", linewidth=1.6,
+                    linestyle="-" if mode == "ac" else "--", label=f"{mode}, {handling}")
+        ax.set_xlabel("object slid by (cm)")
+        ax.set_ylabel(ylabel)
+        ax.set_ylim(0, 105)
+        ax.grid(alpha=0.3)
+    axes[1].legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out)
+    plt.close(fig)
+
+
 def main(argv):
     if len(argv) >= 3 and argv[0] == "curves":
         curves(argv[1], [a.split("=", 1) for a in argv[2:]])
     elif len(argv) == 3 and argv[0] == "planning":
         planning(argv[1], argv[2])
+    elif len(argv) == 3 and argv[0] == "disturbances":
+        disturbances(argv[1], argv[2])
     else:
         sys.stderr.write(__doc__)
         return 2

@@ -27,6 +27,9 @@ std::string to_json(const ProblemReport& r, JsonTimings timings) {
   }
   o["end"] = r.end;
   o["events"] = r.events;
+  o["disturbances"] = nlohmann::ordered_json::array();
+  for (const DisturbanceRecord& d : r.disturbances)
+    o["disturbances"].push_back({{"spec", d.spec}, {"happened", d.happened}, {"moved_m", d.moved_m}});
   o["plans"] = nlohmann::ordered_json::array();
   for (const PlanRecord& p : r.plans)
     o["plans"].push_back({{"length", p.length}, {"solved", p.solved}, {"avoided", p.avoided}, {"refusals_ignored", p.refusals_ignored}});

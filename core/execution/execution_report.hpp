@@ -39,6 +39,14 @@ struct PlanRecord {
   bool refusals_ignored = false;  ///< no plan avoided them, so this one does not
 };
 
+/// A disturbance the scenario was given (`--perturb`, or drawn for a disturbed batch).
+struct DisturbanceRecord {
+  std::string spec;          ///< its text form, as `--perturb` takes it
+  bool happened = false;     ///< its trigger came (a hand that never comes near: false)
+  double moved_m = -1.0;     ///< horizontal displacement the physics realised (-1: none measured)
+  friend bool operator==(const DisturbanceRecord&, const DisturbanceRecord&) = default;
+};
+
 /// One problem: realise, plan, execute (with replanning).
 struct ProblemReport {
   std::string task;
@@ -58,6 +66,7 @@ struct ProblemReport {
   double wall_seconds = 0.0;
   std::string end;                          ///< why the problem ended, e.g. "goal reached"
   std::vector<std::string> events;          ///< scenario events that happened (pushes and their effect)
+  std::vector<DisturbanceRecord> disturbances;  ///< one per disturbance given, in order
   std::vector<PlanRecord> plans;            ///< every planner call, in order
   std::vector<ActionRecord> actions;
 };

@@ -8,7 +8,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_library(octamp_experiments)
 add_library(octamp::experiments ALIAS octamp_experiments)
-target_sources(octamp_experiments PRIVATE batch_config.cpp batch_summary.cpp batch_tables.cpp comparison.cpp csv_table.cpp
+target_sources(octamp_experiments PRIVATE batch_config.cpp batch_summary.cpp batch_tables.cpp comparison.cpp csv_table.cpp disturbance_tables.cpp
                                           durable_file.cpp sequence_sets.cpp timing_tables.cpp)
 target_compile_features(octamp_experiments PUBLIC cxx_std_20)
 target_include_directories(octamp_experiments PUBLIC $<BUILD_INTERFACE:${OCTAMP_SOURCE_ROOT}>

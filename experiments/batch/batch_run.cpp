@@ -123,8 +123,10 @@ void BatchRun::finish(const ProblemObserver& observer, const StepObserverFor& st
     sim::TeachingOracle teacher(*scene_, seed, settings.teacher);
     sim::ExecutionLoop loop(*scene_, db, &teacher, settings.loop);
     execution::ProblemReport report;
+    std::vector<sim::Perturbation> disturbances;
+    if (auto d = sim::draw_disturbance(scene_->spec(), settings.disturbance, seed)) disturbances.push_back(std::move(*d));
     try {
-      report = loop.solve(seed, {}, steps ? steps(p) : sim::StepObserver{});
+      report = loop.solve(seed, disturbances, steps ? steps(p) : sim::StepObserver{});
     } catch (const sim::DivergenceError& e) {
       report = {};
       report.task = config_.task;
@@ -132,6 +134,8 @@ void BatchRun::finish(const ProblemObserver& observer, const StepObserverFor& st
       report.mode = config_.mode;
       report.acs_total = db.size();
       report.end = std::string("diverged: ") + e.what();
+      // what was given; whether it came before the divergence is in the end's time
+      for (const auto& d : disturbances) report.disturbances.push_back({d.text, false, -1.0});
     }
     std::optional<profiling::Scope> store_scope(std::in_place, "checkpoint and tables");
     const fs::path tmp = folder_.checkpoint(p).string() + ".tmp";

@@ -13,7 +13,8 @@ std::string fixed(double value, int decimals) {
 const std::vector<std::string>& problems_header() {
   static const std::vector<std::string> h{"run",     "problem",   "seed",     "initial_state",  "plan_length", "actions",
                                           "new_acs", "acs_total", "demonstrations", "failures", "replans",     "solved",
-                                          "plan_ms", "sim_s",     "wall_s",   "end"};
+                                          "plan_ms", "sim_s",     "wall_s",   "end",
+                                          "disturbance", "disturbed", "moved_mm"};
   return h;
 }
 
@@ -47,6 +48,12 @@ ProblemRow problem_row(int run, int problem, const execution::ProblemReport& r) 
   row.sim_s = r.sim_seconds;
   row.wall_s = r.wall_seconds;
   row.end = r.end;
+  // a disturbed batch gives each problem one disturbance at most
+  if (!r.disturbances.empty()) {
+    row.disturbance = r.disturbances.front().spec;
+    row.disturbed = r.disturbances.front().happened;
+    row.moved_mm = r.disturbances.front().moved_m < 0.0 ? -1.0 : r.disturbances.front().moved_m * 1000.0;
+  }
   return row;
 }
 
@@ -55,7 +62,8 @@ std::string to_csv(const ProblemRow& r) {
                   std::to_string(r.plan_length), std::to_string(r.actions), std::to_string(r.new_acs),
                   std::to_string(r.acs_total), std::to_string(r.demonstrations), std::to_string(r.failures),
                   std::to_string(r.replans), r.solved ? "1" : "0", fixed(r.plan_ms, 3), fixed(r.sim_s, 3),
-                  fixed(r.wall_s, 3), r.end});
+                  fixed(r.wall_s, 3), r.end, r.disturbance, r.disturbed ? "1" : "0",
+                  r.moved_mm < 0.0 ? "" : fixed(r.moved_mm, 1)});
 }
 
 std::string action_rows(int run, int problem, const execution::ProblemReport& r) {
@@ -81,7 +89,8 @@ std::vector<ProblemRow> read_problem_rows(const CsvTable& t) {
   const std::size_t run = c("run"), problem = c("problem"), seed = c("seed"), init = c("initial_state"),
                     length = c("plan_length"), actions = c("actions"), new_acs = c("new_acs"), acs = c("acs_total"),
                     demos = c("demonstrations"), failures = c("failures"), replans = c("replans"), solved = c("solved"),
-                    plan_ms = c("plan_ms"), sim = c("sim_s"), wall = c("wall_s"), end = c("end");
+                    plan_ms = c("plan_ms"), sim = c("sim_s"), wall = c("wall_s"), end = c("end"),
+                    disturbance = c("disturbance"), disturbed = c("disturbed"), moved = c("moved_mm");
   std::vector<ProblemRow> rows;
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     ProblemRow r;
@@ -101,6 +110,9 @@ std::vector<ProblemRow> read_problem_rows(const CsvTable& t) {
     r.sim_s = t.number(i, sim);
     r.wall_s = t.number(i, wall);
     r.end = t.rows[i][end];
+    r.disturbance = t.rows[i][disturbance];
+    r.disturbed = t.integer(i, disturbed) != 0;
+    r.moved_mm = t.rows[i][moved].empty() ? -1.0 : t.number(i, moved);
     rows.push_back(std::move(r));
   }
   return rows;

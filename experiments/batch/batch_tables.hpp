@@ -31,6 +31,9 @@ struct ProblemRow {
   double sim_s = 0.0;
   double wall_s = 0.0;
   std::string end;            ///< why the problem ended: "goal reached", a failure, "diverged: ..."
+  std::string disturbance;    ///< the disturbance given, as `--perturb` takes it ("" none)
+  bool disturbed = false;     ///< its trigger came
+  double moved_mm = -1.0;     ///< horizontal displacement the physics realised (-1: none measured)
 };
 
 [[nodiscard]] const std::vector<std::string>& problems_header();

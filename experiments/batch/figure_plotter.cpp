@@ -90,6 +90,12 @@ PlotResult draw_planning(const fs::path& png, const fs::path& plans_csv) {
   return r;
 }
 
+PlotResult draw_disturbances(const fs::path& png, const fs::path& table_csv) {
+  PlotResult r = run_script({"disturbances", png.string(), table_csv.string()});
+  if (r.drawn && (!fs::exists(png) || fs::file_size(png) == 0)) return {false, "no figure: " + png.string() + " was not written"};
+  return r;
+}
+
 void draw_batch_figures(const std::vector<BatchFolder>& batches, const fs::path& out) {
   std::vector<std::pair<std::string, fs::path>> series;
   for (const auto& b : batches) series.emplace_back(b.config.task + " (" + b.config.mode + ")", b.dir / "per_problem.csv");

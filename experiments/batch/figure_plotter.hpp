@@ -29,4 +29,8 @@ void draw_batch_figures(const std::vector<BatchFolder>& batches, const std::file
 /// Fig. 7: planning time against plan length, from fig7_plans.csv.
 PlotResult draw_planning(const std::filesystem::path& png, const std::filesystem::path& plans_csv);
 
+/// The disturbance experiment: plans without failure and problems solved against the slide's
+/// size, one curve per mode and handling, from disturbances.csv.
+PlotResult draw_disturbances(const std::filesystem::path& png, const std::filesystem::path& table_csv);
+
 }  // namespace octamp::experiments

@@ -159,6 +159,11 @@ void visit_settings(RunSettings& s, SettingVisitor& v) {
             "way up (pi or more: never)",
             0.0, 3.2},
            player.finger_roll_turn);
+  visit_choice(v,
+               {"player.follow_target", "",
+                "when a stored motion reads its target's pose: once as it starts, as each segment starts, or every control "
+                "step, carrying the running segment along (paper Fig. 9)"},
+               {"schema_start", "segment_start", "continuous"}, player.follow_target);
   v.flag({"player.demonstration_frame", "",
           "a stored motion replays in the target's symmetric frame nearest its demonstration's (false: nearest the table's x "
           "axis)"},
@@ -189,6 +194,20 @@ void visit_settings(RunSettings& s, SettingVisitor& v) {
           "a context whose stored schema failed in a replay is demonstrated again the next time it comes (false: replayed "
           "however it fared)"},
          loop.redemonstrate_failed);
+  v.number({"disturbance.probability", "1",
+            "that a problem is disturbed: an object drawn from its seed is slid along the table as the hand first comes "
+            "near it (0: none)",
+            0.0, 1.0},
+           s.disturbance.probability);
+  v.number({"disturbance.size", "m", "how far the object is slid, in a direction drawn from the problem's seed", 0.0, 0.3},
+           s.disturbance.size);
+  v.number({"disturbance.turn", "deg", "largest turn about the vertical it is given, drawn in [-turn, turn]", 0.0, 180.0},
+           s.disturbance.turn);
+  v.number({"disturbance.near", "m", "hand distance from the object at which it is slid", 0.01, 1.0}, s.disturbance.near);
+  v.number({"disturbance.duration", "s", "time the slide takes", 0.05, 5.0}, s.disturbance.duration);
+  v.flag({"disturbance.during_replay_only", "",
+          "the hand's coming near counts only while a stored motion plays (false: also while the teacher demonstrates)"},
+         s.disturbance.during_replay_only);
   v.number({"teacher.position_noise", "m", "the teacher's uniform waypoint offset", 0.0, 0.02}, s.teacher.position_noise);
   v.number({"teacher.height_noise", "m", "the teacher's uniform offset of approach and carry heights", 0.0, 0.03},
            s.teacher.height_noise);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "experiments/batch/batch_config.hpp"
+#include "sim/execution/disturbance_draw.hpp"
 #include "sim/execution/execution_loop.hpp"
 #include "sim/teaching/teaching_oracle.hpp"
 
@@ -18,6 +19,7 @@ namespace octamp::experiments {
 struct RunSettings {
   sim::LoopConfig loop;
   sim::OracleConfig teacher;
+  sim::DisturbanceConfig disturbance;  ///< what each problem's disturbance is drawn from
 };
 
 /// What a setting is: its key, unit and meaning; a number's allowed range.

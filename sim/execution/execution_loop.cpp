@@ -41,6 +41,18 @@ std::string factDifference(const std::vector<std::string>& expected, const std::
 }
 
 
+// A flag raised for a scope, lowered however the scope ends.
+class RaisedWhile {
+ public:
+  explicit RaisedWhile(bool& flag) : flag_(flag) { flag_ = true; }
+  ~RaisedWhile() { flag_ = false; }
+  RaisedWhile(const RaisedWhile&) = delete;
+  RaisedWhile& operator=(const RaisedWhile&) = delete;
+
+ private:
+  bool& flag_;
+};
+
 // What one step of a plan came to, for the plan loop to go on, replan or stop.
 enum class StepEnd { Done, Replan, Stop };
 
@@ -71,7 +83,7 @@ class Episode {
     robot_.setObserver([&](const World&) {
       monitor_.sample(world_);
       if (recorder_) recorder_->sample(world_);
-      if (!pushes_.empty()) schedule_.update(world_, robot_.arm().tcpPose(world_).position);
+      if (!pushes_.empty()) schedule_.update(world_, robot_.arm().tcpPose(world_).position, replaying_);
       if (physics_observer_) physics_observer_(moment_);
     });
     const std::int64_t acs_before = p_.database.size();
@@ -81,6 +93,8 @@ class Episode {
     // a disturbance late in the last action gets its displacement measured
     robot_.wait(world_, std::max(0.6, schedule_.secondsToMeasure(world_.time()) + 0.01));
     report_.events = schedule_.fired();
+    for (std::size_t i = 0; i < pushes_.size(); ++i)
+      report_.disturbances.push_back({pushes_[i].text, schedule_.hasFired(i), schedule_.displacements()[i]});
     robot_.setObserver({});
     report_.acs_total = p_.database.size();
     report_.new_acs = report_.acs_total - acs_before;
@@ -166,7 +180,10 @@ class Episode {
     }
     if (bound) {
       const profiling::Scope scope("play");
-      const PlayOutcome played = player_.play(world_, robot_, *bound, p_.teacher != nullptr && p_.config.ask_when_struck);
+      const PlayOutcome played = [&] {
+        const RaisedWhile replaying(replaying_);
+        return player_.play(world_, robot_, *bound, p_.teacher != nullptr && p_.config.ask_when_struck);
+      }();
       rec.timings = played.timings;
       if (played.declined) bound.reset();
       else if (!played.completed) failure = played.failure;
@@ -298,6 +315,7 @@ class Episode {
   const SchemaPlayer player_;
   std::unique_ptr<DemonstrationRecorder> recorder_;
   PerturbationSchedule schedule_;
+  bool replaying_ = false;  // a stored motion is playing ("replay," triggers count only then)
   std::string moment_action_;  // owned here; the moment views it
   PhysicsMoment moment_{.world = world_, .robot = robot_, .plan = 0, .step = -1, .action = {}, .demonstrated = false};
   std::vector<std::string> atoms_;  // the facts believed: the last ones observed

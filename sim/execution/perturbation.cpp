@@ -22,11 +22,14 @@ constexpr double kMaxTrackTorque = 1.0;     // N m
 // how far above the object's lowest point the force acts: at the table, friction's moment
 // about the centre of mass would tip a slender object pushed at its centre
 constexpr double kPushAboveTheBottom = 0.01;
-// s after a disturbance's force ends at which how far it moved the object is measured
-constexpr double kMeasureAfter = 0.5;
+// s after a push's force ends at which how far it moved the object is measured: it slides on
+constexpr double kMeasureAfterPush = 0.5;
 
 // s the force of a disturbance acts: a displacement holds the object at its end a moment
 double forceSeconds(const Perturbation& p) { return p.duration + (p.move ? kHoldAtTheEnd : 0.0); }
+// s from its start at which a disturbance's displacement is measured: a slide as its hold ends
+// (later, the robot may already be carrying the object), a push once the object slid on
+double measuredAfter(const Perturbation& p) { return forceSeconds(p) + (p.move ? 0.0 : kMeasureAfterPush); }
 
 double yawOf(const Pose& pose) {
   const Eigen::Vector3d x = pose.orientation * Eigen::Vector3d::UnitX();
@@ -64,11 +67,16 @@ std::vector<std::string> split(const std::string& s, char by) {
 
 Perturbation parse_perturbation(const std::string& text) {
   Perturbation p;
+  p.text = text;
   const auto at = text.find('@');
   if (at == std::string::npos)
     throw std::invalid_argument("perturbation '" + text + "': missing '@TRIGGER' (t=S, near=D or action=N)");
   const std::string head = text.substr(0, at);
-  const std::string trigger = text.substr(at + 1);
+  std::string trigger = text.substr(at + 1);
+  if (trigger.rfind("replay,", 0) == 0) {
+    p.during_replay_only = true;
+    trigger = trigger.substr(7);
+  }
   const std::vector<std::string> parts = split(head, ':');
   if (parts.size() < 2 || parts.size() > 3 || parts[0].empty())
     throw std::invalid_argument("perturbation '" + text +
@@ -120,20 +128,20 @@ double PerturbationSchedule::secondsToMeasure(double now) const noexcept {
   double wait = 0.0;
   for (std::size_t i = 0; i < pushes_.size(); ++i) {
     if (started_[i] < 0.0 || moved_[i] >= 0.0) continue;
-    const double measured_at = started_[i] + forceSeconds(pushes_[i]) + kMeasureAfter;
+    const double measured_at = started_[i] + measuredAfter(pushes_[i]);
     wait = std::max(wait, measured_at - now);
   }
   return wait;
 }
 
-void PerturbationSchedule::update(World& world, const Eigen::Vector3d& tcp) {
+void PerturbationSchedule::update(World& world, const Eigen::Vector3d& tcp, bool replaying) {
   mjData* d = world.rawMutable();
   const mjModel* m = world.rawModel();
   for (std::size_t i = 0; i < pushes_.size(); ++i) {
     const Perturbation& p = pushes_[i];
     const int b = bodies_[i];
     if (done_[i]) {
-      if (moved_[i] < 0.0 && world.time() - started_[i] >= forceSeconds(p) + kMeasureAfter) {
+      if (moved_[i] < 0.0 && world.time() - started_[i] >= measuredAfter(p)) {
         const Pose now = world.bodyPose(b);
         moved_[i] = (now.position - start_position_[i]).head<2>().norm();
         char text[200];
@@ -154,7 +162,7 @@ void PerturbationSchedule::update(World& world, const Eigen::Vector3d& tcp) {
       const Eigen::Vector3d at = world.bodyPose(b).position;
       const bool fire = (p.at_time && world.time() - start_time_ >= *p.at_time) ||
                         (p.near && (tcp - at).norm() <= *p.near) || (p.at_action && actions_started_ >= *p.at_action);
-      if (!fire) continue;
+      if (!fire || (p.during_replay_only && !replaying)) continue;
       started_[i] = world.time();
       start_position_[i] = at;
       start_yaw_[i] = yawOf(world.bodyPose(b));

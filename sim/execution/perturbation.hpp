@@ -27,7 +27,8 @@ struct Displacement {
 ///   OBJECT:move=DX,DY[,DYAW][:DURATION]@TRIGGER  a displacement, m and degrees (0.5 s)
 /// with TRIGGER "t=S" (S s of simulated time after execution starts), "near=D" (the hand's TCP
 /// within D m of the object) or "action=N" (when the N-th action executed starts, from 1),
-/// e.g. "whiteb:0,6,0:0.1@near=0.12", "redc:move=0.05,0@near=0.2".
+/// optionally after "replay," (the trigger counts only while a stored motion plays, not while
+/// the teacher demonstrates), e.g. "whiteb:0,6,0:0.1@near=0.12", "redc:move=0.05,0@replay,near=0.2".
 struct Perturbation {
   std::string object;                       ///< scenario object name
   Eigen::Vector3d force = Eigen::Vector3d::Zero();
@@ -36,6 +37,8 @@ struct Perturbation {
   std::optional<double> at_time;            ///< trigger: simulated time from the start
   std::optional<double> near;               ///< trigger: hand distance, m
   std::optional<int> at_action;             ///< trigger: the N-th action executed starts
+  bool during_replay_only = false;          ///< the trigger counts only while a stored motion plays
+  std::string text;                         ///< the text form it was parsed from, as a batch records it
 };
 
 /// Parses the text form. @throws std::invalid_argument naming what is wrong.
@@ -48,19 +51,23 @@ class PerturbationSchedule {
   /// @param bodies the body id of each perturbation's object, in order.
   PerturbationSchedule(std::vector<Perturbation> pushes, std::vector<int> bodies, double start_time);
 
-  /// Call after every step with the TCP position: starts, continues or ends pushes.
-  void update(World& world, const Eigen::Vector3d& tcp);
+  /// Call after every step with the TCP position and whether a stored motion is playing:
+  /// starts, continues or ends pushes.
+  void update(World& world, const Eigen::Vector3d& tcp, bool replaying);
   /// Call as each action of a plan starts: "action=N" triggers count these.
   void actionStarted() noexcept { ++actions_started_; }
   /// Simulated seconds from `now` until every disturbance that fired has its displacement
   /// measured (0 when none is pending).
   [[nodiscard]] double secondsToMeasure(double now) const noexcept;
   /// Human-readable log of the pushes that fired ("t=3.215 s: pushed whiteb by (0, 6, 0) N ...")
-  /// and, half a second after each push ended, how far it moved the object.
+  /// and how far each moved its object: a push half a second after its force ended, a
+  /// displacement as its hold at the end ended.
   [[nodiscard]] const std::vector<std::string>& fired() const noexcept { return fired_; }
-  /// Horizontal displacement of each push's object, start to half a second after the push
+  /// Horizontal displacement of each disturbance's object from its start to its measurement
   /// (negative while unknown), metres: for a displacement, what the physics made of it.
   [[nodiscard]] const std::vector<double>& displacements() const noexcept { return moved_; }
+  /// Whether each disturbance fired.
+  [[nodiscard]] bool hasFired(std::size_t i) const noexcept { return started_[i] >= 0.0; }
 
  private:
   std::vector<Perturbation> pushes_;

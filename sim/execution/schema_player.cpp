@@ -353,14 +353,22 @@ namespace {
 // gripper acts, near enough where the hand passed through a boundary), and the gripper command.
 class LeafReplay {
  public:
+  // `frame_now` is the target's frame now (robot base), read each step when the path follows it
   LeafReplay(World& world, Robot& robot, const PlayerConfig& config, const Pose& base, const Pose& grasp,
-             const std::function<schema::ExecutionStatus()>& tick, const std::function<const char*()>& cause)
-      : world_(world), robot_(robot), config_(config), base_(base), grasp_(grasp), tick_(tick), cause_(cause) {}
+             const std::function<schema::ExecutionStatus()>& tick, const std::function<const char*()>& cause,
+             const std::function<Pose()>& frame_now)
+      : world_(world), robot_(robot), config_(config), base_(base), grasp_(grasp), tick_(tick), cause_(cause),
+        frame_now_(frame_now) {}
 
   // Plays `trajectory` (schema frame, hand as the schema sees it) ending in `command`; the
   // failure, "" when the leaf went through.
-  std::string play(const motion::Trajectory& trajectory, const std::string& label, motion::GripperCommand command,
-                   const std::function<Pose()>& schema_hand) {
+  // `frame` is the target's frame `trajectory` was generated in.
+  // `frame` is the target's frame `trajectory` was generated in; `follow`: the path is carried
+  // along as that frame moves.
+  std::string play(const motion::Trajectory& trajectory, const Pose& frame, bool follow, const std::string& label,
+                   motion::GripperCommand command, const std::function<Pose()>& schema_hand) {
+    generated_in_ = frame;
+    follow_ = follow;
     end_ = base_ * trajectory.back().pose * grasp_;
     letting_go_ = command == motion::GripperCommand::Open && config_.let_go_on_contact && robot_.gripper().graspedBody(world_) >= 0;
     if (std::string failure = followPath(trajectory, label, schema_hand); !failure.empty()) return failure;
@@ -409,7 +417,12 @@ class LeafReplay {
     const double start = world_.time();
     const double last = static_cast<double>(trajectory.size() - 1);
     for (double at = 0.0;;) {
-      const Pose point = poseAt(trajectory, at);
+      Pose point = poseAt(trajectory, at);
+      if (follow_) {
+        const Pose frame = frame_now_();
+        point = carriedAlong(point, frame, last > 0.0 ? at / last : 1.0);
+        end_ = base_ * carriedAlong(trajectory.back().pose, frame, 1.0) * grasp_;
+      }
       robot_.arm().setTarget(base_ * point * grasp_);
       robot_.step(world_);
       const MotionStatus s = robot_.arm().status();
@@ -424,6 +437,16 @@ class LeafReplay {
       if (at >= last) return "";
       at = std::min(last, at + (phase_stopping ? clockRate(schema_hand(), point) : 1.0));
     }
+  }
+
+  // `point` (robot base) carried along by the share `weight` of the target's motion since the
+  // path was generated, that motion taken in the target's own axes so a turn pivots about it
+  Pose carriedAlong(const Pose& point, const Pose& frame_now, double weight) const {
+    const Pose local = generated_in_.inverse() * frame_now;
+    Pose share;
+    share.position = weight * local.position;
+    share.orientation = Eigen::Quaterniond::Identity().slerp(weight, local.orientation);
+    return generated_in_ * share * generated_in_.inverse() * point;
   }
 
   // The path's clock ran out with the hand still on its way down (it lags the path): the rest
@@ -476,6 +499,9 @@ class LeafReplay {
   const Pose& grasp_;
   const std::function<schema::ExecutionStatus()>& tick_;
   const std::function<const char*()>& cause_;
+  const std::function<Pose()>& frame_now_;
+  Pose generated_in_;
+  bool follow_ = false;
   Pose end_;
   bool letting_go_ = false;
   bool set_down_early_ = false;
@@ -535,6 +561,9 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
     return status;
   };
   const std::function<const char*()> cause = [&]() { return schema::to_string(run.cause()); };
+  const std::function<Pose()> frameNowFn = frameNow;
+  const Pose frame_at_start = frameNow();
+  const int target_body = scene_->spec().find_object(target) ? scene_->objectBody(target) : -1;
 
   while (true) {
     const auto status = tick();
@@ -554,12 +583,18 @@ PlayOutcome SchemaPlayer::play(World& world, Robot& robot, const schema::Schema&
     }
     const std::string leaf_label = leaf->label;
     const motion::GripperCommand command = leaf->gripper_at_end;
-    // the segment starts from the target's pose now: a pushed object is followed (Fig. 9)
+    // the segment starts from the target's pose now (or as the schema started): a pushed object
+    // is followed (Fig. 9)
     const auto t0 = Clock::now();
-    motion::Trajectory trajectory = leaf->primitive->generate_in_world(schemaHand(), frameNow(), dt);
+    const Pose frame = config_.follow_target == TargetFollowing::SchemaStart ? frame_at_start : frameNow();
+    motion::Trajectory trajectory = leaf->primitive->generate_in_world(schemaHand(), frame, dt);
     if (way.other_way_round) trajectory = motion::roll_the_other_way(trajectory, kHalfTurnRoll);
     out.timings.trajectory_ms += msSince(t0);
-    out.failure = LeafReplay(world, robot, config_, base, d, tick, cause).play(trajectory, leaf_label, command, schemaHand);
+    // a target in the hand moves with the path: following it would chase the hand
+    const bool follow = config_.follow_target == TargetFollowing::Continuous &&
+                        !(target_body >= 0 && robot.gripper().graspedBody(world) == target_body);
+    out.failure = LeafReplay(world, robot, config_, base, d, tick, cause, frameNowFn)
+                      .play(trajectory, frame, follow, leaf_label, command, schemaHand);
     if (!out.failure.empty()) return out;
     if (tick() != schema::ExecutionStatus::Running) continue;  // the loop's tick reports it
     run.complete_active_leaf();

@@ -29,8 +29,19 @@ struct PlayOutcome {
   bool declined = false;
 };
 
+/// When a stored motion reads its target's pose (a motion lives in its target's frame).
+enum class TargetFollowing {
+  SchemaStart,   ///< once, as the schema starts: a disturbance after it is not seen
+  SegmentStart,  ///< as each segment starts: an object moved mid-segment is met by the next one
+  /// every control step: the running segment's path is carried along with the target's frame,
+  /// the more the nearer its end (its start stays where the hand was), as a DMP's goal moved
+  /// while it runs (paper Fig. 9)
+  Continuous,
+};
+
 /// Limits of schema execution.
 struct PlayerConfig {
+  TargetFollowing follow_target = TargetFollowing::SegmentStart;
   /// s to come to rest at a leaf's final pose: the 20 s the teacher gives a hand whose turn
   /// takes the controller's joint-space detour (the teacher's usual 8 s cut short a stored
   /// transit over the two-cup stack that was still on its way)

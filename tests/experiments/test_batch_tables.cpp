@@ -238,6 +238,17 @@ TEST(BatchTables, ProblemRowsRoundTripThroughTheCsv) {
   EXPECT_EQ(rows[0].initial_state, "(on tablel redc) (in hand air)");
   EXPECT_EQ(rows[0].actions, 5);
   EXPECT_TRUE(rows[0].solved);
+  EXPECT_EQ(rows[0].disturbance, "");
+  EXPECT_FALSE(rows[0].disturbed);
+  EXPECT_EQ(rows[0].moved_mm, -1.0);
+  // a disturbed problem records what it was given and what the physics made of it
+  execution::ProblemReport d = r;
+  d.disturbances = {{"redc:move=0.05,0:0.5@replay,near=0.2", true, 0.04812}};
+  const auto disturbed = read_problem_rows(parse_csv(csv_row(problems_header()) + to_csv(problem_row(2, 8, d)), "p.csv"));
+  ASSERT_EQ(disturbed.size(), 1u);
+  EXPECT_EQ(disturbed[0].disturbance, "redc:move=0.05,0:0.5@replay,near=0.2");
+  EXPECT_TRUE(disturbed[0].disturbed);
+  EXPECT_DOUBLE_EQ(disturbed[0].moved_mm, 48.1);
   const CsvTable actions = parse_csv(csv_row(actions_header()) + action_rows(2, 7, r), "a.csv");
   EXPECT_EQ(actions.rows.size(), 5u);
   EXPECT_EQ(actions.rows[3][actions.column("cause")], r.actions[3].cause);

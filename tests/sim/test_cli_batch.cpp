@@ -105,6 +105,83 @@ TEST(CliBatch, AKillInTheMiddleThenResumeGivesTheUninterruptedTables) {
   }
 }
 
+TEST(CliBatch, ADisturbedBatchKilledThenResumedGivesTheUninterruptedTables) {
+  const fs::path whole = fresh("disturbed-whole"), killed = fresh("disturbed-killed");
+  const std::string args =
+      "run --task stacking --runs 2 --problems 4 --seed 11 --jobs 2 --set disturbance.probability=1 --set disturbance.size=0.05 --out ";
+  ASSERT_EQ(run(args + whole.string()).code, 0);
+  const auto rows = octamp::experiments::read_csv((whole / "problems.csv").string(), true);
+  int disturbed = 0;
+  for (std::size_t i = 0; i < rows.rows.size(); ++i) {
+    EXPECT_NE(rows.rows[i][rows.column("disturbance")].find(":move="), std::string::npos);
+    if (rows.rows[i][rows.column("disturbed")] == "1") {
+      ++disturbed;
+      EXPECT_GT(rows.number(i, rows.column("moved_mm")), 30.0);
+    }
+  }
+  EXPECT_GE(disturbed, 2) << "the replays of the later problems are disturbed";
+  const pid_t pid = octamp::test::start_octamp_group("exec " + std::string(OCTAMP_BINARY) + " " + args + killed.string());
+  ASSERT_GT(pid, 0);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (rows_in(killed / "runs/run_000/problems.csv") < 2 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_EQ(kill(-pid, SIGKILL), 0);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the batch finished before it could be killed";
+  for (int waited = 0; kill(-pid, 0) == 0 && waited < 1000; ++waited) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  const ProcessResult resumed = run(args + killed.string() + " --resume");
+  ASSERT_EQ(resumed.code, 0) << resumed.out;
+  expect_same_tables(whole, killed);
+}
+
+TEST(CliBatch, DisturbRunsEveryHandlingAndSizeOnTheSameProblemsAndWritesTheTableAndFigure) {
+  const fs::path out = fresh("disturb");
+  // what the experiment varies is not a --set, and bad lists are refused before any folder is made
+  for (const char* bad : {" --sizes 0,0.5", " --sizes 0,x", " --handling dodge", " --modes ac,xy",
+                          " --set disturbance.size=0.1", " --set player.follow_target=continuous"}) {
+    const ProcessResult r = run("disturb --problems 2 --out " + out.string() + bad);
+    EXPECT_EQ(r.code, 2) << bad << ": " << r.out;
+    EXPECT_FALSE(fs::exists(out)) << bad;
+  }
+  const ProcessResult d = run("disturb --problems 3 --sizes 0,0.05 --handling none,adapt --modes ac --out " + out.string());
+  ASSERT_EQ(d.code, 0) << d.out;
+  EXPECT_NE(d.out.find("held-out"), std::string::npos) << d.out;
+  EXPECT_NE(d.out.find("| none | 0.0 | 0/3 |"), std::string::npos) << d.out;
+  for (const char* f : {"disturbances.csv", "disturbances.md", "disturbance_causes.csv", "fig_disturbances.png"})
+    EXPECT_TRUE(fs::exists(out / f)) << f << "\n" << d.out;
+  EXPECT_EQ(bytes(out / "fig_disturbances.png").substr(1, 3), "PNG");
+  const auto table = octamp::experiments::read_csv((out / "disturbances.csv").string(), true);
+  ASSERT_EQ(table.rows.size(), 4u);
+  const auto reference = octamp::experiments::read_csv((out / "ac-none-0mm/problems.csv").string(), true);
+  for (const char* batch : {"ac-none-0mm", "ac-none-50mm", "ac-adapt-0mm", "ac-adapt-50mm"}) {
+    const auto p = octamp::experiments::read_csv((out / batch / "problems.csv").string(), true);
+    ASSERT_EQ(p.rows.size(), 3u) << batch;
+    const bool slid = std::string(batch).ends_with("50mm");
+    for (std::size_t i = 0; i < 3; ++i) {
+      EXPECT_EQ(p.rows[i][p.column("initial_state")], reference.rows[i][reference.column("initial_state")]) << batch;
+      EXPECT_EQ(p.rows[i][p.column("disturbance")].empty(), !slid) << batch;
+    }
+    const std::string config = bytes(out / batch / "batch.json");
+    EXPECT_NE(config.find(std::string("\"set player.follow_target\": \"") +
+                          (std::string(batch).find("adapt") != std::string::npos ? "continuous" : "schema_start")),
+              std::string::npos)
+        << config;
+    EXPECT_NE(config.find("\"max_replans\": 0"), std::string::npos) << config;
+  }
+  // the same disturbances in both handlings: drawn from the problems' seeds alone
+  const auto none = octamp::experiments::read_csv((out / "ac-none-50mm/problems.csv").string(), true);
+  const auto adapt = octamp::experiments::read_csv((out / "ac-adapt-50mm/problems.csv").string(), true);
+  for (std::size_t i = 0; i < 3; ++i)
+    EXPECT_EQ(none.rows[i][none.column("disturbance")], adapt.rows[i][adapt.column("disturbance")]);
+  // a finished experiment is not overwritten; --resume completes nothing more and rewrites the table
+  EXPECT_EQ(run("disturb --problems 3 --sizes 0,0.05 --handling none,adapt --modes ac --out " + out.string()).code, 2);
+  const std::string before = bytes(out / "disturbances.csv");
+  const ProcessResult again = run("disturb --problems 3 --sizes 0,0.05 --handling none,adapt --modes ac --resume --out " + out.string());
+  ASSERT_EQ(again.code, 0) << again.out;
+  EXPECT_EQ(bytes(out / "disturbances.csv"), before);
+}
+
 TEST(CliBatch, BadArgumentsAreRefusedAndTouchNothing) {
   const fs::path out = fresh("bad");
   EXPECT_EQ(run("run --task stacking --runs 0 --out " + out.string()).code, 2);

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <numbers>
+#include <set>
 #include <stdexcept>
 #include <string>
 
@@ -13,6 +14,7 @@
 #include "core/scenario/scenario_spec.hpp"
 #include "core/statespace/initial_states.hpp"
 #include "sim/control/robot.hpp"
+#include "sim/execution/disturbance_draw.hpp"
 #include "sim/execution/execution_loop.hpp"
 #include "sim/execution/perturbation.hpp"
 #include "sim/scenario/scenario_realiser.hpp"
@@ -117,7 +119,7 @@ struct FreeStanding {
     sim::Perturbation p = sim::parse_perturbation(object + ":move=0,0," + std::to_string(degrees) + "@t=0");
     p.move->shift = asked;
     sim::PerturbationSchedule schedule({p}, {b}, world.time());
-    robot.setObserver([&](const sim::World&) { schedule.update(world, Eigen::Vector3d(0, 0, 5)); });
+    robot.setObserver([&](const sim::World&) { schedule.update(world, Eigen::Vector3d(0, 0, 5), false); });
     robot.wait(world, 1.5);
     robot.setObserver({});
     end = world.bodyPose(b);
@@ -180,11 +182,14 @@ struct SlidDuringTheApproach {
     EXPECT_TRUE(loop.solve(1).solved);
   }
   execution::ProblemReport replay(const std::string& move) const { return disturbed("greenb:move=" + move + "@near=0.19"); }
-  execution::ProblemReport disturbed(const std::string& spec) const {
+  execution::ProblemReport disturbed(const std::string& spec,
+                                     sim::TargetFollowing follow = sim::TargetFollowing::SegmentStart) const {
     schemadb::OpenOptions o;
     o.sync_to_disk = false;
     schemadb::SchemaDatabase db(path, o);
-    sim::ExecutionLoop loop(stacking(), db, nullptr);
+    sim::LoopConfig config;
+    config.player.follow_target = follow;
+    sim::ExecutionLoop loop(stacking(), db, nullptr, config);
     return loop.solve(1, {sim::parse_perturbation(spec)});
   }
   static const sim::TaskScene& stacking() {
@@ -220,6 +225,95 @@ TEST(Perturbation, ABoxSlidEightCentimetresFailsThePickOnItsFingersAndIsReplanne
   ASSERT_EQ(r.events.size(), 2u) << execution::to_json(r);
   const double mm = std::stod(r.events[1].substr(r.events[1].find("moved") + 6));
   EXPECT_NEAR(mm, 80.0, 8.0) << r.events[1];
+}
+
+// Fig. 9's adaptation: the disturbance comes while the hand is in the pick's last segment, so a
+// motion that reads its target only as a segment starts comes down where the box was; one that
+// carries its running segment along with the box picks it where it now stands.
+TEST(Perturbation, ABoxSlidFiveCentimetresIsPickedByAMotionThatFollowsItAndMissedByOneThatDoesNot) {
+  const SlidDuringTheApproach cell;
+  const std::string spec = "greenb:move=0,0.05@near=0.19";
+  const execution::ProblemReport followed = cell.disturbed(spec, sim::TargetFollowing::Continuous);
+  EXPECT_TRUE(followed.solved) << execution::to_json(followed);
+  EXPECT_EQ(followed.failures, 0) << execution::to_json(followed);
+  EXPECT_EQ(followed.replans, 0);
+  ASSERT_EQ(followed.disturbances.size(), 1u);
+  EXPECT_TRUE(followed.disturbances[0].happened);
+  EXPECT_NEAR(followed.disturbances[0].moved_m, 0.05, 0.005);
+
+  const execution::ProblemReport unfollowed = cell.disturbed(spec, sim::TargetFollowing::SegmentStart);
+  ASSERT_FALSE(unfollowed.actions.empty());
+  EXPECT_FALSE(unfollowed.actions.front().ok) << execution::to_json(unfollowed);
+  EXPECT_GE(unfollowed.replans, 1);
+  // the same slide, physically: the motions differ only after it
+  EXPECT_NEAR(unfollowed.disturbances[0].moved_m, followed.disturbances[0].moved_m, 1e-3);
+}
+
+TEST(Perturbation, AReplayOnlyTriggerWaitsThroughTheTeachersDemonstrationsAndFiresInAReplay) {
+  const std::string spec = "greenb:move=0,0.03@replay,near=0.19";
+  EXPECT_TRUE(sim::parse_perturbation(spec).during_replay_only);
+  EXPECT_FALSE(sim::parse_perturbation("greenb:move=0,0.03@near=0.19").during_replay_only);
+  EXPECT_NE(parseError("greenb:move=0,0.03@replay,soon").find("unknown trigger 'soon'"), std::string::npos);
+  // from an empty database every action is the teacher's: the hand comes near greenb, no slide
+  schemadb::OpenOptions o;
+  o.sync_to_disk = false;
+  schemadb::SchemaDatabase db(":memory:", o);
+  sim::TeachingOracle teacher(SlidDuringTheApproach::stacking(), 1);
+  sim::ExecutionLoop loop(SlidDuringTheApproach::stacking(), db, &teacher);
+  const execution::ProblemReport taught = loop.solve(1, {sim::parse_perturbation(spec)});
+  EXPECT_TRUE(taught.solved);
+  ASSERT_EQ(taught.disturbances.size(), 1u);
+  EXPECT_FALSE(taught.disturbances[0].happened) << execution::to_json(taught);
+  EXPECT_TRUE(taught.events.empty());
+  // the same problem replayed from what it stored: it fires
+  const execution::ProblemReport replayed = loop.solve(1, {sim::parse_perturbation(spec)});
+  EXPECT_EQ(replayed.demonstrations, 0);
+  EXPECT_TRUE(replayed.disturbances[0].happened) << execution::to_json(replayed);
+  EXPECT_EQ(replayed.disturbances[0].spec, spec);
+}
+
+TEST(Perturbation, ADisturbanceIsDrawnFromTheProblemsSeedAloneAndScalesWithTheSize) {
+  const scenario::ScenarioSpec& spec = SlidDuringTheApproach::stacking().spec();
+  sim::DisturbanceConfig config;
+  config.probability = 1.0;
+  std::set<std::string> objects;
+  for (std::uint64_t seed = 0; seed < 40; ++seed) {
+    config.size = 0.05;
+    const auto a = sim::draw_disturbance(spec, config, seed);
+    ASSERT_TRUE(a.has_value());
+    EXPECT_EQ(sim::draw_disturbance(spec, config, seed)->text, a->text);  // the seed alone decides
+    ASSERT_TRUE(a->move.has_value());
+    EXPECT_NEAR(a->move->shift.norm(), 0.05, 1e-4) << a->text;
+    EXPECT_TRUE(a->near.has_value());
+    EXPECT_TRUE(a->during_replay_only);
+    objects.insert(a->object);
+    // the recorded text is what runs
+    const sim::Perturbation again = sim::parse_perturbation(a->text);
+    EXPECT_EQ(again.move->shift, a->move->shift);
+    EXPECT_EQ(again.object, a->object);
+    // a larger slide of the same problem: the same object, the same direction
+    config.size = 0.10;
+    const auto b = sim::draw_disturbance(spec, config, seed);
+    ASSERT_TRUE(b.has_value());
+    EXPECT_EQ(b->object, a->object);
+    EXPECT_NEAR(b->move->shift.normalized().dot(a->move->shift.normalized()), 1.0, 1e-3) << a->text << " / " << b->text;
+  }
+  EXPECT_EQ(objects.size(), spec.objects.size()) << "40 seeds draw every object";
+  config.probability = 0.0;
+  for (std::uint64_t seed = 0; seed < 10; ++seed) EXPECT_FALSE(sim::draw_disturbance(spec, config, seed).has_value());
+  // about half the problems at probability 0.5, and each of them disturbed as at probability 1
+  config.probability = 0.5;
+  config.size = 0.05;
+  int drawn = 0;
+  for (std::uint64_t seed = 0; seed < 200; ++seed)
+    if (const auto d = sim::draw_disturbance(spec, config, seed)) {
+      ++drawn;
+      sim::DisturbanceConfig always = config;
+      always.probability = 1.0;
+      EXPECT_EQ(d->text, sim::draw_disturbance(spec, always, seed)->text);
+    }
+  EXPECT_GT(drawn, 70);
+  EXPECT_LT(drawn, 130);
 }
 
 TEST(Perturbation, ADisplacementStillUnderWayWhenTheProblemEndsIsMeasured) {
