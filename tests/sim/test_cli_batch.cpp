@@ -29,6 +29,22 @@ using octamp::test::rows_in;
 
 ProcessResult run(const std::string& args) { return octamp::test::run_octamp(args); }
 
+// Starts `octamp ARGS` in a process group of its own and kills the group (parent and children)
+// with SIGKILL once run 0 in `dir` has finished two problems; returns when the whole group is
+// gone, so the folder is free for a resume.
+void killAfterTwoProblems(const std::string& args, const fs::path& dir) {
+  const pid_t pid = octamp::test::start_octamp_group("exec " + std::string(OCTAMP_BINARY) + " " + args);
+  ASSERT_GT(pid, 0);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (rows_in(dir / "runs/run_000/problems.csv") < 2 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_EQ(kill(-pid, SIGKILL), 0);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the batch finished before it could be killed";
+  for (int waited = 0; kill(-pid, 0) == 0 && waited < 1000; ++waited) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+}
+
 }  // namespace
 
 TEST(CliBatch, TablesAreTheSameWithOneOrTwoJobs) {
@@ -75,17 +91,8 @@ TEST(CliBatch, AKillInTheMiddleThenResumeGivesTheUninterruptedTables) {
   const fs::path whole = fresh("whole"), killed = fresh("killed");
   const std::string args = "run --task stacking --runs 2 --problems 4 --seed 11 --jobs 2 --out ";
   ASSERT_EQ(run(args + whole.string()).code, 0);
-  // start the batch in a process group of its own and kill the group (parent and children)
-  // with SIGKILL once the first run has finished some problems but not all
-  const pid_t pid = octamp::test::start_octamp_group("exec " + std::string(OCTAMP_BINARY) + " " + args + killed.string());
-  ASSERT_GT(pid, 0);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (rows_in(killed / "runs/run_000/problems.csv") < 2 && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  ASSERT_EQ(kill(-pid, SIGKILL), 0);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFSIGNALED(status)) << "the batch finished before it could be killed";
+  killAfterTwoProblems(args + killed.string(), killed);
+  if (HasFatalFailure()) return;
   EXPECT_FALSE(fs::exists(killed / "problems.csv")) << "a killed batch has no merged tables";
 
   // without --resume the folder is refused and left as it is
@@ -120,16 +127,8 @@ TEST(CliBatch, ADisturbedBatchKilledThenResumedGivesTheUninterruptedTables) {
     }
   }
   EXPECT_GE(disturbed, 2) << "the replays of the later problems are disturbed";
-  const pid_t pid = octamp::test::start_octamp_group("exec " + std::string(OCTAMP_BINARY) + " " + args + killed.string());
-  ASSERT_GT(pid, 0);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (rows_in(killed / "runs/run_000/problems.csv") < 2 && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  ASSERT_EQ(kill(-pid, SIGKILL), 0);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFSIGNALED(status)) << "the batch finished before it could be killed";
-  for (int waited = 0; kill(-pid, 0) == 0 && waited < 1000; ++waited) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  killAfterTwoProblems(args + killed.string(), killed);
+  if (HasFatalFailure()) return;
   const ProcessResult resumed = run(args + killed.string() + " --resume");
   ASSERT_EQ(resumed.code, 0) << resumed.out;
   expect_same_tables(whole, killed);
