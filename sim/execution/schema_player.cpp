@@ -361,10 +361,8 @@ class LeafReplay {
         frame_now_(frame_now) {}
 
   // Plays `trajectory` (schema frame, hand as the schema sees it) ending in `command`; the
-  // failure, "" when the leaf went through.
-  // `frame` is the target's frame `trajectory` was generated in.
-  // `frame` is the target's frame `trajectory` was generated in; `follow`: the path is carried
-  // along as that frame moves.
+  // failure, "" when the leaf went through. `frame` is the target's frame `trajectory` was
+  // generated in; `follow`: the path is carried along as that frame moves.
   std::string play(const motion::Trajectory& trajectory, const Pose& frame, bool follow, const std::string& label,
                    motion::GripperCommand command, const std::function<Pose()>& schema_hand) {
     generated_in_ = frame;
