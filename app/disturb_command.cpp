@@ -31,6 +31,7 @@ using namespace octamp::experiments;
 
 struct DisturbOptions {
   std::string task = "stacking";
+  std::string kind = "slide";
   std::string sizes = "0,0.02,0.04,0.06,0.08,0.10";
   std::string handlings = "none,adapt,replan,adapt+replan";
   std::string modes = "ac,sa";
@@ -65,7 +66,7 @@ std::vector<double> sizes_of(const std::string& text) {
       used = 0;
     }
     if (used != s.size() || !(v >= 0.0 && v <= 0.3))
-      throw UsageError("octamp disturb: --sizes: '" + s + "' is no slide in metres in [0, 0.3]");
+      throw UsageError("octamp disturb: --sizes: '" + s + "' is no size in metres in [0, 0.3]");
     out.push_back(v);
   }
   if (out.empty()) throw UsageError("octamp disturb: --sizes is empty");
@@ -112,6 +113,7 @@ std::vector<Cell> plan_cells(const DisturbOptions& o, const fs::path& out) {
         // size 0 is the undisturbed batch every other size is measured against
         settings.push_back({"disturbance.probability", size > 0.0 ? o.probability : 0.0});
         settings.push_back({"disturbance.size", size});
+        settings.push_back({"disturbance.kind", o.kind});
         settings.push_back({"disturbance.near", o.near});
         Cell c{mode, h->name, size, {}};
         c.folder.config = {o.task, o.runs, o.problems, seed, mode, h->replan ? o.max_replans : 0, installation::build_version(),
@@ -139,17 +141,20 @@ int disturb(const DisturbOptions& o) {
   if (const int code = execute_batches(batches, {jobs, o.resume, 0, "disturb"}); code != kSuccess) return code;
   try {
     std::vector<DisturbanceCell> table;
-    for (const auto& c : cells)
+    for (const auto& c : cells) {
       table.push_back(disturbance_cell(c.mode, c.handling, c.size,
                                        read_problem_rows(read_csv((c.folder.dir / "problems.csv").string(), true)),
                                        failed_actions(read_csv((c.folder.dir / "actions.csv").string()))));
+      table.back().kind = o.kind;
+    }
     set_extra_time(table);
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     write_atomically((out / "disturbances.csv").string(), disturbance_csv(table));
     write_atomically((out / "disturbances.md").string(), disturbance_markdown(table));
     write_atomically((out / "disturbance_causes.csv").string(), disturbance_causes_csv(table));
     const std::uint64_t seed = cells.front().folder.config.seed;
-    std::cout << o.task << ", objects slid along the table as the hand comes within " << o.near << " m (probability "
+    std::cout << o.task << (o.kind == "knock" ? ", objects' tops knocked" : ", objects slid along the table")
+              << " as the hand comes within " << o.near << " m (probability "
               << o.probability << "), " << o.runs << " × " << o.problems << " problems (seed " << seed << ") per batch, "
               << duration_text(elapsed) << " on " << jobs << (jobs == 1 ? " core" : " cores") << "\n"
               << sequence_set_text(seed, o.runs) << "\n\n"
@@ -177,7 +182,10 @@ void add_disturb_command(CLI::App& app, int& exit_code) {
       "without failure, failures by cause, replans and extra simulated time, and success against the size");
   auto o = std::make_shared<DisturbOptions>();
   cmd->add_option("--task", o->task, "stacking (default) or pouring")->check(CLI::IsMember({"stacking", "pouring"}));
-  cmd->add_option("--sizes", o->sizes, "slides in metres, comma separated (default 0,0.02,0.04,0.06,0.08,0.10; 0: undisturbed)");
+  cmd->add_option("--kind", o->kind, "slide (default: the object slid along the table) or knock (its top led and let go)")
+      ->check(CLI::IsMember({"slide", "knock"}));
+  cmd->add_option("--sizes", o->sizes,
+                  "how far, in metres, comma separated (default 0,0.02,0.04,0.06,0.08,0.10; 0: undisturbed)");
   cmd->add_option("--handling", o->handlings,
                   "comma separated (default all): none (the motion plays as it started, no replan), adapt (the running\n"
                   "motion follows its target, paper Fig. 9), replan (a failure is replanned from), adapt+replan");

@@ -244,7 +244,7 @@ void add_solve_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--teacher", o->teacher, "on: demonstrate unknown contexts; off: an unknown context is an error")
       ->check(CLI::IsMember({"on", "off"}));
   cmd->add_option("--teacher-seed", o->teacher_seed, "seed of the teacher's variation (default: the problem seed)");
-  cmd->add_option("--perturb", o->perturb, "push an object, OBJECT:FX,FY,FZ[:DURATION]@TRIGGER, or slide it along the table, OBJECT:move=DX,DY[,DYAW_DEG][:DURATION]@TRIGGER; TRIGGER t=S|near=D|action=N (repeatable)");
+  cmd->add_option("--perturb", o->perturb, "push an object, OBJECT:FX,FY,FZ[:DURATION]@TRIGGER, slide it along the table, OBJECT:move=DX,DY[,DYAW_DEG][:DURATION]@TRIGGER, or knock its top, OBJECT:knock=DX,DY[:DURATION]@TRIGGER; TRIGGER [replay,]t=S|near=D|action=N (repeatable)");
   cmd->add_option("--snapshots", o->snapshots, "folder for a contact sheet of the execution, one tile per action");
   auto* frames_option = cmd->add_option("--frames", o->frames,
                                         "folder for a frame sequence of the whole execution (front camera, numbered PNGs with the\n"

@@ -92,7 +92,7 @@ def disturbances(out, path):
                          for r in rows if r["mode"] == mode and r["handling"] == handling and int(r["problems"]) > 0)
             ax.plot([p[0] for p in pts], [p[1] for p in pts], marker="o", linewidth=1.6,
                     linestyle="-" if mode == "ac" else "--", label=f"{mode}, {handling}")
-        ax.set_xlabel("object slid by (cm)")
+        ax.set_xlabel("object's top knocked by (cm)" if rows and rows[0]["kind"] == "knock" else "object slid by (cm)")
         ax.set_ylabel(ylabel)
         ax.set_ylim(0, 105)
         ax.grid(alpha=0.3)

@@ -18,6 +18,13 @@ std::string share(int part, int whole) {
 
 std::string size_text(double m) { return fixed(m * 100.0, 1); }
 
+// the column head for a mode's sizes: what was done, by how much
+std::string kindOf(const std::vector<DisturbanceCell>& cells, const std::string& mode) {
+  for (const auto& c : cells)
+    if (c.mode == mode) return c.kind == "knock" ? "top knocked" : "slid";
+  return "slid";
+}
+
 }  // namespace
 
 const std::vector<DisturbanceHandling>& disturbance_handlings() {
@@ -83,7 +90,7 @@ std::string disturbance_csv(const std::vector<DisturbanceCell>& cells) {
                              "without_failure", "disturbed_solved", "disturbed_without_failure", "failures", "replans",
                              "sim_s_mean", "extra_sim_s"});
   for (const auto& c : cells)
-    out += csv_row({c.mode, c.handling, "slide", fixed(c.size_m, 4), std::to_string(c.problems), std::to_string(c.disturbed),
+    out += csv_row({c.mode, c.handling, c.kind, fixed(c.size_m, 4), std::to_string(c.problems), std::to_string(c.disturbed),
                     c.moved_mm_mean < 0.0 ? "" : fixed(c.moved_mm_mean, 1), std::to_string(c.solved), std::to_string(c.clean),
                     std::to_string(c.disturbed_solved), std::to_string(c.disturbed_clean), std::to_string(c.failures),
                     std::to_string(c.replans), fixed(c.sim_s_mean, 3), std::isnan(c.extra_sim_s) ? "" : fixed(c.extra_sim_s, 3)});
@@ -97,7 +104,7 @@ std::string disturbance_markdown(const std::vector<DisturbanceCell>& cells) {
   std::string out;
   for (const auto& mode : modes) {
     out += "\n" + mode + ":\n\n"
-           "| handling | slide (cm) | disturbed | moved (mm) | solved | without failure | disturbed: without failure | "
+           "| handling | " + kindOf(cells, mode) + " (cm) | disturbed | moved (mm) | solved | without failure | disturbed: without failure | "
            "failures | replans | extra sim (s) | most frequent cause |\n"
            "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
     for (const auto& c : cells) {

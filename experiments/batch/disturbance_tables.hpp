@@ -28,6 +28,7 @@ struct DisturbanceHandling {
 
 /// What one batch of the experiment came to.
 struct DisturbanceCell {
+  std::string kind = "slide";  ///< "slide" or "knock" (disturbance.kind)
   std::string mode;
   std::string handling;
   double size_m = 0.0;

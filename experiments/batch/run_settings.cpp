@@ -199,7 +199,10 @@ void visit_settings(RunSettings& s, SettingVisitor& v) {
             "near it (0: none)",
             0.0, 1.0},
            s.disturbance.probability);
-  v.number({"disturbance.size", "m", "how far the object is slid, in a direction drawn from the problem's seed", 0.0, 0.3},
+  visit_choice(v, {"disturbance.kind", "", "what is done to the object: slid along the table, or its top knocked and let go"},
+               {"slide", "knock"}, s.disturbance.kind);
+  v.number({"disturbance.size", "m",
+            "how far the object is slid (or its top led, knocked), in a direction drawn from the problem's seed", 0.0, 0.3},
            s.disturbance.size);
   v.number({"disturbance.turn", "deg", "largest turn about the vertical it is given, drawn in [-turn, turn]", 0.0, 180.0},
            s.disturbance.turn);

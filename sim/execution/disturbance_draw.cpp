@@ -30,11 +30,14 @@ std::optional<Perturbation> draw_disturbance(const scenario::ScenarioSpec& spec,
   const auto object = static_cast<std::size_t>(unit(rng) * static_cast<double>(spec.objects.size()));
   const double direction = 2.0 * std::numbers::pi * unit(rng);
   const double turn = config.turn * (2.0 * unit(rng) - 1.0);
-  if (chance >= config.probability || (config.size <= 0.0 && config.turn <= 0.0)) return std::nullopt;
-  std::string text = spec.objects[std::min(object, spec.objects.size() - 1)].name + ":move=" +
+  if (chance >= config.probability || (config.size <= 0.0 && (config.turn <= 0.0 || config.kind == DisturbanceKind::Knock)))
+    return std::nullopt;
+  const bool knock = config.kind == DisturbanceKind::Knock;
+  std::string text = spec.objects[std::min(object, spec.objects.size() - 1)].name + (knock ? ":knock=" : ":move=") +
                      decimals(config.size * std::cos(direction), 4) + "," + decimals(config.size * std::sin(direction), 4);
-  if (config.turn > 0.0) text += "," + decimals(turn, 1);
-  text += ":" + decimals(config.duration, 3) + "@" + (config.during_replay_only ? "replay," : "") + "near=" + decimals(config.near, 4);
+  if (!knock && config.turn > 0.0) text += "," + decimals(turn, 1);
+  text += ":" + decimals(knock ? 0.3 : config.duration, 3) + "@" + (config.during_replay_only ? "replay," : "") +
+          "near=" + decimals(config.near, 4);
   return parse_perturbation(text);
 }
 

@@ -12,13 +12,20 @@
 
 namespace octamp::sim {
 
+/// What is done to the object drawn.
+enum class DisturbanceKind {
+  Slide,  ///< slid along the table by `size` (Perturbation::move)
+  Knock,  ///< its top led by `size` and let go (Perturbation::at_the_top)
+};
+
 /// What a disturbed batch draws from (the `disturbance.*` settings).
 struct DisturbanceConfig {
+  DisturbanceKind kind = DisturbanceKind::Slide;
   double probability = 0.0;  ///< that a problem is disturbed (0: no problem is)
-  double size = 0.05;        ///< m an object is slid, in a direction drawn uniformly
-  double turn = 0.0;         ///< deg: the largest turn about the vertical, drawn in [-turn, turn]
+  double size = 0.05;        ///< m an object (or its top, knocked) is moved, in a direction drawn uniformly
+  double turn = 0.0;         ///< deg: a slide's largest turn about the vertical, drawn in [-turn, turn]
   double near = 0.2;         ///< m: the disturbance happens when the hand first comes this near the object
-  double duration = 0.5;     ///< s the slide takes
+  double duration = 0.5;     ///< s a slide takes (a knock takes 0.3 s)
   /// only while a stored motion plays (paper Fig. 9), not while the teacher demonstrates: the
   /// experiment measures how execution copes, and the scripted teacher does not watch the
   /// object while it moves, as a person would

@@ -22,14 +22,23 @@ constexpr double kMaxTrackTorque = 1.0;     // N m
 // how far above the object's lowest point the force acts: at the table, friction's moment
 // about the centre of mass would tip a slender object pushed at its centre
 constexpr double kPushAboveTheBottom = 0.01;
+// A knock's spring, softer than a slide's: the top of a standing object answers a push with a
+// third of the object's mass or less (it turns about its bottom edge), and the slide's gains on
+// that leave the explicit force unstable within a 5 ms step.
+constexpr double kKnockStiffness = 400.0;  // 1/s^2, times the mass
+constexpr double kKnockDamping = 40.0;     // 1/s, times the mass
+// how far below its top a knock acts: a finger's pad against a rim
+constexpr double kPushBelowTheTop = 0.01;
 // s after a push's force ends at which how far it moved the object is measured: it slides on
 constexpr double kMeasureAfterPush = 0.5;
 
-// s the force of a disturbance acts: a displacement holds the object at its end a moment
-double forceSeconds(const Perturbation& p) { return p.duration + (p.move ? kHoldAtTheEnd : 0.0); }
+bool isSlide(const Perturbation& p) { return p.move && !p.at_the_top; }
+// s the force of a disturbance acts: a slide holds the object at its end a moment
+double forceSeconds(const Perturbation& p) { return p.duration + (isSlide(p) ? kHoldAtTheEnd : 0.0); }
 // s from its start at which a disturbance's displacement is measured: a slide as its hold ends
-// (later, the robot may already be carrying the object), a push once the object slid on
-double measuredAfter(const Perturbation& p) { return forceSeconds(p) + (p.move ? 0.0 : kMeasureAfterPush); }
+// (later, the robot may already be carrying the object), a push or a knock once the object slid
+// on or fell
+double measuredAfter(const Perturbation& p) { return forceSeconds(p) + (isSlide(p) ? 0.0 : kMeasureAfterPush); }
 
 double yawOf(const Pose& pose) {
   const Eigen::Vector3d x = pose.orientation * Eigen::Vector3d::UnitX();
@@ -80,7 +89,8 @@ Perturbation parse_perturbation(const std::string& text) {
   const std::vector<std::string> parts = split(head, ':');
   if (parts.size() < 2 || parts.size() > 3 || parts[0].empty())
     throw std::invalid_argument("perturbation '" + text +
-                                "': expected OBJECT:FX,FY,FZ[:DURATION]@TRIGGER or OBJECT:move=DX,DY[,DYAW][:DURATION]@TRIGGER");
+                                "': expected OBJECT:FX,FY,FZ[:DURATION]@TRIGGER, OBJECT:move=DX,DY[,DYAW][:DURATION]@TRIGGER "
+                                "or OBJECT:knock=FX,FY[:DURATION]@TRIGGER");
   p.object = parts[0];
   if (parts[1].rfind("move=", 0) == 0) {
     const std::vector<std::string> m = split(parts[1].substr(5), ',');
@@ -94,6 +104,15 @@ Perturbation parse_perturbation(const std::string& text) {
       throw std::invalid_argument("perturbation '" + text + "': a displacement is at most 0.5 m and 180 degrees");
     p.move = d;
     p.duration = 0.5;
+  } else if (parts[1].rfind("knock=", 0) == 0) {
+    const std::vector<std::string> k = split(parts[1].substr(6), ',');
+    if (k.size() != 2) throw std::invalid_argument("perturbation '" + text + "': a knock is knock=DX,DY (metres, the top's way)");
+    Displacement d;
+    d.shift = {number(k[0], "knock", text), number(k[1], "knock", text)};
+    if (d.shift.norm() > 0.3) throw std::invalid_argument("perturbation '" + text + "': a knock leads the top at most 0.3 m");
+    p.move = d;
+    p.at_the_top = true;
+    p.duration = 0.3;
   } else {
     const std::vector<std::string> f = split(parts[1], ',');
     if (f.size() != 3) throw std::invalid_argument("perturbation '" + text + "': the force needs three components FX,FY,FZ");
@@ -122,7 +141,7 @@ Perturbation parse_perturbation(const std::string& text) {
 PerturbationSchedule::PerturbationSchedule(std::vector<Perturbation> pushes, std::vector<int> bodies, double start_time)
     : pushes_(std::move(pushes)), bodies_(std::move(bodies)), started_(pushes_.size(), -1.0),
       done_(pushes_.size(), false), start_position_(pushes_.size()), start_yaw_(pushes_.size(), 0.0),
-      push_height_(pushes_.size(), 0.0), moved_(pushes_.size(), -1.0), start_time_(start_time) {}
+      push_height_(pushes_.size(), 0.0), knocked_point_(pushes_.size(), Eigen::Vector3d::Zero()), moved_(pushes_.size(), -1.0), start_time_(start_time) {}
 
 double PerturbationSchedule::secondsToMeasure(double now) const noexcept {
   double wait = 0.0;
@@ -132,6 +151,33 @@ double PerturbationSchedule::secondsToMeasure(double now) const noexcept {
     wait = std::max(wait, measured_at - now);
   }
   return wait;
+}
+
+// A knock's horizontal force: a spring leading the knocked point, acting there
+// (at the centre of mass, plus its moment), so the object tips about its bottom edge or slides
+// as friction and its weight decide.
+void PerturbationSchedule::knock(World& world, std::size_t i, double elapsed) {
+  const Perturbation& p = pushes_[i];
+  const int b = bodies_[i];
+  mjData* d = world.rawMutable();
+  const mjModel* m = world.rawModel();
+  const auto [progress, rate] = minimumJerk(elapsed / p.duration);
+  const Eigen::Vector2d goal = start_position_[i].head<2>() + progress * p.move->shift;
+  const Eigen::Vector2d goal_velocity = (rate / p.duration) * p.move->shift;
+  const Pose pose = world.bodyPose(b);
+  const Twist twist = world.bodyVelocity(b);
+  const Eigen::Vector3d point = pose.transform(knocked_point_[i]);
+  const Eigen::Vector3d velocity = twist.linear + twist.angular.cross(point - pose.position);
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+  force.head<2>() = m->body_mass[b] * (kKnockStiffness * (goal - point.head<2>()) + kKnockDamping * (goal_velocity - velocity.head<2>()));
+  if (force.norm() > kMaxTrackForce) force *= kMaxTrackForce / force.norm();
+  const Eigen::Vector3d com(d->xipos[3 * b], d->xipos[3 * b + 1], d->xipos[3 * b + 2]);
+  const Eigen::Vector3d torque = (point - com).cross(force);
+  double* xfrc = d->xfrc_applied + 6 * b;
+  for (int k = 0; k < 3; ++k) {
+    xfrc[k] = force[k];
+    xfrc[3 + k] = torque[k];
+  }
 }
 
 void PerturbationSchedule::update(World& world, const Eigen::Vector3d& tcp, bool replaying) {
@@ -145,13 +191,15 @@ void PerturbationSchedule::update(World& world, const Eigen::Vector3d& tcp, bool
         const Pose now = world.bodyPose(b);
         moved_[i] = (now.position - start_position_[i]).head<2>().norm();
         char text[200];
-        if (p.move) {
+        if (isSlide(p)) {
           std::snprintf(text, sizeof text, "t=%.3f s: %s moved %.1f mm (asked %.1f mm), turned %.1f deg (asked %.1f deg)",
                         world.time(), p.object.c_str(), moved_[i] * 1000.0, p.move->shift.norm() * 1000.0,
                         std::remainder(yawOf(now) - start_yaw_[i], 2.0 * std::numbers::pi) * 180.0 / std::numbers::pi,
                         p.move->yaw * 180.0 / std::numbers::pi);
         } else {
-          std::snprintf(text, sizeof text, "t=%.3f s: %s moved %.1f mm", world.time(), p.object.c_str(), moved_[i] * 1000.0);
+          const double up = std::clamp((now.orientation * Eigen::Vector3d::UnitZ()).z(), -1.0, 1.0);
+          std::snprintf(text, sizeof text, "t=%.3f s: %s moved %.1f mm, tilted %.0f deg", world.time(), p.object.c_str(),
+                        moved_[i] * 1000.0, std::acos(up) * 180.0 / std::numbers::pi);
         }
         fired_.emplace_back(text);
       }
@@ -167,8 +215,13 @@ void PerturbationSchedule::update(World& world, const Eigen::Vector3d& tcp, bool
       start_position_[i] = at;
       start_yaw_[i] = yawOf(world.bodyPose(b));
       push_height_[i] = world.worldBoundingBox(b).min().z() + kPushAboveTheBottom;
+      knocked_point_[i] = world.bodyPose(b).inverse().transform(
+          Eigen::Vector3d(at.x(), at.y(), world.worldBoundingBox(b).max().z() - kPushBelowTheTop));
       char text[200];
-      if (p.move) {
+      if (p.at_the_top) {
+        std::snprintf(text, sizeof text, "t=%.3f s: knocking %s's top by (%g, %g) m over %g s", world.time(), p.object.c_str(),
+                      p.move->shift.x(), p.move->shift.y(), p.duration);
+      } else if (p.move) {
         std::snprintf(text, sizeof text, "t=%.3f s: sliding %s by (%g, %g) m, %g deg over %g s", world.time(),
                       p.object.c_str(), p.move->shift.x(), p.move->shift.y(), p.move->yaw * 180.0 / std::numbers::pi,
                       p.duration);
@@ -186,6 +239,10 @@ void PerturbationSchedule::update(World& world, const Eigen::Vector3d& tcp, bool
       continue;
     }
     if (!p.move) continue;
+    if (p.at_the_top) {
+      knock(world, i, elapsed);
+      continue;
+    }
     // where the path has the object now, and how fast it moves along it
     const auto [progress, rate] = minimumJerk(elapsed / p.duration);
     const Eigen::Vector2d goal = start_position_[i].head<2>() + progress * p.move->shift;

@@ -25,6 +25,9 @@ struct Displacement {
 /// One disturbance. Text form (for --perturb):
 ///   OBJECT:FX,FY,FZ[:DURATION]@TRIGGER        a push, newtons, world frame (0.1 s by default)
 ///   OBJECT:move=DX,DY[,DYAW][:DURATION]@TRIGGER  a displacement, m and degrees (0.5 s)
+///   OBJECT:knock=DX,DY[:DURATION]@TRIGGER    the object's top led by (dx, dy) m (0.3 s) and let
+///                                            go, as a finger knocks a cup's rim: whether it
+///                                            tips over or rocks back is the physics'
 /// with TRIGGER "t=S" (S s of simulated time after execution starts), "near=D" (the hand's TCP
 /// within D m of the object) or "action=N" (when the N-th action executed starts, from 1),
 /// optionally after "replay," (the trigger counts only while a stored motion plays, not while
@@ -33,6 +36,7 @@ struct Perturbation {
   std::string object;                       ///< scenario object name
   Eigen::Vector3d force = Eigen::Vector3d::Zero();
   std::optional<Displacement> move;         ///< set: a displacement, `force` unused
+  bool at_the_top = false;                  ///< a knock: `move` leads a point 1 cm below the object's top
   double duration = 0.1;                    ///< s the force acts
   std::optional<double> at_time;            ///< trigger: simulated time from the start
   std::optional<double> near;               ///< trigger: hand distance, m
@@ -70,6 +74,8 @@ class PerturbationSchedule {
   [[nodiscard]] bool hasFired(std::size_t i) const noexcept { return started_[i] >= 0.0; }
 
  private:
+  void knock(World& world, std::size_t i, double elapsed);
+
   std::vector<Perturbation> pushes_;
   std::vector<int> bodies_;
   std::vector<double> started_;  // sim time a push started, or -1
@@ -77,6 +83,7 @@ class PerturbationSchedule {
   std::vector<Eigen::Vector3d> start_position_;
   std::vector<double> start_yaw_;
   std::vector<double> push_height_;  // world z at which a displacement's force acts
+  std::vector<Eigen::Vector3d> knocked_point_;  // a knock's point, in the object's frame
   std::vector<double> moved_;
   int actions_started_ = 0;
   double start_time_ = 0.0;

@@ -72,6 +72,8 @@ TEST(DisturbanceTables, ExtraTimeIsAgainstTheUndisturbedBatchOfTheSameModeAndHan
   EXPECT_NE(md.find("ac:"), std::string::npos);
   EXPECT_NE(md.find("sa:"), std::string::npos);
   EXPECT_NE(md.find("| replan | 5.0 | 1/1 | 48.0 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| handling | slid (cm) |"), std::string::npos) << md;
+  EXPECT_EQ(t.rows[1][t.column("kind")], "slide");
 }
 
 TEST(DisturbanceTables, TheHandlingsAreNamedAndAnUnknownOneListsThem) {

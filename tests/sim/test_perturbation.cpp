@@ -127,6 +127,20 @@ struct FreeStanding {
     for (const auto& e : schedule.fired()) events += e + "\n";
     return events;
   }
+  // knocks `object`'s top by `metres` along x; returns the schedule's account
+  std::string knock(const std::string& object, double metres) {
+    const int b = pouringScene().objectBody(object);
+    start = world.bodyPose(b);
+    const std::string spec = object + ":knock=" + std::to_string(metres) + ",0@t=0";
+    sim::PerturbationSchedule schedule({sim::parse_perturbation(spec)}, {b}, world.time());
+    robot.setObserver([&](const sim::World&) { schedule.update(world, Eigen::Vector3d(0, 0, 5), false); });
+    robot.wait(world, 1.5);
+    robot.setObserver({});
+    end = world.bodyPose(b);
+    std::string events;
+    for (const auto& e : schedule.fired()) events += e + "\n";
+    return events;
+  }
   sim::World world;
   sim::Robot robot;
   Pose start, end;
@@ -148,6 +162,30 @@ TEST(Perturbation, ACupSlidAlongTheTableArrivesWhereItWasLedUprightAndTurned) {
   // and it has stopped there
   const int b = pouringScene().objectBody("whitec");
   EXPECT_LT(scene.world.bodyVelocity(b).linear.norm(), 0.01);
+}
+
+// A knock leads the cup's rim and lets go: a little and the cup rocks back onto its bottom, far
+// enough past its tipping point and it falls over; the physics decides which.
+TEST(Perturbation, ACupKnockedALittleRocksBackAndKnockedFarFallsOver) {
+  {
+    FreeStanding scene;
+    const std::string events = scene.knock("redc", 0.02);
+    EXPECT_LT(tiltDegrees(scene.end), 5.0) << events;
+    EXPECT_LT((scene.end.position - scene.start.position).head<2>().norm(), 0.01) << events;
+    EXPECT_NE(events.find("knocking redc's top by (0.02, 0) m over 0.3 s"), std::string::npos) << events;
+    EXPECT_NE(events.find("tilted 0 deg"), std::string::npos) << events;
+  }
+  {
+    FreeStanding scene;
+    const std::string events = scene.knock("redc", 0.08);
+    EXPECT_GT(tiltDegrees(scene.end), 60.0) << events;
+    EXPECT_NE(events.find("redc moved"), std::string::npos) << events;
+  }
+  EXPECT_NE(parseError("redc:knock=0.05@t=0").find("knock=DX,DY"), std::string::npos);
+  EXPECT_NE(parseError("redc:knock=0.4,0@t=0").find("at most 0.3 m"), std::string::npos);
+  const sim::Perturbation k = sim::parse_perturbation("redc:knock=0.05,0.01@near=0.2");
+  EXPECT_TRUE(k.at_the_top);
+  EXPECT_DOUBLE_EQ(k.duration, 0.3);
 }
 
 TEST(Perturbation, TheBottleSlidWithItsWaterKeepsEveryBeadAndStaysUpright) {
@@ -314,6 +352,20 @@ TEST(Perturbation, ADisturbanceIsDrawnFromTheProblemsSeedAloneAndScalesWithTheSi
     }
   EXPECT_GT(drawn, 70);
   EXPECT_LT(drawn, 130);
+  // a knock of the same problem: the same object and direction, its top led instead
+  config.probability = 1.0;
+  sim::DisturbanceConfig knock = config;
+  knock.kind = sim::DisturbanceKind::Knock;
+  for (std::uint64_t seed = 0; seed < 10; ++seed) {
+    const auto slide = sim::draw_disturbance(spec, config, seed);
+    const auto k = sim::draw_disturbance(spec, knock, seed);
+    ASSERT_TRUE(k.has_value());
+    EXPECT_TRUE(k->at_the_top) << k->text;
+    EXPECT_NE(k->text.find(":knock="), std::string::npos) << k->text;
+    EXPECT_DOUBLE_EQ(k->duration, 0.3);
+    EXPECT_EQ(k->object, slide->object);
+    EXPECT_EQ(k->move->shift, slide->move->shift);
+  }
 }
 
 TEST(Perturbation, ADisplacementStillUnderWayWhenTheProblemEndsIsMeasured) {
