@@ -188,7 +188,8 @@ void add_disturb_command(CLI::App& app, int& exit_code) {
                   "how far, in metres, comma separated (default 0,0.02,0.04,0.06,0.08,0.10; 0: undisturbed)");
   cmd->add_option("--handling", o->handlings,
                   "comma separated (default all): none (the motion plays as it started, no replan), adapt (the running\n"
-                  "motion follows its target, paper Fig. 9), replan (a failure is replanned from), adapt+replan");
+                  "motion follows its target, paper Fig. 9), replan (a failure is replanned from), adapt+replan;\n"
+                  "also segment and segment+replan (octamp's default: each segment starts from the target's pose then)");
   cmd->add_option("--modes", o->modes, "key modes, comma separated (default ac,sa)");
   cmd->add_option("--runs", o->runs, "sequences per batch (default 1)")->check(CLI::Range(1, 10000));
   cmd->add_option("--problems", o->problems, "problems per sequence (default 50)")->check(CLI::Range(1, 100000));

@@ -31,7 +31,9 @@ const std::vector<DisturbanceHandling>& disturbance_handlings() {
   static const std::vector<DisturbanceHandling> all{{"none", "schema_start", false},
                                                     {"adapt", "continuous", false},
                                                     {"replan", "schema_start", true},
-                                                    {"adapt+replan", "continuous", true}};
+                                                    {"adapt+replan", "continuous", true},
+                                                    {"segment", "segment_start", false},
+                                                    {"segment+replan", "segment_start", true}};
   return all;
 }
 

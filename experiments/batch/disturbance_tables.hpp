@@ -16,12 +16,15 @@ namespace octamp::experiments {
 /// A way execution meets a disturbance: when a stored motion reads its target's pose
 /// (`player.follow_target`) and whether a failure is replanned from.
 struct DisturbanceHandling {
-  std::string name;           ///< "none", "adapt", "replan", "adapt+replan"
-  std::string follow_target;  ///< schema_start (play on as started) or continuous (adapt, paper Fig. 9)
+  std::string name;           ///< "none", "adapt", "replan", "adapt+replan", "segment", "segment+replan"
+  /// schema_start (play on as started), continuous (adapt, paper Fig. 9) or segment_start
+  /// (octamp's default: each segment starts from the target's pose then)
+  std::string follow_target;
   bool replan = false;        ///< false: a failure ends the problem
 };
 
-/// The four handlings, in the order the tables list them.
+/// The handlings: the four of the experiment, then octamp's default way of reading the target
+/// with and without replanning.
 [[nodiscard]] const std::vector<DisturbanceHandling>& disturbance_handlings();
 /// The handling called `name`. @throws std::invalid_argument listing the names.
 [[nodiscard]] const DisturbanceHandling& disturbance_handling(const std::string& name);

@@ -77,7 +77,8 @@ TEST(DisturbanceTables, ExtraTimeIsAgainstTheUndisturbedBatchOfTheSameModeAndHan
 }
 
 TEST(DisturbanceTables, TheHandlingsAreNamedAndAnUnknownOneListsThem) {
-  ASSERT_EQ(disturbance_handlings().size(), 4u);
+  ASSERT_EQ(disturbance_handlings().size(), 6u);
+  EXPECT_EQ(disturbance_handling("segment+replan").follow_target, "segment_start");
   EXPECT_EQ(disturbance_handling("adapt").follow_target, "continuous");
   EXPECT_FALSE(disturbance_handling("adapt").replan);
   EXPECT_EQ(disturbance_handling("replan").follow_target, "schema_start");
@@ -86,6 +87,6 @@ TEST(DisturbanceTables, TheHandlingsAreNamedAndAnUnknownOneListsThem) {
     (void)disturbance_handling("dodge");
     FAIL() << "an unknown handling was accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("none, adapt, replan, adapt+replan"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("none, adapt, replan, adapt+replan, segment, segment+replan"), std::string::npos) << e.what();
   }
 }
