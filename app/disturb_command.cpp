@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <set>
 #include <sstream>
 
 #include "app/commands.hpp"
@@ -73,9 +74,10 @@ std::vector<double> sizes_of(const std::string& text) {
   return out;
 }
 
-// "ac-adapt+replan-40mm": the folder of one batch
+// "ac-adapt+replan-40mm", "ac-none-12.5mm": the folder of one batch (sizes are told apart to 0.1 mm)
 std::string folder_name(const std::string& mode, const std::string& handling, double size) {
-  return mode + "-" + handling + "-" + std::to_string(static_cast<long>(std::lround(size * 1000.0))) + "mm";
+  const long tenths = std::lround(size * 10000.0);
+  return mode + "-" + handling + "-" + std::to_string(tenths / 10) + (tenths % 10 ? "." + std::to_string(tenths % 10) : "") + "mm";
 }
 
 struct Cell {
@@ -94,9 +96,11 @@ std::vector<Cell> plan_cells(const DisturbOptions& o, const fs::path& out) {
     throw UsageError(std::string("octamp disturb: --set ") + e.what());
   }
   for (const auto& s : user)
-    if (s.key == "player.follow_target" || s.key.rfind("disturbance.", 0) == 0)
-      throw UsageError("octamp disturb: --set " + s.key + " is what the experiment varies; use --handling, --sizes, --probability or --near");
+    if (s.key == "player.follow_target" || s.key == "disturbance.probability" || s.key == "disturbance.size" ||
+        s.key == "disturbance.near" || s.key == "disturbance.kind")
+      throw UsageError("octamp disturb: --set " + s.key + " is what the experiment sets; use --handling, --sizes, --probability, --near or --kind");
   const std::vector<double> sizes = sizes_of(o.sizes);
+  std::set<std::string> folders;
   std::vector<Cell> cells;
   for (const auto& mode : comma_list(o.modes)) {
     if (mode != "ac" && mode != "sa") throw UsageError("octamp disturb: --modes: '" + mode + "' is neither ac nor sa");
@@ -119,6 +123,9 @@ std::vector<Cell> plan_cells(const DisturbOptions& o, const fs::path& out) {
         c.folder.config = {o.task, o.runs, o.problems, seed, mode, h->replan ? o.max_replans : 0, installation::build_version(),
                            checked_settings(settings), 0, 1};
         c.folder.dir = out / folder_name(mode, h->name, size);
+        if (!folders.insert(c.folder.dir.filename().string()).second)
+          throw UsageError("octamp disturb: " + mode + ", " + h->name + " and " + std::to_string(size) +
+                           " m are given twice (sizes are told apart to 0.1 mm)");
         cells.push_back(std::move(c));
       }
     }
@@ -177,9 +184,10 @@ int disturb(const DisturbOptions& o) {
 void add_disturb_command(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand(
       "disturb",
-      "The disturbance experiment: objects slid along the table as the hand comes near them, one batch\n"
-      "per key mode, handling and slide size on the same problems; the table of problems solved, plans\n"
-      "without failure, failures by cause, replans and extra simulated time, and success against the size");
+      "The disturbance experiment: objects slid along the table (or their tops knocked) as a stored motion's\n"
+      "hand comes near them, one batch per key mode, handling and size on the same problems; the table of\n"
+      "problems solved, plans without failure, failures by cause, replans and extra simulated time, and\n"
+      "success against the size");
   auto o = std::make_shared<DisturbOptions>();
   cmd->add_option("--task", o->task, "stacking (default) or pouring")->check(CLI::IsMember({"stacking", "pouring"}));
   cmd->add_option("--kind", o->kind, "slide (default: the object slid along the table) or knock (its top led and let go)")
@@ -187,7 +195,8 @@ void add_disturb_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--sizes", o->sizes,
                   "how far, in metres, comma separated (default 0,0.02,0.04,0.06,0.08,0.10; 0: undisturbed)");
   cmd->add_option("--handling", o->handlings,
-                  "comma separated (default all): none (the motion plays as it started, no replan), adapt (the running\n"
+                  "comma separated (default none,adapt,replan,adapt+replan): none (the motion plays as it started, no\n"
+                  "replan), adapt (the running\n"
                   "motion follows its target, paper Fig. 9), replan (a failure is replanned from), adapt+replan;\n"
                   "also segment and segment+replan (octamp's default: each segment starts from the target's pose then)");
   cmd->add_option("--modes", o->modes, "key modes, comma separated (default ac,sa)");
@@ -195,7 +204,7 @@ void add_disturb_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--problems", o->problems, "problems per sequence (default 50)")->check(CLI::Range(1, 100000));
   cmd->add_option("--seed", o->seed, "batch seed (default " + std::to_string(kHeldOutSeed) + ", the held-out sequences)");
   cmd->add_option("--probability", o->probability, "that a problem is disturbed (default 1)")->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--near", o->near, "hand distance at which the object is slid, m (default 0.2)")->check(CLI::Range(0.01, 1.0));
+  cmd->add_option("--near", o->near, "hand distance at which the object is disturbed, m (default 0.2)")->check(CLI::Range(0.01, 1.0));
   cmd->add_option("--max-replans", o->max_replans, "replans the replanning handlings allow (default 3)")->check(CLI::Range(0, 100));
   cmd->add_option("--jobs", o->jobs, "processes (default: the number of cores)")->check(CLI::Range(1, 1024));
   cmd->add_option("--out", o->out, "output folder (default results/disturb-<task>)");

@@ -110,7 +110,7 @@ int main(int argc, char** argv) {
       ->allow_extras();
   app.add_subcommand("run", "Run an experiment batch: runs × problems from empty databases (octamp run --help)")->allow_extras();
   app.add_subcommand("compare", "SA vs AC on the same problems, paper Table III (octamp compare --help)")->allow_extras();
-  app.add_subcommand("disturb", "Objects slid as the hand comes: success against the size of the slide (octamp disturb --help)")
+  app.add_subcommand("disturb", "Objects slid or knocked as the hand comes: success against the size (octamp disturb --help)")
       ->allow_extras();
   app.add_subcommand("merge", "Join the shard folders of a batch run with --shard I/N (octamp merge --help)")->allow_extras();
   app.add_subcommand("timing", "Fig. 7 and grounding timings from batch folders (octamp timing --help)")->allow_extras();

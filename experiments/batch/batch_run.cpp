@@ -1,5 +1,6 @@
 #include "experiments/batch/batch_run.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <optional>
 
@@ -76,8 +77,14 @@ int BatchRun::prepare() {
   int done = 0;
   if (fs::exists(folder_.problems())) {
     const CsvTable t = read_csv(folder_.problems().string(), true);
-    if (t.header != problems_header())
-      throw CsvError(folder_.problems().string() + ":1: not a problems table of this octamp; the folder holds something else");
+    if (t.header != problems_header()) {
+      const auto& now = problems_header();
+      const bool older = t.header.size() < now.size() && std::equal(t.header.begin(), t.header.end(), now.begin());
+      throw CsvError(folder_.problems().string() + ":1: " +
+                     (older ? std::string("written by an earlier octamp, without the columns disturbance, disturbed, moved_mm; "
+                                          "run the batch again in a new folder")
+                            : std::string("not a problems table of this octamp; the folder holds something else")));
+    }
     const auto rows = read_problem_rows(t);
     for (const auto& r : rows) {
       if (r.run != run_ || r.problem != done || r.seed != problem_seed(config_.seed, run_, done))
@@ -134,7 +141,7 @@ void BatchRun::finish(const ProblemObserver& observer, const StepObserverFor& st
       report.mode = config_.mode;
       report.acs_total = db.size();
       report.end = std::string("diverged: ") + e.what();
-      // what was given; whether it came before the divergence is in the end's time
+      // what was given; whether it happened before the divergence is not known (disturbed 0)
       for (const auto& d : disturbances) report.disturbances.push_back({d.text, false, -1.0});
     }
     std::optional<profiling::Scope> store_scope(std::in_place, "checkpoint and tables");

@@ -89,8 +89,9 @@ std::vector<ProblemRow> read_problem_rows(const CsvTable& t) {
   const std::size_t run = c("run"), problem = c("problem"), seed = c("seed"), init = c("initial_state"),
                     length = c("plan_length"), actions = c("actions"), new_acs = c("new_acs"), acs = c("acs_total"),
                     demos = c("demonstrations"), failures = c("failures"), replans = c("replans"), solved = c("solved"),
-                    plan_ms = c("plan_ms"), sim = c("sim_s"), wall = c("wall_s"), end = c("end"),
-                    disturbance = c("disturbance"), disturbed = c("disturbed"), moved = c("moved_mm");
+                    plan_ms = c("plan_ms"), sim = c("sim_s"), wall = c("wall_s"), end = c("end");
+  // a table written before disturbances were recorded reads as undisturbed
+  const auto disturbance = t.find_column("disturbance"), disturbed = t.find_column("disturbed"), moved = t.find_column("moved_mm");
   std::vector<ProblemRow> rows;
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     ProblemRow r;
@@ -110,9 +111,9 @@ std::vector<ProblemRow> read_problem_rows(const CsvTable& t) {
     r.sim_s = t.number(i, sim);
     r.wall_s = t.number(i, wall);
     r.end = t.rows[i][end];
-    r.disturbance = t.rows[i][disturbance];
-    r.disturbed = t.integer(i, disturbed) != 0;
-    r.moved_mm = t.rows[i][moved].empty() ? -1.0 : t.number(i, moved);
+    if (disturbance) r.disturbance = t.rows[i][*disturbance];
+    if (disturbed) r.disturbed = t.integer(i, *disturbed) != 0;
+    if (moved && !t.rows[i][*moved].empty()) r.moved_mm = t.number(i, *moved);
     rows.push_back(std::move(r));
   }
   return rows;

@@ -25,9 +25,14 @@ std::string csv_row(const std::vector<std::string>& fields) {
   return out + "\n";
 }
 
-std::size_t CsvTable::column(const std::string& name) const {
+std::optional<std::size_t> CsvTable::find_column(const std::string& name) const {
   for (std::size_t i = 0; i < header.size(); ++i)
     if (header[i] == name) return i;
+  return std::nullopt;
+}
+
+std::size_t CsvTable::column(const std::string& name) const {
+  if (const auto i = find_column(name)) return *i;
   throw CsvError(file + ": no column '" + name + "' in the header");
 }
 

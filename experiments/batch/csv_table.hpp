@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <stdexcept>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,8 @@ struct CsvTable {
 
   /// Index of a column. @throws CsvError naming the file when it is missing.
   [[nodiscard]] std::size_t column(const std::string& name) const;
+  /// Index of a column, or nothing when the header lacks it.
+  [[nodiscard]] std::optional<std::size_t> find_column(const std::string& name) const;
   /// A field read as a number. @throws CsvError naming file, line and column.
   [[nodiscard]] double number(std::size_t row, std::size_t column) const;
   [[nodiscard]] long long integer(std::size_t row, std::size_t column) const;

@@ -55,16 +55,18 @@ DisturbanceCell disturbance_cell(std::string mode, std::string handling, double 
   double moved = 0.0, sim = 0.0;
   int measured = 0;
   for (const ProblemRow& r : problems) {
+    // a diverged problem is no plan without failure (as in Table III)
+    const bool clean = r.failures == 0 && r.end.rfind("diverged", 0) != 0;
     ++c.problems;
     c.solved += r.solved ? 1 : 0;
-    c.clean += r.failures == 0 ? 1 : 0;
+    c.clean += clean ? 1 : 0;
     c.failures += r.failures;
     c.replans += r.replans;
     sim += r.sim_s;
     if (!r.disturbed) continue;
     ++c.disturbed;
     c.disturbed_solved += r.solved ? 1 : 0;
-    c.disturbed_clean += r.failures == 0 ? 1 : 0;
+    c.disturbed_clean += clean ? 1 : 0;
     if (r.moved_mm >= 0.0) {
       moved += r.moved_mm;
       ++measured;

@@ -1,6 +1,8 @@
 #include "sim/execution/disturbance_draw.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <random>
 

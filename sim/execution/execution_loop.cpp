@@ -83,15 +83,18 @@ class Episode {
     robot_.setObserver([&](const World&) {
       monitor_.sample(world_);
       if (recorder_) recorder_->sample(world_);
-      if (!pushes_.empty()) schedule_.update(world_, robot_.arm().tcpPose(world_).position, replaying_);
+      if (!pushes_.empty())
+        schedule_.update(world_, robot_.arm().tcpPose(world_).position, replaying_,
+                         schedule_.waiting() ? robot_.gripper().graspedBody(world_) : -1);
       if (physics_observer_) physics_observer_(moment_);
     });
     const std::int64_t acs_before = p_.database.size();
     const double sim_start = world_.time();
     for (int plan_index = 0; runPlan(plan_index); ++plan_index) {
     }
-    // a disturbance late in the last action gets its displacement measured
+    // a disturbance late in the last action, or during this wait, gets its displacement measured
     robot_.wait(world_, std::max(0.6, schedule_.secondsToMeasure(world_.time()) + 0.01));
+    while (schedule_.secondsToMeasure(world_.time()) > 0.0) robot_.wait(world_, schedule_.secondsToMeasure(world_.time()) + 0.01);
     report_.events = schedule_.fired();
     for (std::size_t i = 0; i < pushes_.size(); ++i)
       report_.disturbances.push_back({pushes_[i].text, schedule_.hasFired(i), schedule_.displacements()[i]});

@@ -52,6 +52,40 @@ std::pair<double, double> minimumJerk(double s) {
   return {s2 * s * (10.0 - 15.0 * s + 6.0 * s2), 30.0 * s2 * (1.0 - 2.0 * s + s2)};
 }
 
+// The horizontal force of a spring and damper (gains times the mass) that leads a point `at`,
+// moving at `velocity`, along the minimum-jerk path from `from` by `move` over `duration`,
+// never more than a firm hand's push.
+Eigen::Vector3d leadingForce(double mass, double stiffness, double damping, const Eigen::Vector2d& from, const Displacement& move,
+                             double duration, double elapsed, const Eigen::Vector3d& at, const Eigen::Vector3d& velocity) {
+  const auto [progress, rate] = minimumJerk(elapsed / duration);
+  const Eigen::Vector2d goal = from + progress * move.shift;
+  const Eigen::Vector2d goal_velocity = (rate / duration) * move.shift;
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+  force.head<2>() = mass * (stiffness * (goal - at.head<2>()) + damping * (goal_velocity - velocity.head<2>()));
+  if (force.norm() > kMaxTrackForce) force *= kMaxTrackForce / force.norm();
+  return force;
+}
+
+// velocity of a point fixed in body `b` (World::bodyVelocity is the centre of mass's)
+Eigen::Vector3d pointVelocity(const World& world, int b, const Eigen::Vector3d& point) {
+  const mjData* d = world.raw();
+  const Twist twist = world.bodyVelocity(b);
+  return twist.linear + twist.angular.cross(point - Eigen::Vector3d(d->xipos[3 * b], d->xipos[3 * b + 1], d->xipos[3 * b + 2]));
+}
+
+// `force` acting at `point` and a free `torque`, as xfrc_applied takes them: at the centre of
+// mass, plus the force's moment about it
+void applyAt(World& world, int b, const Eigen::Vector3d& point, const Eigen::Vector3d& force, const Eigen::Vector3d& torque) {
+  mjData* d = world.rawMutable();
+  const Eigen::Vector3d com(d->xipos[3 * b], d->xipos[3 * b + 1], d->xipos[3 * b + 2]);
+  const Eigen::Vector3d moment = (point - com).cross(force) + torque;
+  double* xfrc = d->xfrc_applied + 6 * b;
+  for (int k = 0; k < 3; ++k) {
+    xfrc[k] = force[k];
+    xfrc[3 + k] = moment[k];
+  }
+}
+
 double number(const std::string& s, const std::string& what, const std::string& text) {
   std::size_t used = 0;
   double v = 0.0;
@@ -90,7 +124,7 @@ Perturbation parse_perturbation(const std::string& text) {
   if (parts.size() < 2 || parts.size() > 3 || parts[0].empty())
     throw std::invalid_argument("perturbation '" + text +
                                 "': expected OBJECT:FX,FY,FZ[:DURATION]@TRIGGER, OBJECT:move=DX,DY[,DYAW][:DURATION]@TRIGGER "
-                                "or OBJECT:knock=FX,FY[:DURATION]@TRIGGER");
+                                "or OBJECT:knock=DX,DY[:DURATION]@TRIGGER");
   p.object = parts[0];
   if (parts[1].rfind("move=", 0) == 0) {
     const std::vector<std::string> m = split(parts[1].substr(5), ',');
@@ -143,6 +177,10 @@ PerturbationSchedule::PerturbationSchedule(std::vector<Perturbation> pushes, std
       done_(pushes_.size(), false), start_position_(pushes_.size()), start_yaw_(pushes_.size(), 0.0),
       push_height_(pushes_.size(), 0.0), knocked_point_(pushes_.size(), Eigen::Vector3d::Zero()), moved_(pushes_.size(), -1.0), start_time_(start_time) {}
 
+bool PerturbationSchedule::waiting() const noexcept {
+  return std::any_of(started_.begin(), started_.end(), [](double s) { return s < 0.0; });
+}
+
 double PerturbationSchedule::secondsToMeasure(double now) const noexcept {
   double wait = 0.0;
   for (std::size_t i = 0; i < pushes_.size(); ++i) {
@@ -153,34 +191,20 @@ double PerturbationSchedule::secondsToMeasure(double now) const noexcept {
   return wait;
 }
 
-// A knock's horizontal force: a spring leading the knocked point, acting there
-// (at the centre of mass, plus its moment), so the object tips about its bottom edge or slides
-// as friction and its weight decide.
+// A knock's force: the spring leads the knocked point and acts there (at the centre of mass,
+// plus its moment), so the object tips about its bottom edge or slides as friction and its
+// weight decide.
 void PerturbationSchedule::knock(World& world, std::size_t i, double elapsed) {
   const Perturbation& p = pushes_[i];
   const int b = bodies_[i];
-  mjData* d = world.rawMutable();
-  const mjModel* m = world.rawModel();
-  const auto [progress, rate] = minimumJerk(elapsed / p.duration);
-  const Eigen::Vector2d goal = start_position_[i].head<2>() + progress * p.move->shift;
-  const Eigen::Vector2d goal_velocity = (rate / p.duration) * p.move->shift;
-  const Pose pose = world.bodyPose(b);
-  const Twist twist = world.bodyVelocity(b);
-  const Eigen::Vector3d point = pose.transform(knocked_point_[i]);
-  const Eigen::Vector3d velocity = twist.linear + twist.angular.cross(point - pose.position);
-  Eigen::Vector3d force = Eigen::Vector3d::Zero();
-  force.head<2>() = m->body_mass[b] * (kKnockStiffness * (goal - point.head<2>()) + kKnockDamping * (goal_velocity - velocity.head<2>()));
-  if (force.norm() > kMaxTrackForce) force *= kMaxTrackForce / force.norm();
-  const Eigen::Vector3d com(d->xipos[3 * b], d->xipos[3 * b + 1], d->xipos[3 * b + 2]);
-  const Eigen::Vector3d torque = (point - com).cross(force);
-  double* xfrc = d->xfrc_applied + 6 * b;
-  for (int k = 0; k < 3; ++k) {
-    xfrc[k] = force[k];
-    xfrc[3 + k] = torque[k];
-  }
+  const Eigen::Vector3d point = world.bodyPose(b).transform(knocked_point_[i]);
+  const Eigen::Vector3d force = leadingForce(world.rawModel()->body_mass[b], kKnockStiffness, kKnockDamping,
+                                             start_position_[i].head<2>(), *p.move, p.duration, elapsed, point,
+                                             pointVelocity(world, b, point));
+  applyAt(world, b, point, force, Eigen::Vector3d::Zero());
 }
 
-void PerturbationSchedule::update(World& world, const Eigen::Vector3d& tcp, bool replaying) {
+void PerturbationSchedule::update(World& world, const Eigen::Vector3d& tcp, bool replaying, int held_body) {
   mjData* d = world.rawMutable();
   const mjModel* m = world.rawModel();
   for (std::size_t i = 0; i < pushes_.size(); ++i) {
@@ -210,7 +234,8 @@ void PerturbationSchedule::update(World& world, const Eigen::Vector3d& tcp, bool
       const Eigen::Vector3d at = world.bodyPose(b).position;
       const bool fire = (p.at_time && world.time() - start_time_ >= *p.at_time) ||
                         (p.near && (tcp - at).norm() <= *p.near) || (p.at_action && actions_started_ >= *p.at_action);
-      if (!fire || (p.during_replay_only && !replaying)) continue;
+      // a slide or a knock is done to an object that stands free, not to one in the hand
+      if (!fire || (p.during_replay_only && !replaying) || (p.move && b == held_body)) continue;
       started_[i] = world.time();
       start_position_[i] = at;
       start_yaw_[i] = yawOf(world.bodyPose(b));
@@ -243,31 +268,21 @@ void PerturbationSchedule::update(World& world, const Eigen::Vector3d& tcp, bool
       knock(world, i, elapsed);
       continue;
     }
-    // where the path has the object now, and how fast it moves along it
+    // the object's origin led along the path, the force acting low on it; damped on the centre
+    // of mass's velocity, as a tip's rocking would feed the origin's back into the force
+    const Pose pose = world.bodyPose(b);
+    const Eigen::Vector3d force = leadingForce(m->body_mass[b], kTrackStiffness, kTrackDamping, start_position_[i].head<2>(),
+                                               *p.move, p.duration, elapsed, pose.position, world.bodyVelocity(b).linear);
+    // its turn: the principal moment about the body's own z axis (the objects stand on or hang from it)
     const auto [progress, rate] = minimumJerk(elapsed / p.duration);
-    const Eigen::Vector2d goal = start_position_[i].head<2>() + progress * p.move->shift;
-    const Eigen::Vector2d goal_velocity = (rate / p.duration) * p.move->shift;
     const double goal_yaw = start_yaw_[i] + progress * p.move->yaw;
     const double goal_spin = (rate / p.duration) * p.move->yaw;
-    const Pose pose = world.bodyPose(b);
-    const Twist twist = world.bodyVelocity(b);
-    const double mass = m->body_mass[b];
-    Eigen::Vector3d force = Eigen::Vector3d::Zero();
-    force.head<2>() = mass * (kTrackStiffness * (goal - pose.position.head<2>()) + kTrackDamping * (goal_velocity - twist.linear.head<2>()));
-    if (force.norm() > kMaxTrackForce) force *= kMaxTrackForce / force.norm();
-    // the principal moment about the body's own z axis: the objects stand on or hang from it
-    const double spin_inertia = m->body_inertia[3 * b + 2];
-    double spin_torque = spin_inertia * (kTrackStiffness * std::remainder(goal_yaw - yawOf(pose), 2.0 * std::numbers::pi) +
-                                         kTrackDamping * (goal_spin - twist.angular.z()));
-    spin_torque = std::clamp(spin_torque, -kMaxTrackTorque, kMaxTrackTorque);
-    // xfrc_applied acts at the centre of mass: the force applied low down is that force plus its moment
+    const double spin_torque =
+        std::clamp(m->body_inertia[3 * b + 2] * (kTrackStiffness * std::remainder(goal_yaw - yawOf(pose), 2.0 * std::numbers::pi) +
+                                                 kTrackDamping * (goal_spin - world.bodyVelocity(b).angular.z())),
+                   -kMaxTrackTorque, kMaxTrackTorque);
     const Eigen::Vector3d com(d->xipos[3 * b], d->xipos[3 * b + 1], d->xipos[3 * b + 2]);
-    const Eigen::Vector3d lever = Eigen::Vector3d(com.x(), com.y(), push_height_[i]) - com;
-    const Eigen::Vector3d torque = lever.cross(force) + Eigen::Vector3d(0, 0, spin_torque);
-    for (int k = 0; k < 3; ++k) {
-      xfrc[k] = force[k];
-      xfrc[3 + k] = torque[k];
-    }
+    applyAt(world, b, Eigen::Vector3d(com.x(), com.y(), push_height_[i]), force, Eigen::Vector3d(0, 0, spin_torque));
   }
 }
 

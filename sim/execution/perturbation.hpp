@@ -42,7 +42,9 @@ struct Perturbation {
   std::optional<double> near;               ///< trigger: hand distance, m
   std::optional<int> at_action;             ///< trigger: the N-th action executed starts
   bool during_replay_only = false;          ///< the trigger counts only while a stored motion plays
-  std::string text;                         ///< the text form it was parsed from, as a batch records it
+  /// the text form it was parsed from, as a batch records it (one built or changed in code
+  /// sets it itself)
+  std::string text;
 };
 
 /// Parses the text form. @throws std::invalid_argument naming what is wrong.
@@ -55,9 +57,11 @@ class PerturbationSchedule {
   /// @param bodies the body id of each perturbation's object, in order.
   PerturbationSchedule(std::vector<Perturbation> pushes, std::vector<int> bodies, double start_time);
 
-  /// Call after every step with the TCP position and whether a stored motion is playing:
-  /// starts, continues or ends pushes.
-  void update(World& world, const Eigen::Vector3d& tcp, bool replaying);
+  /// Call after every step with the TCP position, whether a stored motion is playing and the
+  /// body the hand holds (-1: none): starts, continues or ends pushes.
+  void update(World& world, const Eigen::Vector3d& tcp, bool replaying, int held_body);
+  /// Whether a disturbance has yet to fire (only then does update() need the held body).
+  [[nodiscard]] bool waiting() const noexcept;
   /// Call as each action of a plan starts: "action=N" triggers count these.
   void actionStarted() noexcept { ++actions_started_; }
   /// Simulated seconds from `now` until every disturbance that fired has its displacement

@@ -31,7 +31,9 @@ struct PlayOutcome {
 
 /// When a stored motion reads its target's pose (a motion lives in its target's frame).
 enum class TargetFollowing {
-  SchemaStart,   ///< once, as the schema starts: a disturbance after it is not seen
+  /// once, as the schema starts: every segment's path comes from that pose (the releasers and
+  /// the preemption still watch the target as it is)
+  SchemaStart,
   SegmentStart,  ///< as each segment starts: an object moved mid-segment is met by the next one
   /// every control step: the running segment's path is carried along with the target's frame,
   /// the more the nearer its end (its start stays where the hand was), as a DMP's goal moved

@@ -225,7 +225,7 @@ Pose World::sitePose(int site) const {
 
 Twist World::bodyVelocity(int body) const {
   std::array<mjtNum, 6> v{};
-  // flg_local = 0: world-oriented velocity of the body frame origin, rotation first
+  // flg_local = 0: world-oriented, at the body's centre of mass (xipos), rotation first
   mj_objectVelocity(rawModel(), data_.get(), mjOBJ_BODY, body, v.data(), 0);
   return Twist{Eigen::Vector3d(v[3], v[4], v[5]), Eigen::Vector3d(v[0], v[1], v[2])};
 }

@@ -80,7 +80,7 @@ class World {
   /// Pose of a site in the world.
   [[nodiscard]] Pose sitePose(int site) const;
   [[nodiscard]] Pose sitePose(std::string_view site) const { return sitePose(model_->siteId(site)); }
-  /// Velocity of a body's frame origin, world coordinates.
+  /// Velocity of a body at its centre of mass (mj_objectVelocity's), world coordinates.
   [[nodiscard]] Twist bodyVelocity(int body) const;
   [[nodiscard]] Twist bodyVelocity(std::string_view body) const {
     return bodyVelocity(model_->bodyId(body));

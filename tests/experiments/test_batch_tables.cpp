@@ -249,6 +249,13 @@ TEST(BatchTables, ProblemRowsRoundTripThroughTheCsv) {
   EXPECT_EQ(disturbed[0].disturbance, "redc:move=0.05,0:0.5@replay,near=0.2");
   EXPECT_TRUE(disturbed[0].disturbed);
   EXPECT_DOUBLE_EQ(disturbed[0].moved_mm, 48.1);
+  // a table written before the disturbance columns reads as undisturbed
+  std::vector<std::string> older(problems_header().begin(), problems_header().end() - 3);
+  const std::string row_text = to_csv(problem_row(2, 7, r));
+  const auto old_rows = read_problem_rows(parse_csv(csv_row(older) + row_text.substr(0, row_text.rfind(",,0,")) + "\n", "old.csv"));
+  ASSERT_EQ(old_rows.size(), 1u);
+  EXPECT_EQ(old_rows[0].end, "goal reached");
+  EXPECT_FALSE(old_rows[0].disturbed);
   const CsvTable actions = parse_csv(csv_row(actions_header()) + action_rows(2, 7, r), "a.csv");
   EXPECT_EQ(actions.rows.size(), 5u);
   EXPECT_EQ(actions.rows[3][actions.column("cause")], r.actions[3].cause);

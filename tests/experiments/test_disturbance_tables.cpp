@@ -43,6 +43,12 @@ TEST(DisturbanceTables, ACellCountsTheDisturbedProblemsApartAndTheCausesByKind) 
   EXPECT_EQ(c.failures, 3);
   EXPECT_EQ(c.replans, 4);
   EXPECT_DOUBLE_EQ(c.sim_s_mean, 35.0);
+  // a diverged problem has no failure counted but is no plan without failure
+  ProblemRow diverged = problem(true, 40.0, 0, false, 3.0);
+  diverged.end = "diverged: SCENE: MuJoCo bad number in qacc";
+  const DisturbanceCell d = disturbance_cell("ac", "none", 0.05, {diverged}, {});
+  EXPECT_EQ(d.clean, 0);
+  EXPECT_EQ(d.disturbed_clean, 0);
   ASSERT_EQ(c.causes.size(), 2u);
   EXPECT_EQ(c.causes[0].second, 2);  // the two strikes, figures dropped, are one cause
   EXPECT_NE(c.causes[0].first.find("struck greenb"), std::string::npos) << c.causes[0].first;

@@ -137,7 +137,7 @@ TEST(CliBatch, ADisturbedBatchKilledThenResumedGivesTheUninterruptedTables) {
 TEST(CliBatch, DisturbRunsEveryHandlingAndSizeOnTheSameProblemsAndWritesTheTableAndFigure) {
   const fs::path out = fresh("disturb");
   // what the experiment varies is not a --set, and bad lists are refused before any folder is made
-  for (const char* bad : {" --sizes 0,0.5", " --sizes 0,x", " --handling dodge", " --modes ac,xy",
+  for (const char* bad : {" --sizes 0,0.5", " --sizes 0,x", " --sizes 0.02,0.02", " --handling none,none", " --handling dodge", " --modes ac,xy",
                           " --set disturbance.size=0.1", " --set player.follow_target=continuous"}) {
     const ProcessResult r = run("disturb --problems 2 --out " + out.string() + bad);
     EXPECT_EQ(r.code, 2) << bad << ": " << r.out;

@@ -119,7 +119,7 @@ struct FreeStanding {
     sim::Perturbation p = sim::parse_perturbation(object + ":move=0,0," + std::to_string(degrees) + "@t=0");
     p.move->shift = asked;
     sim::PerturbationSchedule schedule({p}, {b}, world.time());
-    robot.setObserver([&](const sim::World&) { schedule.update(world, Eigen::Vector3d(0, 0, 5), false); });
+    robot.setObserver([&](const sim::World&) { schedule.update(world, Eigen::Vector3d(0, 0, 5), false, -1); });
     robot.wait(world, 1.5);
     robot.setObserver({});
     end = world.bodyPose(b);
@@ -133,7 +133,7 @@ struct FreeStanding {
     start = world.bodyPose(b);
     const std::string spec = object + ":knock=" + std::to_string(metres) + ",0@t=0";
     sim::PerturbationSchedule schedule({sim::parse_perturbation(spec)}, {b}, world.time());
-    robot.setObserver([&](const sim::World&) { schedule.update(world, Eigen::Vector3d(0, 0, 5), false); });
+    robot.setObserver([&](const sim::World&) { schedule.update(world, Eigen::Vector3d(0, 0, 5), false, -1); });
     robot.wait(world, 1.5);
     robot.setObserver({});
     end = world.bodyPose(b);
