@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <memory>
 #include <optional>
 
@@ -79,7 +80,11 @@ class Episode {
     }();
     report_.initial_state = realised.observed;
     atoms_ = realised.observed;
-    schedule_ = PerturbationSchedule(pushes_, push_bodies, world_.time());
+    double table_top = -std::numeric_limits<double>::infinity();
+    for (const auto& part : p_.scene.spec().table_parts)
+      table_top = std::max(table_top, world_.worldBoundingBox(p_.scene.partBody(part)).max().z());
+    schedule_ = PerturbationSchedule(pushes_, push_bodies, world_.time(),
+                                     p_.scene.spec().table_parts.empty() ? std::nullopt : std::optional<double>(table_top));
     robot_.setObserver([&](const World&) {
       monitor_.sample(world_);
       if (recorder_) recorder_->sample(world_);

@@ -27,6 +27,9 @@ constexpr double kPushAboveTheBottom = 0.01;
 // that leave the explicit force unstable within a 5 ms step.
 constexpr double kKnockStiffness = 400.0;  // 1/s^2, times the mass
 constexpr double kKnockDamping = 40.0;     // 1/s, times the mass
+// m from the table's top within which an object's lowest point stands on it (a cup nested in
+// another sits on the outer one's bottom, higher)
+constexpr double kOnTheTable = 0.003;
 // how far below its top a knock acts: a finger's pad against a rim
 constexpr double kPushBelowTheTop = 0.01;
 // s after a push's force ends at which how far it moved the object is measured: it slides on
@@ -172,10 +175,12 @@ Perturbation parse_perturbation(const std::string& text) {
   return p;
 }
 
-PerturbationSchedule::PerturbationSchedule(std::vector<Perturbation> pushes, std::vector<int> bodies, double start_time)
+PerturbationSchedule::PerturbationSchedule(std::vector<Perturbation> pushes, std::vector<int> bodies, double start_time,
+                                           std::optional<double> table_top)
     : pushes_(std::move(pushes)), bodies_(std::move(bodies)), started_(pushes_.size(), -1.0),
       done_(pushes_.size(), false), start_position_(pushes_.size()), start_yaw_(pushes_.size(), 0.0),
-      push_height_(pushes_.size(), 0.0), knocked_point_(pushes_.size(), Eigen::Vector3d::Zero()), moved_(pushes_.size(), -1.0), start_time_(start_time) {}
+      push_height_(pushes_.size(), 0.0), knocked_point_(pushes_.size(), Eigen::Vector3d::Zero()), moved_(pushes_.size(), -1.0), start_time_(start_time),
+      table_top_(table_top) {}
 
 bool PerturbationSchedule::waiting() const noexcept {
   return std::any_of(started_.begin(), started_.end(), [](double s) { return s < 0.0; });
@@ -234,8 +239,10 @@ void PerturbationSchedule::update(World& world, const Eigen::Vector3d& tcp, bool
       const Eigen::Vector3d at = world.bodyPose(b).position;
       const bool fire = (p.at_time && world.time() - start_time_ >= *p.at_time) ||
                         (p.near && (tcp - at).norm() <= *p.near) || (p.at_action && actions_started_ >= *p.at_action);
-      // a slide or a knock is done to an object that stands free, not to one in the hand
-      if (!fire || (p.during_replay_only && !replaying) || (p.move && b == held_body)) continue;
+      // a slide or a knock is done to an object that stands on the table, not to one in the
+      // hand or resting on another
+      const bool on_the_table = !table_top_ || std::abs(world.worldBoundingBox(b).min().z() - *table_top_) < kOnTheTable;
+      if (!fire || (p.during_replay_only && !replaying) || (p.move && (b == held_body || !on_the_table))) continue;
       started_[i] = world.time();
       start_position_[i] = at;
       start_yaw_[i] = yawOf(world.bodyPose(b));

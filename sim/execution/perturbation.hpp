@@ -55,7 +55,11 @@ class PerturbationSchedule {
  public:
   PerturbationSchedule() = default;
   /// @param bodies the body id of each perturbation's object, in order.
-  PerturbationSchedule(std::vector<Perturbation> pushes, std::vector<int> bodies, double start_time);
+  /// @param table_top world height of the table's top: a slide or a knock waits until its
+  ///        object stands on the table (a box on a tower, a cup over the bottle or in the hand
+  ///        is not slid along the table); none: wherever it is.
+  PerturbationSchedule(std::vector<Perturbation> pushes, std::vector<int> bodies, double start_time,
+                       std::optional<double> table_top = std::nullopt);
 
   /// Call after every step with the TCP position, whether a stored motion is playing and the
   /// body the hand holds (-1: none): starts, continues or ends pushes.
@@ -91,6 +95,7 @@ class PerturbationSchedule {
   std::vector<double> moved_;
   int actions_started_ = 0;
   double start_time_ = 0.0;
+  std::optional<double> table_top_;
   std::vector<std::string> fired_;
 };
 

@@ -188,6 +188,31 @@ TEST(Perturbation, ACupKnockedALittleRocksBackAndKnockedFarFallsOver) {
   EXPECT_DOUBLE_EQ(k.duration, 0.3);
 }
 
+// A slide is along the table: a cup over the bottle's mouth waits for the table (a hand would
+// lift it, not drive it into the neck), and fires on it at once where no table is given.
+TEST(Perturbation, ACupOverTheBottleIsNotSlidAlongTheTable) {
+  const auto& states = pouringScene().spec().initial_states;
+  for (const bool with_table : {true, false}) {
+    sim::World world(pouringScene().model());
+    sim::Robot robot(pouringScene().model());
+    for (std::uint64_t seed = 0;; ++seed)
+      if (statespace::draw_state(states, seed).contains("(in redc bottle)")) {
+        (void)sim::ScenarioRealiser(pouringScene()).realise(world, statespace::draw_state(states, seed), seed);
+        break;
+      }
+    double top = -1e9;
+    for (const auto& part : pouringScene().spec().table_parts)
+      top = std::max(top, world.worldBoundingBox(pouringScene().partBody(part)).max().z());
+    const int cup = pouringScene().objectBody("redc");
+    sim::PerturbationSchedule schedule({sim::parse_perturbation("redc:move=0.03,0@t=0")}, {cup}, world.time(),
+                                       with_table ? std::optional<double>(top) : std::nullopt);
+    robot.setObserver([&](const sim::World&) { schedule.update(world, Eigen::Vector3d(0, 0, 5), false, -1); });
+    robot.wait(world, 0.2);
+    robot.setObserver({});
+    EXPECT_EQ(schedule.hasFired(0), !with_table);
+  }
+}
+
 TEST(Perturbation, TheBottleSlidWithItsWaterKeepsEveryBeadAndStaysUpright) {
   FreeStanding scene;
   const int inside = pouringScene().water().countInside(scene.world, "bottle");
