@@ -86,12 +86,15 @@ def disturbances(out, path):
     for r in rows:
         if (r["mode"], r["handling"]) not in keys:
             keys.append((r["mode"], r["handling"]))
+    # a handling keeps its colour in both modes; the mode is the line's style
+    handlings = list(dict.fromkeys(h for _, h in keys))
+    colour = {h: f"C{i}" for i, h in enumerate(handlings)}
     for ax, (column, ylabel) in zip(axes, panels):
         for mode, handling in keys:
             pts = sorted((float(r["size_m"]) * 100.0, 100.0 * int(r[column]) / int(r["problems"]))
                          for r in rows if r["mode"] == mode and r["handling"] == handling and int(r["problems"]) > 0)
-            ax.plot([p[0] for p in pts], [p[1] for p in pts], marker="o", linewidth=1.6,
-                    linestyle="-" if mode == "ac" else "--", label=f"{mode}, {handling}")
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], marker="o" if mode == "ac" else "s", linewidth=1.6,
+                    color=colour[handling], linestyle="-" if mode == "ac" else "--", label=f"{mode}, {handling}")
         ax.set_xlabel("object's top knocked by (cm)" if rows and rows[0]["kind"] == "knock" else "object slid by (cm)")
         ax.set_ylabel(ylabel)
         ax.set_ylim(0, 105)
