@@ -118,21 +118,17 @@ struct FreeStanding {
     asked = 0.04 * towards;
     sim::Perturbation p = sim::parse_perturbation(object + ":move=0,0," + std::to_string(degrees) + "@t=0");
     p.move->shift = asked;
-    sim::PerturbationSchedule schedule({p}, {b}, world.time());
-    robot.setObserver([&](const sim::World&) { schedule.update(world, Eigen::Vector3d(0, 0, 5), false, -1); });
-    robot.wait(world, 1.5);
-    robot.setObserver({});
-    end = world.bodyPose(b);
-    std::string events;
-    for (const auto& e : schedule.fired()) events += e + "\n";
-    return events;
+    return disturb(p, b);
   }
   // knocks `object`'s top by `metres` along x; returns the schedule's account
   std::string knock(const std::string& object, double metres) {
     const int b = pouringScene().objectBody(object);
     start = world.bodyPose(b);
-    const std::string spec = object + ":knock=" + std::to_string(metres) + ",0@t=0";
-    sim::PerturbationSchedule schedule({sim::parse_perturbation(spec)}, {b}, world.time());
+    return disturb(sim::parse_perturbation(object + ":knock=" + std::to_string(metres) + ",0@t=0"), b);
+  }
+  // runs `p` on body `b` for 1.5 s, the hand far above; the schedule's account
+  std::string disturb(const sim::Perturbation& p, int b) {
+    sim::PerturbationSchedule schedule({p}, {b}, world.time());
     robot.setObserver([&](const sim::World&) { schedule.update(world, Eigen::Vector3d(0, 0, 5), false, -1); });
     robot.wait(world, 1.5);
     robot.setObserver({});
