@@ -90,7 +90,7 @@ class Episode {
       if (recorder_) recorder_->sample(world_);
       if (!pushes_.empty())
         schedule_.update(world_, robot_.arm().tcpPose(world_).position, replaying_,
-                         schedule_.waiting() ? robot_.gripper().graspedBody(world_) : -1);
+                         [&] { return robot_.gripper().graspedBody(world_); });
       if (physics_observer_) physics_observer_(moment_);
     });
     const std::int64_t acs_before = p_.database.size();

@@ -182,10 +182,6 @@ PerturbationSchedule::PerturbationSchedule(std::vector<Perturbation> pushes, std
       push_height_(pushes_.size(), 0.0), knocked_point_(pushes_.size(), Eigen::Vector3d::Zero()), moved_(pushes_.size(), -1.0), start_time_(start_time),
       table_top_(table_top) {}
 
-bool PerturbationSchedule::waiting() const noexcept {
-  return std::any_of(started_.begin(), started_.end(), [](double s) { return s < 0.0; });
-}
-
 double PerturbationSchedule::secondsToMeasure(double now) const noexcept {
   double wait = 0.0;
   for (std::size_t i = 0; i < pushes_.size(); ++i) {
@@ -209,7 +205,8 @@ void PerturbationSchedule::knock(World& world, std::size_t i, double elapsed) {
   applyAt(world, b, point, force, Eigen::Vector3d::Zero());
 }
 
-void PerturbationSchedule::update(World& world, const Eigen::Vector3d& tcp, bool replaying, int held_body) {
+void PerturbationSchedule::update(World& world, const Eigen::Vector3d& tcp, bool replaying,
+                                  const std::function<int()>& held_body) {
   mjData* d = world.rawMutable();
   const mjModel* m = world.rawModel();
   for (std::size_t i = 0; i < pushes_.size(); ++i) {
@@ -239,10 +236,12 @@ void PerturbationSchedule::update(World& world, const Eigen::Vector3d& tcp, bool
       const Eigen::Vector3d at = world.bodyPose(b).position;
       const bool fire = (p.at_time && world.time() - start_time_ >= *p.at_time) ||
                         (p.near && (tcp - at).norm() <= *p.near) || (p.at_action && actions_started_ >= *p.at_action);
+      if (!fire || (p.during_replay_only && !replaying)) continue;
       // a slide or a knock is done to an object that stands on the table, not to one in the
       // hand or resting on another
-      const bool on_the_table = !table_top_ || std::abs(world.worldBoundingBox(b).min().z() - *table_top_) < kOnTheTable;
-      if (!fire || (p.during_replay_only && !replaying) || (p.move && (b == held_body || !on_the_table))) continue;
+      if (p.move && ((table_top_ && std::abs(world.worldBoundingBox(b).min().z() - *table_top_) >= kOnTheTable) ||
+                     b == held_body()))
+        continue;
       started_[i] = world.time();
       start_position_[i] = at;
       start_yaw_[i] = yawOf(world.bodyPose(b));

@@ -4,6 +4,7 @@
 // table that the force tracks, at a simulated time, when the hand comes near the object or
 // when an action of the plan starts.
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -61,11 +62,10 @@ class PerturbationSchedule {
   PerturbationSchedule(std::vector<Perturbation> pushes, std::vector<int> bodies, double start_time,
                        std::optional<double> table_top = std::nullopt);
 
-  /// Call after every step with the TCP position, whether a stored motion is playing and the
-  /// body the hand holds (-1: none): starts, continues or ends pushes.
-  void update(World& world, const Eigen::Vector3d& tcp, bool replaying, int held_body);
-  /// Whether a disturbance has yet to fire (only then does update() need the held body).
-  [[nodiscard]] bool waiting() const noexcept;
+  /// Call after every step with the TCP position, whether a stored motion is playing and what
+  /// tells the body the hand holds (-1: none; asked only when a trigger comes): starts,
+  /// continues or ends pushes.
+  void update(World& world, const Eigen::Vector3d& tcp, bool replaying, const std::function<int()>& held_body);
   /// Call as each action of a plan starts: "action=N" triggers count these.
   void actionStarted() noexcept { ++actions_started_; }
   /// Simulated seconds from `now` until every disturbance that fired has its displacement

@@ -129,7 +129,7 @@ struct FreeStanding {
   // runs `p` on body `b` for 1.5 s, the hand far above; the schedule's account
   std::string disturb(const sim::Perturbation& p, int b) {
     sim::PerturbationSchedule schedule({p}, {b}, world.time());
-    robot.setObserver([&](const sim::World&) { schedule.update(world, Eigen::Vector3d(0, 0, 5), false, -1); });
+    robot.setObserver([&](const sim::World&) { schedule.update(world, Eigen::Vector3d(0, 0, 5), false, [] { return -1; }); });
     robot.wait(world, 1.5);
     robot.setObserver({});
     end = world.bodyPose(b);
@@ -202,7 +202,7 @@ TEST(Perturbation, ACupOverTheBottleIsNotSlidAlongTheTable) {
     const int cup = pouringScene().objectBody("redc");
     sim::PerturbationSchedule schedule({sim::parse_perturbation("redc:move=0.03,0@t=0")}, {cup}, world.time(),
                                        with_table ? std::optional<double>(top) : std::nullopt);
-    robot.setObserver([&](const sim::World&) { schedule.update(world, Eigen::Vector3d(0, 0, 5), false, -1); });
+    robot.setObserver([&](const sim::World&) { schedule.update(world, Eigen::Vector3d(0, 0, 5), false, [] { return -1; }); });
     robot.wait(world, 0.2);
     robot.setObserver({});
     EXPECT_EQ(schedule.hasFired(0), !with_table);
