@@ -20,6 +20,25 @@ if(OCTAMP_UNITY_BUILD)
   set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
 endif()
 
+# The Python package (app/python): on where pybind11 and Python's headers are found. Its
+# extension links the libraries into a shared object, so they are then compiled
+# position-independent (app/python/CMakeLists.txt).
+option(OCTAMP_PYTHON "Build the Python package octamp (pybind11-dev, python3-dev)" ON)
+set(OCTAMP_WITH_PYTHON OFF)
+if(OCTAMP_PYTHON AND OCTAMP_BUILD_SIM AND NOT OCTAMP_SANITIZE AND NOT OCTAMP_FUZZ)
+  # Debian's interpreter, the one python3-numpy, python3-pytest and dist-packages belong to
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG QUIET)
+  if(Python3_FOUND AND pybind11_FOUND)
+    set(OCTAMP_WITH_PYTHON ON)
+  else()
+    message(STATUS "octamp: no Python package (needs pybind11-dev and python3-dev)")
+  endif()
+endif()
+
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()

@@ -8,7 +8,7 @@
 find_package(CLI11 REQUIRED)
 option(OCTAMP_STATIC_PLANNER "Link the octamp planner executable statically" ON)
 
-add_executable(octamp main.cpp planning_commands.cpp)
+add_executable(octamp main.cpp command_line.cpp planning_commands.cpp)
 target_link_libraries(octamp PRIVATE octamp::planning CLI11::CLI11 nlohmann_json::nlohmann_json octamp_warnings)
 target_include_directories(octamp PRIVATE ${OCTAMP_SOURCE_ROOT})
 
@@ -17,11 +17,20 @@ if(OCTAMP_STATIC_PLANNER)
 endif()
 
 if(TARGET octamp_sim)
-  add_executable(octamp-sim main.cpp planning_commands.cpp scene_commands.cpp render_commands.cpp solve_command.cpp
-                           batch_commands.cpp disturb_command.cpp)
-  target_link_libraries(octamp-sim PRIVATE octamp::batch octamp::sim CLI11::CLI11 nlohmann_json::nlohmann_json octamp_warnings)
-  target_include_directories(octamp-sim PRIVATE ${OCTAMP_SOURCE_ROOT})
-  target_compile_definitions(octamp-sim PRIVATE OCTAMP_WITH_SIM=1)
+  # every command, as a library: octamp-sim's main and the Python module run the same command line
+  add_library(octamp_commands STATIC command_line.cpp planning_commands.cpp scene_commands.cpp render_commands.cpp
+                                     solve_command.cpp batch_commands.cpp disturb_command.cpp)
+  target_link_libraries(octamp_commands PUBLIC octamp::batch octamp::sim CLI11::CLI11 nlohmann_json::nlohmann_json
+                                        PRIVATE octamp_warnings)
+  target_include_directories(octamp_commands PUBLIC ${OCTAMP_SOURCE_ROOT})
+  target_compile_definitions(octamp_commands PRIVATE OCTAMP_WITH_SIM=1)
+
+  add_executable(octamp-sim main.cpp)
+  target_link_libraries(octamp-sim PRIVATE octamp_commands octamp_warnings)
   target_compile_definitions(octamp PRIVATE OCTAMP_SIM_SIBLING=1)
   add_dependencies(octamp octamp-sim)
+
+  if(OCTAMP_WITH_PYTHON)
+    add_subdirectory(python)
+  endif()
 endif()

@@ -109,7 +109,7 @@ BatchFolder run_batch_folder(RunOptions& o) {
   return b;
 }
 
-int run_batch(RunOptions& o) {
+int run_batch(RunOptions& o, const execution::CustomKeying& keying) {
   BatchFolder b;
   try {
     b = run_batch_folder(o);
@@ -119,7 +119,7 @@ int run_batch(RunOptions& o) {
   }
   const int jobs = o.jobs > 0 ? o.jobs : default_jobs();
   const auto start = Clock::now();
-  if (const int code = execute_batches({b}, {jobs, o.resume, o.snapshots, "run"}); code != kSuccess) return code;
+  if (const int code = execute_batches({b}, {jobs, o.resume, o.snapshots, "run", keying}); code != kSuccess) return code;
   try {
     const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
     if (b.config.shards > 1) {
@@ -182,7 +182,7 @@ int compare_modes(const CompareOptions& o) {
   }
   const int jobs = o.jobs > 0 ? o.jobs : default_jobs();
   const auto start = Clock::now();
-  if (const int code = execute_batches(batches, {jobs, o.resume, 0, "compare"}); code != kSuccess) return code;
+  if (const int code = execute_batches(batches, {jobs, o.resume, 0, "compare", {}}); code != kSuccess) return code;
   try {
     write_comparison(o, seed, batches, out, std::chrono::duration<double>(Clock::now() - start).count(), jobs);
     return kSuccess;
@@ -256,7 +256,7 @@ std::string set_help(const char* where) {
   return std::string("KEY=VALUE: an experiment parameter ") + where + " (repeatable):\n" + setting_help();
 }
 
-void add_run_command(CLI::App& app, int& exit_code) {
+void add_run_command(CLI::App& app, int& exit_code, const CommandHooks& hooks) {
   auto* cmd = app.add_subcommand("run",
                                  "Run the experiment batch of paper Sec. IV: runs of seeded random problems, each run\n"
                                  "from an empty schema database, spread over processes, resumable");
@@ -268,7 +268,9 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--runs", o->runs, "independent runs (default 10)")->check(CLI::Range(1, 100000));
   cmd->add_option("--problems", o->problems, "problems per run, in order on one database (default 50)")->check(CLI::Range(1, 100000));
   cmd->add_option("--seed", o->seed, "batch seed: every problem and every demonstration follows from it (default 1)");
-  cmd->add_option("--mode", o->mode, "ac: key schemata by action context; sa: by the action alone")->check(CLI::IsMember({"ac", "sa"}));
+  std::vector<std::string> modes{"ac", "sa"};
+  if (hooks.keying) modes.push_back(hooks.keying.name);
+  cmd->add_option("--mode", o->mode, "ac: key schemata by action context; sa: by the action alone")->check(CLI::IsMember(modes));
   cmd->add_option("--jobs", o->jobs, "processes (default: the number of cores)")->check(CLI::Range(1, 1024));
   cmd->add_option("--out", o->out, "output folder (default results/<task>-<mode>)");
   cmd->add_flag("--resume", o->resume, "continue the batch in --out after a kill");
@@ -281,7 +283,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--set", o->sets, set_help("for the whole batch, recorded in batch.json and summary.json"))
       ->take_all()
       ->allow_extra_args(false);
-  cmd->callback([o, &exit_code] { exit_code = run_batch(*o); });
+  cmd->callback([o, &exit_code, hooks] {
+    // the hook keys only the batch that names it
+    exit_code = run_batch(*o, o->mode == hooks.keying.name ? hooks.keying : execution::CustomKeying{});
+  });
 }
 
 void add_compare_command(CLI::App& app, int& exit_code) {
@@ -334,8 +339,8 @@ void add_figure_commands(CLI::App& app, int& exit_code) {
 
 }  // namespace
 
-void add_batch_commands(CLI::App& app, int& exit_code) {
-  add_run_command(app, exit_code);
+void add_batch_commands(CLI::App& app, int& exit_code, const CommandHooks& hooks) {
+  add_run_command(app, exit_code, hooks);
   add_compare_command(app, exit_code);
   add_figure_commands(app, exit_code);
 }

@@ -5,9 +5,16 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
+#include "core/execution/custom_keying.hpp"
 #include "core/installation/exit_code.hpp"
 
 namespace octamp::app {
+
+/// What a caller in the same process adds to a command line (the Python module).
+struct CommandHooks {
+  /// A keying of one's own for `solve` and `run`: its name is accepted as --mode.
+  execution::CustomKeying keying;
+};
 
 /// Adds plan, validate and examples. `exit_code` receives the command's result.
 void add_planning_commands(CLI::App& app, int& exit_code);
@@ -18,9 +25,9 @@ void add_scene_commands(CLI::App& app, int& exit_code);
 /// Adds render (headless snapshots; libOSMesa is loaded only when it runs).
 void add_render_commands(CLI::App& app, int& exit_code);
 /// Adds solve (the execution loop through action contexts).
-void add_solve_command(CLI::App& app, int& exit_code);
+void add_solve_command(CLI::App& app, int& exit_code, const CommandHooks& hooks = {});
 /// Adds run, compare, timing and plot (the experiment batches and their figures).
-void add_batch_commands(CLI::App& app, int& exit_code);
+void add_batch_commands(CLI::App& app, int& exit_code, const CommandHooks& hooks = {});
 /// Adds disturb (the disturbance experiment).
 void add_disturb_command(CLI::App& app, int& exit_code);
 #endif

@@ -145,7 +145,7 @@ int disturb(const DisturbOptions& o) {
   for (const auto& c : cells) batches.push_back(c.folder);
   const int jobs = o.jobs > 0 ? o.jobs : default_jobs();
   const auto start = std::chrono::steady_clock::now();
-  if (const int code = execute_batches(batches, {jobs, o.resume, 0, "disturb"}); code != kSuccess) return code;
+  if (const int code = execute_batches(batches, {jobs, o.resume, 0, "disturb", {}}); code != kSuccess) return code;
   try {
     std::vector<DisturbanceCell> table;
     for (const auto& c : cells) {

@@ -151,7 +151,7 @@ struct CheckedSolve {
   experiments::RunSettings settings;
 };
 
-CheckedSolve check(const SolveOptions& o) {
+CheckedSolve check(const SolveOptions& o, const execution::CustomKeying& keying) {
   const std::uint64_t seed = seed_option(o.seed, "solve");
   CheckedSolve c{seed, o.teacher_seed.empty() ? seed : seed_option(o.teacher_seed, "solve", "--teacher-seed"), {}, {}};
   try {
@@ -161,7 +161,8 @@ CheckedSolve check(const SolveOptions& o) {
   }
   try {
     // the loop a batch problem runs with: `octamp solve --set` rebuilds any of them alone
-    c.settings = experiments::run_settings(experiments::parse_settings(o.sets), o.mode, o.max_replans);
+    c.settings = experiments::run_settings(experiments::parse_settings(o.sets), keying ? "ac" : o.mode, o.max_replans);
+    c.settings.loop.keying = keying;
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("octamp solve: --set ") + e.what());
   }
@@ -183,8 +184,8 @@ schemadb::SchemaDatabase open_database(const std::string& file) {
   return schemadb::SchemaDatabase(file.empty() ? ":memory:" : file, open);
 }
 
-int solve_problem(const SolveOptions& o) {
-  const CheckedSolve c = check(o);
+int solve_problem(const SolveOptions& o, const execution::CustomKeying& keying) {
+  const CheckedSolve c = check(o, keying);
   try {
     const sim::TaskScene scene(o.scenario.empty() ? scenario::load_task_scenario(o.task, installation::data_dir())
                                                   : scenario::load_scenario(o.scenario, installation::data_dir()));
@@ -230,7 +231,7 @@ int solve_problem(const SolveOptions& o) {
 
 }  // namespace
 
-void add_solve_command(CLI::App& app, int& exit_code) {
+void add_solve_command(CLI::App& app, int& exit_code, const CommandHooks& hooks) {
   auto* cmd = app.add_subcommand(
       "solve", "Realise a seeded random problem in MuJoCo, plan it and execute it through action contexts:\n"
                "stored schemata for known contexts, a teacher's demonstration for new ones");
@@ -238,8 +239,10 @@ void add_solve_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--task", o->task, "stacking or pouring")->check(CLI::IsMember({"stacking", "pouring"}));
   cmd->add_option("--scenario", o->scenario, "a scenario file of one's own instead of the task's own (its task: names the task)");
   cmd->add_option("--seed", o->seed, "seed of the random initial state (a non-negative integer, default 0)");
+  std::vector<std::string> modes{"ac", "sa"};
+  if (hooks.keying) modes.push_back(hooks.keying.name);
   cmd->add_option("--mode", o->mode, "ac: key schemata by action context (the method); sa: by the action alone")
-      ->check(CLI::IsMember({"ac", "sa"}));
+      ->check(CLI::IsMember(modes));
   cmd->add_option("--db", o->db, "schema database file kept across calls (default: a fresh one in memory)");
   cmd->add_option("--teacher", o->teacher, "on: demonstrate unknown contexts; off: an unknown context is an error")
       ->check(CLI::IsMember({"on", "off"}));
@@ -264,7 +267,9 @@ void add_solve_command(CLI::App& app, int& exit_code) {
       ->take_all()
       ->allow_extra_args(false);
   cmd->add_flag("--json", o->json, "print the report as JSON");
-  cmd->callback([o, &exit_code] { exit_code = solve_problem(*o); });
+  cmd->callback([o, &exit_code, hooks] {
+    exit_code = solve_problem(*o, o->mode == hooks.keying.name ? hooks.keying : execution::CustomKeying{});
+  });
 }
 
 }  // namespace octamp::app

@@ -3,11 +3,12 @@
 #include <algorithm>
 #include <map>
 #include <stdexcept>
+#include <utility>
 
 namespace octamp::execution {
 
-ContextKeyer::ContextKeyer(const scenario::ScenarioSpec& spec, schema::KeyKind kind)
-    : kind_(kind), keying_(spec.keying) {
+ContextKeyer::ContextKeyer(const scenario::ScenarioSpec& spec, schema::KeyKind kind, CustomKeying custom)
+    : kind_(kind), custom_(std::move(custom)), keying_(spec.keying) {
   std::map<std::string, std::string> classes;
   for (const auto& o : spec.objects)
     if (std::find(keying_.abstract_types.begin(), keying_.abstract_types.end(), o.type) != keying_.abstract_types.end())
@@ -18,6 +19,10 @@ ContextKeyer::ContextKeyer(const scenario::ScenarioSpec& spec, schema::KeyKind k
 StepKey ContextKeyer::key_at(std::span<const schema::SymbolicAction> plan, std::size_t t) const {
   StepKey k;
   k.observed = schema::context_at(plan, t);
+  if (custom_) {
+    k.lookup = custom_.key(KeyRequest{plan, t, &abstraction_});
+    return k;
+  }
   const schema::ActionContextKey abstracted = schema::abstract(k.observed, abstraction_);
   k.lookup = kind_ == schema::KeyKind::Context ? abstracted : schema::ActionContextKey::single_action(abstracted.now);
   return k;

@@ -6,6 +6,7 @@
 #include <span>
 #include <string>
 
+#include "core/execution/custom_keying.hpp"
 #include "core/scenario/scenario_spec.hpp"
 #include "core/schema/symbolic_action.hpp"
 
@@ -20,7 +21,8 @@ struct StepKey {
 /// Builds the keys of plan steps for one scenario and one keying mode.
 class ContextKeyer {
  public:
-  ContextKeyer(const scenario::ScenarioSpec& spec, schema::KeyKind kind);
+  /// `custom`, when set, gives the lookup keys in place of `kind`.
+  ContextKeyer(const scenario::ScenarioSpec& spec, schema::KeyKind kind, CustomKeying custom = {});
 
   /// Keys of step t. @throws std::out_of_range if t >= plan.size().
   [[nodiscard]] StepKey key_at(std::span<const schema::SymbolicAction> plan, std::size_t t) const;
@@ -32,6 +34,7 @@ class ContextKeyer {
 
  private:
   schema::KeyKind kind_;
+  CustomKeying custom_;
   schema::ObjectAbstraction abstraction_;
   scenario::ContextKeying keying_;
 };

@@ -1,6 +1,6 @@
 # Where this octamp came from (version, commit) and where it reads models/ and scenarios/.
 # Part of octamp::planning: the static planner prints `octamp --version` and reads the examples.
-target_sources(octamp_planning PRIVATE build_version.cpp data_location.cpp)
+target_sources(octamp_planning PRIVATE build_version.cpp data_location.cpp interruption.cpp)
 
 # The version a build reports (octamp --version, summary.json): the project version and, from
 # a checkout, the commit being built. Written at every build into a generated header that only

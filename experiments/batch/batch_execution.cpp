@@ -76,7 +76,7 @@ int run_one(const BatchFolder& b, int r, bool first_unit, const ExecutionOptions
     // once per command, not once per run
     if (first_unit)
       for (const auto& w : scene.spec().pddl_warnings) std::cerr << w << "\n";
-    BatchRun run(scene, b.config, r, RunFolder{b.run_dir(r)});
+    BatchRun run(scene, b.config, r, RunFolder{b.run_dir(r)}, o.keying);
     (void)run.prepare();
     std::unique_ptr<ContactSheets> sheets;
     StepObserverFor steps;
@@ -146,13 +146,19 @@ int execute_batches(const std::vector<BatchFolder>& batches, const ExecutionOpti
       total += batches[i].config.problems;
     }
   ProgressDisplay progress(batches, total);
-  const auto codes = run_in_processes(
-      static_cast<int>(units.size()), o.jobs,
-      [&](int u) {
-        const auto& [bi, r] = units[static_cast<std::size_t>(u)];
-        return run_one(batches[bi], r, u == 0, o);
-      },
-      [&] { progress.update(); });
+  const auto unit = [&](int u) {
+    const auto& [bi, r] = units[static_cast<std::size_t>(u)];
+    return run_one(batches[bi], r, u == 0, o);
+  };
+  std::vector<int> codes;
+  if (o.keying) {
+    for (int u = 0; u < static_cast<int>(units.size()); ++u) {
+      codes.push_back(unit(u));
+      progress.update();
+    }
+  } else {
+    codes = run_in_processes(static_cast<int>(units.size()), o.jobs, unit, [&] { progress.update(); });
+  }
   progress.close();
   int failed = 0, code = kSuccess;
   for (const int c : codes)

@@ -69,8 +69,8 @@ fs::path RunFolder::checkpoint(int problem) const {
   return dir / "checkpoints" / name;
 }
 
-BatchRun::BatchRun(const sim::TaskScene& scene, BatchConfig config, int run, RunFolder folder)
-    : scene_(&scene), config_(std::move(config)), run_(run), folder_(std::move(folder)) {}
+BatchRun::BatchRun(const sim::TaskScene& scene, BatchConfig config, int run, RunFolder folder, execution::CustomKeying keying)
+    : scene_(&scene), config_(std::move(config)), run_(run), folder_(std::move(folder)), keying_(std::move(keying)) {}
 
 int BatchRun::prepare() {
   fs::create_directories(folder_.dir / "checkpoints");
@@ -122,7 +122,8 @@ void BatchRun::finish(const ProblemObserver& observer, const StepObserverFor& st
   open.sync_to_disk = false;  // durability comes from the checkpoints, fsync'd once per problem
   open.exclusive = true;      // no `octamp solve --db` on a run's database while the run learns
   schemadb::SchemaDatabase db(folder_.database().string(), open);
-  const RunSettings settings = run_settings(config_.settings, config_.mode, config_.max_replans);
+  RunSettings settings = run_settings(config_.settings, keying_ ? "ac" : config_.mode, config_.max_replans);
+  settings.loop.keying = keying_;
   for (int p = done_; p < config_.problems; ++p) {
     const std::uint64_t seed = problem_seed(config_.seed, run_, p);
     // a new teacher per problem, seeded by the problem: its variation depends on the problem

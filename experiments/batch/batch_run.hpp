@@ -35,7 +35,9 @@ using StepObserverFor = std::function<sim::StepObserver(int problem)>;
 /// A run: `config.problems` problems of run `run`, written to `folder`.
 class BatchRun {
  public:
-  BatchRun(const sim::TaskScene& scene, experiments::BatchConfig config, int run, RunFolder folder);
+  /// `keying`, when set, keys the schemata in place of config.mode (which is then its name).
+  BatchRun(const sim::TaskScene& scene, experiments::BatchConfig config, int run, RunFolder folder,
+           execution::CustomKeying keying = {});
 
   /// Problems already complete in the folder. Cleans what a kill left behind: a row cut short,
   /// action and plan rows of the unfinished problem, newer checkpoints.
@@ -51,6 +53,7 @@ class BatchRun {
   experiments::BatchConfig config_;
   int run_;
   RunFolder folder_;
+  execution::CustomKeying keying_;
   int done_ = -1;
 };
 

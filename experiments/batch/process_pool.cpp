@@ -1,5 +1,6 @@
 #include "experiments/batch/process_pool.hpp"
 
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -12,6 +13,8 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+
+#include "core/installation/interruption.hpp"
 
 namespace octamp::experiments {
 
@@ -28,6 +31,9 @@ std::vector<int> run_in_processes(int count, int jobs, const std::function<int(i
       const pid_t pid = ::fork();
       if (pid < 0) throw std::runtime_error(std::string("cannot start a process: ") + std::strerror(errno));
       if (pid == 0) {
+        // an embedding's own SIGINT handler (the Python module's) is not the child's: Ctrl-C
+        // ends a run's process, as it does under the command line
+        ::signal(SIGINT, SIG_DFL);
         int code = 1;
         try {
           code = work(next);
@@ -54,6 +60,12 @@ std::vector<int> run_in_processes(int count, int jobs, const std::function<int(i
       continue;
     }
     if (done < 0 && errno != EINTR && errno != ECHILD) throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
+    if (installation::interrupt_requested()) {
+      // what the runs finished is durable; the problems in progress are redone by --resume
+      for (const auto& [child, unit] : running) ::kill(child, SIGTERM);
+      for (const auto& [child, unit] : running) ::waitpid(child, &status, 0);
+      throw installation::Interrupted{};
+    }
     if (poll) poll();
     ::usleep(200000);
   }

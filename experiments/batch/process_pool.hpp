@@ -12,6 +12,7 @@ namespace octamp::experiments {
 /// in index order. work's return value is the child's exit code; an exception escaping it is
 /// printed and exits with 1. `poll` runs in the parent about every 200 ms while children run
 /// (progress display). Returns every piece's exit code (128+signal for a child killed).
+/// @throws installation::Interrupted on an interrupt request, after ending the running children.
 std::vector<int> run_in_processes(int count, int jobs, const std::function<int(int)>& work,
                                   const std::function<void()>& poll);
 

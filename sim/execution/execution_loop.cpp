@@ -71,7 +71,7 @@ class Episode {
     const auto wall_start = Clock::now();
     report_.task = p_.scene.spec().task;
     report_.seed = seed;
-    report_.mode = execution::to_string(p_.config.mode);
+    report_.mode = p_.config.keying ? p_.config.keying.name : execution::to_string(p_.config.mode);
     std::vector<int> push_bodies;
     for (const auto& push : pushes_) push_bodies.push_back(p_.scene.objectBody(push.object));  // unknown object: throws
     const RealisedState realised = [&] {
@@ -335,7 +335,7 @@ class Episode {
 ExecutionLoop::ExecutionLoop(const TaskScene& scene, schemadb::SchemaDatabase& database, TeachingOracle* teacher,
                              LoopConfig config)
     : scene_(&scene), database_(&database), teacher_(teacher), config_(std::move(config)),
-      keyer_(scene.spec(), config_.mode), planner_(scene.spec()), segmenter_(config_.segmenter) {}
+      keyer_(scene.spec(), config_.mode, config_.keying), planner_(scene.spec()), segmenter_(config_.segmenter) {}
 
 execution::ProblemReport ExecutionLoop::solve(std::uint64_t seed, const std::vector<Perturbation>& pushes,
                                               const StepObserver& observer, const PhysicsObserver& physics_observer) {

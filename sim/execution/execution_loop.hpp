@@ -43,6 +43,8 @@ class MissingDemonstration : public std::runtime_error {
 /// Settings of the loop.
 struct LoopConfig {
   schema::KeyKind mode = schema::KeyKind::Context;
+  /// A keying of one's own instead of `mode` (its name is the report's mode).
+  execution::CustomKeying keying;
   int max_replans = 3;
   double settle_time = 0.4;  ///< s the scene rests after an action before its predicates are read
   /// When an empty-handed arm returns to its rest posture in joint space before an action (when

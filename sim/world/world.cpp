@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/installation/interruption.hpp"
 #include "core/profiling/time_ledger.hpp"
 #include "sim/world/error.hpp"
 #include "sim/world/mujoco_errors.hpp"
@@ -102,6 +103,8 @@ void World::engine(const char* operation, Call&& call) {
 }
 
 void World::checkHealth() const {
+  // every simulated step, rehearsals included, is a point where an embedding's Ctrl-C may stop
+  installation::throw_if_interrupted();
   const mjData* d = data_.get();
   for (int w = 0; w < mjNWARNING; ++w) {
     if (w == mjWARN_VGEOMFULL || d->warning[w].number == 0) {

@@ -1,0 +1,31 @@
+#pragma once
+// A keying other than the built-in two (ac, sa): a function from a plan step to its lookup key.
+// Apart from its own header so that the planner-only command line can carry one without the
+// scenario's headers.
+
+#include <cstddef>
+#include <functional>
+#include <span>
+#include <string>
+
+#include "core/schema/symbolic_action.hpp"
+
+namespace octamp::execution {
+
+/// What a keying of one's own is asked: step t of a plan, and the scenario's object abstraction
+/// (stacking keys ignore box colours) for it to apply or not.
+struct KeyRequest {
+  std::span<const schema::SymbolicAction> plan;
+  std::size_t t = 0;
+  const schema::ObjectAbstraction* abstraction = nullptr;
+};
+
+/// A keying other than ac and sa (the Python module's hook): its name is the batch's mode, its
+/// function the lookup key of a step. Every other part of the loop is the built-in modes'.
+struct CustomKeying {
+  std::string name;
+  std::function<schema::ActionContextKey(const KeyRequest&)> key;
+  [[nodiscard]] explicit operator bool() const { return static_cast<bool>(key); }
+};
+
+}  // namespace octamp::execution
