@@ -52,6 +52,13 @@ set -e
 [ "$rc" = 31 ] || fail "a --data-dir without data exited $rc, not 31 (bad input)"
 grep -qF "holds no octamp data" bad.txt || fail "no clear message for a --data-dir without data"
 
+if [ -d "$build/python/octamp" ]; then
+  echo "== the Python package, from the moved prefix"
+  PYTHONPATH="$prefix/lib/python3/dist-packages" /usr/bin/python3 -c \
+    "import octamp; d = octamp.data_dir()[0]; assert d == '$prefix/share/octamp', d; print('octamp', octamp.__version__, d)" ||
+    fail "the installed Python package did not import or found no data in the prefix"
+fi
+
 echo "== a consumer project: find_package(octamp), octamp::core and octamp::sim"
 "$cmake" -S "$source/tests/install/consumer" -B "$work/consumer" -G "$generator" -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_PREFIX_PATH="$prefix" > consumer-configure.txt || { cat consumer-configure.txt; fail "the consumer did not configure"; }
@@ -69,6 +76,10 @@ for f in ./usr/bin/octamp ./usr/bin/octamp-sim ./usr/lib/liboctamp_core.a ./usr/
          ./usr/share/octamp/scenarios/pouring/domain.pddl; do
   grep -qF " $f" contents.txt || fail "the .deb lacks $f"
 done
+if [ -d "$build/python/octamp" ]; then
+  grep -qE " \./usr/lib/python3/dist-packages/octamp/_octamp\..*\.so" contents.txt || fail "the .deb lacks the Python extension"
+  grep -qF " ./usr/lib/python3/dist-packages/octamp/__init__.py" contents.txt || fail "the .deb lacks the Python package"
+fi
 depends="$(dpkg-deb -f "$deb" Depends)"
 echo "Depends: $depends"
 for p in libmujoco libosmesa6 libstdc++6; do
