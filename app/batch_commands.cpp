@@ -47,6 +47,7 @@ struct RunOptions {
   std::string shard;              ///< "I/N", empty: the whole batch
   std::vector<std::string> sets;  ///< key=value
   std::string scenario;           ///< a scenario file instead of the task's own
+  bool report = false;            ///< `octamp report` of the folder at the end
 };
 
 struct CompareOptions {
@@ -59,6 +60,7 @@ struct CompareOptions {
   bool resume = false;
   int max_replans = 3;
   std::vector<std::string> sets;  ///< KEY=VALUE experiment parameters, both modes alike
+  bool report = false;            ///< `octamp report` of the folder at the end
 };
 
 struct FigureOptions {
@@ -135,7 +137,7 @@ int run_batch(RunOptions& o, const execution::CustomKeying& keying) {
     std::cout << summary_text(b.config, s, elapsed, jobs) << "\n" << sequence_set_text(b.config.seed, b.config.runs) << "\n";
     print_tables(b.dir);
     draw_batch_figures({b}, b.dir);
-    return kSuccess;
+    return o.report ? run_report(b.dir, {}) : kSuccess;
   } catch (const std::exception& e) {
     std::cerr << "octamp run: " << e.what() << "\n";
     return kOutputError;
@@ -185,11 +187,11 @@ int compare_modes(const CompareOptions& o) {
   if (const int code = execute_batches(batches, {jobs, o.resume, 0, "compare", {}}); code != kSuccess) return code;
   try {
     write_comparison(o, seed, batches, out, std::chrono::duration<double>(Clock::now() - start).count(), jobs);
-    return kSuccess;
   } catch (const std::exception& e) {
     std::cerr << "octamp compare: " << e.what() << "\n";
     return kOutputError;
   }
+  return o.report ? run_report(out, {}) : kSuccess;
 }
 
 // A figure command's body: a table that does not parse is bad input, anything else that goes
@@ -277,6 +279,7 @@ void add_run_command(CLI::App& app, int& exit_code, const CommandHooks& hooks) {
   cmd->add_option("--max-replans", o->max_replans, "replans allowed per problem (default 3)")->check(CLI::Range(0, 100));
   cmd->add_option("--snapshots", o->snapshots, "contact sheets (Fig. 5) of the first K problems of run 0, in DIR/snapshots")
       ->check(CLI::Range(0, 100000));
+  cmd->add_flag("--report", o->report, "write DIR/report/index.html at the end (octamp report)");
   cmd->add_option("--shard", o->shard,
                   "I/N: only the runs r with r % N == I, into a folder of their own; `octamp merge` joins the N "
                   "shard folders into the batch (Slurm array jobs: scripts/slurm/)");
@@ -305,6 +308,7 @@ void add_compare_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--out", o->out, "output folder (default results/compare-<task>)");
   cmd->add_flag("--resume", o->resume, "continue the comparison in --out after a kill");
   cmd->add_option("--max-replans", o->max_replans, "replans allowed per problem (default 3)")->check(CLI::Range(0, 100));
+  cmd->add_flag("--report", o->report, "write OUT/report/index.html at the end (octamp report)");
   cmd->add_option("--set", o->sets, set_help("for both modes, recorded in both batch.json"))->take_all()->allow_extra_args(false);
   cmd->callback([o, &exit_code] { exit_code = compare_modes(*o); });
 }

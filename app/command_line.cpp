@@ -70,6 +70,7 @@ int run_command_line(int argc, char** argv, [[maybe_unused]] const CommandHooks&
   add_solve_command(app, exit_code, hooks);
   add_batch_commands(app, exit_code, hooks);
   add_disturb_command(app, exit_code);
+  add_report_command(app, exit_code);
 #elif defined(OCTAMP_SIM_SIBLING)
   // listed for --help; main hands these commands to octamp-sim before parsing
   app.add_subcommand("scene", "Realise a seeded random initial state in MuJoCo and print the state read back (octamp scene --help)")
@@ -82,6 +83,8 @@ int run_command_line(int argc, char** argv, [[maybe_unused]] const CommandHooks&
   app.add_subcommand("run", "Run an experiment batch: runs × problems from empty databases (octamp run --help)")->allow_extras();
   app.add_subcommand("compare", "SA vs AC on the same problems, paper Table III (octamp compare --help)")->allow_extras();
   app.add_subcommand("disturb", "Objects slid or knocked as the hand comes: success against the size (octamp disturb --help)")
+      ->allow_extras();
+  app.add_subcommand("report", "A static HTML page of a batch or comparison folder, with videos of its failures (octamp report --help)")
       ->allow_extras();
   app.add_subcommand("merge", "Join the shard folders of a batch run with --shard I/N (octamp merge --help)")->allow_extras();
   app.add_subcommand("timing", "Fig. 7 and grounding timings from batch folders (octamp timing --help)")->allow_extras();

@@ -3,6 +3,7 @@
 // returns the exit code through the shared ExitCode convention below.
 
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <string>
 
 #include "core/execution/custom_keying.hpp"
@@ -30,6 +31,20 @@ void add_solve_command(CLI::App& app, int& exit_code, const CommandHooks& hooks 
 void add_batch_commands(CLI::App& app, int& exit_code, const CommandHooks& hooks = {});
 /// Adds disturb (the disturbance experiment).
 void add_disturb_command(CLI::App& app, int& exit_code);
+
+/// How `octamp report` replays and renders.
+struct ReportOptions {
+  std::string out;  ///< the page's folder ("": DIR/report)
+  int jobs = 0;     ///< replay processes (0: the cores)
+  int width = 480;
+  int height = 360;
+  double fps = 12.0;
+  bool videos = true;
+};
+/// Adds report (the HTML page of a batch or comparison folder).
+void add_report_command(CLI::App& app, int& exit_code);
+/// Writes the report of `dir` and returns the exit code (what run and compare --report call).
+int run_report(const std::filesystem::path& dir, ReportOptions options);
 #endif
 
 }  // namespace octamp::app

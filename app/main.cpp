@@ -17,8 +17,8 @@ namespace octamp::app {
 namespace {
 
 #if defined(OCTAMP_SIM_SIBLING)
-constexpr std::array<std::string_view, 10> kSimCommands = {"scene", "states", "render", "solve",  "run",
-                                                            "compare", "disturb", "merge", "timing", "plot"};
+constexpr std::array<std::string_view, 11> kSimCommands = {"scene",   "states", "render", "solve",  "run",   "compare",
+                                                            "disturb", "report", "merge",  "timing", "plot"};
 
 /// Runs the MuJoCo subcommand in octamp-sim, the sibling executable, in this process's place.
 [[noreturn]] void exec_sim(char** argv, std::string_view command) {

@@ -86,11 +86,13 @@ int BatchRun::prepare() {
                             : std::string("not a problems table of this octamp; the folder holds something else")));
     }
     const auto rows = read_problem_rows(t);
+    failed_.clear();
     for (const auto& r : rows) {
       if (r.run != run_ || r.problem != done || r.seed != problem_seed(config_.seed, run_, done))
         throw CsvError(folder_.problems().string() + ":" + std::to_string(t.lines[static_cast<std::size_t>(done)]) +
                        ": row of run " + std::to_string(r.run) + " problem " + std::to_string(r.problem) +
                        " does not continue run " + std::to_string(run_) + " of this batch");
+      failed_.push_back(r.failures > 0);
       ++done;
     }
   }
@@ -169,7 +171,11 @@ void BatchRun::finish(const ProblemObserver& observer, const StepObserverFor& st
     append_durably(folder_.actions().string(), action_rows(run_, p, report));
     append_durably(folder_.plans().string(), plan_rows(run_, p, report));
     append_durably(folder_.problems().string(), to_csv(problem_row(run_, p, report)));
-    if (p >= 2) fs::remove(folder_.checkpoint(p - 2));
+    failed_.resize(static_cast<std::size_t>(p));
+    failed_.push_back(report.failures > 0);
+    // the two latest restore a resumed run; an older one stays when it is the database the
+    // problem after it started from and that problem had a failure (its replay needs it)
+    if (p >= 2 && !failed_[static_cast<std::size_t>(p - 1)]) fs::remove(folder_.checkpoint(p - 2));
     store_scope.reset();
     done_ = p + 1;
     if (observer) observer(p, report);

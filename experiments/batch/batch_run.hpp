@@ -4,11 +4,14 @@
 // durable before the next starts: the database is checkpointed (a consistent copy, fsync'd and
 // renamed into place), then the problem's rows are appended and fsync'd. A run killed at any
 // moment resumes from its folder, redoing at most the problem that was in progress, and ends
-// with the same rows as a run never interrupted.
+// with the same rows as a run never interrupted. The database before every problem that had a
+// failure is kept too (checkpoints/after_problem_{p-1}), so that `octamp report` can replay
+// that problem as it ran.
 
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "core/execution/execution_report.hpp"
 #include "experiments/batch/batch_config.hpp"
@@ -55,6 +58,7 @@ class BatchRun {
   RunFolder folder_;
   execution::CustomKeying keying_;
   int done_ = -1;
+  std::vector<bool> failed_;  ///< per finished problem: whether it had a failure
 };
 
 }  // namespace octamp::experiments

@@ -22,6 +22,14 @@ def test_a_comparison_folder_holds_both_modes_and_table3():
     assert c["sa"].problems[0]["seed"] == c["ac"].problems[0]["seed"]
 
 
+def test_report_writes_the_page_of_a_folder():
+    folder = octamp.run("stacking", runs=1, problems=2, seed=3, out="rep", echo=False)
+    page = octamp.report(folder, echo=False)
+    assert page == folder / "report" / "index.html" and "No action failed." in page.read_text()
+    with pytest.raises(octamp.UsageError, match="neither a batch folder"):
+        octamp.report(folder / "runs", echo=False)
+
+
 def test_a_resumed_run_refuses_a_changed_batch_and_an_existing_folder():
     octamp.run("stacking", runs=1, problems=1, seed=3, out="b", echo=False)
     with pytest.raises(octamp.UsageError, match="not empty|--resume"):

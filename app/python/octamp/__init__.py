@@ -23,7 +23,7 @@ from . import _octamp
 from .batch import Batch, Comparison, load_batch  # noqa: F401
 
 __all__ = [
-    "plan", "Scene", "solve", "run", "compare", "cli", "load_batch", "Batch", "Comparison", "KeyStep",
+    "plan", "Scene", "solve", "run", "compare", "report", "cli", "load_batch", "Batch", "Comparison", "KeyStep",
     "Record", "data_dir", "set_data_dir", "__version__", "errors",
 ]
 
@@ -218,6 +218,24 @@ def run(task: Optional[str] = None, *, runs: int = 10, problems: int = 50, seed:
     args += _settings(settings)
     cli(*args, echo=echo, keying=keying, keying_name=mode)
     return Path(out)
+
+
+def report(folder: PathLike, *, out: Optional[PathLike] = None, jobs: Optional[int] = None, videos: bool = True,
+           echo: bool = True) -> Path:
+    """Writes the HTML page of a batch or comparison folder (``octamp report``) and returns its file.
+
+    Every problem with a failure is replayed from the database it started from (over ``jobs``
+    processes) for its contact sheet and a video of each failed action.
+    """
+    args = ["report", os.fspath(folder)]
+    if out is not None:
+        args += ["--out", os.fspath(out)]
+    if jobs is not None:
+        args += ["--jobs", str(jobs)]
+    if not videos:
+        args.append("--no-videos")
+    cli(*args, echo=echo)
+    return (Path(out) if out is not None else Path(folder) / "report") / "index.html"
 
 
 def compare(task: str = "pouring", *, runs: int = 1, problems: int = 30, seed: int = 1, out: Optional[PathLike] = None,

@@ -1,0 +1,69 @@
+#pragma once
+// `octamp report`: one static HTML page for a batch or comparison folder — the summary, Table
+// III, the figures, the problems, and for every problem with a failure its contact sheet and a
+// video of each failed action with the cause under it. No server, no script beyond sorting a
+// table; it opens from the file system. This part only writes the page from the tables and the
+// media the replays made (failure_replay.hpp).
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace octamp::experiments {
+
+/// A failed action as actions.csv records it.
+struct FailedAction {
+  int plan = 0;
+  int step = 0;
+  std::string action;
+  std::string cause;
+};
+
+/// A problem of a batch with at least one failed action.
+struct FailedProblem {
+  int run = 0;
+  int problem = 0;
+  std::uint64_t seed = 0;
+  std::vector<FailedAction> failures;
+};
+
+/// The problems of a finished batch folder that had a failure, in run and problem order.
+/// @throws CsvError when actions.csv or problems.csv does not parse.
+[[nodiscard]] std::vector<FailedProblem> failed_problems(const std::filesystem::path& batch_dir);
+
+/// A failure as the page shows it: the problem, and what its replay made (paths relative to
+/// the page's folder; empty when none).
+struct ReportedFailure {
+  std::string batch;  ///< the batch's label (its mode)
+  FailedProblem problem;
+  std::string contact_sheet;
+  std::vector<std::string> videos;  ///< per problem.failures entry
+  bool replayed = false;            ///< a replay ran to its end
+  bool reproduced = false;          ///< and its actions were the batch's
+  std::string note;                 ///< how the database was had, how the replay differed, or why none ran
+};
+
+/// A batch on the page: its label and folder.
+struct ReportBatch {
+  std::string label;
+  std::filesystem::path dir;
+};
+
+/// What the page is made of. Figure and table paths are relative to the page's folder.
+struct ReportPage {
+  std::string title;
+  std::vector<ReportBatch> batches;
+  std::vector<std::string> figures;   ///< PNGs, in order
+  std::filesystem::path table3_csv;   ///< empty for a single batch
+  std::filesystem::path causes_csv;   ///< empty for a single batch
+  std::vector<ReportedFailure> failures;
+};
+
+/// The page. @throws CsvError for a table that does not parse.
+[[nodiscard]] std::string report_html(const ReportPage& page);
+
+/// `text` with &, <, >, " escaped for HTML.
+[[nodiscard]] std::string html_escape(const std::string& text);
+
+}  // namespace octamp::experiments
