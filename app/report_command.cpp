@@ -129,6 +129,7 @@ int write_report(const fs::path& dir, const ReportOptions& o) {
       f.reproduced = j.value("reproduced", false);
       if (const std::string sheet = j.value("contact_sheet", std::string()); !sheet.empty()) f.contact_sheet = relative(unit.folder / sheet);
       for (const auto& v : j.value("videos", std::vector<std::string>())) f.videos.push_back(v.empty() ? "" : relative(unit.folder / v));
+      for (const auto& v : j.value("posters", std::vector<std::string>())) f.posters.push_back(v.empty() ? "" : relative(unit.folder / v));
       f.note = "Replayed from " + j.value("database", std::string()) + ". " +
                (f.reproduced ? std::string("The replay ran as the batch did.")
                              : "The replay did not run as the batch did (" + j.value("difference", std::string()) +

@@ -153,8 +153,12 @@ std::string failure_section(const ReportedFailure& f) {
   for (std::size_t i = 0; i < p.failures.size(); ++i) {
     const auto& a = p.failures[i];
     out += "<figure class=\"clip\">";
+    const std::string poster = i < f.posters.size() ? f.posters[i] : "";
     if (i < f.videos.size() && !f.videos[i].empty())
-      out += "<video controls muted preload=\"metadata\" src=\"" + html_escape(f.videos[i]) + "\"></video>";
+      out += "<video controls muted preload=\"metadata\" src=\"" + html_escape(f.videos[i]) + "\"" +
+             (poster.empty() ? "" : " poster=\"" + html_escape(poster) + "\"") + "></video>";
+    else if (!poster.empty())
+      out += "<img class=\"frame\" src=\"" + html_escape(poster) + "\" alt=\"the failed action as it ended\">";
     out += "<figcaption><b>plan " + std::to_string(a.plan) + ", step " + std::to_string(a.step) + ": " + html_escape(a.action) +
            "</b><br>" + html_escape(a.cause) + "</figcaption></figure>\n";
   }
@@ -170,7 +174,7 @@ table.sortable th{cursor:pointer}
 tr.failed td{background:#fde8e8}
 figure{display:inline-block;margin:.4em 1em .8em 0;vertical-align:top}
 img.sheet{max-width:100%}
-video{width:480px;max-width:100%;display:block}
+video,img.frame{width:480px;max-width:100%;display:block}
 figure.clip figcaption{max-width:480px;font-size:13px}
 .note{color:#555;font-size:13px}
 .figures img{max-width:640px;width:45%;margin-right:1em}

@@ -38,7 +38,8 @@ struct ReportedFailure {
   std::string batch;  ///< the batch's label (its mode)
   FailedProblem problem;
   std::string contact_sheet;
-  std::vector<std::string> videos;  ///< per problem.failures entry
+  std::vector<std::string> videos;   ///< per problem.failures entry
+  std::vector<std::string> posters;  ///< per entry: the clip's last frame
   bool replayed = false;            ///< a replay ran to its end
   bool reproduced = false;          ///< and its actions were the batch's
   std::string note;                 ///< how the database was had, how the replay differed, or why none ran

@@ -120,6 +120,13 @@ ReplayOutcome replay_failed_problem(const BatchFolder& batch, const FailedProble
                                      ? sim::encode_mp4(clips[i]->frame_pattern(), media.frames_per_second, (out / name).string())
                                      : sim::VideoResult{};
       o.videos.push_back(v.status == sim::VideoResult::Status::written ? name : "");
+      // the clip's last frame, where the failure shows: the video's poster, and the picture when no video could be made
+      std::string poster;
+      if (!clips[i]->files().empty()) {
+        poster = "failure_" + std::to_string(i) + ".png";
+        fs::copy_file(clips[i]->files().back(), out / poster, fs::copy_options::overwrite_existing);
+      }
+      o.posters.push_back(poster);
       fs::remove_all(clips[i]->options().directory);
     }
     // shown only as the batch's failure when it is one: the replay must have run as the batch did
@@ -149,6 +156,7 @@ ReplayOutcome replay_failed_problem(const BatchFolder& batch, const FailedProble
   j["difference"] = result->difference;
   j["contact_sheet"] = result->contact_sheet;
   j["videos"] = result->videos;
+  j["posters"] = result->posters;
   write_atomically((out / "replay.json").string(), j.dump(1) + "\n");
   return *result;
 }

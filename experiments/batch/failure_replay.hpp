@@ -24,6 +24,7 @@ struct ReplayMedia {
 struct ReplayOutcome {
   std::string contact_sheet;               ///< file name in the output folder ("" none)
   std::vector<std::string> videos;         ///< per FailedProblem::failures entry: mp4 file name, "" when none
+  std::vector<std::string> posters;        ///< per entry: the clip's last frame (PNG), "" when none
   bool reproduced = false;                 ///< the same actions with the same outcomes as the batch's rows
   std::string difference;                  ///< when not reproduced: the first action that differs
   std::string database;                    ///< how the starting database was had

@@ -68,6 +68,7 @@ TEST(BatchReport, ThePageHoldsTheTablesTheFailureAndItsMedia) {
   f.problem = failed_problems(dir).at(0);
   f.contact_sheet = "failures/ac_run0_problem1/contact_sheet.png";
   f.videos = {"failures/ac_run0_problem1/failure_0.mp4", ""};
+  f.posters = {"failures/ac_run0_problem1/failure_0.png", "failures/ac_run0_problem1/failure_1.png"};
   f.replayed = f.reproduced = true;
   f.note = "Replayed from the batch's checkpoint.";
   page.failures = {f};
@@ -80,6 +81,9 @@ TEST(BatchReport, ThePageHoldsTheTablesTheFailureAndItsMedia) {
   EXPECT_NE(html.find("href=\"#failure-ac-0-1\""), std::string::npos) << "the failure count links to the section";
   EXPECT_NE(html.find("id=\"failure-ac-0-1\""), std::string::npos);
   EXPECT_NE(html.find("src=\"failures/ac_run0_problem1/failure_0.mp4\""), std::string::npos);
+  EXPECT_NE(html.find("poster=\"failures/ac_run0_problem1/failure_0.png\""), std::string::npos);
+  EXPECT_NE(html.find("<img class=\"frame\" src=\"failures/ac_run0_problem1/failure_1.png\""), std::string::npos)
+      << "a clip without a video shows its last frame";
   EXPECT_NE(html.find("the robot struck &lt;blueb&gt; &amp; more"), std::string::npos) << "the cause, escaped";
   EXPECT_NE(html.find("lifted nothing"), std::string::npos) << "a failure without a video still shows its cause";
   EXPECT_NE(html.find("<img src=\"../fig3_acs.png\""), std::string::npos);

@@ -15,6 +15,16 @@ failures="$(awk -F, 'NR > 1 && $8 == "failed"' "$work"/cmp/{sa,ac}/actions.csv |
 "$octamp" report "$work/cmp" --jobs 2 --width 320 --height 240 > "$work/report.txt" || { cat "$work/report.txt"; fail "report exited $?"; }
 cat "$work/report.txt"
 page="$work/cmp/report/index.html"
+# a batch without the checkpoint a failed problem started from (one made before they were kept):
+# the run's earlier problems are run again to rebuild it, and the replay still runs as the batch did
+first="$(awk -F, 'NR > 1 && $7 > 0 && $2 > 0 {print $2; exit}' "$work/cmp/sa/problems.csv")"
+if [ -n "$first" ]; then
+  rm "$work/cmp/sa/runs/run_000/checkpoints/after_problem_$(printf '%04d' $((first - 1))).sqlite"
+  "$octamp" report "$work/cmp" --jobs 2 --no-videos --out "$work/rebuilt" > "$work/rebuilt.txt" || fail "report without checkpoint exited $?"
+  grep -q "rebuilt by running problems 0-$((first - 1)) of the run again" "$work/rebuilt/failures/sa_run0_problem$first/replay.json" ||
+    fail "the missing checkpoint was not rebuilt"
+  grep -q '"reproduced": true' "$work/rebuilt/failures/sa_run0_problem$first/replay.json" || fail "the rebuilt replay differs from the batch"
+fi
 # `run --report` writes the page of its batch at the end
 "$octamp" run --task stacking --runs 1 --problems 2 --seed 3 --jobs 1 --report --out "$work/run" > "$work/run.txt" ||
   fail "run --report exited $?"
@@ -40,7 +50,7 @@ sections="$(grep -c '<section class="failure"' "$work/dom.html" || true)"
 # the sort script ran: clicking is what it adds, so the DOM keeps the headers and rows
 grep -q "<th>seed</th>" "$work/dom.html" || fail "the problems table lost its head"
 
-media="$(grep -oE '(src)="[^"]+"' "$work/dom.html" | sed -E 's/^src="(.*)"$/\1/' | sort -u)"
+media="$(grep -oE '(src|poster)="[^"]+"' "$work/dom.html" | sed -E 's/^[a-z]+="(.*)"$/\1/' | sort -u)"
 [ -n "$media" ] || fail "the page names no image or video"
 videos=0
 while IFS= read -r m; do
