@@ -84,6 +84,7 @@ int write_report(const fs::path& dir, const ReportOptions& o) {
   if (draw_planning(out / "fig7_planning.png", out / "fig7_plans.csv").drawn) page.figures.push_back("fig7_planning.png");
   if (fs::exists(dir / "table3.csv")) page.table3_csv = dir / "table3.csv";
   if (fs::exists(dir / "causes.csv")) page.causes_csv = dir / "causes.csv";
+  if (fs::exists(dir / "disturbances.csv")) page.disturbances_csv = dir / "disturbances.csv";
 
   // every failed problem replayed in a process of its own
   struct Unit {

@@ -214,6 +214,10 @@ std::string report_html(const ReportPage& page) {
     const CsvTable causes = read_csv(page.causes_csv.string());
     out += "<h2>Failure causes</h2>\n" + table_of(causes, "causes", causes.header);
   }
+  if (!page.disturbances_csv.empty() && fs::exists(page.disturbances_csv)) {
+    const CsvTable d = read_csv(page.disturbances_csv.string());
+    out += "<h2>Disturbances</h2>\n" + table_of(d, "disturbances", d.header);
+  }
   out += "<h2>Problems</h2>\n<p>Click a column's head to sort; a failure count links to the failure.</p>\n";
   for (const auto& b : page.batches) out += "<h3>" + html_escape(b.label) + "</h3>\n" + problems_table(b, page.failures);
   out += "<h2>Failures</h2>\n";

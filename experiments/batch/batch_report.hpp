@@ -58,6 +58,7 @@ struct ReportPage {
   std::vector<std::string> figures;   ///< PNGs, in order
   std::filesystem::path table3_csv;   ///< empty for a single batch
   std::filesystem::path causes_csv;   ///< empty for a single batch
+  std::filesystem::path disturbances_csv;  ///< an `octamp disturb` folder's table, else empty
   std::vector<ReportedFailure> failures;
 };
 

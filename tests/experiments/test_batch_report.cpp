@@ -88,7 +88,20 @@ TEST(BatchReport, ThePageHoldsTheTablesTheFailureAndItsMedia) {
   EXPECT_NE(html.find("lifted nothing"), std::string::npos) << "a failure without a video still shows its cause";
   EXPECT_NE(html.find("<img src=\"../fig3_acs.png\""), std::string::npos);
   EXPECT_EQ(html.find("<table id=\"table3\""), std::string::npos) << "a single batch has no Table III";
+  EXPECT_EQ(html.find("<table id=\"disturbances\""), std::string::npos);
   EXPECT_EQ(html.find("<script src"), std::string::npos) << "no script from elsewhere";
+}
+
+TEST(BatchReport, ADisturbanceFoldersTableIsShown) {
+  const fs::path dir = small_batch("disturbed");
+  write(dir.parent_path() / "disturbances.csv", "mode,handling,kind,size_m,solved\nac,none,slide,0.04,43\n");
+  ReportPage page;
+  page.batches = {{"ac-none-0.04", dir}};
+  page.disturbances_csv = dir.parent_path() / "disturbances.csv";
+  const std::string html = report_html(page);
+  EXPECT_NE(html.find("<table id=\"disturbances\""), std::string::npos);
+  EXPECT_NE(html.find("<td>slide</td>"), std::string::npos);
+  EXPECT_NE(html.find("<table id=\"problems-ac-none-0.04\""), std::string::npos);
 }
 
 TEST(BatchReport, ATableThatDoesNotParseIsAnErrorNamingTheFile) {

@@ -51,3 +51,30 @@ def test_errors_arrive_as_the_exit_codes_classes(tmp_path):
 def test_settings_and_disturbances_reach_the_loop():
     r = octamp.solve("stacking", seed=1, perturb=["whiteb:move=0.03,0:0.5@t=0.5"], settings={"loop.avoid_refused": False})
     assert len(r.disturbances) == 1 and r.disturbances[0].spec.startswith("whiteb:move")
+
+
+def diverging_scenario(folder):
+    """The stacking scene plus a hinge with a 1e9 N·m/rad spring released off its rest angle:
+    explicit integration at 5 ms cannot keep it (as tests/sim/test_batch_faults.cpp)."""
+    from conftest import SOURCE
+    models = SOURCE / "models"
+    (folder / "scenes").mkdir(parents=True)
+    for part in ("common", "robot", "meshes", "objects"):
+        (folder / part).symlink_to(models / part)
+    scene = (models / "scenes" / "stacking.xml").read_text()
+    lamp = ('    <body name="lamp" pos="1.2 1.2 0.3"><joint name="lamp" type="hinge" axis="0 0 1" limited="false" '
+            'stiffness="1e9" springref="0.5"/><geom type="box" size="0.02 0.02 0.02" mass="0.01"/></body>\n  </worldbody>')
+    (folder / "scenes" / "scene.xml").write_text(scene.replace("  </worldbody>", lamp, 1))
+    spec = (SOURCE / "scenarios" / "stacking" / "scenario.yaml").read_text()
+    spec = spec.replace("scene: models/scenes/stacking.xml", f"scene: {folder / 'scenes' / 'scene.xml'}", 1)
+    (folder / "scenario.yaml").write_text(spec)
+    return folder / "scenario.yaml"
+
+
+def test_a_diverging_simulation_raises_simulation_diverged(tmp_path):
+    scenario = diverging_scenario(tmp_path / "diverging")
+    with pytest.raises(octamp.SimulationDiverged) as e:
+        octamp.solve(scenario=scenario, seed=0)
+    assert e.value.exit_code == 4 and "diverged" in str(e.value)
+    with pytest.raises(octamp.SimulationDiverged):
+        octamp.Scene(scenario=str(scenario), seed=0)
