@@ -12,8 +12,8 @@
 
 namespace octamp::experiments {
 
-/// A failed action as actions.csv records it.
-struct FailedAction {
+/// A failed action as actions.csv records it, with where it stood in the problem (plan, step).
+struct FailedStep {
   int plan = 0;
   int step = 0;
   std::string action;
@@ -25,7 +25,7 @@ struct FailedProblem {
   int run = 0;
   int problem = 0;
   std::uint64_t seed = 0;
-  std::vector<FailedAction> failures;
+  std::vector<FailedStep> failures;
 };
 
 /// The problems of a finished batch folder that had a failure, in run and problem order.

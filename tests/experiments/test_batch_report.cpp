@@ -46,7 +46,7 @@ TEST(BatchReport, HtmlEscapingCoversMarkupCharacters) {
   EXPECT_EQ(html_escape("plain"), "plain");
 }
 
-TEST(BatchReport, TheProblemsWithFailuresAreFoundWithTheirFailedActionsAndSeeds) {
+TEST(BatchReport, TheProblemsWithFailuresAreFoundWithTheirFailedStepsAndSeeds) {
   const auto failed = failed_problems(small_batch("batch"));
   ASSERT_EQ(failed.size(), 1u);
   EXPECT_EQ(failed[0].run, 0);
