@@ -55,10 +55,10 @@ std::vector<BatchFolder> batches_in(const fs::path& dir) {
   return out;
 }
 
-std::string read_file_or(const fs::path& file, const std::string& otherwise) {
-  std::ifstream in(file);
-  if (!in) return otherwise;
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+// A small file's text without its line end, or `otherwise` when it is missing.
+std::string text_or(const fs::path& file, const std::string& otherwise) {
+  if (!fs::exists(file)) return otherwise;
+  std::string text = read_text_file(file.string());
   while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
   return text;
 }
@@ -125,7 +125,7 @@ int write_report(const fs::path& dir, const ReportOptions& o) {
     f.problem = unit.problem;
     const fs::path json = unit.folder / "replay.json";
     if (codes[u] == 0 && fs::exists(json)) {
-      const auto j = nlohmann::json::parse(read_file_or(json, "{}"));
+      const auto j = nlohmann::json::parse(text_or(json, "{}"));
       f.replayed = true;
       f.reproduced = j.value("reproduced", false);
       if (const std::string sheet = j.value("contact_sheet", std::string()); !sheet.empty()) f.contact_sheet = relative(unit.folder / sheet);
@@ -136,7 +136,7 @@ int write_report(const fs::path& dir, const ReportOptions& o) {
                              : "The replay did not run as the batch did (" + j.value("difference", std::string()) +
                                    "): what is shown is the replay.");
     } else {
-      f.note = "No replay: " + read_file_or(unit.folder / "error.txt", "its process ended with code " + std::to_string(codes[u]));
+      f.note = "No replay: " + text_or(unit.folder / "error.txt", "its process ended with code " + std::to_string(codes[u]));
     }
     page.failures.push_back(std::move(f));
   }
@@ -168,28 +168,26 @@ void add_report_command(CLI::App& app, int& exit_code) {
 
 int run_report(const fs::path& dir, ReportOptions o) {
   if (o.jobs <= 0) o.jobs = default_jobs();
+  const auto said = [](const std::exception& e, int code) {
+    std::cerr << "octamp report: " << e.what() << "\n";
+    return code;
+  };
   try {
     return write_report(dir, o);
   } catch (const UsageError&) {
     throw;
   } catch (const CsvError& e) {
-    std::cerr << "octamp report: " << e.what() << "\n";
-    return kBadInput;
-  } catch (const sim::RenderError& e) {
-    std::cerr << "octamp report: " << e.what() << "\n";
-    return kOutputError;
-  } catch (const FileError& e) {
-    std::cerr << "octamp report: " << e.what() << "\n";
-    return kOutputError;
-  } catch (const fs::filesystem_error& e) {
-    std::cerr << "octamp report: " << e.what() << "\n";
-    return kOutputError;
+    return said(e, kBadInput);
   } catch (const nlohmann::json::exception& e) {
-    std::cerr << "octamp report: " << e.what() << "\n";
-    return kBadInput;
+    return said(e, kBadInput);
   } catch (const std::invalid_argument& e) {  // a batch.json this octamp did not write
-    std::cerr << "octamp report: " << e.what() << "\n";
-    return kBadInput;
+    return said(e, kBadInput);
+  } catch (const sim::RenderError& e) {
+    return said(e, kOutputError);
+  } catch (const FileError& e) {
+    return said(e, kOutputError);
+  } catch (const fs::filesystem_error& e) {
+    return said(e, kOutputError);
   } catch (...) {
     return report_sim_command_error("report", std::current_exception());
   }

@@ -19,15 +19,18 @@ std::vector<FailedProblem> failed_problems(const fs::path& batch_dir) {
   const std::size_t run = actions.column("run"), problem = actions.column("problem"), plan = actions.column("plan"),
                     step = actions.column("step"), action = actions.column("action"), outcome = actions.column("outcome"),
                     cause = actions.column("cause");
+  std::map<std::pair<int, int>, std::vector<RecordedAction>> recorded;
   for (std::size_t i = 0; i < actions.rows.size(); ++i) {
-    if (actions.rows[i][outcome] == "ok") continue;
     const int r = static_cast<int>(actions.integer(i, run)), k = static_cast<int>(actions.integer(i, problem));
+    const int pl = static_cast<int>(actions.integer(i, plan)), st = static_cast<int>(actions.integer(i, step));
+    recorded[{r, k}].emplace_back(pl, st, actions.rows[i][action], actions.rows[i][outcome], actions.rows[i][cause]);
+    if (actions.rows[i][outcome] == "ok") continue;
     FailedProblem& f = found[{r, k}];
     f.run = r;
     f.problem = k;
-    f.failures.push_back({static_cast<int>(actions.integer(i, plan)), static_cast<int>(actions.integer(i, step)),
-                          actions.rows[i][action], actions.rows[i][cause]});
+    f.failures.push_back({pl, st, actions.rows[i][action], actions.rows[i][cause]});
   }
+  for (auto& [where, f] : found) f.recorded = std::move(recorded[where]);
   const std::size_t prun = problems.column("run"), pproblem = problems.column("problem"), pseed = problems.column("seed");
   for (std::size_t i = 0; i < problems.rows.size(); ++i) {
     const auto it = found.find({static_cast<int>(problems.integer(i, prun)), static_cast<int>(problems.integer(i, pproblem))});

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace octamp::experiments {
@@ -20,12 +21,16 @@ struct FailedStep {
   std::string cause;
 };
 
+/// One executed action as actions.csv records it: (plan, step, action, outcome, cause).
+using RecordedAction = std::tuple<int, int, std::string, std::string, std::string>;
+
 /// A problem of a batch with at least one failed action.
 struct FailedProblem {
   int run = 0;
   int problem = 0;
   std::uint64_t seed = 0;
   std::vector<FailedStep> failures;
+  std::vector<RecordedAction> recorded;  ///< every action of the problem, what a replay must repeat
 };
 
 /// The problems of a finished batch folder that had a failure, in run and problem order.

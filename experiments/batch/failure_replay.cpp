@@ -1,8 +1,7 @@
 #include "experiments/batch/failure_replay.hpp"
 
-#include <cstdio>
-#include <map>
 #include <memory>
+#include <algorithm>
 #include <optional>
 #include <tuple>
 
@@ -11,7 +10,6 @@
 #include "core/installation/data_location.hpp"
 #include "core/schemadb/schema_database.hpp"
 #include "experiments/batch/batch_run.hpp"
-#include "experiments/batch/csv_table.hpp"
 #include "experiments/batch/durable_file.hpp"
 #include "experiments/batch/run_settings.hpp"
 #include "sim/execution/disturbance_draw.hpp"
@@ -25,21 +23,6 @@ namespace octamp::experiments {
 namespace fs = std::filesystem;
 
 namespace {
-
-// The actions the batch recorded for the problem, as (plan, step, action, outcome, cause).
-using ActionLine = std::tuple<int, int, std::string, std::string, std::string>;
-
-std::vector<ActionLine> batch_actions(const BatchFolder& batch, const FailedProblem& p) {
-  const CsvTable t = read_csv((batch.dir / "actions.csv").string());
-  std::vector<ActionLine> lines;
-  const std::size_t run = t.column("run"), problem = t.column("problem"), plan = t.column("plan"), step = t.column("step"),
-                    action = t.column("action"), outcome = t.column("outcome"), cause = t.column("cause");
-  for (std::size_t i = 0; i < t.rows.size(); ++i)
-    if (t.integer(i, run) == p.run && t.integer(i, problem) == p.problem)
-      lines.emplace_back(static_cast<int>(t.integer(i, plan)), static_cast<int>(t.integer(i, step)), t.rows[i][action],
-                         t.rows[i][outcome], t.rows[i][cause]);
-  return lines;
-}
 
 // The database problem `p` started from, copied to `file`; says how it was had.
 std::string restore_database(const BatchFolder& batch, const sim::TaskScene& scene, const FailedProblem& p, const fs::path& out,
@@ -130,12 +113,12 @@ ReplayOutcome replay_failed_problem(const BatchFolder& batch, const FailedProble
       fs::remove_all(clips[i]->options().directory);
     }
     // shown only as the batch's failure when it is one: the replay must have run as the batch did
-    const std::vector<ActionLine> expected = batch_actions(batch, p);
-    std::vector<ActionLine> got;
+    const std::vector<RecordedAction>& expected = p.recorded;
+    std::vector<RecordedAction> got;
     for (const auto& a : report.actions) got.emplace_back(a.plan, a.step, a.action, a.ok ? "ok" : "failed", a.cause);
     o.reproduced = expected == got;
     for (std::size_t i = 0; !o.reproduced && i < std::max(expected.size(), got.size()); ++i) {
-      const auto text = [](const std::vector<ActionLine>& l, std::size_t k) {
+      const auto text = [](const std::vector<RecordedAction>& l, std::size_t k) {
         if (k >= l.size()) return std::string("nothing");
         return std::get<2>(l[k]) + " " + std::get<3>(l[k]) + (std::get<4>(l[k]).empty() ? "" : " (" + std::get<4>(l[k]) + ")");
       };
