@@ -19,7 +19,7 @@ endif()
 if(TARGET octamp_sim)
   # every command, as a library: octamp-sim's main and the Python module run the same command line
   add_library(octamp_commands STATIC command_line.cpp planning_commands.cpp scene_commands.cpp render_commands.cpp
-                                     solve_command.cpp batch_commands.cpp disturb_command.cpp report_command.cpp)
+                                     solve_command.cpp batch_commands.cpp disturb_command.cpp report_command.cpp mode_choice.cpp)
   target_link_libraries(octamp_commands PUBLIC octamp::batch octamp::sim CLI11::CLI11 nlohmann_json::nlohmann_json
                                         PRIVATE octamp_warnings)
   target_include_directories(octamp_commands PUBLIC ${OCTAMP_SOURCE_ROOT})

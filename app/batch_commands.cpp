@@ -1,5 +1,6 @@
 // run, compare, merge, timing, plot: the experiments of paper Sec. IV as batches of `solve`s
 // (experiments/batch runs them), and the paper's figures and tables drawn from their folders.
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <functional>
@@ -9,6 +10,7 @@
 
 #include "app/commands.hpp"
 #include "app/seed_option.hpp"
+#include "core/execution/keyings.hpp"
 #include "core/installation/build_version.hpp"
 #include "core/installation/data_location.hpp"
 #include "core/scenario/scenario_spec.hpp"
@@ -39,6 +41,7 @@ struct RunOptions {
   int problems = 50;
   std::string seed = "1";
   std::string mode = "ac";
+  std::string loop = "octamp";
   int jobs = 0;
   std::string out;
   bool resume = false;
@@ -51,7 +54,10 @@ struct RunOptions {
 };
 
 struct CompareOptions {
-  std::string task = "pouring";
+  std::string task;
+  std::string scenario;  ///< a scenario file instead of the task's own
+  std::string modes = "sa,ac";
+  std::string loop = "octamp";  ///< octamp, paper or both
   int runs = 1;
   int problems = 30;
   std::string seed = "1";
@@ -59,9 +65,20 @@ struct CompareOptions {
   std::string out;
   bool resume = false;
   int max_replans = 3;
-  std::vector<std::string> sets;  ///< KEY=VALUE experiment parameters, both modes alike
+  std::vector<std::string> sets;  ///< KEY=VALUE experiment parameters, every keying alike
   bool report = false;            ///< `octamp report` of the folder at the end
 };
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> out;
+  for (std::size_t start = 0;;) {
+    const std::size_t end = text.find(',', start);
+    out.push_back(text.substr(start, end == std::string::npos ? end : end - start));
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return out;
+}
 
 struct FigureOptions {
   std::vector<std::string> dirs;
@@ -98,7 +115,9 @@ BatchFolder run_batch_folder(RunOptions& o) {
   if (o.task.empty()) throw UsageError("octamp run: --task or --scenario is required");
   BatchFolder b;
   b.config = {o.task, o.runs, o.problems, seed, o.mode, o.max_replans, installation::build_version(), {}, 0, 1, o.scenario};
-  b.config.settings = settings_of(o.sets, "run");
+  std::vector<std::string> texts = loop_setting_texts(o.loop);
+  texts.insert(texts.end(), o.sets.begin(), o.sets.end());
+  b.config.settings = settings_of(texts, "run");
   try {
     if (!o.shard.empty()) std::tie(b.config.shard, b.config.shards) = parse_shard(o.shard);
   } catch (const std::invalid_argument& e) {
@@ -144,47 +163,77 @@ int run_batch(RunOptions& o, const execution::CustomKeying& keying) {
   }
 }
 
-// Table III and the failure causes of the two finished batches (SA first), written and printed.
+// Table III and the failure causes of the finished batches (in --modes order), written and printed.
 void write_comparison(const CompareOptions& o, std::uint64_t seed, const std::vector<BatchFolder>& batches, const fs::path& out,
                       double elapsed, int jobs) {
   Comparison c;
-  c.sa = summarise_folder(batches[0]);
-  c.ac = summarise_folder(batches[1]);
-  c.sa_failures = failed_actions(read_csv((batches[0].dir / "actions.csv").string()));
-  c.ac_failures = failed_actions(read_csv((batches[1].dir / "actions.csv").string()));
-  for (std::size_t i = 0; i < 2; ++i)
-    write_atomically((batches[i].dir / "summary.json").string(), summary_json(batches[i].config, i == 0 ? c.sa : c.ac, elapsed, jobs));
+  for (const auto& b : batches) {
+    ComparedMode m{b.dir.filename().string(), summarise_folder(b), failed_actions(read_csv((b.dir / "actions.csv").string()))};
+    write_atomically((b.dir / "summary.json").string(), summary_json(b.config, m.summary, elapsed, jobs));
+    c.modes.push_back(std::move(m));
+  }
   write_atomically((out / "table3.md").string(), table3_markdown(c));
   write_atomically((out / "table3.csv").string(), table3_csv(c));
   write_atomically((out / "causes.md").string(), causes_markdown(c));
   write_atomically((out / "causes.csv").string(), causes_csv(c));
-  std::cout << o.task << ", SA vs AC on the same " << (o.runs > 1 ? std::to_string(o.runs) + " sequences × " : std::string())
-            << o.problems << " problems (seed " << seed << "), " << duration_text(elapsed) << " on " << jobs
-            << (jobs == 1 ? " core" : " cores") << "\n" << sequence_set_text(seed, o.runs) << "\n\n"
+  std::string names;
+  for (const auto& m : c.modes) names += (names.empty() ? "" : " vs ") + mode_title(m.mode);
+  std::cout << batches.front().config.task << ", " << names << " on the same "
+            << (o.runs > 1 ? std::to_string(o.runs) + " sequences × " : std::string()) << o.problems << " problems (seed "
+            << seed << "), " << duration_text(elapsed) << " on " << jobs << (jobs == 1 ? " core" : " cores") << "\n"
+            << sequence_set_text(seed, o.runs) << "\n\n"
             << table3_markdown(c) << "\nfailure causes:\n\n" << causes_markdown(c) << "\n";
   std::cout << "tables: " << (out / "table3.md").string() << ", " << (out / "table3.csv").string() << ", "
             << (out / "causes.md").string() << ", " << (out / "causes.csv").string() << "\n";
   draw_batch_figures(batches, out);
 }
 
-int compare_modes(const CompareOptions& o) {
+// The batches of a comparison: each keying of --modes under each loop of --loop, one folder each.
+std::vector<BatchFolder> comparison_batches(CompareOptions& o, std::uint64_t seed, const fs::path& out, const CommandHooks& hooks) {
+  const std::vector<std::string> modes = split_list(o.modes);
+  const std::vector<std::string> choices = hooks.mode_choices();
+  for (std::size_t i = 0; i < modes.size(); ++i) {
+    if (std::find(choices.begin(), choices.end(), modes[i]) == choices.end())
+      throw UsageError("octamp compare: --modes: unknown keying '" + modes[i] + "' (the built-in ones: " +
+                       execution::builtin_keying_list() + ")");
+    if (std::find(modes.begin(), modes.begin() + static_cast<std::ptrdiff_t>(i), modes[i]) != modes.begin() + static_cast<std::ptrdiff_t>(i))
+      throw UsageError("octamp compare: --modes names '" + modes[i] + "' twice");
+  }
+  std::vector<std::string> loops = o.loop == "both" ? std::vector<std::string>{"paper", "octamp"} : std::vector<std::string>{o.loop};
+  std::vector<BatchFolder> batches;
+  for (const auto& loop : loops) {
+    std::vector<std::string> texts = loop_setting_texts(loop);
+    texts.insert(texts.end(), o.sets.begin(), o.sets.end());
+    const std::vector<Setting> settings = settings_of(texts, "compare");
+    for (const auto& mode : modes) {
+      BatchFolder b;
+      b.config = {o.task, o.runs, o.problems, seed, mode, o.max_replans, installation::build_version(), settings, 0, 1, o.scenario};
+      // with both loops, the paper's beside octamp's: "sa-paper-loop" next to "sa"
+      b.dir = out / (loops.size() > 1 && loop == "paper" ? mode + "-paper-loop" : mode);
+      batches.push_back(b);
+    }
+  }
+  return batches;
+}
+
+int compare_modes(CompareOptions& o, const CommandHooks& hooks) {
   const std::uint64_t seed = seed_option(o.seed, "compare");
-  const std::vector<Setting> settings = settings_of(o.sets, "compare");
+  try {
+    if (!o.scenario.empty()) o.task = task_of_scenario(o.scenario, o.task);
+  } catch (const scenario::ScenarioError& e) {
+    std::cerr << e.what() << "\n";
+    return kBadInput;
+  }
+  if (o.task.empty()) o.task = "pouring";
   const fs::path out = o.out.empty() ? fs::path("results") / ("compare-" + o.task) : fs::path(o.out);
+  const std::vector<BatchFolder> batches = comparison_batches(o, seed, out, hooks);
   if (fs::exists(out) && !fs::is_directory(out)) throw UsageError("octamp compare: " + out.string() + " is a file, not a folder");
   if (fs::exists(out) && !o.resume && !fs::is_empty(out))
     throw UsageError("octamp compare: " + out.string() +
                      " is not empty: --resume continues a comparison there; choose another --out for a new one");
-  std::vector<BatchFolder> batches;
-  for (const char* mode : {"sa", "ac"}) {
-    BatchFolder b;
-    b.config = {o.task, o.runs, o.problems, seed, mode, o.max_replans, installation::build_version(), settings, 0, 1};
-    b.dir = out / mode;
-    batches.push_back(b);
-  }
   const int jobs = o.jobs > 0 ? o.jobs : default_jobs();
   const auto start = Clock::now();
-  if (const int code = execute_batches(batches, {jobs, o.resume, 0, "compare", {}}); code != kSuccess) return code;
+  if (const int code = execute_batches(batches, {jobs, o.resume, 0, "compare", hooks.keying}); code != kSuccess) return code;
   try {
     write_comparison(o, seed, batches, out, std::chrono::duration<double>(Clock::now() - start).count(), jobs);
   } catch (const std::exception& e) {
@@ -254,6 +303,11 @@ int redraw(const FigureOptions& o) {
   return kSuccess;
 }
 
+std::string loop_help() {
+  return "octamp (default): the loop with octamp's additions; paper: the paper's own loop (the settings\n"
+         "loop.ask_when_struck=0 loop.avoid_refused=0 loop.redemonstrate_failed=0, recorded as such)";
+}
+
 std::string set_help(const char* where) {
   return std::string("KEY=VALUE: an experiment parameter ") + where + " (repeatable):\n" + setting_help();
 }
@@ -270,9 +324,8 @@ void add_run_command(CLI::App& app, int& exit_code, const CommandHooks& hooks) {
   cmd->add_option("--runs", o->runs, "independent runs (default 10)")->check(CLI::Range(1, 100000));
   cmd->add_option("--problems", o->problems, "problems per run, in order on one database (default 50)")->check(CLI::Range(1, 100000));
   cmd->add_option("--seed", o->seed, "batch seed: every problem and every demonstration follows from it (default 1)");
-  std::vector<std::string> modes{"ac", "sa"};
-  if (hooks.keying) modes.push_back(hooks.keying.name);
-  cmd->add_option("--mode", o->mode, "ac: key schemata by action context; sa: by the action alone")->check(CLI::IsMember(modes));
+  cmd->add_option("--mode", o->mode, mode_help() + "\n(default ac)")->check(CLI::IsMember(hooks.mode_choices()));
+  cmd->add_option("--loop", o->loop, loop_help())->check(CLI::IsMember({"octamp", "paper"}));
   cmd->add_option("--jobs", o->jobs, "processes (default: the number of cores)")->check(CLI::Range(1, 1024));
   cmd->add_option("--out", o->out, "output folder (default results/<task>-<mode>)");
   cmd->add_flag("--resume", o->resume, "continue the batch in --out after a kill");
@@ -288,16 +341,24 @@ void add_run_command(CLI::App& app, int& exit_code, const CommandHooks& hooks) {
       ->allow_extra_args(false);
   cmd->callback([o, &exit_code, hooks] {
     // the hook keys only the batch that names it
-    exit_code = run_batch(*o, o->mode == hooks.keying.name ? hooks.keying : execution::CustomKeying{});
+    exit_code = run_batch(*o, hooks.keying_for(o->mode));
   });
 }
 
-void add_compare_command(CLI::App& app, int& exit_code) {
+void add_compare_command(CLI::App& app, int& exit_code, const CommandHooks& hooks) {
   auto* cmd = app.add_subcommand("compare",
-                                 "SA against AC on the same seeded problems (paper Table III): demonstrations,\n"
-                                 "failures, plans without failure, and the failures' causes");
+                                 "Keyings against each other on the same seeded problems (paper Table III, SA against AC):\n"
+                                 "demonstrations, failures, plans without failure, and the failures' causes");
   auto o = std::make_shared<CompareOptions>();
   cmd->add_option("--task", o->task, "pouring (default) or stacking")->check(CLI::IsMember({"stacking", "pouring"}));
+  cmd->add_option("--scenario", o->scenario, "a scenario file of one's own instead of the task's own (scenarios/variants/…)");
+  cmd->add_option("--modes", o->modes, "the keyings compared, comma-separated, one row each (default sa,ac): " +
+                                           execution::builtin_keying_list() + (hooks.keying ? ", " + hooks.keying.name : std::string()));
+  cmd->add_option("--loop", o->loop,
+                  "octamp (default): the loop with octamp's additions; paper: the paper's own loop (no stored pick\n"
+                  "rehearsed, no refused action planned around, failed motions replayed again); both: each keying under\n"
+                  "both, the paper's as <mode>-paper-loop")
+      ->check(CLI::IsMember({"octamp", "paper", "both"}));
   cmd->add_option("--problems", o->problems, "problems, in order on one database per mode (default 30)")->check(CLI::Range(1, 100000));
   cmd->add_option("--runs", o->runs,
                   "sequences (default 1): each mode runs sequence r on the problems of run r of `octamp run`,\n"
@@ -309,8 +370,8 @@ void add_compare_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--resume", o->resume, "continue the comparison in --out after a kill");
   cmd->add_option("--max-replans", o->max_replans, "replans allowed per problem (default 3)")->check(CLI::Range(0, 100));
   cmd->add_flag("--report", o->report, "write OUT/report/index.html at the end (octamp report)");
-  cmd->add_option("--set", o->sets, set_help("for both modes, recorded in both batch.json"))->take_all()->allow_extra_args(false);
-  cmd->callback([o, &exit_code] { exit_code = compare_modes(*o); });
+  cmd->add_option("--set", o->sets, set_help("for every keying, recorded in each batch.json"))->take_all()->allow_extra_args(false);
+  cmd->callback([o, &exit_code, hooks] { exit_code = compare_modes(*o, hooks); });
 }
 
 void add_figure_commands(CLI::App& app, int& exit_code) {
@@ -345,7 +406,7 @@ void add_figure_commands(CLI::App& app, int& exit_code) {
 
 void add_batch_commands(CLI::App& app, int& exit_code, const CommandHooks& hooks) {
   add_run_command(app, exit_code, hooks);
-  add_compare_command(app, exit_code);
+  add_compare_command(app, exit_code, hooks);
   add_figure_commands(app, exit_code);
 }
 

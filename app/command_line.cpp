@@ -14,6 +14,7 @@
 
 namespace octamp::app {
 
+
 namespace {
 
 std::string version_text() {

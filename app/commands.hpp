@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "core/execution/custom_keying.hpp"
 #include "core/installation/exit_code.hpp"
@@ -13,9 +14,17 @@ namespace octamp::app {
 
 /// What a caller in the same process adds to a command line (the Python module).
 struct CommandHooks {
-  /// A keying of one's own for `solve` and `run`: its name is accepted as --mode.
+  /// A keying of one's own for `solve`, `run` and `compare`: its name is accepted as --mode.
   execution::CustomKeying keying;
+
+  /// The names --mode accepts: the built-in keyings and the hook's.
+  [[nodiscard]] std::vector<std::string> mode_choices() const;
+  /// The hook when `mode` names it, else none (a built-in keying is resolved by its name).
+  [[nodiscard]] execution::CustomKeying keying_for(const std::string& mode) const;
 };
+
+/// --mode's help: every built-in keying and what its key is made of.
+[[nodiscard]] std::string mode_help();
 
 /// Adds plan, validate and examples. `exit_code` receives the command's result.
 void add_planning_commands(CLI::App& app, int& exit_code);

@@ -30,6 +30,7 @@ struct SolveOptions {
   std::string scenario;
   std::string seed = "0";
   std::string mode = "ac";
+  std::string loop = "octamp";
   std::string db;
   std::string teacher = "on";
   std::string teacher_seed;
@@ -161,8 +162,10 @@ CheckedSolve check(const SolveOptions& o, const execution::CustomKeying& keying)
   }
   try {
     // the loop a batch problem runs with: `octamp solve --set` rebuilds any of them alone
-    c.settings = experiments::run_settings(experiments::parse_settings(o.sets), keying ? "ac" : o.mode, o.max_replans);
-    c.settings.loop.keying = keying;
+    std::vector<std::string> texts = experiments::loop_setting_texts(o.loop);
+    texts.insert(texts.end(), o.sets.begin(), o.sets.end());
+    c.settings = experiments::run_settings(experiments::parse_settings(texts), keying ? "ac" : o.mode, o.max_replans);
+    if (keying) c.settings.loop.keying = keying;
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("octamp solve: --set ") + e.what());
   }
@@ -239,10 +242,9 @@ void add_solve_command(CLI::App& app, int& exit_code, const CommandHooks& hooks)
   cmd->add_option("--task", o->task, "stacking or pouring")->check(CLI::IsMember({"stacking", "pouring"}));
   cmd->add_option("--scenario", o->scenario, "a scenario file of one's own instead of the task's own (its task: names the task)");
   cmd->add_option("--seed", o->seed, "seed of the random initial state (a non-negative integer, default 0)");
-  std::vector<std::string> modes{"ac", "sa"};
-  if (hooks.keying) modes.push_back(hooks.keying.name);
-  cmd->add_option("--mode", o->mode, "ac: key schemata by action context (the method); sa: by the action alone")
-      ->check(CLI::IsMember(modes));
+  cmd->add_option("--mode", o->mode, mode_help() + "\n(default ac)")->check(CLI::IsMember(hooks.mode_choices()));
+  cmd->add_option("--loop", o->loop, "octamp (default) or paper: the paper's own loop, as `octamp run --loop`")
+      ->check(CLI::IsMember({"octamp", "paper"}));
   cmd->add_option("--db", o->db, "schema database file kept across calls (default: a fresh one in memory)");
   cmd->add_option("--teacher", o->teacher, "on: demonstrate unknown contexts; off: an unknown context is an error")
       ->check(CLI::IsMember({"on", "off"}));
@@ -268,7 +270,7 @@ void add_solve_command(CLI::App& app, int& exit_code, const CommandHooks& hooks)
       ->allow_extra_args(false);
   cmd->add_flag("--json", o->json, "print the report as JSON");
   cmd->callback([o, &exit_code, hooks] {
-    exit_code = solve_problem(*o, o->mode == hooks.keying.name ? hooks.keying : execution::CustomKeying{});
+    exit_code = solve_problem(*o, hooks.keying_for(o->mode));
   });
 }
 

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "app/command_line.hpp"
+#include "core/execution/keyings.hpp"
 #include "core/installation/build_version.hpp"
 #include "core/installation/data_location.hpp"
 #include "core/installation/interruption.hpp"
@@ -155,7 +156,7 @@ schema::ActionContextKey key_of(const py::object& result) {
   if (py::isinstance<py::str>(result)) return schema::ActionContextKey::single_action(action_of(result, "key"));
   if (py::isinstance<py::tuple>(result) || py::isinstance<py::list>(result)) {
     const py::sequence s = result.cast<py::sequence>();
-    if (s.size() == 3) return {action_of(s[0], "pre"), action_of(s[1], "now"), action_of(s[2], "post"), schema::KeyKind::Context};
+    if (s.size() == 3) return {action_of(s[0], "pre"), action_of(s[1], "now"), action_of(s[2], "post"), schema::KeyKind::Context, {}, {}};
   }
   throw py::type_error("a keying returns a str (the action alone) or a (pre, now, post) tuple of str, got " +
                        std::string(py::str(result.get_type())));
@@ -186,6 +187,8 @@ py::tuple command(const std::vector<std::string>& args, const py::object& keying
   std::shared_ptr<PythonKeying> hook;
   if (!keying.is_none()) {
     if (!PyCallable_Check(keying.ptr())) throw py::type_error("keying must be a callable");
+    if (execution::is_builtin_keying(keying_name))
+      throw py::value_error("keying_name '" + keying_name + "' is a built-in keying's; give the keying a name of its own");
     hook = std::make_shared<PythonKeying>();
     hook->function = keying;
     hooks.keying = keying_of(keying_name, hook);

@@ -7,8 +7,10 @@
 
 namespace octamp::execution {
 
-ContextKeyer::ContextKeyer(const scenario::ScenarioSpec& spec, schema::KeyKind kind, CustomKeying custom)
+ContextKeyer::ContextKeyer(const scenario::ScenarioSpec& spec, schema::KeyKind kind, CustomKeying custom,
+                           std::optional<std::map<std::string, std::string>> shape_classes)
     : kind_(kind), custom_(std::move(custom)), keying_(spec.keying) {
+  if (shape_classes) classes_ = schema::abstraction_from_map(std::move(*shape_classes));
   std::map<std::string, std::string> classes;
   for (const auto& o : spec.objects)
     if (std::find(keying_.abstract_types.begin(), keying_.abstract_types.end(), o.type) != keying_.abstract_types.end())
@@ -20,7 +22,7 @@ StepKey ContextKeyer::key_at(std::span<const schema::SymbolicAction> plan, std::
   StepKey k;
   k.observed = schema::context_at(plan, t);
   if (custom_) {
-    k.lookup = custom_.key(KeyRequest{plan, t, &abstraction_});
+    k.lookup = custom_.key(KeyRequest{plan, t, &abstraction_, classes_ ? &*classes_ : nullptr});
     return k;
   }
   const schema::ActionContextKey abstracted = schema::abstract(k.observed, abstraction_);

@@ -3,6 +3,8 @@
 // step t, or a_t alone for the single-action baseline, with the scenario's object abstraction
 // applied (stacking keys ignore box colours). Both modes share everything but this choice.
 
+#include <map>
+#include <optional>
 #include <span>
 #include <string>
 
@@ -21,8 +23,10 @@ struct StepKey {
 /// Builds the keys of plan steps for one scenario and one keying mode.
 class ContextKeyer {
  public:
-  /// `custom`, when set, gives the lookup keys in place of `kind`.
-  ContextKeyer(const scenario::ScenarioSpec& spec, schema::KeyKind kind, CustomKeying custom = {});
+  /// `custom`, when set, gives the lookup keys in place of `kind`; `shape_classes` maps objects
+  /// and table parts to their shape class (ShapeClasses in sim), for the keyings that use it.
+  ContextKeyer(const scenario::ScenarioSpec& spec, schema::KeyKind kind, CustomKeying custom = {},
+               std::optional<std::map<std::string, std::string>> shape_classes = std::nullopt);
 
   /// Keys of step t. @throws std::out_of_range if t >= plan.size().
   [[nodiscard]] StepKey key_at(std::span<const schema::SymbolicAction> plan, std::size_t t) const;
@@ -36,6 +40,7 @@ class ContextKeyer {
   schema::KeyKind kind_;
   CustomKeying custom_;
   schema::ObjectAbstraction abstraction_;
+  std::optional<schema::ObjectAbstraction> classes_;
   scenario::ContextKeying keying_;
 };
 

@@ -12,12 +12,14 @@
 
 namespace octamp::execution {
 
-/// What a keying of one's own is asked: step t of a plan, and the scenario's object abstraction
-/// (stacking keys ignore box colours) for it to apply or not.
+/// What a keying of one's own is asked: step t of a plan, the scenario's object abstraction
+/// (stacking keys ignore box colours) and the scene's shape classes (objects and table parts
+/// of the same shape and size share one name) for it to apply or not.
 struct KeyRequest {
   std::span<const schema::SymbolicAction> plan;
   std::size_t t = 0;
   const schema::ObjectAbstraction* abstraction = nullptr;
+  const schema::ObjectAbstraction* classes = nullptr;  ///< null where no scene is at hand
 };
 
 /// A keying other than ac and sa (the Python module's hook): its name is the batch's mode, its

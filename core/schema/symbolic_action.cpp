@@ -1,6 +1,8 @@
 #include "core/schema/symbolic_action.hpp"
 
 #include <cctype>
+#include <cstdint>
+#include <iterator>
 #include <stdexcept>
 
 namespace octamp::schema {
@@ -80,13 +82,49 @@ SymbolicAction abstract(const SymbolicAction& action, const ObjectAbstraction& a
 }
 
 ActionContextKey ActionContextKey::single_action(SymbolicAction now) {
-  return ActionContextKey{{}, std::move(now), {}, KeyKind::SingleAction};
+  return ActionContextKey{{}, std::move(now), {}, KeyKind::SingleAction, {}, {}};
 }
 
 std::string ActionContextKey::str() const {
   if (kind == KeyKind::SingleAction) return "* | " + now.str() + " | *";
-  const auto part = [](const SymbolicAction& a) { return a.empty() ? std::string("-") : a.str(); };
-  return part(pre) + " | " + part(now) + " | " + part(post);
+  const auto part = [](const std::string& text) { return text.empty() ? std::string("-") : text; };
+  return part(before_text()) + " | " + part(now.str()) + " | " + part(after_text());
+}
+
+std::string ActionContextKey::before_text() const {
+  std::string s;
+  for (auto a = earlier.rbegin(); a != earlier.rend(); ++a) s += a->str() + " ; ";
+  return s + pre.str();
+}
+
+std::string ActionContextKey::after_text() const {
+  std::string s = post.str();
+  for (const auto& a : later) s += " ; " + a.str();
+  return s;
+}
+
+ActionContextKey ActionContextKey::from_texts(std::string_view before, std::string_view now_text,
+                                              std::string_view after, KeyKind kind) {
+  const auto split = [](std::string_view text) {
+    std::vector<SymbolicAction> actions;
+    for (std::size_t start = 0;;) {
+      const std::size_t end = text.find(';', start);
+      actions.push_back(SymbolicAction::parse(text.substr(start, end == std::string_view::npos ? end : end - start)));
+      if (end == std::string_view::npos) break;
+      start = end + 1;
+    }
+    return actions;
+  };
+  ActionContextKey key;
+  key.kind = kind;
+  key.now = SymbolicAction::parse(now_text);
+  std::vector<SymbolicAction> b = split(before);
+  key.pre = std::move(b.back());
+  for (std::size_t i = b.size() - 1; i-- > 0;) key.earlier.push_back(std::move(b[i]));
+  std::vector<SymbolicAction> a = split(after);
+  key.post = std::move(a.front());
+  key.later.assign(std::make_move_iterator(a.begin() + 1), std::make_move_iterator(a.end()));
+  return key;
 }
 
 ActionContextKey context_at(std::span<const SymbolicAction> plan, std::size_t t) {
@@ -100,14 +138,34 @@ ActionContextKey context_at(std::span<const SymbolicAction> plan, std::size_t t)
   return key;
 }
 
+ActionContextKey context_window(std::span<const SymbolicAction> plan, std::size_t t, int k) {
+  ActionContextKey key = context_at(plan, t);
+  const std::size_t reach = k < 0 ? plan.size() : static_cast<std::size_t>(k);
+  for (std::size_t d = 2; d <= reach && d <= t; ++d) key.earlier.push_back(plan[t - d]);
+  for (std::size_t d = 2; d <= reach && t + d < plan.size(); ++d) key.later.push_back(plan[t + d]);
+  return key;
+}
+
 ActionContextKey abstract(const ActionContextKey& key, const ObjectAbstraction& abstraction) {
-  return ActionContextKey{abstract(key.pre, abstraction), abstract(key.now, abstraction),
-                          abstract(key.post, abstraction), key.kind};
+  ActionContextKey out{abstract(key.pre, abstraction), abstract(key.now, abstraction), abstract(key.post, abstraction),
+                       key.kind, {}, {}};
+  for (const auto& a : key.earlier) out.earlier.push_back(abstract(a, abstraction));
+  for (const auto& a : key.later) out.later.push_back(abstract(a, abstraction));
+  return out;
 }
 
 std::string schema_label(const ActionContextKey& key) {
   if (key.kind == KeyKind::SingleAction) return "sa__" + join_label(key.now);
-  return join_label(key.pre) + "__" + join_label(key.now) + "__" + join_label(key.post);
+  std::string label = join_label(key.pre) + "__" + join_label(key.now) + "__" + join_label(key.post);
+  if (key.earlier.empty() && key.later.empty()) return label;
+  // a wide window's label keeps the paper's three parts readable and names the rest by a
+  // stable hash (FNV-1a), so that a whole plan's key stays a usable name
+  std::uint64_t h = 14695981039346656037ULL;
+  for (const char c : key.before_text() + "|" + key.after_text()) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ULL;
+  static constexpr char kHex[] = "0123456789abcdef";
+  label += "__w" + std::to_string(key.earlier.size()) + "_" + std::to_string(key.later.size()) + "_";
+  for (int i = 60; i >= 0; i -= 4) label += kHex[(h >> i) & 0xF];
+  return label;
 }
 
 }  // namespace octamp::schema

@@ -42,16 +42,29 @@ using ObjectAbstraction = std::function<std::string(const std::string&)>;
 enum class KeyKind { Context, SingleAction };
 
 /// The lookup key of an action context. For KeyKind::SingleAction pre and post are empty.
+/// A wider window than the paper's (K actions on each side) keeps the actions beyond the
+/// neighbours in `earlier` and `later`, nearest first; the paper's key has them empty.
 struct ActionContextKey {
   SymbolicAction pre;
   SymbolicAction now;
   SymbolicAction post;
   KeyKind kind = KeyKind::Context;
+  std::vector<SymbolicAction> earlier;  ///< a_{t-2}, a_{t-3}, …
+  std::vector<SymbolicAction> later;    ///< a_{t+2}, a_{t+3}, …
 
   [[nodiscard]] static ActionContextKey single_action(SymbolicAction now);
   /// "place-top cup table | pick-side bottle table | pour water bottle cup"; "-" for an empty
-  /// action; the SA form is "* | pick-side bottle table | *".
+  /// action; the SA form is "* | pick-side bottle table | *". A window's sides list their
+  /// actions in plan order, joined by " ; ".
   [[nodiscard]] std::string str() const;
+  /// The actions before a_t in plan order ("a_{t-2} ; a_{t-1}"), "" when there are none: what
+  /// the database stores as the key's pre (for the paper's key, pre.str()).
+  [[nodiscard]] std::string before_text() const;
+  /// The actions after a_t in plan order ("a_{t+1} ; a_{t+2}"), "" when there are none.
+  [[nodiscard]] std::string after_text() const;
+  /// A key from its three stored texts. @throws std::invalid_argument on an unreadable action.
+  [[nodiscard]] static ActionContextKey from_texts(std::string_view before, std::string_view now,
+                                                   std::string_view after, KeyKind kind);
 
   friend auto operator<=>(const ActionContextKey&, const ActionContextKey&) = default;
   friend bool operator==(const ActionContextKey&, const ActionContextKey&) = default;
@@ -60,6 +73,9 @@ struct ActionContextKey {
 /// The context of step t of a plan: (a_{t-1}, a_t, a_{t+1}), empty actions beyond the ends.
 /// @throws std::out_of_range if t >= plan.size().
 [[nodiscard]] ActionContextKey context_at(std::span<const SymbolicAction> plan, std::size_t t);
+/// The window of `k` actions on each side of step t (k = 1: context_at), cut at the plan's
+/// ends; k < 0 takes the whole plan. @throws std::out_of_range if t >= plan.size().
+[[nodiscard]] ActionContextKey context_window(std::span<const SymbolicAction> plan, std::size_t t, int k);
 [[nodiscard]] ActionContextKey abstract(const ActionContextKey& key, const ObjectAbstraction& abstraction);
 
 /// The paper's 4-tuple (a_pre, a_now, a_post, m): grounded actions and the schema label m.

@@ -197,10 +197,8 @@ struct SchemaDatabase::Impl {
     try {
       out.id = q.integer(0);
       const auto kind = q.text(1) == "single-action" ? KeyKind::SingleAction : KeyKind::Context;
-      out.key = ActionContextKey{SymbolicAction::parse(q.text(2)), SymbolicAction::parse(q.text(3)),
-                                 SymbolicAction::parse(q.text(4)), kind};
-      out.observed = ActionContextKey{SymbolicAction::parse(q.text(5)), SymbolicAction::parse(q.text(6)),
-                                      SymbolicAction::parse(q.text(7)), kind};
+      out.key = ActionContextKey::from_texts(q.text(2), q.text(3), q.text(4), kind);
+      out.observed = ActionContextKey::from_texts(q.text(5), q.text(6), q.text(7), kind);
     } catch (const std::invalid_argument& e) {
       q.reset();
       fail(Kind::Corrupt, std::string("stored action context is unreadable: ") + e.what());
@@ -392,7 +390,7 @@ std::int64_t SchemaDatabase::insert(const ActionContextKey& key, const ActionCon
   Transaction t(d.db);
   {
     Statement q(d.db, "SELECT id FROM action_contexts WHERE kind = ?1 AND key_pre = ?2 AND key_now = ?3 AND key_post = ?4");
-    q.bind(1, kind_text(key.kind)).bind(2, key.pre.str()).bind(3, key.now.str()).bind(4, key.post.str());
+    q.bind(1, kind_text(key.kind)).bind(2, key.before_text()).bind(3, key.now.str()).bind(4, key.after_text());
     if (q.step())
       d.fail(Kind::Duplicate, "an action context with key '" + key.str() + "' is already stored (id " +
                                   std::to_string(q.integer(0)) + "); use replace() to overwrite it");
@@ -413,8 +411,8 @@ std::int64_t SchemaDatabase::insert(const ActionContextKey& key, const ActionCon
   Statement ac(d.db,
                "INSERT INTO action_contexts (kind, key_pre, key_now, key_post, seen_pre, seen_now, seen_post, schema_id) "
                "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)");
-  ac.bind(1, kind_text(key.kind)).bind(2, key.pre.str()).bind(3, key.now.str()).bind(4, key.post.str());
-  ac.bind(5, observed.pre.str()).bind(6, observed.now.str()).bind(7, observed.post.str()).bind(8, schema_id);
+  ac.bind(1, kind_text(key.kind)).bind(2, key.before_text()).bind(3, key.now.str()).bind(4, key.after_text());
+  ac.bind(5, observed.before_text()).bind(6, observed.now.str()).bind(7, observed.after_text()).bind(8, schema_id);
   ac.run();
   const std::int64_t id = sqlite3_last_insert_rowid(d.db.get());
   d.write_schema_body(schema_id, s, provenance);
@@ -429,7 +427,7 @@ void SchemaDatabase::replace(const ActionContextKey& key, const schema::Schema& 
   const std::string kb = schema::print_schema(s);
   Transaction t(d.db);
   Statement q(d.db, "SELECT schema_id FROM action_contexts WHERE kind = ?1 AND key_pre = ?2 AND key_now = ?3 AND key_post = ?4");
-  q.bind(1, kind_text(key.kind)).bind(2, key.pre.str()).bind(3, key.now.str()).bind(4, key.post.str());
+  q.bind(1, kind_text(key.kind)).bind(2, key.before_text()).bind(3, key.now.str()).bind(4, key.after_text());
   if (!q.step()) d.fail(Kind::Other, "nothing is stored under '" + key.str() + "' to replace");
   const std::int64_t schema_id = q.integer(0);
   q.reset();
@@ -455,7 +453,7 @@ void SchemaDatabase::replace(const ActionContextKey& key, const schema::Schema& 
 
 std::optional<StoredSchema> SchemaDatabase::find(const ActionContextKey& key) const {
   Statement& q = *impl_->by_key;
-  q.bind(1, kind_text(key.kind)).bind(2, key.pre.str()).bind(3, key.now.str()).bind(4, key.post.str());
+  q.bind(1, kind_text(key.kind)).bind(2, key.before_text()).bind(3, key.now.str()).bind(4, key.after_text());
   return impl_->load(q);
 }
 
@@ -470,9 +468,8 @@ std::vector<ActionContextKey> SchemaDatabase::keys_for_action(const SymbolicActi
   q.bind(1, now.str());
   std::vector<ActionContextKey> out;
   while (q.step())
-    out.push_back(ActionContextKey{SymbolicAction::parse(q.text(1)), SymbolicAction::parse(q.text(2)),
-                                   SymbolicAction::parse(q.text(3)),
-                                   q.text(0) == "single-action" ? KeyKind::SingleAction : KeyKind::Context});
+    out.push_back(ActionContextKey::from_texts(q.text(1), q.text(2), q.text(3),
+                                               q.text(0) == "single-action" ? KeyKind::SingleAction : KeyKind::Context));
   q.reset();
   return out;
 }
@@ -491,7 +488,7 @@ std::int64_t SchemaDatabase::count_failed_replay(const ActionContextKey& key) {
   Statement up(d.db,
                "UPDATE action_contexts SET failed_replays = failed_replays + 1 "
                "WHERE kind = ?1 AND key_pre = ?2 AND key_now = ?3 AND key_post = ?4 RETURNING failed_replays");
-  up.bind(1, kind_text(key.kind)).bind(2, key.pre.str()).bind(3, key.now.str()).bind(4, key.post.str());
+  up.bind(1, kind_text(key.kind)).bind(2, key.before_text()).bind(3, key.now.str()).bind(4, key.after_text());
   if (!up.step()) d.fail(Kind::Other, "nothing is stored under '" + key.str() + "' to count a failed replay of");
   const std::int64_t n = up.integer(0);
   up.reset();

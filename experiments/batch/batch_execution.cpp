@@ -76,7 +76,9 @@ int run_one(const BatchFolder& b, int r, bool first_unit, const ExecutionOptions
     // once per command, not once per run
     if (first_unit)
       for (const auto& w : scene.spec().pddl_warnings) std::cerr << w << "\n";
-    BatchRun run(scene, b.config, r, RunFolder{b.run_dir(r)}, o.keying);
+    // a hook keys only the batch named after it (a comparison runs built-in keyings beside it)
+    BatchRun run(scene, b.config, r, RunFolder{b.run_dir(r)},
+                 b.config.mode == o.keying.name ? o.keying : execution::CustomKeying{});
     (void)run.prepare();
     std::unique_ptr<ContactSheets> sheets;
     StepObserverFor steps;

@@ -206,7 +206,7 @@ std::string report_html(const ReportPage& page) {
     out += "<h2>Table III</h2>\n";
     out += table_of(read_csv(page.table3_csv.string()), "table3",
                     {"mode", "source", "problems", "demonstrations", "failures", "without_failure", "percent_without_failure",
-                     "solved", "sequences", "percent_mean_over_sequences", "percent_sd_over_sequences"});
+                     "solved", "sequences", "percent_mean_over_sequences", "percent_sd_over_sequences", "acs_stored"});
   }
   if (!page.figures.empty()) {
     out += "<h2>Figures</h2>\n<div class=\"figures\">";

@@ -125,7 +125,7 @@ void BatchRun::finish(const ProblemObserver& observer, const StepObserverFor& st
   open.exclusive = true;      // no `octamp solve --db` on a run's database while the run learns
   schemadb::SchemaDatabase db(folder_.database().string(), open);
   RunSettings settings = run_settings(config_.settings, keying_ ? "ac" : config_.mode, config_.max_replans);
-  settings.loop.keying = keying_;
+  if (keying_) settings.loop.keying = keying_;
   for (int p = done_; p < config_.problems; ++p) {
     const std::uint64_t seed = problem_seed(config_.seed, run_, p);
     // a new teacher per problem, seeded by the problem: its variation depends on the problem

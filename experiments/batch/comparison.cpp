@@ -44,21 +44,29 @@ std::string percent(int part, int whole) {
   return whole > 0 ? fixed(100.0 * part / whole, 0) + " %" : "–";
 }
 
-std::map<std::string, std::pair<int, int>> count_causes(const Comparison& c) {
-  std::map<std::string, std::pair<int, int>> counts;
-  for (const auto& f : c.sa_failures) ++counts[cause_category(f)].first;
-  for (const auto& f : c.ac_failures) ++counts[cause_category(f)].second;
-  return counts;
-}
+using CauseCounts = std::vector<std::pair<std::string, std::vector<int>>>;
 
-std::vector<std::pair<std::string, std::pair<int, int>>> sorted_causes(const Comparison& c) {
-  const auto counts = count_causes(c);
-  std::vector<std::pair<std::string, std::pair<int, int>>> v(counts.begin(), counts.end());
-  std::stable_sort(v.begin(), v.end(), [](const auto& a, const auto& b) {
-    return a.second.first + a.second.second > b.second.first + b.second.second;
-  });
+// per cause, its count under each keying; the most frequent over all keyings first
+CauseCounts sorted_causes(const Comparison& c) {
+  std::map<std::string, std::vector<int>> counts;
+  for (std::size_t m = 0; m < c.modes.size(); ++m)
+    for (const auto& f : c.modes[m].failures) {
+      auto& n = counts[cause_category(f)];
+      n.resize(c.modes.size(), 0);
+      ++n[m];
+    }
+  CauseCounts v(counts.begin(), counts.end());
+  const auto total = [](const std::vector<int>& n) {
+    int t = 0;
+    for (const int x : n) t += x;
+    return t;
+  };
+  std::stable_sort(v.begin(), v.end(), [&](const auto& a, const auto& b) { return total(a.second) > total(b.second); });
   return v;
 }
+
+// the action contexts stored after the last problem, mean over the sequences that reached it
+std::string acs_at_end(const BatchSummary& s) { return s.per_problem.empty() ? std::string() : fixed(s.per_problem.back().acs_mean, 1); }
 
 std::vector<double> run_percents(const BatchSummary& s) {
   std::vector<double> v;
@@ -77,6 +85,15 @@ std::string per_sequence(const BatchSummary& s) {
 }
 
 }  // namespace
+
+std::string mode_title(const std::string& mode) {
+  const std::string suffix = "-paper-loop";
+  if (mode.size() > suffix.size() && mode.compare(mode.size() - suffix.size(), suffix.size(), suffix) == 0)
+    return mode_title(mode.substr(0, mode.size() - suffix.size())) + ", paper's loop";
+  if (mode == "sa") return "SA";
+  if (mode == "ac") return "AC";
+  return mode;
+}
 
 std::vector<FailedAction> failed_actions(const CsvTable& t) {
   const std::size_t action = t.column("action"), outcome = t.column("outcome"), cause = t.column("cause"),
@@ -124,16 +141,15 @@ std::string table3_markdown(const Comparison& c) {
   auto row = [](const std::string& name, const BatchSummary& s) {
     return "| " + name + " | " + std::to_string(s.problems) + " | " + std::to_string(s.demonstrations) + " | " +
            std::to_string(s.failures) + " | " + percent(s.clean, s.problems) + " (" + std::to_string(s.clean) + "/" +
-           std::to_string(s.problems) + ") | " + std::to_string(s.solved) + " | " + std::to_string(s.per_run.size()) +
-           " | " + per_sequence(s) + " |\n";
+           std::to_string(s.problems) + ") | " + std::to_string(s.solved) + " | " + acs_at_end(s) + " | " +
+           std::to_string(s.per_run.size()) + " | " + per_sequence(s) + " |\n";
   };
   std::string t =
-      "| | problems | demonstrations | failures | plans without failure | solved | sequences | per sequence |\n"
-      "|---|---|---|---|---|---|---|---|\n";
-  t += row("SA, octamp", c.sa);
-  t += "| SA, paper | 30 | 25 | 15 | 50 % | – | 1 | – |\n";
-  t += row("AC, octamp", c.ac);
-  t += "| AC, paper | 30 | 66 | 0 | 100 % | – | 1 | – |\n";
+      "| | problems | demonstrations | failures | plans without failure | solved | ACs stored | sequences | per sequence |\n"
+      "|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& m : c.modes) t += row(mode_title(m.mode) + ", octamp", m.summary);
+  t += "| SA, paper | 30 | 25 | 15 | 50 % | – | – | 1 | – |\n";
+  t += "| AC, paper | 30 | 66 | 0 | 100 % | – | – | 1 | – |\n";
   return t;
 }
 
@@ -145,24 +161,38 @@ std::string table3_csv(const Comparison& c) {
            (s.problems ? fixed(100.0 * s.clean / s.problems, 1) : std::string("")) + "," + std::to_string(s.solved) + "," +
            std::to_string(s.per_run.size()) + "," +
            // a spread needs two sequences: none is no spread of zero
-           (s.per_run.size() < 2 ? std::string(",") : fixed(m.mean, 1) + "," + fixed(m.sd, 1)) + "\n";
+           (s.per_run.size() < 2 ? std::string(",") : fixed(m.mean, 1) + "," + fixed(m.sd, 1)) + "," + acs_at_end(s) + "\n";
   };
-  return "mode,source,problems,demonstrations,failures,without_failure,percent_without_failure,solved,sequences,"
-         "percent_mean_over_sequences,percent_sd_over_sequences\n" +
-         row("sa", c.sa) + "sa,paper,30,25,15,15,50.0,,1,,\n" + row("ac", c.ac) + "ac,paper,30,66,0,30,100.0,,1,,\n";
+  std::string t =
+      "mode,source,problems,demonstrations,failures,without_failure,percent_without_failure,solved,sequences,"
+      "percent_mean_over_sequences,percent_sd_over_sequences,acs_stored\n";
+  for (const auto& m : c.modes) t += row(m.mode, m.summary);
+  return t + "sa,paper,30,25,15,15,50.0,,1,,,\nac,paper,30,66,0,30,100.0,,1,,,\n";
 }
 
 std::string causes_markdown(const Comparison& c) {
-  std::string t = "| cause | SA | AC |\n|---|---|---|\n";
-  for (const auto& [cause, n] : sorted_causes(c))
-    t += "| " + cause + " | " + std::to_string(n.first) + " | " + std::to_string(n.second) + " |\n";
+  std::string t = "| cause |";
+  for (const auto& m : c.modes) t += " " + mode_title(m.mode) + " |";
+  t += "\n|---|";
+  for (std::size_t i = 0; i < c.modes.size(); ++i) t += "---|";
+  t += "\n";
+  for (const auto& [cause, n] : sorted_causes(c)) {
+    t += "| " + cause + " |";
+    for (const int x : n) t += " " + std::to_string(x) + " |";
+    t += "\n";
+  }
   return t;
 }
 
 std::string causes_csv(const Comparison& c) {
-  std::string t = "cause,sa,ac\n";
-  for (const auto& [cause, n] : sorted_causes(c))
-    t += csv_row({cause, std::to_string(n.first), std::to_string(n.second)});
+  std::vector<std::string> header{"cause"};
+  for (const auto& m : c.modes) header.push_back(m.mode);
+  std::string t = csv_row(header);
+  for (const auto& [cause, n] : sorted_causes(c)) {
+    std::vector<std::string> cells{cause};
+    for (const int x : n) cells.push_back(std::to_string(x));
+    t += csv_row(cells);
+  }
   return t;
 }
 

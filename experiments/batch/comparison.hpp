@@ -1,7 +1,7 @@
 #pragma once
-// SA against AC on the same problems (paper Table III): total demonstrations, total failures,
-// the share of problems executed without any failure, next to the paper's figures, and a table
-// of what physically caused the failures.
+// Keyings against each other on the same problems (paper Table III, SA against AC, one row per
+// keying): total demonstrations, total failures, the share of problems executed without any
+// failure, next to the paper's figures, and a table of what physically caused the failures.
 
 #include <string>
 #include <vector>
@@ -27,19 +27,29 @@ struct FailedAction {
 /// nothing ("place-top, stored motion: end pose not reachable"; "... , teacher: lower: blocked").
 [[nodiscard]] std::string cause_category(const FailedAction& failure);
 
-/// Both modes' summaries and failures.
-struct Comparison {
-  BatchSummary sa;
-  BatchSummary ac;
-  std::vector<FailedAction> sa_failures;
-  std::vector<FailedAction> ac_failures;
+/// One keying's batch in a comparison.
+struct ComparedMode {
+  std::string mode;  ///< the keying's name (sa, ac, ac-operators, …)
+  BatchSummary summary;
+  std::vector<FailedAction> failures;
 };
 
-/// Table III as Markdown, octamp's rows next to the paper's.
+/// The compared keyings' summaries and failures, in the order they are shown.
+struct Comparison {
+  std::vector<ComparedMode> modes;
+};
+
+/// How a keying is named in the tables: "SA" and "AC" as the paper names its two, the others by
+/// their own name; a folder "<mode>-paper-loop" as "<name>, paper's loop".
+[[nodiscard]] std::string mode_title(const std::string& mode);
+
+/// Table III as Markdown, one row per keying, the paper's SA and AC rows after octamp's.
 [[nodiscard]] std::string table3_markdown(const Comparison& c);
-/// Table III as CSV: mode, source, problems, demonstrations, failures, without_failure, percent, solved.
+/// Table III as CSV: mode, source, problems, demonstrations, failures, without_failure, percent,
+/// solved, sequences, the spread over sequences, and the action contexts stored at the end (mean
+/// over sequences).
 [[nodiscard]] std::string table3_csv(const Comparison& c);
-/// The causes, counted per mode, most frequent first, as Markdown and CSV.
+/// The causes, counted per keying (one column each), most frequent first, as Markdown and CSV.
 [[nodiscard]] std::string causes_markdown(const Comparison& c);
 [[nodiscard]] std::string causes_csv(const Comparison& c);
 

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/execution/keyings.hpp"
+
 namespace octamp::experiments {
 
 namespace {
@@ -255,9 +257,17 @@ RunSettings run_settings(const std::vector<Setting>& settings) {
 
 RunSettings run_settings(const std::vector<Setting>& settings, const std::string& mode, int max_replans) {
   RunSettings r = run_settings(settings);
-  r.loop.mode = execution::key_kind_from_string(mode);
+  execution::KeyingChoice keying = execution::keying_by_name(mode);
+  r.loop.mode = keying.kind;
+  r.loop.keying = std::move(keying.keying);
   r.loop.max_replans = max_replans;
   return r;
+}
+
+std::vector<std::string> loop_setting_texts(const std::string& loop) {
+  if (loop == "octamp") return {};
+  if (loop == "paper") return {"loop.ask_when_struck=0", "loop.avoid_refused=0", "loop.redemonstrate_failed=0"};
+  throw std::invalid_argument("unknown loop '" + loop + "' (expected octamp or paper)");
 }
 
 std::string setting_help() {

@@ -62,6 +62,12 @@ void visit_settings(RunSettings& settings, SettingVisitor& visitor);
 /// @throws std::invalid_argument as checked_settings().
 [[nodiscard]] RunSettings run_settings(const std::vector<Setting>& settings, const std::string& mode, int max_replans);
 
+/// The settings a named loop stands for: "octamp" none (the defaults), "paper" the paper's own
+/// loop (Sec. III-C: no stored pick rehearsed and asked for when it would strike, no refused
+/// action planned around, a failed stored motion replayed again). They go before a command's
+/// own --set texts, which may not repeat them. @throws std::invalid_argument for another name.
+[[nodiscard]] std::vector<std::string> loop_setting_texts(const std::string& loop);
+
 /// The settings, their defaults, ranges and meaning, one per line (for --help and docs).
 [[nodiscard]] std::string setting_help();
 

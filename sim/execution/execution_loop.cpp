@@ -14,6 +14,7 @@
 #include "sim/execution/demonstration_recorder.hpp"
 #include "sim/execution/physical_monitor.hpp"
 #include "sim/scenario/scenario_realiser.hpp"
+#include "sim/scenario/shape_classes.hpp"
 #include "sim/world/error.hpp"
 
 namespace octamp::sim {
@@ -335,7 +336,7 @@ class Episode {
 ExecutionLoop::ExecutionLoop(const TaskScene& scene, schemadb::SchemaDatabase& database, TeachingOracle* teacher,
                              LoopConfig config)
     : scene_(&scene), database_(&database), teacher_(teacher), config_(std::move(config)),
-      keyer_(scene.spec(), config_.mode, config_.keying), planner_(scene.spec()), segmenter_(config_.segmenter) {}
+      keyer_(scene.spec(), config_.mode, config_.keying, shapeClasses(scene)), planner_(scene.spec()), segmenter_(config_.segmenter) {}
 
 execution::ProblemReport ExecutionLoop::solve(std::uint64_t seed, const std::vector<Perturbation>& pushes,
                                               const StepObserver& observer, const PhysicsObserver& physics_observer) {

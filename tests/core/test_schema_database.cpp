@@ -51,7 +51,7 @@ schema::Schema grounded(const std::string& label, const std::string& target = "b
 // "-" is the empty action, as in ActionContextKey::str()
 ActionContextKey key_of(const std::string& pre, const std::string& now, const std::string& post) {
   const auto action = [](const std::string& a) { return a == "-" ? SymbolicAction{} : SymbolicAction::parse(a); };
-  return ActionContextKey{action(pre), action(now), action(post)};
+  return ActionContextKey{action(pre), action(now), action(post), schema::KeyKind::Context, {}, {}};
 }
 
 std::string read_bytes(const fs::path& p) {
@@ -175,6 +175,25 @@ TEST_F(SchemaDatabaseTest, SingleActionBaselineIsKeptApart) {
   EXPECT_EQ(sa->schema.label(), "sa");
   EXPECT_EQ(db.find(key)->schema.label(), "ctx");
   EXPECT_EQ(db.keys_for_action(key.now).size(), 2u);
+}
+
+TEST_F(SchemaDatabaseTest, AWindowKeyIsStoredApartFromItsNeighboursKeyAndComesBackWhole) {
+  SchemaDatabase db(path.string());
+  const std::vector<SymbolicAction> plan{SymbolicAction::parse("pick-top whiteb blueb"), SymbolicAction::parse("place-top whiteb tablel"),
+                                         SymbolicAction::parse("pick-top blueb greenb"), SymbolicAction::parse("place-top blueb tabler")};
+  const ActionContextKey wide = schema::context_window(plan, 1, 2);
+  ASSERT_EQ(wide.later.size(), 1u);
+  db.insert(schema::context_at(plan, 1), schema::context_at(plan, 1), grounded("narrow"));
+  db.insert(wide, wide, grounded("wide"));
+  const auto found = db.find(wide);
+  ASSERT_TRUE(found.has_value());
+  EXPECT_EQ(found->schema.label(), "wide");
+  EXPECT_EQ(found->key, wide);
+  EXPECT_EQ(found->observed, wide);
+  EXPECT_EQ(db.find(schema::context_at(plan, 1))->schema.label(), "narrow");
+  const auto keys = db.keys_for_action(wide.now);
+  ASSERT_EQ(keys.size(), 2u);
+  EXPECT_EQ(keys[1], wide);
 }
 
 TEST_F(SchemaDatabaseTest, DuplicatesAreRefusedAndLeaveNoTrace) {

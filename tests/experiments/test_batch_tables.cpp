@@ -268,21 +268,25 @@ TEST(Comparison, SeveralSequencesShowTheirSpreadNextToThePooledShare) {
   // AC over three sequences of two problems: 2, 1 and 0 problems without failure (100, 50, 0 %);
   // pooled 3/6 = 50 %, per sequence 50 ± 50 %. SA over one sequence has no spread to show.
   Comparison c;
-  c.ac = summarise({row(0, 0, 3, 3, 5), row(0, 1, 4, 1, 5), row(1, 0, 3, 3, 5, 2), row(1, 1, 4, 1, 5), row(2, 0, 3, 3, 5, 1),
-                    row(2, 1, 5, 2, 6, 3)},
-                   2);
-  c.sa = summarise({row(0, 0, 3, 3, 5), row(0, 1, 3, 0, 5, 1)}, 2);
-  ASSERT_EQ(c.ac.per_run.size(), 3u);
-  EXPECT_EQ(c.ac.per_run[1].run, 1);
-  EXPECT_EQ(c.ac.per_run[1].clean, 1);
-  EXPECT_EQ(c.ac.per_run[2].failures, 4);
-  EXPECT_EQ(c.ac.per_run[2].demonstrations, 5);
+  c.modes.push_back({"sa", summarise({row(0, 0, 3, 3, 5), row(0, 1, 3, 0, 5, 1)}, 2), {}});
+  c.modes.push_back({"ac",
+                     summarise({row(0, 0, 3, 3, 5), row(0, 1, 4, 1, 5), row(1, 0, 3, 3, 5, 2), row(1, 1, 4, 1, 5),
+                                row(2, 0, 3, 3, 5, 1), row(2, 1, 5, 2, 6, 3)},
+                               2),
+                     {}});
+  const BatchSummary& ac = c.modes[1].summary;
+  ASSERT_EQ(ac.per_run.size(), 3u);
+  EXPECT_EQ(ac.per_run[1].run, 1);
+  EXPECT_EQ(ac.per_run[1].clean, 1);
+  EXPECT_EQ(ac.per_run[2].failures, 4);
+  EXPECT_EQ(ac.per_run[2].demonstrations, 5);
+  // ACs stored: the mean over sequences after the last problem, (4 + 4 + 5) / 3
   const std::string t3 = table3_markdown(c);
-  EXPECT_NE(t3.find("| AC, octamp | 6 | 13 | 6 | 50 % (3/6) | 3 | 3 | 50 ± 50 % (100, 50, 0) |"), std::string::npos) << t3;
-  EXPECT_NE(t3.find("| SA, octamp | 2 | 3 | 1 | 50 % (1/2) | 1 | 1 | – |"), std::string::npos) << t3;
+  EXPECT_NE(t3.find("| AC, octamp | 6 | 13 | 6 | 50 % (3/6) | 3 | 4.3 | 3 | 50 ± 50 % (100, 50, 0) |"), std::string::npos) << t3;
+  EXPECT_NE(t3.find("| SA, octamp | 2 | 3 | 1 | 50 % (1/2) | 1 | 3.0 | 1 | – |"), std::string::npos) << t3;
   const std::string csv = table3_csv(c);
-  EXPECT_NE(csv.find("ac,octamp,6,13,6,3,50.0,3,3,50.0,50.0\n"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("sa,octamp,2,3,1,1,50.0,1,1,,\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("ac,octamp,6,13,6,3,50.0,3,3,50.0,50.0,4.3\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("sa,octamp,2,3,1,1,50.0,1,1,,,3.0\n"), std::string::npos) << csv;
   // a sequence whose physics diverged without a failure counted is not one without failure
   ProblemRow diverged = row(3, 0, 3, 3, 5);
   diverged.end = "diverged: the simulation became unstable";
@@ -309,10 +313,8 @@ TEST(Comparison, CausesAreCountedByWhatHappenedPhysically) {
                            "post-condition not observed: expected (on tablel whitec); observed (on tablel air)", false};
   EXPECT_EQ(cause_category(facts), "place-side-inverted, stored motion: post-condition not observed");
   Comparison c;
-  c.sa = summarise({row(0, 0, 5, 5, 10, 2), row(0, 1, 6, 1, 10)}, 2);
-  c.ac = summarise({row(0, 0, 8, 8, 10), row(0, 1, 12, 4, 10)}, 2);
-  c.sa_failures = {struck, struck2, verdict};
-  c.ac_failures = {teacher};
+  c.modes.push_back({"sa", summarise({row(0, 0, 5, 5, 10, 2), row(0, 1, 6, 1, 10)}, 2), {struck, struck2, verdict}});
+  c.modes.push_back({"ac", summarise({row(0, 0, 8, 8, 10), row(0, 1, 12, 4, 10)}, 2), {teacher}});
   const std::string t3 = table3_markdown(c);
   EXPECT_NE(t3.find("| SA, octamp | 2 | 6 | 2 | 50 % (1/2) | 1 |"), std::string::npos) << t3;
   EXPECT_NE(t3.find("| AC, octamp | 2 | 12 | 0 | 100 % (2/2) | 2 |"), std::string::npos) << t3;
@@ -321,6 +323,29 @@ TEST(Comparison, CausesAreCountedByWhatHappenedPhysically) {
   EXPECT_EQ(causes.find("| place-side, stored motion: the robot struck redc; redc was knocked over | 2 | 0 |"),
             causes.find("|---|---|---|\n") + 14)
       << "the most frequent cause comes first:\n" << causes;
+}
+
+TEST(Comparison, EveryKeyingHasItsRowAndItsColumnOfCauses) {
+  const FailedAction struck{"place-side whitec tablel", "the robot struck redc (peak 35.1 N)", false};
+  const FailedAction reach{"pour water bottle whitec", "teacher: carry over: not reachable", true};
+  Comparison c;
+  c.modes.push_back({"sa", summarise({row(0, 0, 2, 2, 4, 1)}, 1), {struck}});
+  c.modes.push_back({"ac", summarise({row(0, 0, 4, 4, 4)}, 1), {}});
+  c.modes.push_back({"ac-operators", summarise({row(0, 0, 3, 3, 4, 2)}, 1), {struck, reach}});
+  const std::string t3 = table3_markdown(c);
+  // octamp's rows in the order compared, then the paper's two
+  const auto sa = t3.find("| SA, octamp |"), ac = t3.find("| AC, octamp |"), ops = t3.find("| ac-operators, octamp | 1 | 3 | 2 |"),
+             paper = t3.find("| SA, paper |");
+  ASSERT_NE(ops, std::string::npos) << t3;
+  EXPECT_LT(sa, ac);
+  EXPECT_LT(ac, ops);
+  EXPECT_LT(ops, paper);
+  EXPECT_NE(table3_csv(c).find("ac-operators,octamp,1,3,2,0,0.0,0,1,,,3.0\n"), std::string::npos) << table3_csv(c);
+  const std::string causes = causes_markdown(c);
+  EXPECT_EQ(causes.rfind("| cause | SA | AC | ac-operators |\n|---|---|---|---|\n", 0), 0u) << causes;
+  EXPECT_NE(causes.find("| place-side, stored motion: the robot struck redc | 1 | 0 | 1 |"), std::string::npos) << causes;
+  EXPECT_NE(causes.find("| pour, teacher: carry over: not reachable | 0 | 0 | 1 |"), std::string::npos) << causes;
+  EXPECT_EQ(causes_csv(c).rfind("cause,sa,ac,ac-operators\n", 0), 0u) << causes_csv(c);
 }
 
 TEST(SequenceSets, TheDevelopmentAndHeldOutSeedsAreNamedAndEveryOtherSeedIsNeither) {

@@ -249,6 +249,34 @@ TEST(CliBatch, CompareWritesTableThreeAndTheCauses) {
     EXPECT_EQ(sa.rows[i][sa.column("initial_state")], ac.rows[i][ac.column("initial_state")]);
 }
 
+TEST(CliBatch, CompareRunsEveryKeyingNamedUnderEachLoop) {
+  const fs::path out = fresh("compare-modes");
+  const ProcessResult c = run("compare --task stacking --problems 2 --seed 3 --modes sa,ac-operators --loop both --out " + out.string());
+  ASSERT_EQ(c.code, 0) << c.out;
+  EXPECT_NE(c.out.find("SA, paper's loop vs ac-operators, paper's loop vs SA vs ac-operators on the same 2 problems"),
+            std::string::npos)
+      << c.out;
+  for (const char* row : {"| SA, paper's loop, octamp | 2 |", "| ac-operators, octamp | 2 |", "| SA, octamp | 2 |"})
+    EXPECT_NE(c.out.find(row), std::string::npos) << row << "\n" << c.out;
+  // the paper's loop is its three settings, recorded in the batch; octamp's loop has none of them
+  const auto config_of = [&](const char* folder) {
+    std::ifstream f(out / folder / "batch.json");
+    return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  };
+  EXPECT_NE(config_of("sa-paper-loop").find("loop.redemonstrate_failed"), std::string::npos);
+  EXPECT_NE(config_of("ac-operators-paper-loop").find("\"mode\": \"ac-operators\""), std::string::npos)
+      << config_of("ac-operators-paper-loop");
+  EXPECT_EQ(config_of("ac-operators").find("loop.redemonstrate_failed"), std::string::npos);
+  const auto causes = octamp::experiments::read_csv((out / "causes.csv").string());
+  EXPECT_EQ(causes.header, (std::vector<std::string>{"cause", "sa-paper-loop", "ac-operators-paper-loop", "sa", "ac-operators"}));
+  // a keying octamp does not have is a usage error, before anything runs
+  const fs::path bad = fresh("compare-bad-mode");
+  const ProcessResult b = run("compare --task stacking --problems 1 --modes sa,ac-window-12 --out " + bad.string());
+  EXPECT_EQ(b.code, 2) << b.out;
+  EXPECT_NE(b.out.find("unknown keying 'ac-window-12'"), std::string::npos) << b.out;
+  EXPECT_FALSE(fs::exists(bad / "sa"));
+}
+
 TEST(CliBatch, ShardsMergedAreTheBatchRunOnOneMachine) {
   // 3 runs in 2 shards (runs 0 and 2; run 1), merged in the wrong order: the tables, per-problem
   // figures' data and batch.json of one machine's run of the same batch

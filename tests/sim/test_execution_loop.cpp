@@ -52,7 +52,7 @@ schema::ActionContextKey keyOf(const std::string& text) {
     return part == "-" ? schema::SymbolicAction{} : schema::SymbolicAction::parse(part);
   };
   return {action(text.substr(0, a)), action(text.substr(a + 3, b - a - 3)), action(text.substr(b + 3)),
-          schema::KeyKind::Context};
+          schema::KeyKind::Context, {}, {}};
 }
 
 }  // namespace

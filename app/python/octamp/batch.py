@@ -98,14 +98,15 @@ class Batch(_Tables):
 
 
 class Comparison(_Tables):
-    """A comparison folder: ``batches`` by mode (``sa``, ``ac``), ``table3`` and ``causes``."""
+    """A comparison folder: ``batches`` by their folder's name (the keying: ``sa``, ``ac``, …; with
+    the paper's loop beside octamp's, ``sa-paper-loop`` …), ``table3`` and ``causes``."""
 
     def __init__(self, folder: Union[str, os.PathLike]):
         self.folder = Path(folder)
         self.batches: Dict[str, Batch] = {}
         for sub in sorted(p for p in self.folder.iterdir() if (p / "batch.json").exists()):
             b = Batch(sub)
-            self.batches[b.mode or sub.name] = b
+            self.batches[sub.name] = b
         if not self.batches:
             raise BadInput(f"{self.folder}: neither a batch folder nor a comparison folder (no batch.json in it or "
                            "its subfolders)", 31)
