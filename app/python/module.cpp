@@ -132,6 +132,7 @@ struct KeyStep {
   std::vector<std::string> plan;
   std::size_t t = 0;
   schema::ObjectAbstraction abstraction;
+  std::vector<std::string> facts;
 
   [[nodiscard]] std::string at(std::ptrdiff_t i) const {
     return i < 0 || i >= static_cast<std::ptrdiff_t>(plan.size()) ? std::string() : plan[static_cast<std::size_t>(i)];
@@ -170,6 +171,7 @@ execution::CustomKeying keying_of(const std::string& name, const std::shared_ptr
               for (const auto& a : r.plan) step.plan.push_back(a.str());
               step.t = r.t;
               step.abstraction = *r.abstraction;
+              step.facts.assign(r.facts.begin(), r.facts.end());
               return key_of(hook->function(step));
             } catch (py::error_already_set& e) {
               hook->error.emplace(std::move(e));
@@ -362,6 +364,7 @@ PYBIND11_MODULE(_octamp, m) {
   py::class_<KeyStep>(m, "KeyStep", "One plan step, as a keying hook is given it.")
       .def_readonly("plan", &KeyStep::plan, "the plan's grounded actions, e.g. 'pick-top whiteb blueb'")
       .def_readonly("t", &KeyStep::t, "the step's index in plan")
+      .def_readonly("facts", &KeyStep::facts, "the facts believed as the step begins, e.g. '(on tablel bottle)'")
       .def_property_readonly("action", [](const KeyStep& s) { return s.at(static_cast<std::ptrdiff_t>(s.t)); }, "plan[t]")
       .def_property_readonly("previous", [](const KeyStep& s) { return s.at(static_cast<std::ptrdiff_t>(s.t) - 1); },
                              "plan[t-1], '' before the first step")

@@ -9,7 +9,7 @@ namespace octamp::execution {
 
 ContextKeyer::ContextKeyer(const scenario::ScenarioSpec& spec, schema::KeyKind kind, CustomKeying custom,
                            std::optional<std::map<std::string, std::string>> shape_classes)
-    : kind_(kind), custom_(std::move(custom)), keying_(spec.keying) {
+    : kind_(kind), custom_(std::move(custom)), keying_(spec.keying), table_parts_(spec.table_parts) {
   if (shape_classes) classes_ = schema::abstraction_from_map(std::move(*shape_classes));
   std::map<std::string, std::string> classes;
   for (const auto& o : spec.objects)
@@ -18,11 +18,12 @@ ContextKeyer::ContextKeyer(const scenario::ScenarioSpec& spec, schema::KeyKind k
   abstraction_ = schema::abstraction_from_map(std::move(classes));
 }
 
-StepKey ContextKeyer::key_at(std::span<const schema::SymbolicAction> plan, std::size_t t) const {
+StepKey ContextKeyer::key_at(std::span<const schema::SymbolicAction> plan, std::size_t t,
+                             std::span<const std::string> facts) const {
   StepKey k;
   k.observed = schema::context_at(plan, t);
   if (custom_) {
-    k.lookup = custom_.key(KeyRequest{plan, t, &abstraction_, classes_ ? &*classes_ : nullptr});
+    k.lookup = custom_.key(KeyRequest{plan, t, &abstraction_, classes_ ? &*classes_ : nullptr, facts, table_parts_});
     return k;
   }
   const schema::ActionContextKey abstracted = schema::abstract(k.observed, abstraction_);

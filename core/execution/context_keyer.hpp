@@ -7,6 +7,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "core/execution/custom_keying.hpp"
 #include "core/scenario/scenario_spec.hpp"
@@ -28,8 +29,10 @@ class ContextKeyer {
   ContextKeyer(const scenario::ScenarioSpec& spec, schema::KeyKind kind, CustomKeying custom = {},
                std::optional<std::map<std::string, std::string>> shape_classes = std::nullopt);
 
-  /// Keys of step t. @throws std::out_of_range if t >= plan.size().
-  [[nodiscard]] StepKey key_at(std::span<const schema::SymbolicAction> plan, std::size_t t) const;
+  /// Keys of step t; `facts` are those believed as it begins (for keyings that read the scene's
+  /// facts). @throws std::out_of_range if t >= plan.size().
+  [[nodiscard]] StepKey key_at(std::span<const schema::SymbolicAction> plan, std::size_t t,
+                               std::span<const std::string> facts = {}) const;
   /// The object whose frame the motion of `action` is learned and replayed in.
   /// @throws std::invalid_argument if the action has no argument at the scenario's target index.
   [[nodiscard]] std::string target_object(const schema::SymbolicAction& action) const;
@@ -42,6 +45,7 @@ class ContextKeyer {
   schema::ObjectAbstraction abstraction_;
   std::optional<schema::ObjectAbstraction> classes_;
   scenario::ContextKeying keying_;
+  std::vector<std::string> table_parts_;
 };
 
 /// "ac" or "sa". @throws std::invalid_argument otherwise.

@@ -20,6 +20,11 @@ struct KeyRequest {
   std::size_t t = 0;
   const schema::ObjectAbstraction* abstraction = nullptr;
   const schema::ObjectAbstraction* classes = nullptr;  ///< null where no scene is at hand
+  /// The facts believed when step t begins ("(on tablel bottle)"): what the scene showed after
+  /// the step before; empty where only the plan is known.
+  std::span<const std::string> facts;
+  /// The scenario's table parts, for keyings that look at what stands on them.
+  std::span<const std::string> table_parts;
 };
 
 /// A keying other than ac and sa (the Python module's hook): its name is the batch's mode, its

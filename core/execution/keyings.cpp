@@ -1,5 +1,6 @@
 #include "core/execution/keyings.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace octamp::execution {
@@ -18,6 +19,25 @@ const schema::ObjectAbstraction& classes_of(const KeyRequest& r) {
 CustomKeying window(int k) {
   const std::string name = k < 0 ? "ac-plan" : "ac-window-" + std::to_string(k);
   return {name, [k](const KeyRequest& r) { return schema::abstract(schema::context_window(r.plan, r.t, k), *r.abstraction); }};
+}
+
+// "layout tablel bottle tabler air": what stands on each table part the action does not name,
+// from the facts believed as the step begins ("air" for a free part)
+schema::SymbolicAction layout(const KeyRequest& r, const schema::SymbolicAction& action) {
+  schema::SymbolicAction out{"layout", {}};
+  for (const auto& part : r.table_parts) {
+    if (std::find(action.args.begin(), action.args.end(), part) != action.args.end()) continue;
+    std::string on = "air";
+    const std::string prefix = "(on " + part + " ";
+    for (const auto& f : r.facts)
+      if (f.size() > prefix.size() && f.compare(0, prefix.size(), prefix) == 0 && f.back() == ')') {
+        on = f.substr(prefix.size(), f.size() - prefix.size() - 1);
+        break;
+      }
+    out.args.push_back(part);
+    out.args.push_back((*r.abstraction)(on));
+  }
+  return out;
 }
 
 int window_size(const std::string& name) {
@@ -40,6 +60,9 @@ const std::vector<KeyingInfo>& builtin_keyings() {
        "the model share a class, the others keep their label"},
       {"ac-window-K", "a_{t-K} … a_{t+K} (K = 2 … 9), objects as in ac"},
       {"ac-plan", "the whole plan around a_t, objects as in ac"},
+      {"sa-layout",
+       "a_t, objects as in sa, and what stands on each table part a_t does not name, read from the facts as the step "
+       "begins (the neighbour a side motion may strike)"},
   };
   return all;
 }
@@ -84,6 +107,15 @@ KeyingChoice keying_by_name(const std::string& name) {
     return {schema::KeyKind::Context,
             {name, [](const KeyRequest& r) { return schema::abstract(schema::context_at(r.plan, r.t), classes_of(r)); }}};
   if (name == "ac-plan") return {schema::KeyKind::Context, window(-1)};
+  if (name == "sa-layout")
+    return {schema::KeyKind::Context, {name, [](const KeyRequest& r) {
+                                         if (r.facts.empty()) throw std::logic_error("keying sa-layout: the step's facts were not given");
+                                         const schema::SymbolicAction& now = schema::context_at(r.plan, r.t).now;
+                                         schema::ActionContextKey k;
+                                         k.now = schema::abstract(now, *r.abstraction);
+                                         k.post = layout(r, now);
+                                         return k;
+                                       }}};
   if (const int k = window_size(name); k > 0) return {schema::KeyKind::Context, window(k)};
   throw std::invalid_argument("unknown keying '" + name + "' (the built-in ones: " + builtin_keying_list() + ")");
 }

@@ -235,7 +235,7 @@ class Episode {
   StepEnd runStep(const execution::PlanResult& pr, int plan_index, std::size_t t) {
     const auto action_wall = Clock::now();
     const double action_sim = world_.time();
-    const execution::StepKey key = p_.keyer.key_at(pr.plan, t);
+    const execution::StepKey key = p_.keyer.key_at(pr.plan, t, atoms_);
     const std::string target = p_.keyer.target_object(pr.plan[t]);
     execution::ActionRecord rec;
     rec.step = static_cast<int>(t);

@@ -99,8 +99,24 @@ TEST(Keyings, AWindowKeyComesBackFromTheDatabasesTextsAndHasALabelOfItsOwn) {
                std::invalid_argument);
 }
 
+TEST(Keyings, TheLayoutKeySaysWhatStandsOnTheOtherTableParts) {
+  const execution::KeyingChoice c = execution::keying_by_name("sa-layout");
+  const execution::ContextKeyer keyer(stacking(), c.kind, c.keying);
+  const std::vector<std::string> facts{"(in hand whiteb)", "(on tablel air)", "(on tablem blueb)", "(on blueb greenb)",
+                                       "(on tabler air)"};
+  // place-top names tablel: the key says what stands on the other two
+  EXPECT_EQ(keyer.key_at(five(), 1, facts).lookup.str(), "- | place-top box tablel | layout tablem box tabler air");
+  EXPECT_EQ(keyer.key_at(five(), 0, facts).lookup.str(),
+            "- | pick-top box box | layout tablel air tablem box tabler air");
+  // the same action beside another layout is another key; without facts there is none to read
+  const std::vector<std::string> other{"(on tablel air)", "(on tablem air)", "(on tabler blueb)"};
+  EXPECT_NE(keyer.key_at(five(), 1, other).lookup, keyer.key_at(five(), 1, facts).lookup);
+  EXPECT_THROW((void)keyer.key_at(five(), 1), std::logic_error);
+}
+
 TEST(Keyings, ACommandLineKnowsEveryBuiltInNameAndNoOther) {
-  for (const char* name : {"ac", "sa", "ac-operators", "ac-labels", "ac-classes", "ac-window-2", "ac-window-9", "ac-plan"}) {
+  for (const char* name :
+       {"ac", "sa", "ac-operators", "ac-labels", "ac-classes", "ac-window-2", "ac-window-9", "ac-plan", "sa-layout"}) {
     EXPECT_TRUE(execution::is_builtin_keying(name)) << name;
     EXPECT_NO_THROW((void)execution::keying_by_name(name)) << name;
   }

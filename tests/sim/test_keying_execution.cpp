@@ -40,12 +40,14 @@ bool every_key_has_its_form(const std::string& keying, const std::string& key) {
   const std::string pre = key.substr(0, key.find(" | "));
   if (keying == "ac-operators") return pre.find(' ') == std::string::npos;  // an operator, or "-"
   if (keying == "ac-classes") return key.find("tablel") == std::string::npos && key.find("tabler") == std::string::npos;
+  if (keying == "sa-layout") return key.rfind("- | ", 0) == 0 && key.find(" | layout") != std::string::npos;
   return true;
 }
 bool some_key_has_its_form(const std::string& keying, const std::string& key) {
   if (keying == "ac-labels") return key.find("whiteb") != std::string::npos || key.find("greenb") != std::string::npos;
   if (keying == "ac-classes") return key.find("tablepart") != std::string::npos && key.find("box") != std::string::npos;
   if (keying == "ac-window-2" || keying == "ac-plan") return key.find(" ; ") != std::string::npos;
+  if (keying == "sa-layout") return key.find(" | layout tablel ") != std::string::npos;
   return true;
 }
 
@@ -85,7 +87,7 @@ TEST_P(BuiltInKeying, TeachesAShortSequenceThenReplaysItWithTheTeacherOff) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryOneBeyondThePapers, BuiltInKeying,
-                         ::testing::Values("ac-operators", "ac-labels", "ac-classes", "ac-window-2", "ac-plan"),
+                         ::testing::Values("ac-operators", "ac-labels", "ac-classes", "ac-window-2", "ac-plan", "sa-layout"),
                          [](const ::testing::TestParamInfo<std::string>& p) {
                            std::string n = p.param;
                            for (char& c : n)
