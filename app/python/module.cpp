@@ -361,6 +361,15 @@ PYBIND11_MODULE(_octamp, m) {
   m.def("version", [] { return installation::project_version(); });
   m.def("commit", [] { return installation::git_commit(); });
 
+  m.def(
+      "builtin_keyings",
+      [] {
+        std::vector<std::pair<std::string, std::string>> out;
+        for (const auto& k : execution::builtin_keyings()) out.emplace_back(k.name, k.looks_at);
+        return out;
+      },
+      "the built-in keyings: (name, what its key is made of)");
+  m.def("is_builtin_keying", &execution::is_builtin_keying, py::arg("name"), "whether NAME is a built-in keying's");
   py::class_<KeyStep>(m, "KeyStep", "One plan step, as a keying hook is given it.")
       .def_readonly("plan", &KeyStep::plan, "the plan's grounded actions, e.g. 'pick-top whiteb blueb'")
       .def_readonly("t", &KeyStep::t, "the step's index in plan")

@@ -66,3 +66,34 @@ def test_a_failing_hook_raises_its_own_error_and_a_bad_key_a_type_error():
         octamp.solve("stacking", seed=3, keying=lambda step: "(unbalanced", mode="unbalanced")
     with pytest.raises(octamp.UsageError, match="mode name of its own"):
         octamp.solve("stacking", seed=3, keying=py_sa, mode="sa")
+    with pytest.raises(octamp.UsageError, match="mode name of its own"):
+        octamp.solve("stacking", seed=3, keying=py_sa, mode="ac-operators")
+
+
+def py_operators(step):
+    """Neighbours by their operator only, as the built-in ac-operators keys them."""
+    op = lambda a: a.split()[0] if a else ""
+    return (op(step.previous), step.abstract(step.action), op(step.next))
+
+
+def test_a_comparison_runs_built_in_keyings_beside_a_hook_on_the_same_problems():
+    assert "ac-operators" in octamp.keyings() and "sa-layout" in octamp.keyings()
+    out = octamp.compare("stacking", modes=["ac-operators", "py_operators"], problems=3, seed=7, keying=py_operators,
+                         out="cmp-ops", echo=False)
+    c = octamp.load_batch(out)
+    assert set(c.batches) == {"ac-operators", "py_operators"}
+    assert [r["mode"] for r in c.table3 if r["source"] == "octamp"] == ["ac-operators", "py_operators"]
+    # the hook re-implements the built-in keying: the same keys, demonstrations and outcomes
+    built_in, hooked = rows(out / "ac-operators" / "actions.csv"), rows(out / "py_operators" / "actions.csv")
+    assert built_in == hooked and any(r["key"].startswith("pick-top | ") for r in built_in)
+
+
+def test_the_hook_sees_the_facts_the_step_begins_with():
+    seen = []
+
+    def watch(step):
+        seen.append(list(step.facts))
+        return step.abstract(step.action)
+
+    octamp.solve("stacking", seed=3, keying=watch)
+    assert "(in hand air)" in seen[0] and any(f.startswith("(on table") for f in seen[0])

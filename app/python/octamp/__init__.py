@@ -13,7 +13,7 @@ import json
 import os
 import sys
 from pathlib import Path
-from typing import Callable, Iterable, Mapping, Optional, Sequence, Union
+from typing import Callable, Dict, Iterable, Mapping, Optional, Sequence, Union
 
 from . import errors
 from .errors import (BadInput, Busy, Error, ExecutionFailed, InternalError, LimitReached,  # noqa: F401
@@ -23,7 +23,7 @@ from . import _octamp
 from .batch import Batch, Comparison, load_batch  # noqa: F401
 
 __all__ = [
-    "plan", "Scene", "solve", "run", "compare", "report", "cli", "load_batch", "Batch", "Comparison", "KeyStep",
+    "plan", "Scene", "solve", "run", "compare", "report", "cli", "load_batch", "Batch", "Comparison", "KeyStep", "keyings",
     "Record", "data_dir", "set_data_dir", "__version__", "errors",
 ]
 
@@ -98,13 +98,18 @@ def _settings(settings: Optional[Mapping[str, object]]) -> list:
     return words
 
 
+def keyings() -> Dict[str, str]:
+    """The built-in keyings (``mode=`` and ``modes=``), each with what its key is made of."""
+    return dict(_octamp.builtin_keyings())
+
+
 def _keying_mode(keying: Optional[Keying], mode: Optional[str]) -> str:
     if keying is None:
         return mode or "ac"
     name = mode or getattr(keying, "__name__", "") or "custom"
-    if name in ("ac", "sa") or not name.replace("-", "").replace("_", "").isalnum():
+    if _octamp.is_builtin_keying(name) or not name.replace("-", "").replace("_", "").isalnum():
         raise UsageError(f"octamp: a keying of one's own needs a mode name of its own (letters, digits, - and _; "
-                         f"not ac or sa), got '{name}'", 2)
+                         f"not a built-in keying's such as ac or sa), got '{name}'", 2)
     return name
 
 
@@ -238,21 +243,37 @@ def report(folder: PathLike, *, out: Optional[PathLike] = None, jobs: Optional[i
     return (Path(out) if out is not None else Path(folder) / "report") / "index.html"
 
 
-def compare(task: str = "pouring", *, runs: int = 1, problems: int = 30, seed: int = 1, out: Optional[PathLike] = None,
+def compare(task: Optional[str] = None, *, scenario: Optional[PathLike] = None, modes: Sequence[str] = ("sa", "ac"),
+            loop: str = "octamp", runs: int = 1, problems: int = 30, seed: int = 1, out: Optional[PathLike] = None,
             jobs: Optional[int] = None, resume: bool = False, max_replans: int = 3,
-            settings: Optional[Mapping[str, object]] = None, echo: bool = True) -> Path:
-    """SA against AC on the same problems (``octamp compare``, paper Table III); returns the folder.
+            settings: Optional[Mapping[str, object]] = None, keying: Optional[Keying] = None, echo: bool = True) -> Path:
+    """Keyings against each other on the same problems (``octamp compare``, paper Table III);
+    returns the folder.
 
-    The folder holds ``sa/`` and ``ac/`` batch folders, ``table3.csv``, ``causes.csv`` and the
-    figures; :func:`load_batch` reads it as a :class:`Comparison`.
+    ``modes``: the keyings, one row each (built-in names, :func:`keyings`, or the name of
+    ``keying``, a callable as for :func:`solve`); ``loop``: ``octamp``, ``paper`` (the paper's own
+    loop) or ``both``. The folder holds one batch folder per keying (``sa/``, ``ac/``, …;
+    ``sa-paper-loop/`` … with both loops), ``table3.csv``, ``causes.csv`` and the figures;
+    :func:`load_batch` reads it as a :class:`Comparison`.
     """
-    out = Path("results") / f"compare-{task}" if out is None else Path(out)
-    args = ["compare", "--task", task, "--runs", str(runs), "--problems", str(problems), "--seed", str(seed),
-            "--out", os.fspath(out), "--max-replans", str(max_replans)]
+    name = _keying_mode(keying, None) if keying is not None else None
+    if task is None and scenario is None:
+        task = "pouring"
+    if out is None:
+        if task is None:
+            raise UsageError("octamp.compare: give out= with a scenario", 2)
+        out = Path("results") / f"compare-{task}"
+    out = Path(out)
+    args = ["compare", "--modes", ",".join(modes), "--loop", loop, "--runs", str(runs), "--problems", str(problems),
+            "--seed", str(seed), "--out", os.fspath(out), "--max-replans", str(max_replans)]
+    if task is not None:
+        args += ["--task", task]
+    if scenario is not None:
+        args += ["--scenario", os.fspath(scenario)]
     if jobs is not None:
         args += ["--jobs", str(jobs)]
     if resume:
         args.append("--resume")
     args += _settings(settings)
-    cli(*args, echo=echo)
+    cli(*args, echo=echo, keying=keying, keying_name=name or "")
     return out
