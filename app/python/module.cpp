@@ -180,7 +180,8 @@ execution::CustomKeying keying_of(const std::string& name, const std::shared_ptr
               hook->error.emplace();
             }
             throw HookFailed{};
-          }};
+          },
+          {}};
 }
 
 // Runs `octamp ARGS…`; returns (exit code, stdout, stderr).

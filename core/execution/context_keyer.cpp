@@ -23,7 +23,9 @@ StepKey ContextKeyer::key_at(std::span<const schema::SymbolicAction> plan, std::
   StepKey k;
   k.observed = schema::context_at(plan, t);
   if (custom_) {
-    k.lookup = custom_.key(KeyRequest{plan, t, &abstraction_, classes_ ? &*classes_ : nullptr, facts, table_parts_});
+    const KeyRequest request{plan, t, &abstraction_, classes_ ? &*classes_ : nullptr, facts, table_parts_};
+    k.lookup = custom_.key(request);
+    if (custom_.refined) k.refined = custom_.refined(request);
     return k;
   }
   const schema::ActionContextKey abstracted = schema::abstract(k.observed, abstraction_);

@@ -19,6 +19,9 @@ namespace octamp::execution {
 struct StepKey {
   schema::ActionContextKey observed;  ///< grounded actions, no abstraction
   schema::ActionContextKey lookup;    ///< abstracted (and SA-reduced) key the database is asked for
+  /// A refining keying's finer key: taken instead of `lookup` once the motion stored under
+  /// `lookup` failed or its rehearsal struck.
+  std::optional<schema::ActionContextKey> refined;
 };
 
 /// Builds the keys of plan steps for one scenario and one keying mode.

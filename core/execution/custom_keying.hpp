@@ -32,6 +32,9 @@ struct KeyRequest {
 struct CustomKeying {
   std::string name;
   std::function<schema::ActionContextKey(const KeyRequest&)> key;
+  /// For a refining keying: the finer key a step takes once the motion stored under `key` has
+  /// failed or its rehearsal struck (the split the physics showed); empty for the others.
+  std::function<schema::ActionContextKey(const KeyRequest&)> refined;
   [[nodiscard]] explicit operator bool() const { return static_cast<bool>(key); }
 };
 

@@ -18,7 +18,8 @@ const schema::ObjectAbstraction& classes_of(const KeyRequest& r) {
 
 CustomKeying window(int k) {
   const std::string name = k < 0 ? "ac-plan" : "ac-window-" + std::to_string(k);
-  return {name, [k](const KeyRequest& r) { return schema::abstract(schema::context_window(r.plan, r.t, k), *r.abstraction); }};
+  return {name, [k](const KeyRequest& r) { return schema::abstract(schema::context_window(r.plan, r.t, k), *r.abstraction); },
+          {}};
 }
 
 // "layout tablel bottle tabler air": what stands on each table part the action does not name,
@@ -38,6 +39,16 @@ schema::SymbolicAction layout(const KeyRequest& r, const schema::SymbolicAction&
     out.args.push_back((*r.abstraction)(on));
   }
   return out;
+}
+
+// a_t and the layout of the other parts, as a context key: "- | a_t | layout …"
+schema::ActionContextKey layout_key(const KeyRequest& r) {
+  if (r.facts.empty()) throw std::logic_error("keying with a layout: the step's facts were not given");
+  const schema::SymbolicAction& now = schema::context_at(r.plan, r.t).now;
+  schema::ActionContextKey k;
+  k.now = schema::abstract(now, *r.abstraction);
+  k.post = layout(r, now);
+  return k;
 }
 
 int window_size(const std::string& name) {
@@ -63,6 +74,9 @@ const std::vector<KeyingInfo>& builtin_keyings() {
       {"sa-layout",
        "a_t, objects as in sa, and what stands on each table part a_t does not name, read from the facts as the step "
        "begins (the neighbour a side motion may strike)"},
+      {"sa-refine",
+       "a_t as in sa until the motion stored for it fails or its rehearsal strikes in the present scene; from then on "
+       "that action is keyed as in sa-layout (the split is kept in the database)"},
   };
   return all;
 }
@@ -100,22 +114,22 @@ KeyingChoice keying_by_name(const std::string& name) {
                                          k.pre = operator_only(k.pre);
                                          k.post = operator_only(k.post);
                                          return k;
-                                       }}};
+                                       },
+                                       {}}};
   if (name == "ac-labels")
-    return {schema::KeyKind::Context, {name, [](const KeyRequest& r) { return schema::context_at(r.plan, r.t); }}};
+    return {schema::KeyKind::Context, {name, [](const KeyRequest& r) { return schema::context_at(r.plan, r.t); }, {}}};
   if (name == "ac-classes")
     return {schema::KeyKind::Context,
-            {name, [](const KeyRequest& r) { return schema::abstract(schema::context_at(r.plan, r.t), classes_of(r)); }}};
+            {name, [](const KeyRequest& r) { return schema::abstract(schema::context_at(r.plan, r.t), classes_of(r)); }, {}}};
   if (name == "ac-plan") return {schema::KeyKind::Context, window(-1)};
-  if (name == "sa-layout")
-    return {schema::KeyKind::Context, {name, [](const KeyRequest& r) {
-                                         if (r.facts.empty()) throw std::logic_error("keying sa-layout: the step's facts were not given");
-                                         const schema::SymbolicAction& now = schema::context_at(r.plan, r.t).now;
-                                         schema::ActionContextKey k;
-                                         k.now = schema::abstract(now, *r.abstraction);
-                                         k.post = layout(r, now);
-                                         return k;
-                                       }}};
+  if (name == "sa-layout") return {schema::KeyKind::Context, {name, layout_key, {}}};
+  if (name == "sa-refine")
+    return {schema::KeyKind::SingleAction,
+            {name,
+             [](const KeyRequest& r) {
+               return schema::ActionContextKey::single_action(schema::abstract(schema::context_at(r.plan, r.t).now, *r.abstraction));
+             },
+             layout_key}};
   if (const int k = window_size(name); k > 0) return {schema::KeyKind::Context, window(k)};
   throw std::invalid_argument("unknown keying '" + name + "' (the built-in ones: " + builtin_keying_list() + ")");
 }

@@ -174,7 +174,8 @@ class Episode {
 
   // Replays `bound` or, when there is none (or the player declines it), has the teacher
   // demonstrate; then lets the scene settle. The failure's text, "" when it went through.
-  std::string perform(std::optional<schema::Schema>& bound, const execution::StepKey& key, const std::string& target,
+  // `key` and `was_stored` change when a refining keying splits the key on a struck rehearsal.
+  std::string perform(std::optional<schema::Schema>& bound, execution::StepKey& key, bool& was_stored, const std::string& target,
                       double query_ms, execution::ActionRecord& rec, std::optional<demonstration::DemonstrationRecord>& record) {
     std::string failure;
     // A stored motion and the teacher alike begin from the arm's rest posture: the arm's
@@ -194,8 +195,18 @@ class Episode {
         return player_.play(world_, robot_, *bound, p_.teacher != nullptr && p_.config.ask_when_struck);
       }();
       rec.timings = played.timings;
-      if (played.declined) bound.reset();
-      else if (!played.completed) failure = played.failure;
+      if (played.declined) {
+        bound.reset();
+        // its rehearsal struck here: a refining keying splits the key rather than replace the motion
+        if (key.refined && key.lookup != *key.refined) {
+          (void)p_.database.count_failed_replay(key.lookup);
+          key.lookup = *key.refined;
+          rec.key = key.lookup.str();
+          was_stored = p_.database.find(key.lookup).has_value();
+        }
+      } else if (!played.completed) {
+        failure = played.failure;
+      }
     }
     if (!bound) {
       const profiling::Scope scope("demonstrate");
@@ -235,7 +246,7 @@ class Episode {
   StepEnd runStep(const execution::PlanResult& pr, int plan_index, std::size_t t) {
     const auto action_wall = Clock::now();
     const double action_sim = world_.time();
-    const execution::StepKey key = p_.keyer.key_at(pr.plan, t, atoms_);
+    execution::StepKey key = p_.keyer.key_at(pr.plan, t, atoms_);
     const std::string target = p_.keyer.target_object(pr.plan[t]);
     execution::ActionRecord rec;
     rec.step = static_cast<int>(t);
@@ -252,16 +263,27 @@ class Episode {
 
     const auto query_start = Clock::now();
     std::optional<profiling::Scope> query_scope(std::in_place, "query");
-    const std::optional<schemadb::StoredSchema> stored = p_.database.find(key.lookup);
+    std::optional<schemadb::StoredSchema> stored = p_.database.find(key.lookup);
+    // a refining keying: where the coarse key's motion failed (or its rehearsal struck) the step
+    // takes the finer key; without a teacher a missing finer motion falls back on the coarse one
+    if (key.refined && stored && stored->failed_replays > 0) {
+      std::optional<schemadb::StoredSchema> finer = p_.database.find(*key.refined);
+      if (finer || p_.teacher) {
+        key.lookup = *key.refined;
+        rec.key = key.lookup.str();
+        stored = std::move(finer);
+      }
+    }
     std::optional<schema::Schema> bound = motionToPlay(stored, target);
     query_scope.reset();
     const double query_ms = std::chrono::duration<double, std::milli>(Clock::now() - query_start).count();
 
     std::string failure;
     bool diverged = false;
+    bool was_stored = stored.has_value();
     std::optional<demonstration::DemonstrationRecord> record;
     try {
-      failure = perform(bound, key, target, query_ms, rec, record);
+      failure = perform(bound, key, was_stored, target, query_ms, rec, record);
     } catch (const DivergenceError& e) {
       recorder_.reset();
       failure = std::string("the simulation diverged: ") + e.what();
@@ -288,7 +310,7 @@ class Episode {
     // only a demonstration whose effects were observed is learned
     if (failure.empty() && record) {
       const profiling::Scope scope("learn");
-      learn(pr, t, key, target, stored.has_value(), *record);
+      learn(pr, t, key, target, was_stored, *record);
     }
     rec.ok = failure.empty();
     if (!rec.ok) recordFailure(pr, t, key, failure, diverged, bound.has_value(), rec);

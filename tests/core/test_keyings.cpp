@@ -114,9 +114,22 @@ TEST(Keyings, TheLayoutKeySaysWhatStandsOnTheOtherTableParts) {
   EXPECT_THROW((void)keyer.key_at(five(), 1), std::logic_error);
 }
 
+TEST(Keyings, TheRefiningKeyingStartsFromTheActionAloneWithTheLayoutAsItsFinerKey) {
+  const execution::KeyingChoice c = execution::keying_by_name("sa-refine");
+  EXPECT_EQ(c.kind, schema::KeyKind::SingleAction);
+  const execution::ContextKeyer keyer(stacking(), c.kind, c.keying);
+  const std::vector<std::string> facts{"(on tablel air)", "(on tablem blueb)", "(on tabler air)"};
+  const execution::StepKey k = keyer.key_at(five(), 1, facts);
+  EXPECT_EQ(k.lookup.str(), "* | place-top box tablel | *");
+  ASSERT_TRUE(k.refined.has_value());
+  EXPECT_EQ(k.refined->str(), "- | place-top box tablel | layout tablem box tabler air");
+  // the paper's keyings have no finer key
+  EXPECT_FALSE(execution::ContextKeyer(stacking(), schema::KeyKind::Context).key_at(five(), 1, facts).refined);
+}
+
 TEST(Keyings, ACommandLineKnowsEveryBuiltInNameAndNoOther) {
   for (const char* name :
-       {"ac", "sa", "ac-operators", "ac-labels", "ac-classes", "ac-window-2", "ac-window-9", "ac-plan", "sa-layout"}) {
+       {"ac", "sa", "ac-operators", "ac-labels", "ac-classes", "ac-window-2", "ac-window-9", "ac-plan", "sa-layout", "sa-refine"}) {
     EXPECT_TRUE(execution::is_builtin_keying(name)) << name;
     EXPECT_NO_THROW((void)execution::keying_by_name(name)) << name;
   }

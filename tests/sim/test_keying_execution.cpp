@@ -41,6 +41,7 @@ bool every_key_has_its_form(const std::string& keying, const std::string& key) {
   if (keying == "ac-operators") return pre.find(' ') == std::string::npos;  // an operator, or "-"
   if (keying == "ac-classes") return key.find("tablel") == std::string::npos && key.find("tabler") == std::string::npos;
   if (keying == "sa-layout") return key.rfind("- | ", 0) == 0 && key.find(" | layout") != std::string::npos;
+  if (keying == "sa-refine") return key.rfind("* | ", 0) == 0 || key.find(" | layout") != std::string::npos;
   return true;
 }
 bool some_key_has_its_form(const std::string& keying, const std::string& key) {
@@ -87,13 +88,45 @@ TEST_P(BuiltInKeying, TeachesAShortSequenceThenReplaysItWithTheTeacherOff) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryOneBeyondThePapers, BuiltInKeying,
-                         ::testing::Values("ac-operators", "ac-labels", "ac-classes", "ac-window-2", "ac-plan", "sa-layout"),
+                         ::testing::Values("ac-operators", "ac-labels", "ac-classes", "ac-window-2", "ac-plan", "sa-layout", "sa-refine"),
                          [](const ::testing::TestParamInfo<std::string>& p) {
                            std::string n = p.param;
                            for (char& c : n)
                              if (c == '-') c = '_';
                            return n;
                          });
+
+TEST(RefiningKeying, AMotionThatFailedSplitsItsActionByTheLayoutAndTheSplitStaysInTheDatabase) {
+  const std::string path = test::scratch_path("keying-refine-split.sqlite").string();
+  std::filesystem::remove(path);
+  std::string split;
+  {
+    schemadb::SchemaDatabase db(path);
+    sim::TeachingOracle teacher(stacking(), 1);
+    sim::ExecutionLoop loop(stacking(), db, &teacher, config("sa-refine"));
+    const auto first = loop.solve(1);
+    ASSERT_TRUE(first.solved) << execution::to_json(first, execution::JsonTimings::Omit);
+    for (const auto& a : first.actions) EXPECT_EQ(a.key.rfind("* | ", 0), 0u) << "nothing failed yet: " << a.key;
+    // the stored motion of the first action fails once (as a replay that struck would count it)
+    split = first.actions.front().key;
+    const auto stored = db.keys_for_action(schema::SymbolicAction::parse(split.substr(4, split.size() - 8)));
+    ASSERT_FALSE(stored.empty()) << split;
+    (void)db.count_failed_replay(stored.front());
+    const auto again = loop.solve(1);
+    ASSERT_TRUE(again.solved) << execution::to_json(again, execution::JsonTimings::Omit);
+    // the same problem: its first action now takes the layout key and is taught under it
+    EXPECT_NE(again.actions.front().key.find(" | layout "), std::string::npos) << again.actions.front().key;
+    EXPECT_TRUE(again.actions.front().demonstrated);
+    EXPECT_EQ(again.demonstrations, 1) << execution::to_json(again, execution::JsonTimings::Omit);
+  }
+  // a fresh process with the teacher off finds the split and the finer motion in the file
+  schemadb::SchemaDatabase db(path);
+  sim::ExecutionLoop loop(stacking(), db, nullptr, config("sa-refine"));
+  const auto r = loop.solve(1);
+  EXPECT_TRUE(r.solved) << execution::to_json(r, execution::JsonTimings::Omit);
+  EXPECT_NE(r.actions.front().key.find(" | layout "), std::string::npos);
+  EXPECT_EQ(r.demonstrations, 0);
+}
 
 TEST(ShapeClasses, ThingsOfOneShapeShareAClassAndTheRestKeepTheirLabels) {
   const auto pouring = classes_of("scenarios/pouring/scenario.yaml");
