@@ -55,7 +55,9 @@ ctest --test-dir "$build_dir" -j "$jobs" --output-on-failure --timeout 900
 # teacher, the execution loop learning Table II, replaying it with the teacher off and solving
 # a pouring problem) under ASan + UBSan too: MuJoCo's C API is where a wrong size or a dangling
 # mjData would hide. Left out here, as the same code run over many seeds: the seeded random
-# scenarios of each task and variant, the 30 stacking problems, the Fig. 8 pair and the teacher's two longest
+# scenarios of each task and variant, the 30 stacking problems, the Fig. 8 pair, every built-in keying's
+# short sequence (their keys are core's, tested under the sanitizers above; the loop's split of a
+# refining key stays in) and the teacher's two longest
 # lessons (10 and 13 pouring steps taught to reach a pour across the table: the teacher's code
 # they run is that of its shorter tests; scripts/sanitize.sh runs the whole suite under the
 # sanitizers).
@@ -65,6 +67,6 @@ cmake -S "$root" -B "$clang_dir" -G Ninja "${sanitizer_flags[@]}" \
 cmake --build "$clang_dir" -j "$jobs" --target octamp_quick_sim_tests
 ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
   LSAN_OPTIONS="suppressions=$root/tests/sanitizer/lsan.supp:print_suppressions=0" \
-  ctest --test-dir "$clang_dir" -L quick-sim -E 'SeededScenesSettle|ThirtyStackingProblems|FigureEightPair|PourAcrossTheMiddlePart|BroughtBackFromAPour' \
+  ctest --test-dir "$clang_dir" -L quick-sim -E 'SeededScenesSettle|ThirtyStackingProblems|FigureEightPair|BuiltInKeying|PourAcrossTheMiddlePart|BroughtBackFromAPour' \
   -j "$jobs" --output-on-failure --timeout 900
 stage "passed"
