@@ -29,12 +29,13 @@ schema::SymbolicAction layout(const KeyRequest& r, const schema::SymbolicAction&
   for (const auto& part : r.table_parts) {
     if (std::find(action.args.begin(), action.args.end(), part) != action.args.end()) continue;
     std::string on = "air";
-    const std::string prefix = "(on " + part + " ";
-    for (const auto& f : r.facts)
-      if (f.size() > prefix.size() && f.compare(0, prefix.size(), prefix) == 0 && f.back() == ')') {
-        on = f.substr(prefix.size(), f.size() - prefix.size() - 1);
+    for (const auto& f : r.facts) {
+      const schema::SymbolicAction atom = schema::SymbolicAction::parse(f);
+      if (atom.name == "on" && atom.args.size() == 2 && atom.args[0] == part) {
+        on = atom.args[1];
         break;
       }
+    }
     out.args.push_back(part);
     out.args.push_back((*r.abstraction)(on));
   }
