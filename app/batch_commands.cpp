@@ -189,7 +189,7 @@ void write_comparison(const CompareOptions& o, std::uint64_t seed, const std::ve
 }
 
 // The batches of a comparison: each keying of --modes under each loop of --loop, one folder each.
-std::vector<BatchFolder> comparison_batches(CompareOptions& o, std::uint64_t seed, const fs::path& out, const CommandHooks& hooks) {
+std::vector<BatchFolder> comparison_batches(const CompareOptions& o, std::uint64_t seed, const fs::path& out, const CommandHooks& hooks) {
   const std::vector<std::string> modes = split_list(o.modes);
   const std::vector<std::string> choices = hooks.mode_choices();
   for (std::size_t i = 0; i < modes.size(); ++i) {
