@@ -95,10 +95,11 @@ std::vector<Setting> settings_of(const std::vector<std::string>& texts, const ch
 
 // A user's scenario file read before any folder is made: a bad file is bad input, and it names
 // the task. Returns the task; `scenario` becomes the file's absolute path.
-std::string task_of_scenario(std::string& scenario, const std::string& task) {
+std::string task_of_scenario(std::string& scenario, const std::string& task, const char* command) {
   const auto spec = scenario::load_scenario(scenario, installation::data_dir());  // ScenarioError: bad input
   if (!task.empty() && task != spec.task)
-    throw UsageError("octamp run: --task " + task + " but " + scenario + " is a " + spec.task + " scenario");
+    throw UsageError(std::string("octamp ") + command + ": --task " + task + " but " + scenario + " is a " + spec.task +
+                     " scenario");
   scenario = fs::absolute(scenario).lexically_normal().string();
   return spec.task;
 }
@@ -111,7 +112,7 @@ void print_tables(const fs::path& dir) {
 // What `octamp run` configures: the batch, its folder, its shard.
 BatchFolder run_batch_folder(RunOptions& o) {
   const std::uint64_t seed = seed_option(o.seed, "run");
-  if (!o.scenario.empty()) o.task = task_of_scenario(o.scenario, o.task);  // ScenarioError: bad input
+  if (!o.scenario.empty()) o.task = task_of_scenario(o.scenario, o.task, "run");  // ScenarioError: bad input
   if (o.task.empty()) throw UsageError("octamp run: --task or --scenario is required");
   BatchFolder b;
   b.config = {o.task, o.runs, o.problems, seed, o.mode, o.max_replans, installation::build_version(), {}, 0, 1, o.scenario};
@@ -219,7 +220,7 @@ std::vector<BatchFolder> comparison_batches(const CompareOptions& o, std::uint64
 int compare_modes(CompareOptions& o, const CommandHooks& hooks) {
   const std::uint64_t seed = seed_option(o.seed, "compare");
   try {
-    if (!o.scenario.empty()) o.task = task_of_scenario(o.scenario, o.task);
+    if (!o.scenario.empty()) o.task = task_of_scenario(o.scenario, o.task, "compare");
   } catch (const scenario::ScenarioError& e) {
     std::cerr << e.what() << "\n";
     return kBadInput;

@@ -298,6 +298,10 @@ TEST(BatchFaults, ADivergingSceneIsRecordedWithMuJoCosWarningAndTheBatchGoesOn) 
   const fs::path untouched = fresh("mismatch");
   const ProcessResult mismatch = run("run --task pouring --scenario " + scenario.string() + " --out " + untouched.string());
   EXPECT_EQ(mismatch.code, 2) << mismatch.out;
+  // compare says so in its own name
+  const ProcessResult compared = run("compare --task pouring --scenario " + scenario.string() + " --out " + untouched.string());
+  EXPECT_EQ(compared.code, 2) << compared.out;
+  EXPECT_NE(compared.out.find("octamp compare: --task pouring but"), std::string::npos) << compared.out;
   EXPECT_FALSE(fs::exists(untouched));
 }
 
