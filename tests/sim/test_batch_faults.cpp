@@ -7,6 +7,7 @@
 #include <sqlite3.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -55,9 +56,13 @@ std::string complete_lines(const fs::path& csv) {
 TEST(BatchFaults, TwentyKillsAtRandomMomentsThenResumeGiveTheUninterruptedTables) {
   const std::string args = "run --task stacking --runs 2 --problems 2 --seed 11 --jobs 2 --out ";
   const fs::path reference = fresh("reference");
+  const auto started = std::chrono::steady_clock::now();
   ASSERT_EQ(run(args + reference.string()).code, 0);
+  // the kills land within the uninterrupted batch's own duration on this machine, so a quiet
+  // machine (a faster batch) does not leave most of them after its end
+  const auto took = std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - started);
   std::mt19937_64 rng(20261216);  // the kill moments are recorded by this seed
-  std::uniform_int_distribution<int> delay_ms(30, 2500);
+  std::uniform_int_distribution<int> delay_ms(30, std::max(60, static_cast<int>(took.count() * 9 / 10)));
   int finished_first = 0;
   for (int trial = 0; trial < 20; ++trial) {
     const int delay = delay_ms(rng);
