@@ -6,22 +6,16 @@
 
 #include "core/execution/context_keyer.hpp"
 #include "core/execution/keyings.hpp"
+#include "tests/core/keying_fixtures.hpp"
 
 namespace {
 
 using namespace octamp;
 using schema::SymbolicAction;
 
-const scenario::ScenarioSpec& stacking() {
-  static const auto spec = scenario::load_task_scenario("stacking", OCTAMP_SOURCE_DIR);
-  return spec;
-}
+const scenario::ScenarioSpec& stacking() { return test::stacking_spec(); }
 
-std::vector<SymbolicAction> plan(std::initializer_list<const char*> steps) {
-  std::vector<SymbolicAction> p;
-  for (const char* s : steps) p.push_back(SymbolicAction::parse(s));
-  return p;
-}
+std::vector<SymbolicAction> plan(std::initializer_list<const char*> steps) { return test::plan_of(steps); }
 
 const std::vector<SymbolicAction>& five() {
   static const auto p = plan({"pick-top whiteb blueb", "place-top whiteb tablel", "pick-top blueb greenb",
